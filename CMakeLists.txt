@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(thicken VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# -O3 without -ffast-math: results must be bitwise reproducible across thread counts.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+add_compile_options(-Wall -Wextra)
+
+option(THICKEN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(THICKEN_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+# The git revision is recorded in every output file (conventions.md, /parameters).
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE THICKEN_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT THICKEN_GIT_REV)
+  set(THICKEN_GIT_REV "unknown")
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(io)
+add_subdirectory(analysis)
+add_subdirectory(apps)
+if(THICKEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(THICKEN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

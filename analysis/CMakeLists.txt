@@ -1,0 +1,5 @@
+# Analyses on plain snapshot structs: the same code in situ and on files.
+file(GLOB ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(thicken_analysis STATIC ${ANALYSIS_SOURCES})
+target_include_directories(thicken_analysis PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(thicken_analysis PUBLIC PkgConfig::FFTW3 Threads::Threads fmt::fmt)

@@ -1,0 +1,95 @@
+#pragma once
+// The typed, validated scene: every key of conventions.md with its default (docs/scenes.md).
+// Plain data; io/scene.cpp fills it from TOML and --set overrides, and writes it back resolved.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace thicken {
+
+struct SystemParams {
+  std::int64_t N = 1688;   // number of particles (or 0 when L is given)
+  double L = 0.0;          // cubic box edge; 0 = derived from N and phi
+  double phi = 0.56;       // volume fraction N (pi/6) d^3 / L^3
+  std::uint64_t seed = 1;  // seeds the packing and the thermal noise
+  std::string init = "pack";  // "pack" or a path to a LAMMPS data file (atom_style sphere)
+};
+
+struct FlowParams {
+  double rate = 5.0;  // shear rate; u = rate * z * x_hat
+};
+
+struct ContactParams {
+  bool enabled = true;
+  double k0 = 1e7;        // k = k0 * rate
+  double k = 0.0;         // absolute stiffness; > 0 overrides k0 * rate (needed when rate = 0)
+  double kt_ratio = 1.0;  // k_t = kt_ratio * k (paper: k_t = k)
+  double mu = 1.0;        // Coulomb coefficient; 0 switches friction off entirely
+};
+
+struct LubricationParams {
+  bool enabled = true;
+  double delta = 1e-3;    // regularisation delta_r: 1/xi -> 1/(xi + delta) (model.md 1.1)
+  double max_gap = 0.5;   // cutoff in reduced gap xi = h / a (r < 1.25 d)
+  bool log_terms = true;  // shear, coupling and pump modes (log(1/xi))
+  std::string pump = "jo";  // "jo" (c_p = a^3 L / 10), "lammps" (a^3 L / 40) or "none"
+  bool squeeze_log = false; // LAMMPS' extra (9/40) log(1/xi) in the squeeze mode
+};
+
+struct DragParams {
+  double eta0 = 1.0;               // solvent viscosity; zeta = 3 pi eta0 d
+  std::string rotation = "flow";  // rotational drag towards Omega = (0, rate/2, 0) ("flow") or 0 ("zero")
+};
+
+struct ThermalParams {
+  double kT = 1.0;                 // 0 = athermal: no random numbers are drawn
+  bool lubrication_noise = false;  // pairwise noise on the lubrication modes (FDT with lubrication)
+};
+
+struct IntegratorParams {
+  std::string type = "verlet";  // "verlet" (BAOAB velocity Verlet); others come with issue 5
+  double dt = 0.0;              // 0 = "auto": safety * min(contact time, lubrication time)
+  double safety = 0.02;         // fraction of the stiffest time scale used as dt when dt = auto
+  double skin = 0.15;           // Verlet-list skin in d
+};
+
+struct RunParams {
+  double strain = 2.0;      // total strain to simulate
+  double strain_min = 1.0;  // averages use samples with strain > strain_min
+  double progress_every = 1.0;  // seconds between progress lines
+};
+
+struct OutputParams {
+  std::string file = "thicken.h5";
+  double sample_every = 0.01;      // strain between time-series samples
+  int stress_every = 1;            // steps between stress evaluations averaged into a sample
+  double checkpoint_every = 0.0;   // strain; 0 = none
+  double trajectory_every = 0.0;   // strain; 0 = no trajectory
+};
+
+struct AnalysisParams {
+  bool enabled = true;
+  std::vector<int> k = {2, 3, 4, 5, 6};
+  double slab_width = 0.45;        // slabs thinner than this (paper: 0.45 d)
+  std::string criterion = "slab";  // "slab" or "wrap" for R_k
+  bool kcore = false;              // also compute k-cores (Sedes et al. 2022)
+  double sample_every = 0.05;      // strain between analysed snapshots
+  int queue = 4;                   // bounded hand-off capacity (snapshots)
+  int welch_segment = 256;         // samples per Welch segment for the stress spectrum
+};
+
+struct Scene {
+  SystemParams system;
+  FlowParams flow;
+  ContactParams contact;
+  LubricationParams lubrication;
+  DragParams drag;
+  ThermalParams thermal;
+  IntegratorParams integrator;
+  RunParams run;
+  OutputParams output;
+  AnalysisParams analysis;
+  std::string source = "<defaults>";  // the file it came from, for error messages
+};
+
+}  // namespace thicken

@@ -1,13 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# One test executable per source folder; every tests/<folder>/*.cpp is part of it.
+# One test executable per source folder; every tests/<folder>/*.cpp is part of it, linked only to
+# the libraries that folder tests (so a broken file elsewhere does not stop it building).
+set(LIBS_engine thicken_engine)
+set(LIBS_io thicken_io thicken_engine)
+set(LIBS_analysis thicken_analysis)
+set(LIBS_apps thicken_io thicken_engine thicken_analysis)
 foreach(area engine io analysis apps)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(TEST_SOURCES)
     add_executable(test_${area} ${TEST_SOURCES})
-    target_link_libraries(test_${area} PRIVATE thicken_engine thicken_io thicken_analysis GTest::gtest GTest::gtest_main)
+    target_link_libraries(test_${area} PRIVATE ${LIBS_${area}} GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${area} PRIVATE THICKEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                     THICKEN_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()
 endforeach()

@@ -1,0 +1,66 @@
+#pragma once
+// Periodic box with Lees-Edwards sliding images (model.md §4): x flow, z gradient, y vorticity.
+// The image above (z + Lz) is shifted by +offset in x and moves with +rate*Lz in x.
+#include <cmath>
+
+namespace thicken {
+
+struct Box {
+  double L[3] = {1, 1, 1};
+  double offset = 0.0;  // LE offset in [0, Lx)
+  double rate = 0.0;    // shear rate; the velocity jump across z is rate * Lz
+
+  double volume() const { return L[0] * L[1] * L[2]; }
+  double velocity_jump() const { return rate * L[2]; }
+
+  // Sets the offset for the accumulated strain (rate * t): offset = strain * Lz mod Lx. Computed
+  // from the strain rather than accumulated, so it never drifts.
+  void set_strain(double strain) {
+    offset = std::fmod(strain * L[2], L[0]);
+    if (offset < 0) offset += L[0];
+  }
+
+  // Minimum image of dr = x_j - x_i under LE (LF-DEM periodizeDiff). Returns s in {-1, 0, +1}: the
+  // image of j used is s boxes up in z, and j's velocity there is v_j + s * rate * Lz x_hat.
+  int minimum_image(double& dx, double& dy, double& dz) const {
+    int s = 0;
+    if (dz > 0.5 * L[2]) {
+      dz -= L[2];
+      dx -= offset;
+      s = -1;
+    } else if (dz < -0.5 * L[2]) {
+      dz += L[2];
+      dx += offset;
+      s = 1;
+    }
+    dx -= L[0] * std::nearbyint(dx / L[0]);
+    dy -= L[1] * std::nearbyint(dy / L[1]);
+    return s;
+  }
+
+  // Wraps a particle into [0, L) (LF-DEM periodize): crossing z shifts x by the offset and v_x by
+  // the velocity jump, so the peculiar velocity v - rate z x_hat is unchanged. Returns the z crossing.
+  int wrap(double& x, double& y, double& z, double& vx) const {
+    int crossed = 0;
+    if (z >= L[2]) {
+      z -= L[2];
+      x -= offset;
+      vx -= velocity_jump();
+      crossed = 1;
+    } else if (z < 0) {
+      z += L[2];
+      x += offset;
+      vx += velocity_jump();
+      crossed = -1;
+    }
+    x -= L[0] * std::floor(x / L[0]);
+    y -= L[1] * std::floor(y / L[1]);
+    // floor can return L for tiny negative inputs; keep the half-open interval.
+    if (x >= L[0]) x -= L[0];
+    if (y >= L[1]) y -= L[1];
+    if (z >= L[2]) z -= L[2];
+    return crossed;
+  }
+};
+
+}  // namespace thicken

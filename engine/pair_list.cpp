@@ -1,0 +1,175 @@
+#include "engine/pair_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace thicken {
+
+namespace {
+
+// Key of an unordered pair of tags; history is stored oriented from the lower tag to the higher.
+inline std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (lo << 32) | hi;
+}
+
+inline int cell_index(double v, double width, int n) {
+  int c = static_cast<int>(v / width);
+  return c < 0 ? 0 : (c >= n ? n - 1 : c);
+}
+
+}  // namespace
+
+void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, double strain, PairList& list) {
+  // Collect the springs of current contacts by tag before the particle order changes.
+  history_.clear();
+  for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
+    for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
+      if (list.hx[q] == 0 && list.hy[q] == 0 && list.hz[q] == 0) continue;
+      const std::int32_t ti = p.tag[i], tj = p.tag[list.col[q]];
+      const double sgn = ti < tj ? 1.0 : -1.0;
+      history_.push_back({pair_key(ti, tj), sgn * list.hx[q], sgn * list.hy[q], sgn * list.hz[q]});
+    }
+  std::sort(history_.begin(), history_.end(), [](const History& a, const History& b) { return a.key < b.key; });
+
+  list.r_list = r_list;
+  for (int d = 0; d < 3; ++d) nc_[d] = static_cast<int>(std::floor(box.L[d] / r_list));
+  const bool cells = nc_[0] >= 3 && nc_[1] >= 3 && nc_[2] >= 3;
+  if (cells) {
+    sort_into_cells(p, box, r_list);
+    find_pairs(p, box, list);
+  } else {
+    find_pairs_brute(p, box, list);  // tiny boxes: a 3-cell stencil would count images twice
+  }
+  build_transpose(p.size(), list);
+
+  const std::size_t np = list.pairs();
+  for (auto* v : {&list.hx, &list.hy, &list.hz, &list.fjx, &list.fjy, &list.fjz, &list.tjx, &list.tjy, &list.tjz})
+    v->assign(np, 0.0);
+  if (!history_.empty()) {
+    const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
+        const std::int32_t ti = p.tag[i], tj = p.tag[list.col[q]];
+        const std::uint64_t key = pair_key(ti, tj);
+        auto it = std::lower_bound(history_.begin(), history_.end(), key,
+                                   [](const History& h, std::uint64_t k) { return h.key < k; });
+        if (it == history_.end() || it->key != key) continue;
+        const double sgn = ti < tj ? 1.0 : -1.0;
+        list.hx[q] = sgn * it->hx;
+        list.hy[q] = sgn * it->hy;
+        list.hz[q] = sgn * it->hz;
+      }
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;
+  list.built_strain = strain;
+  ++list.builds;
+}
+
+void PairListBuilder::sort_into_cells(Particles& p, const Box& box, double) {
+  const std::size_t n = p.size();
+  for (int d = 0; d < 3; ++d) cell_[d] = box.L[d] / nc_[d];
+  const std::size_t ncell = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
+  cell_of_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = cell_index(p.x[i], cell_[0], nc_[0]);
+    const int cy = cell_index(p.y[i], cell_[1], nc_[1]);
+    const int cz = cell_index(p.z[i], cell_[2], nc_[2]);
+    cell_of_[i] = (cz * nc_[1] + cy) * nc_[0] + cx;
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+  // Counting sort, stable: equal cells keep their previous relative order, so it is deterministic.
+  order_.resize(n);
+  std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::int32_t>(i);
+  p.permute(order_);
+}
+
+void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& list) const {
+  const auto n = static_cast<std::int64_t>(p.size());
+  const double r2max = list.r_list * list.r_list;
+  const double rl = list.r_list;
+  const int ncx = nc_[0], ncy = nc_[1], ncz = nc_[2];
+  list.row.assign(n + 1, 0);
+
+  // Visits the candidate j > i of particle i. Rows that cross the z boundary look at the x range
+  // shifted by the LE offset (model.md §4, "moving neighbours"); x ranges come from i's own x, so
+  // at most 3 cells each, and each cell once.
+  auto visit = [&](std::int64_t i, auto&& emit) {
+    const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
+    const int cy = cell_index(yi, cell_[1], ncy), cz = cell_index(zi, cell_[2], ncz);
+    for (int dz = -1; dz <= 1; ++dz) {
+      int czn = cz + dz;
+      double shift = 0.0;
+      if (czn < 0) {
+        czn += ncz;
+        shift = box.offset;  // j's image below sits at x_j - offset
+      } else if (czn >= ncz) {
+        czn -= ncz;
+        shift = -box.offset;  // j's image above sits at x_j + offset
+      }
+      const int xlo = static_cast<int>(std::floor((xi + shift - rl) / cell_[0]));
+      const int xhi = static_cast<int>(std::floor((xi + shift + rl) / cell_[0]));
+      const int nx = std::min(xhi - xlo + 1, ncx);
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int cyn = (cy + dy + ncy) % ncy;
+        for (int k = 0; k < nx; ++k) {
+          const int cxn = ((xlo + k) % ncx + ncx) % ncx;
+          const int c = (czn * ncy + cyn) * ncx + cxn;
+          for (std::int32_t j = std::max<std::int32_t>(cell_start_[c], static_cast<std::int32_t>(i + 1));
+               j < cell_start_[c + 1]; ++j) {
+            double ddx = p.x[j] - xi, ddy = p.y[j] - yi, ddz = p.z[j] - zi;
+            box.minimum_image(ddx, ddy, ddz);
+            if (ddx * ddx + ddy * ddy + ddz * ddz < r2max) emit(j);
+          }
+        }
+      }
+    }
+  };
+
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::int32_t count = 0;
+    visit(i, [&](std::int32_t) { ++count; });
+    list.row[i + 1] = count;
+  }
+  std::partial_sum(list.row.begin(), list.row.end(), list.row.begin());
+  list.col.resize(list.row[n]);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::int32_t at = list.row[i];
+    visit(i, [&](std::int32_t j) { list.col[at++] = j; });
+    std::sort(list.col.begin() + list.row[i], list.col.begin() + list.row[i + 1]);
+  }
+}
+
+void PairListBuilder::find_pairs_brute(const Particles& p, const Box& box, PairList& list) const {
+  const std::size_t n = p.size();
+  const double r2max = list.r_list * list.r_list;
+  list.row.assign(n + 1, 0);
+  list.col.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      double ddx = p.x[j] - p.x[i], ddy = p.y[j] - p.y[i], ddz = p.z[j] - p.z[i];
+      box.minimum_image(ddx, ddy, ddz);
+      if (ddx * ddx + ddy * ddy + ddz * ddz < r2max) list.col.push_back(static_cast<std::int32_t>(j));
+    }
+    list.row[i + 1] = static_cast<std::int32_t>(list.col.size());
+  }
+}
+
+void PairListBuilder::build_transpose(std::size_t n, PairList& list) const {
+  list.trow.assign(n + 1, 0);
+  for (std::int32_t j : list.col) ++list.trow[j + 1];
+  std::partial_sum(list.trow.begin(), list.trow.end(), list.trow.begin());
+  list.tpair.resize(list.col.size());
+  std::vector<std::int32_t> fill(list.trow.begin(), list.trow.end() - 1);
+  for (std::size_t q = 0; q < list.col.size(); ++q) list.tpair[fill[list.col[q]]++] = static_cast<std::int32_t>(q);
+}
+
+}  // namespace thicken

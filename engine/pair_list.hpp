@@ -1,0 +1,57 @@
+#pragma once
+// Verlet half list in CSR form over particles in cell order (model.md §4 "Verlet list with skin"),
+// with the per-pair state the force pass needs: tangential spring history and the buffer of what
+// each pair gives to its second particle (gathered afterwards in a fixed order: no atomics).
+#include <cstdint>
+#include <vector>
+
+#include "engine/lees_edwards.hpp"
+#include "engine/particles.hpp"
+
+namespace thicken {
+
+struct PairList {
+  std::vector<std::int32_t> row;    // pairs of i (as first) are [row[i], row[i+1])
+  std::vector<std::int32_t> col;    // second particle j > i
+  std::vector<std::int32_t> trow;   // pairs of j (as second) are tpair[trow[j] .. trow[j+1])
+  std::vector<std::int32_t> tpair;  // ascending pair indices
+  std::vector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
+  std::vector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force and torque the pair puts on j
+  double r_list = 0.0;              // pairs with r < r_list at build time
+  double built_strain = 0.0;        // strain at the last build (for the LE-aware criterion)
+  std::int64_t builds = 0;
+
+  std::size_t pairs() const { return col.size(); }
+};
+
+class PairListBuilder {
+ public:
+  // Sorts the particles into cell order (so pair loops stream through memory), rebuilds the list for
+  // r < r_list under the current LE offset, and carries every contact's spring history over by tag.
+  void rebuild(Particles& p, const Box& box, double r_list, double strain, PairList& list);
+
+  // Rebuild test (model.md §4): 2 max|d_i| + strain_since_build * r_list > skin, with d_i the
+  // non-affine displacement: a pair separated by up to r_list in z shears apart by that much.
+  static bool needs_rebuild(double max_nonaffine, double strain_since_build, double r_list, double skin) {
+    return 2 * max_nonaffine + strain_since_build * r_list > skin;
+  }
+
+ private:
+  void sort_into_cells(Particles& p, const Box& box, double r_list);
+  void find_pairs(const Particles& p, const Box& box, PairList& list) const;
+  void find_pairs_brute(const Particles& p, const Box& box, PairList& list) const;
+  void build_transpose(std::size_t n, PairList& list) const;
+
+  int nc_[3] = {0, 0, 0};
+  double cell_[3] = {0, 0, 0};
+  std::vector<std::int32_t> cell_start_;  // particles of cell c are [cell_start_[c], cell_start_[c+1])
+  std::vector<std::int32_t> order_;
+  std::vector<std::int32_t> cell_of_;
+  struct History {
+    std::uint64_t key;
+    double hx, hy, hz;
+  };
+  std::vector<History> history_;
+};
+
+}  // namespace thicken

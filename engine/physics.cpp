@@ -1,0 +1,65 @@
+#include "engine/physics.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/errors.hpp"
+
+namespace thicken {
+
+Physics make_physics(const Scene& s) {
+  Physics p;
+  const double a = p.radius;
+  p.rate = s.flow.rate;
+
+  p.contact = s.contact.enabled;
+  p.kn = s.contact.k > 0 ? s.contact.k : s.contact.k0 * s.flow.rate;
+  if (p.contact && p.kn <= 0)
+    throw InputError(fmt::format("{}: contact.k0: the contact stiffness k = k0 * rate is {}; set contact.k > 0 "
+                                 "when flow.rate = 0",
+                                 s.source, p.kn));
+  p.kt = s.contact.kt_ratio * p.kn;
+  p.mu = s.contact.mu;
+  p.friction = p.contact && p.mu > 0 && p.kt > 0;
+
+  p.eta0 = s.drag.eta0;
+  p.zeta = 6 * M_PI * p.eta0 * a;
+  p.zeta_r = 8 * M_PI * p.eta0 * a * a * a;
+  p.rotation_towards_flow = s.drag.rotation == "flow";
+
+  p.lubrication = s.lubrication.enabled && p.eta0 > 0;
+  p.log_terms = s.lubrication.log_terms;
+  p.squeeze_log = s.lubrication.squeeze_log;
+  p.lub_delta = s.lubrication.delta;
+  p.lub_max_gap = s.lubrication.max_gap;
+  p.c_squeeze = 6 * M_PI * p.eta0 * a / 4;
+  p.c_shear = p.log_terms ? 6 * M_PI * p.eta0 * a / 6 : 0.0;
+  const double pump = s.lubrication.pump == "jo" ? 0.1 : s.lubrication.pump == "lammps" ? 1.0 / 40 : 0.0;
+  p.c_pump = p.log_terms ? 6 * M_PI * p.eta0 * a * a * a * pump : 0.0;
+
+  p.kT = s.thermal.kT;
+  p.thermal = p.kT > 0;
+  p.lubrication_noise = p.thermal && p.lubrication && s.thermal.lubrication_noise;
+
+  p.skin = s.integrator.skin;
+  p.cutoff = p.lubrication ? 2 * a + p.lub_max_gap * a : 2 * a;
+  p.dt = s.integrator.dt > 0 ? s.integrator.dt : auto_time_step(p, s.integrator.safety);
+  if (!(p.dt > 0) || !std::isfinite(p.dt))
+    throw InputError(fmt::format("{}: integrator.dt: no stiff term sets a time scale; give integrator.dt", s.source));
+  return p;
+}
+
+double auto_time_step(const Physics& p, double safety) {
+  const double mu_m = p.mass / 2;
+  double t = std::numeric_limits<double>::infinity();
+  if (p.contact && p.kn > 0) t = std::min(t, M_PI * std::sqrt(mu_m / std::max(p.kn, p.kt)));
+  if (p.lubrication) t = std::min(t, 2 * mu_m / (p.c_squeeze / p.lub_delta));
+  // Drag is integrated exactly (OU step), so it sets no bound; without contacts use the drag time.
+  if (!std::isfinite(t) && p.zeta > 0) t = p.mass / p.zeta;
+  return safety * t;
+}
+
+}  // namespace thicken

@@ -1,0 +1,45 @@
+#pragma once
+// The model's constants derived once from a scene (model.md §1, §5), in reduced units m = d = kT = 1
+// unless the scene says otherwise. Pair kernels read only this struct.
+#include <string>
+
+#include "engine/params.hpp"
+
+namespace thicken {
+
+struct Physics {
+  // particle
+  double mass = 1.0, radius = 0.5, inertia = 0.1;  // I = (2/5) m a^2
+  // flow
+  double rate = 0.0;
+  // contact (§1.2, §1.3)
+  bool contact = true, friction = true;
+  double kn = 0.0, kt = 0.0, mu = 0.0;
+  // lubrication (§1.1), coefficients already multiplied by 6 pi eta0
+  bool lubrication = true, log_terms = true, squeeze_log = false;
+  double lub_delta = 1e-3, lub_max_gap = 0.5;
+  double c_squeeze = 0.0;  // 6 pi eta0 a/4   (times X = 1/(xi + delta))
+  double c_shear = 0.0;    // 6 pi eta0 a/6   (times L = log(1/(xi + delta)))
+  double c_pump = 0.0;     // 6 pi eta0 c_p/L (JO: a^3/10, LAMMPS: a^3/40)
+  // drag (§1.4)
+  double eta0 = 1.0, zeta = 0.0, zeta_r = 0.0;
+  bool rotation_towards_flow = true;
+  // thermal (§1.5)
+  double kT = 0.0;
+  bool thermal = false, lubrication_noise = false;
+  // integration
+  double dt = 0.0;
+  // ranges: a pair interacts when r < cutoff; the list keeps pairs with r < cutoff + skin
+  double cutoff = 1.0, skin = 0.15;
+
+  double omega_flow_y() const { return rotation_towards_flow ? 0.5 * rate : 0.0; }
+};
+
+// Derives the constants; throws InputError for inconsistent combinations.
+Physics make_physics(const Scene& scene);
+
+// dt = safety * min(pi sqrt(mu_m / k), 2 mu_m / C0), where mu_m = m/2 is the pair's reduced mass and
+// C0 the squeeze resistance at contact (explicit stability of the stiffest dashpot). docs/numerics.md.
+double auto_time_step(const Physics& p, double safety);
+
+}  // namespace thicken

@@ -1,0 +1,104 @@
+#include "engine/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "engine/errors.hpp"
+
+namespace thicken {
+
+namespace {
+// Overlap beyond which the state is no longer a suspension of stiff spheres (the paper: < 3 %).
+constexpr double kOverlapLimit = 0.25;
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, const InitialState& init)
+    : scene_(scene),
+      phys_(make_physics(scene)),
+      forces_(phys_, scene.system.seed),
+      integrator_(phys_, scene.system.seed) {
+  for (int d = 0; d < 3; ++d) box_.L[d] = init.L[d];
+  box_.rate = phys_.rate;
+  strain0_ = init.strain;
+  box_.set_strain(strain0_);
+  r_list_ = phys_.cutoff + phys_.skin;
+  if (box_.L[2] <= 2 * r_list_ || box_.L[0] <= 2 * r_list_ || box_.L[1] <= 2 * r_list_)
+    throw InputError(fmt::format("{}: system.L: the box ({:.4g} x {:.4g} x {:.4g}) must exceed twice the "
+                                 "interaction range plus skin ({:.4g})",
+                                 scene.source, box_.L[0], box_.L[1], box_.L[2], 2 * r_list_));
+  const std::size_t n = init.x.size();
+  p_.resize(n);
+  const bool has_v = init.vx.size() == n;
+  const bool has_w = init.wx.size() == n;
+  for (std::size_t i = 0; i < n; ++i) {
+    double x = init.x[i], y = init.y[i], z = init.z[i];
+    double vx = has_v ? init.vx[i] : 0.0;
+    // Wrapping first, so the affine start velocity uses the wrapped height.
+    box_.wrap(x, y, z, vx);
+    p_.x[i] = x, p_.y[i] = y, p_.z[i] = z;
+    p_.vx[i] = has_v ? vx : phys_.rate * z;
+    p_.vy[i] = has_v ? init.vy[i] : 0.0;
+    p_.vz[i] = has_v ? init.vz[i] : 0.0;
+    p_.wx[i] = has_w ? init.wx[i] : 0.0;
+    p_.wy[i] = has_w ? init.wy[i] : phys_.omega_flow_y();
+    p_.wz[i] = has_w ? init.wz[i] : 0.0;
+  }
+  refresh();
+}
+
+void Simulation::refresh(bool want_stress, StressByTerm* stress) {
+  builder_.rebuild(p_, box_, r_list_, strain(), list_);
+  last_ = forces_.compute(p_, box_, list_, step_, 0.0, want_stress);
+  check(last_);
+  if (want_stress && stress) {
+    add_pair_stress(last_, *stress);
+    Stress k{};
+    VerletIntegrator::kinetic_sum(p_, phys_.rate, phys_.mass, k);
+    for (int c = 0; c < 6; ++c) stress->term[KINETIC][c] -= k[c] / box_.volume();
+  }
+}
+
+void Simulation::step(bool want_stress, StressByTerm* stress) {
+  Stress kinetic{};
+  ++step_;
+  time_ = static_cast<double>(step_) * phys_.dt;
+  box_.set_strain(strain());
+  const double max_d = integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr);
+  first_ = false;
+  if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
+    builder_.rebuild(p_, box_, r_list_, strain(), list_);
+  last_ = forces_.compute(p_, box_, list_, step_, phys_.dt, want_stress);
+  check(last_);
+  if (want_stress && stress) {
+    add_pair_stress(last_, *stress);
+    for (int c = 0; c < 6; ++c) stress->term[KINETIC][c] -= kinetic[c] / box_.volume();
+  }
+}
+
+void Simulation::add_pair_stress(const PairForceResult& r, StressByTerm& s) const {
+  const double inv_v = 1.0 / box_.volume();
+  for (int t = 0; t < KINETIC; ++t)
+    for (int c = 0; c < 6; ++c) s.term[t][c] += r.virial.term[t][c] * inv_v;
+}
+
+void Simulation::check(const PairForceResult& r) const {
+  if (!r.finite)
+    throw NumericalError(fmt::format("step {}, strain {:.6g}: a force became NaN or Inf; reduce integrator.dt "
+                                     "(now {:.3g})",
+                                     step_, strain(), phys_.dt));
+  if (r.max_overlap > kOverlapLimit)
+    throw NumericalError(fmt::format("step {}, strain {:.6g}: particles {} and {} overlap by {:.3g} d (limit {}); "
+                                     "reduce integrator.dt (now {:.3g}) or raise contact.k0",
+                                     step_, strain(), r.worst_i, r.worst_j, r.max_overlap, kOverlapLimit, phys_.dt));
+}
+
+void Simulation::state_in_tag_order(std::vector<double>& out, int what) const {
+  const std::size_t n = p_.size();
+  out.resize(3 * n);
+  const std::vector<double>* src[3][3] = {{&p_.x, &p_.y, &p_.z}, {&p_.vx, &p_.vy, &p_.vz}, {&p_.wx, &p_.wy, &p_.wz}};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) out[3 * p_.tag[i] + d] = (*src[what][d])[i];
+}
+
+}  // namespace thicken

@@ -1,0 +1,77 @@
+#pragma once
+// A sheared suspension advancing in time: particles, Lees-Edwards box, pair list, forces, integrator.
+// Knows nothing of files or analyses; observers (engine/observer.hpp) see samples and snapshots.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "engine/integrator.hpp"
+#include "engine/lees_edwards.hpp"
+#include "engine/pair_forces.hpp"
+#include "engine/pair_list.hpp"
+#include "engine/params.hpp"
+#include "engine/particles.hpp"
+#include "engine/physics.hpp"
+#include "engine/stress.hpp"
+
+namespace thicken {
+
+// Where a run starts: a box and positions in tag order; velocities default to the imposed flow.
+struct InitialState {
+  double L[3] = {0, 0, 0};
+  std::vector<double> x, y, z;
+  std::vector<double> vx, vy, vz, wx, wy, wz;  // empty = affine flow and Omega
+  double strain = 0.0;
+};
+
+// What one step measured, when asked for stress (already divided by V, with the model.md §3 signs).
+struct StepStress {
+  StressByTerm stress;
+};
+
+class Simulation {
+ public:
+  Simulation(const Scene& scene, const InitialState& init);
+
+  // Advances one time step. With want_stress, the step's stress is added to *stress: the pair virial
+  // of the new state and the kinetic part of the full-step velocities the step starts from.
+  void step(bool want_stress, StressByTerm* stress = nullptr);
+
+  const Physics& physics() const { return phys_; }
+  const Box& box() const { return box_; }
+  const Particles& particles() const { return p_; }
+  const PairList& pairs() const { return list_; }
+  const PairForceResult& last_forces() const { return last_; }
+  std::uint64_t steps() const { return step_; }
+  double time() const { return time_; }
+  double strain() const { return strain0_ + phys_.rate * time_; }
+  double dt() const { return phys_.dt; }
+
+  // Positions, velocities and spin in tag (input) order, for output.
+  void state_in_tag_order(std::vector<double>& out, int what) const;
+
+  // Test hook: direct access for tests that set up exact configurations.
+  Particles& mutable_particles() { return p_; }
+  // Recomputes the pair list and forces for the current state (after tests edit particles).
+  void refresh(bool want_stress = false, StressByTerm* stress = nullptr);
+
+ private:
+  void check(const PairForceResult& r) const;
+  void add_pair_stress(const PairForceResult& r, StressByTerm& s) const;
+
+  Scene scene_;
+  Physics phys_;
+  Box box_;
+  Particles p_;
+  PairList list_;
+  PairListBuilder builder_;
+  PairForces forces_;
+  VerletIntegrator integrator_;
+  PairForceResult last_;
+  std::uint64_t step_ = 0;
+  double time_ = 0.0, strain0_ = 0.0;
+  double r_list_ = 0.0;
+  bool first_ = true;
+};
+
+}  // namespace thicken

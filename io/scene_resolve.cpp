@@ -1,0 +1,232 @@
+// Derived values and range checks of a scene (docs/scenes.md lists every rule).
+#include "io/scene_resolve.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "engine/errors.hpp"
+#include "io/lammps_data.hpp"
+
+namespace thicken::io::detail {
+namespace {
+
+constexpr double kRandomClosePacking = 0.64;  // the packing generator cannot go beyond it
+constexpr double kBytesPerParticle = 1024.0;  // positions, velocities, forces, lists, contacts
+constexpr double kSphereVolume = std::numbers::pi / 6.0;  // d = 1
+
+class Checker {
+ public:
+  Checker(const Origins& given, const std::string& path) : given_(given), path_(path) {}
+
+  bool given(const std::string& key) const { return given_.count(key) > 0; }
+  // Where to point for a key: where it was set, else the scene file (a default that clashes).
+  std::string where(const std::string& key) const {
+    const auto it = given_.find(key);
+    if (it != given_.end()) return it->second.where;
+    return path_.empty() ? "<defaults>" : path_;
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+    throw InputError(fmt::format("{}: {}: {}", where(key), key, reason));
+  }
+  void require(bool ok, const std::string& key, const std::string& reason) const {
+    if (!ok) fail(key, reason);
+  }
+  void one_of(const std::string& value, std::initializer_list<const char*> allowed, const std::string& key) const {
+    for (const char* a : allowed)
+      if (value == a) return;
+    std::string list;
+    for (const char* a : allowed) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", a);
+    fail(key, fmt::format("\"{}\" is not one of {}", value, list));
+  }
+
+ private:
+  const Origins& given_;
+  std::string path_;
+};
+
+// MemAvailable in bytes, or 0 when unknown (then the memory check is skipped).
+double mem_available() {
+  std::ifstream in("/proc/meminfo");
+  std::string name, unit;
+  double kb = 0;
+  while (in >> name >> kb) {
+    std::getline(in, unit);
+    if (name == "MemAvailable:") return kb * 1024.0;
+  }
+  return 0.0;
+}
+
+std::string gb(double bytes) { return fmt::format("{:.3g} GB", bytes / 1e9); }
+
+// A relative init path is relative to the scene file's folder when the file gave it (so scenes can
+// ship next to their data), and to the working directory when it came from --set.
+void resolve_init(Scene& s, const Origins& given, const std::string& scene_path, const Checker& c) {
+  namespace fs = std::filesystem;
+  if (s.system.init == "pack") return;
+  c.require(!s.system.init.empty(), "system.init", "must be \"pack\" or the path of a LAMMPS data file");
+  fs::path p(s.system.init);
+  const auto it = given.find("system.init");
+  if (p.is_relative() && it != given.end() && it->second.from_file)
+    p = fs::path(scene_path).parent_path() / p;
+  std::error_code ec;
+  p = fs::absolute(p, ec).lexically_normal();
+  if (!fs::is_regular_file(p, ec))
+    c.fail("system.init", fmt::format("LAMMPS data file '{}' not found (relative paths in a scene file are "
+                                      "relative to the scene file's folder)", p.string()));
+  s.system.init = p.string();
+
+  LammpsData head;
+  try {
+    head = read_lammps_data_header(s.system.init);
+  } catch (const InputError& e) {
+    c.fail("system.init", e.what());
+  }
+  const double Lx = head.length(0);
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(head.length(a) - Lx) > 1e-9 * Lx)
+      c.fail("system.init", fmt::format("'{}' has a box of {} x {} x {}; thicken needs a cubic box",
+                                        s.system.init, head.length(0), head.length(1), head.length(2)));
+  if (head.xy != 0 || head.xz != 0 || head.yz != 0)
+    c.fail("system.init", fmt::format("'{}' has a tilted box (xy xz yz = {} {} {}); start from an "
+                                      "orthogonal box", s.system.init, head.xy, head.xz, head.yz));
+  // The file decides N and L; a scene that also gives them must agree.
+  if (c.given("system.N") && s.system.N != head.natoms)
+    c.fail("system.N", fmt::format("N = {} but system.init '{}' has {} atoms; omit system.N",
+                                   s.system.N, s.system.init, head.natoms));
+  if (c.given("system.L") && s.system.L != 0 && std::abs(s.system.L - Lx) > 1e-9 * Lx)
+    c.fail("system.L", fmt::format("L = {} but system.init '{}' has a box edge of {}; omit system.L",
+                                   s.system.L, s.system.init, Lx));
+  s.system.N = head.natoms;
+  s.system.L = Lx;
+}
+
+// Exactly two of N, L, phi determine the third (docs/scenes.md, "system"): afterwards all three
+// are set and consistent.
+void resolve_size(Scene& s, const Checker& c, bool from_file) {
+  auto& sys = s.system;
+  const bool L_given = from_file || (c.given("system.L") && sys.L != 0);
+  const bool N_given = from_file || (c.given("system.N") && !(L_given && sys.N == 0));
+  const bool phi_given = c.given("system.phi");
+  c.require(sys.L >= 0, "system.L", fmt::format("must be > 0 (or 0 to derive it from N and phi), got {}", sys.L));
+  if (!L_given || !N_given) c.require(sys.phi > 0, "system.phi", fmt::format("must be > 0, got {}", sys.phi));
+
+  if (L_given && N_given) {
+    c.require(sys.N >= 1, "system.N", fmt::format("must be >= 1, got {}", sys.N));
+    const double phi = sys.N * kSphereVolume / (sys.L * sys.L * sys.L);
+    if (phi_given && !from_file && std::abs(sys.phi - phi) > 1e-6 * phi)
+      c.fail("system.phi", fmt::format("phi = {} disagrees with N = {} and L = {}, which give phi = {:.10g}; "
+                                       "give only two of N, L and phi", sys.phi, sys.N, sys.L, phi));
+    if (phi_given && from_file && std::abs(sys.phi - phi) > 1e-6 * phi)
+      c.fail("system.phi", fmt::format("phi = {} disagrees with system.init '{}', which has phi = {:.10g}; "
+                                       "omit system.phi", sys.phi, sys.init, phi));
+    // Keep a given phi that agrees, so that the resolved scene reads back bit for bit.
+    if (!phi_given) sys.phi = phi;
+  } else if (L_given) {
+    const double n = sys.phi * sys.L * sys.L * sys.L / kSphereVolume;
+    c.require(n >= 0.5, "system.L", fmt::format("L = {} holds no particle at phi = {}", sys.L, sys.phi));
+    sys.N = static_cast<std::int64_t>(std::llround(n));
+    sys.phi = sys.N * kSphereVolume / (sys.L * sys.L * sys.L);  // the phi actually simulated
+  } else {
+    c.require(sys.N >= 1, "system.N", fmt::format("must be >= 1, got {}", sys.N));
+    sys.L = std::cbrt(sys.N * kSphereVolume / sys.phi);
+  }
+}
+
+void check_system(const Scene& s, const Checker& c) {
+  const auto& sys = s.system;
+  const std::string size_key = c.given("system.L") ? "system.L" : "system.N";
+  if (sys.init == "pack")
+    c.require(sys.phi > 0 && sys.phi <= kRandomClosePacking, c.given("system.phi") ? "system.phi" : size_key,
+              fmt::format("phi = {:.6g} is outside (0, {}] that the packing generator can reach (random close "
+                          "packing)", sys.phi, kRandomClosePacking));
+  if (const double avail = mem_available(); avail > 0) {
+    const double need = static_cast<double>(sys.N) * kBytesPerParticle;
+    c.require(need <= avail, c.given("system.N") ? "system.N" : size_key,
+              fmt::format("N = {} needs about {} (~1 KB per particle) but only {} is available", sys.N,
+                          gb(need), gb(avail)));
+  }
+  // The minimum image must see each pair once: the box spans at least two interaction ranges.
+  const double reach = s.lubrication.enabled ? 1.0 + s.lubrication.max_gap / 2.0 : 1.0;
+  const double range = reach + s.integrator.skin;
+  c.require(sys.L >= 2.0 * range, size_key,
+            fmt::format("box edge L = {:.6g} (N = {}, phi = {:.6g}) is smaller than twice the interaction "
+                        "range 2*({} + skin {}) = {}", sys.L, sys.N, sys.phi, reach, s.integrator.skin,
+                        2.0 * range));
+}
+
+void check_physics(const Scene& s, const Checker& c) {
+  c.require(s.flow.rate >= 0, "flow.rate", fmt::format("must be >= 0, got {}", s.flow.rate));
+
+  const auto& ct = s.contact;
+  c.require(ct.k >= 0, "contact.k", fmt::format("must be >= 0 (0 = use k0 * rate), got {}", ct.k));
+  c.require(ct.kt_ratio >= 0, "contact.kt_ratio", fmt::format("must be >= 0, got {}", ct.kt_ratio));
+  c.require(ct.mu >= 0, "contact.mu", fmt::format("must be >= 0, got {}", ct.mu));
+  if (ct.enabled && ct.k == 0) {
+    if (s.flow.rate > 0)
+      c.require(ct.k0 > 0, "contact.k0", fmt::format("must be > 0 (k = k0 * rate), got {}", ct.k0));
+    else
+      c.fail("contact.k", "must be > 0 when flow.rate = 0 (k = k0 * rate would be 0)");
+  }
+
+  const auto& lu = s.lubrication;
+  c.require(lu.delta > 0, "lubrication.delta", fmt::format("must be > 0, got {}", lu.delta));
+  c.require(lu.max_gap > 0, "lubrication.max_gap", fmt::format("must be > 0, got {}", lu.max_gap));
+  // log(1/xi) changes sign at xi = 1 (model.md 1.1): LF-DEM refuses it too.
+  if (lu.log_terms)
+    c.require(lu.max_gap < 1, "lubrication.max_gap",
+              fmt::format("must be < 1 with log_terms = true (log(1/xi) changes sign at 1), got {}", lu.max_gap));
+  c.one_of(lu.pump, {"jo", "lammps", "none"}, "lubrication.pump");
+
+  c.require(s.drag.eta0 >= 0, "drag.eta0", fmt::format("must be >= 0, got {}", s.drag.eta0));
+  c.one_of(s.drag.rotation, {"flow", "zero"}, "drag.rotation");
+  c.require(s.thermal.kT >= 0, "thermal.kT", fmt::format("must be >= 0, got {}", s.thermal.kT));
+}
+
+void check_run(const Scene& s, const Checker& c) {
+  const auto& in = s.integrator;
+  c.one_of(in.type, {"verlet", "implicit", "overdamped"}, "integrator.type");
+  c.require(in.dt >= 0, "integrator.dt", fmt::format("must be > 0 or \"auto\", got {}", in.dt));
+  c.require(in.safety > 0 && in.safety <= 1, "integrator.safety",
+            fmt::format("must be in (0, 1], got {}", in.safety));
+  c.require(in.skin >= 0, "integrator.skin", fmt::format("must be >= 0, got {}", in.skin));
+
+  c.require(s.run.strain > 0, "run.strain", fmt::format("must be > 0, got {}", s.run.strain));
+  c.require(s.run.strain_min >= 0, "run.strain_min", fmt::format("must be >= 0, got {}", s.run.strain_min));
+  c.require(s.run.progress_every >= 0, "run.progress_every",
+            fmt::format("must be >= 0 seconds, got {}", s.run.progress_every));
+
+  const auto& o = s.output;
+  c.require(!o.file.empty(), "output.file", "must not be empty");
+  c.require(o.sample_every > 0, "output.sample_every", fmt::format("must be > 0, got {}", o.sample_every));
+  c.require(o.stress_every >= 1, "output.stress_every", fmt::format("must be >= 1, got {}", o.stress_every));
+  c.require(o.checkpoint_every >= 0, "output.checkpoint_every",
+            fmt::format("must be >= 0 (0 = none), got {}", o.checkpoint_every));
+  c.require(o.trajectory_every >= 0, "output.trajectory_every",
+            fmt::format("must be >= 0 (0 = none), got {}", o.trajectory_every));
+
+  const auto& a = s.analysis;
+  for (const int k : a.k) c.require(k >= 0, "analysis.k", fmt::format("entries must be >= 0, got {}", k));
+  c.require(a.slab_width > 0, "analysis.slab_width", fmt::format("must be > 0, got {}", a.slab_width));
+  c.one_of(a.criterion, {"slab", "wrap"}, "analysis.criterion");
+  c.require(a.sample_every > 0, "analysis.sample_every", fmt::format("must be > 0, got {}", a.sample_every));
+  c.require(a.queue >= 1, "analysis.queue", fmt::format("must be >= 1, got {}", a.queue));
+  c.require(a.welch_segment >= 2, "analysis.welch_segment", fmt::format("must be >= 2, got {}", a.welch_segment));
+}
+
+}  // namespace
+
+void resolve_scene(Scene& s, const Origins& given, const std::string& scene_path) {
+  const Checker c(given, scene_path);
+  resolve_init(s, given, scene_path, c);
+  resolve_size(s, c, s.system.init != "pack");
+  check_physics(s, c);
+  check_run(s, c);
+  check_system(s, c);  // last: the box check needs the validated lubrication and skin values
+}
+
+}  // namespace thicken::io::detail

@@ -1,4 +1,5 @@
 #include "engine/integrator.hpp"
+#include "engine/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,7 +32,7 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   Stress* partial = partial_.data();
   double max_d2 = 0.0;
 
-#pragma omp parallel for schedule(static) reduction(max : max_d2)
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (n >= kParallelMinParticles)
   for (std::int64_t ch = 0; ch < nchunks; ++ch) {
     const std::int64_t end = std::min(n, (ch + 1) * kChunk);
     for (std::int64_t i = ch * kChunk; i < end; ++i) {

@@ -1,4 +1,5 @@
 #include "engine/pair_forces.hpp"
+#include "engine/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +33,7 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
   const std::int32_t* row = list.row.data();
   const std::int32_t* col = list.col.data();
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (std::int64_t c = 0; c < nchunks; ++c) {
     ChunkPartial part{};
     part.worst_i = part.worst_j = -1;
@@ -165,7 +166,7 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
   // Gather what each particle received as the second member of its pairs, in ascending pair order.
   const std::int32_t* trow = list.trow.data();
   const std::int32_t* tpair = list.tpair.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (std::int64_t j = 0; j < n; ++j) {
     double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
     for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {

@@ -1,4 +1,5 @@
 #include "engine/pair_list.hpp"
+#include "engine/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,7 +51,7 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
     v->assign(np, 0.0);
   if (!history_.empty()) {
     const auto n = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
     for (std::int64_t i = 0; i < n; ++i)
       for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
         const std::int32_t ti = p.tag[i], tj = p.tag[list.col[q]];
@@ -132,7 +133,7 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
     }
   };
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (std::int64_t i = 0; i < n; ++i) {
     std::int32_t count = 0;
     visit(i, [&](std::int32_t) { ++count; });
@@ -140,7 +141,7 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
   }
   std::partial_sum(list.row.begin(), list.row.end(), list.row.begin());
   list.col.resize(list.row[n]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (std::int64_t i = 0; i < n; ++i) {
     std::int32_t at = list.row[i];
     visit(i, [&](std::int32_t j) { list.col[at++] = j; });

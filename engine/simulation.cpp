@@ -97,8 +97,13 @@ void Simulation::state_in_tag_order(std::vector<double>& out, int what) const {
   const std::size_t n = p_.size();
   out.resize(3 * n);
   const std::vector<double>* src[3][3] = {{&p_.x, &p_.y, &p_.z}, {&p_.vx, &p_.vy, &p_.vz}, {&p_.wx, &p_.wy, &p_.wz}};
+  const std::vector<double>* load[3][3] = {{nullptr, nullptr, nullptr}, {&p_.fx, &p_.fy, &p_.fz}, {&p_.tx, &p_.ty, &p_.tz}};
+  // Between steps the stored velocities still lack the closing half kick (BAOAB's last B): add it,
+  // so that what is reported is the full-step velocity.
+  const double kick = what == 1 ? 0.5 * phys_.dt / phys_.mass : 0.5 * phys_.dt / phys_.inertia;
   for (std::size_t i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d) out[3 * p_.tag[i] + d] = (*src[what][d])[i];
+    for (int d = 0; d < 3; ++d)
+      out[3 * p_.tag[i] + d] = (*src[what][d])[i] + (what == 0 || first_ ? 0.0 : kick * (*load[what][d])[i]);
 }
 
 }  // namespace thicken

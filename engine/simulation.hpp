@@ -47,7 +47,7 @@ class Simulation {
   double strain() const { return strain0_ + phys_.rate * time_; }
   double dt() const { return phys_.dt; }
 
-  // Positions, velocities and spin in tag (input) order, for output.
+  // Positions (what = 0), full-step velocities (1) or spins (2) in tag (input) order, 3 per particle.
   void state_in_tag_order(std::vector<double>& out, int what) const;
 
   // Test hook: direct access for tests that set up exact configurations.

@@ -1,0 +1,60 @@
+#pragma once
+// Small builders shared by the engine tests: scenes with chosen terms, hand-placed particles.
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "engine/params.hpp"
+#include "engine/simulation.hpp"
+
+namespace thicken::testing {
+
+// A quiet scene: no shear, no noise, every interaction off; tests switch on what they check.
+inline Scene bare_scene() {
+  Scene s;
+  s.flow.rate = 0.0;
+  s.contact.enabled = false;
+  s.lubrication.enabled = false;
+  s.thermal.kT = 0.0;
+  s.drag.eta0 = 0.0;
+  s.integrator.dt = 1e-5;
+  return s;
+}
+
+inline InitialState two_particles(double L, const double xi[3], const double xj[3]) {
+  InitialState st;
+  st.L[0] = st.L[1] = st.L[2] = L;
+  st.x = {xi[0], xj[0]};
+  st.y = {xi[1], xj[1]};
+  st.z = {xi[2], xj[2]};
+  return st;
+}
+
+// Index of the particle with this tag in the engine's (sorted) arrays.
+inline std::size_t index_of(const Particles& p, std::int32_t tag) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.tag[i] == tag) return i;
+  return p.size();
+}
+
+// A dense random state: a jittered simple cubic lattice of spacing ~ (pi/6/phi)^(1/3), so that many
+// pairs are in contact or lubrication range; positions in [0, L).
+inline InitialState jittered_lattice(int n_side, double phi, double jitter, std::uint64_t seed) {
+  InitialState st;
+  const double spacing = std::cbrt(M_PI / 6 / phi);
+  const double L = n_side * spacing;
+  st.L[0] = st.L[1] = st.L[2] = L;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  for (int a = 0; a < n_side; ++a)
+    for (int b = 0; b < n_side; ++b)
+      for (int c = 0; c < n_side; ++c) {
+        auto wrap = [L](double v) { return v - L * std::floor(v / L); };
+        st.x.push_back(wrap((a + 0.5) * spacing + u(rng)));
+        st.y.push_back(wrap((b + 0.5) * spacing + u(rng)));
+        st.z.push_back(wrap((c + 0.5) * spacing + u(rng)));
+      }
+  return st;
+}
+
+}  // namespace thicken::testing

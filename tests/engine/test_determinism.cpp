@@ -1,0 +1,42 @@
+// Bitwise identical trajectories with 1 and 2 OpenMP threads (fixed-order sums, counter-based noise).
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+#include "helpers.hpp"
+
+using namespace thicken;
+using namespace thicken::testing;
+
+namespace {
+std::vector<double> run_with_threads(int threads) {
+  omp_set_num_threads(threads);
+  Scene s;  // every term on: friction, lubrication, drag, Brownian noise on drag and lubrication
+  s.flow.rate = 5.0;
+  s.contact.k0 = 1e5;
+  s.thermal.lubrication_noise = true;
+  s.integrator.dt = 2e-5;
+  InitialState st = jittered_lattice(14, 0.56, 0.1, 11);  // 2744 particles: above the serial threshold
+  Simulation sim(s, st);
+  StressByTerm stress;
+  for (int k = 0; k < 300; ++k) sim.step(k % 10 == 0, &stress);
+  std::vector<double> out, v, w;
+  sim.state_in_tag_order(out, 0);
+  sim.state_in_tag_order(v, 1);
+  sim.state_in_tag_order(w, 2);
+  out.insert(out.end(), v.begin(), v.end());
+  out.insert(out.end(), w.begin(), w.end());
+  for (const auto& t : stress.term) out.insert(out.end(), t.begin(), t.end());
+  EXPECT_GT(sim.pairs().builds, 1);  // the list was rebuilt (and particles re-sorted) on the way
+  return out;
+}
+}  // namespace
+
+TEST(Determinism, OneAndTwoThreadsGiveBitwiseEqualResults) {
+  const auto a = run_with_threads(1);
+  const auto b = run_with_threads(2);
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}

@@ -1,0 +1,123 @@
+// Single-sphere Stokes drag and Langevin thermostat against model.md §10 items 4-6.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "helpers.hpp"
+
+using namespace thicken;
+using namespace thicken::testing;
+
+namespace {
+InitialState one_particle(double L, double x, double y, double z) {
+  InitialState st;
+  st.L[0] = st.L[1] = st.L[2] = L;
+  st.x = {x}, st.y = {y}, st.z = {z};
+  return st;
+}
+}  // namespace
+
+TEST(Drag, VelocityAndSpinRelaxExponentially) {
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  s.integrator.dt = 1e-4;
+  InitialState st = one_particle(6, 3, 3, 3);
+  st.vx = {1.0}, st.vy = {0.0}, st.vz = {0.0};
+  st.wx = {0.0}, st.wy = {2.0}, st.wz = {0.0};
+  Simulation sim(s, st);
+  const int steps = 1061;  // t = 0.1061 = one translational relaxation time m / zeta
+  for (int k = 0; k < steps; ++k) sim.step(false);
+  const double t = steps * 1e-4;
+  EXPECT_NEAR(sim.particles().vx[0], std::exp(-3 * M_PI * t / 1.0), 1e-12);
+  EXPECT_NEAR(sim.particles().wy[0], 2.0 * std::exp(-M_PI * t / 0.1), 1e-12);
+  // m / zeta = 0.10610 and I / zeta_r = 0.031831 for eta0 = 1.
+  EXPECT_NEAR(1.0 / (3 * M_PI), 0.10610, 1e-5);
+}
+
+TEST(Drag, TerminalVelocitiesUnderConstantForceAndTorque) {
+  // F = 1 along x and T = 1 along z give v = F / (3 pi eta0), w = T / (pi eta0).
+  Scene s = bare_scene();
+  s.drag.eta0 = 2.0;
+  s.integrator.dt = 1e-4;
+  Simulation sim(s, one_particle(6, 3, 3, 3));
+  auto& p = sim.mutable_particles();
+  for (int k = 0; k < 20000; ++k) {
+    p.fx[0] = 1.0, p.tz[0] = 1.0;  // an external load, held across the step
+    sim.step(false);
+    p.fx[0] = 1.0, p.tz[0] = 1.0;
+  }
+  // BAOAB's fixed point is v = (F dt/2m)(1+c)/(1-c) = F/zeta (1 + O((zeta dt/m)^2)).
+  std::vector<double> v, w;
+  sim.state_in_tag_order(v, 1);
+  sim.state_in_tag_order(w, 2);
+  EXPECT_NEAR(v[0] * 3 * M_PI * 2.0, 1.0, 1e-5);
+  EXPECT_NEAR(w[2] * M_PI * 2.0, 1.0, 1e-5);
+}
+
+TEST(Drag, FreeSphereJoinsTheImposedFlow) {
+  // Started at rest, v -> rate z x_hat and w -> (0, rate/2, 0) (model.md §10 item 6).
+  Scene s = bare_scene();
+  s.flow.rate = 2.0;
+  s.drag.eta0 = 1.0;
+  s.integrator.dt = 1e-4;
+  InitialState st = one_particle(6, 3, 3, 2.5);
+  st.vx = {0}, st.vy = {0}, st.vz = {0}, st.wx = {0}, st.wy = {0}, st.wz = {0};
+  Simulation sim(s, st);
+  for (int k = 0; k < 40000; ++k) sim.step(false);  // t = 4 = 38 m/zeta
+  const auto& p = sim.particles();
+  EXPECT_NEAR(p.vx[0], 2.0 * p.z[0], 1e-9);
+  EXPECT_NEAR(p.wy[0], 1.0, 1e-9);
+}
+
+TEST(Thermal, EquipartitionAndDiffusion) {
+  // Non-interacting Brownian spheres: <m v_a^2> = kT, <I w_a^2> = kT, MSD -> 6 D t with D = kT/zeta.
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  s.thermal.kT = 1.0;
+  s.integrator.dt = 2e-3;
+  s.system.seed = 7;
+  InitialState st = jittered_lattice(10, 0.05, 0.0, 1);  // 1000 dilute particles, contacts off anyway
+  Simulation sim(s, st);
+  const std::size_t n = st.x.size();
+  std::vector<double> ux(n, 0), uy(n, 0), uz(n, 0), px(n), py(n), pz(n);
+  auto snapshot_pos = [&](std::vector<double>& out) { sim.state_in_tag_order(out, 0); };
+  std::vector<double> prev, cur, vel, spin;
+  snapshot_pos(prev);
+  for (int k = 0; k < 500; ++k) sim.step(false);  // equilibrate: 500 dt = 9 m/zeta
+  snapshot_pos(prev);
+  double v2 = 0, w2 = 0;
+  int samples = 0;
+  const int steps = 4000;  // t = 8 = 75 m/zeta
+  const double L = st.L[0];
+  for (int k = 0; k < steps; ++k) {
+    sim.step(false);
+    snapshot_pos(cur);
+    for (std::size_t i = 0; i < n; ++i) {  // unwrap: per-step displacements are far below L/2
+      double d[3];
+      for (int a = 0; a < 3; ++a) {
+        d[a] = cur[3 * i + a] - prev[3 * i + a];
+        d[a] -= L * std::nearbyint(d[a] / L);
+      }
+      ux[i] += d[0], uy[i] += d[1], uz[i] += d[2];
+    }
+    prev.swap(cur);
+    if (k % 20 == 0) {
+      sim.state_in_tag_order(vel, 1);
+      sim.state_in_tag_order(spin, 2);
+      for (std::size_t i = 0; i < 3 * n; ++i) v2 += vel[i] * vel[i], w2 += spin[i] * spin[i];
+      ++samples;
+    }
+  }
+  const double mv2 = v2 / (3.0 * samples * n);       // per component: kT / m = 1
+  const double iw2 = 0.1 * w2 / (3.0 * samples * n);  // per component: kT = 1
+  // 200 samples x 3000 components; correlated over ~50 steps, so ~2e4 independent: 3 sigma ~ 0.03.
+  EXPECT_NEAR(mv2, 1.0, 0.03);
+  EXPECT_NEAR(iw2, 1.0, 0.03);
+  double msd = 0;
+  for (std::size_t i = 0; i < n; ++i) msd += ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];
+  msd /= n;
+  const double t = steps * 2e-3, tau = 1.0 / (3 * M_PI), D = 1.0 / (3 * M_PI);
+  // Langevin MSD = 6 D (t - tau (1 - exp(-t / tau))); relative error of the mean ~ sqrt(2/(3n)) = 2.6 %.
+  const double expect = 6 * D * (t - tau * (1 - std::exp(-t / tau)));
+  EXPECT_NEAR(msd / expect, 1.0, 0.1);
+}

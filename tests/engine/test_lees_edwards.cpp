@@ -1,0 +1,96 @@
+// Lees-Edwards bookkeeping (model.md §4, §10 item 9) and the virial across the boundary (item 10).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/lees_edwards.hpp"
+#include "engine/pair_forces.hpp"
+#include "helpers.hpp"
+
+using namespace thicken;
+using namespace thicken::testing;
+
+TEST(LeesEdwards, OffsetAndWrapKeepThePeculiarVelocity) {
+  Box box;
+  box.L[0] = box.L[1] = box.L[2] = 11.64;
+  box.rate = 5.0;
+  box.set_strain(5.0 * 0.3);
+  EXPECT_NEAR(box.offset, 5.82, 1e-12);
+  EXPECT_NEAR(box.velocity_jump(), 58.2, 1e-12);
+  double x = 7.0, y = 1.0, z = 11.64 + 0.01, vx = 5.0 * z + 0.3;
+  const double peculiar = vx - 5.0 * z;
+  EXPECT_EQ(box.wrap(x, y, z, vx), 1);
+  EXPECT_NEAR(x, 7.0 - 5.82, 1e-12);
+  EXPECT_NEAR(z, 0.01, 1e-12);
+  EXPECT_NEAR(vx - 5.0 * z, peculiar, 1e-12);
+  // and back through the bottom
+  z -= 0.02;
+  const double peculiar2 = vx - 5.0 * z;
+  EXPECT_EQ(box.wrap(x, y, z, vx), -1);
+  EXPECT_NEAR(x, 7.0, 1e-12);
+  EXPECT_NEAR(vx - 5.0 * z, peculiar2, 1e-12);
+}
+
+TEST(LeesEdwards, SeparationAndRelativeVelocityAgreeFromEitherCopy) {
+  Box box;
+  box.L[0] = box.L[1] = box.L[2] = 11.64;
+  box.rate = 5.0;
+  box.set_strain(1.5);
+  // i near the top; j near the bottom, under i's image shifted by the offset.
+  const double xi = 2.0, zi = 11.5, xj = std::fmod(2.3 - 5.82 + 11.64, 11.64), zj = 0.2;
+  const double vxi = 5.0 * zi + 0.1, vxj = 5.0 * zj - 0.2;
+  double dx = xj - xi, dy = 0.0, dz = zj - zi;
+  const int s = box.minimum_image(dx, dy, dz);
+  double ex = xi - xj, ey = 0.0, ez = zi - zj;
+  const int t = box.minimum_image(ex, ey, ez);
+  EXPECT_EQ(s, 1);
+  EXPECT_EQ(t, -1);
+  EXPECT_NEAR(dx, 0.3, 1e-12);
+  EXPECT_NEAR(dz, 0.34, 1e-12);
+  EXPECT_NEAR(dx, -ex, 1e-12);
+  EXPECT_NEAR(dz, -ez, 1e-12);
+  const double rel_ij = vxj - vxi + s * box.velocity_jump();
+  const double rel_ji = vxi - vxj + t * box.velocity_jump();
+  EXPECT_NEAR(rel_ij, -rel_ji, 1e-12);
+  // In the image frame the relative velocity is the affine rate * dz plus the peculiar parts.
+  EXPECT_NEAR(rel_ij, 5.0 * 0.34 - 0.3, 1e-9);
+}
+
+namespace {
+// Stress of one overlapping pair along n = (1, 0, -1)/sqrt(2), with the pair inside the box or
+// straddling the z boundary (j's copy wrapped to the bottom, shifted by the LE offset).
+StressByTerm pair_virial(bool across) {
+  Scene s = bare_scene();
+  s.flow.rate = 0.0;
+  s.contact.enabled = true;
+  s.contact.k = 1e4;
+  s.contact.mu = 0.0;
+  const double L = 8.0, delta = 1e-3, r = 1 - delta;
+  const double c = r / std::sqrt(2.0);
+  const double zi = across ? L - 0.2 : 4.0;
+  const double xi[3] = {3.0, 4.0, zi};
+  double xj[3] = {3.0 + c, 4.0, zi - c};
+  if (across) {  // put j above the top, then let the box wrap it with an offset
+    xj[2] = zi + c;
+    xj[0] = 3.0 - c;
+  }
+  InitialState st = two_particles(L, xi, xj);
+  st.strain = across ? 0.37 : 0.0;  // any offset: the image is recomputed with it
+  Simulation sim(s, st);
+  StressByTerm out;
+  sim.refresh(true, &out);
+  return out;
+}
+}  // namespace
+
+TEST(Virial, PairSignAndMagnitude) {
+  // sigma_xz = +k delta r / (2V) > 0, sigma_xx = sigma_zz = -k delta r / (2V) (model.md §10 item 10).
+  const double V = 512.0, expect = 1e4 * 1e-3 * (1 - 1e-3) / (2 * V);
+  for (bool across : {false, true}) {
+    const auto s = pair_virial(across).term[CONTACT];
+    EXPECT_NEAR(s[XZ], expect, 1e-12) << "across = " << across;
+    EXPECT_NEAR(s[XX], -expect, 1e-12);
+    EXPECT_NEAR(s[ZZ], -expect, 1e-12);
+    EXPECT_NEAR(s[YY], 0.0, 1e-15);
+  }
+}

@@ -1,0 +1,453 @@
+// HDF5 1.10 C API behind RAII (conventions.md: output). Errors: the innermost message of HDF5's
+// error stack, with the file and object path, as an InputError (a bad or truncated file is bad input).
+#include "io/h5.hpp"
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <type_traits>
+
+#include "engine/errors.hpp"
+
+namespace thicken::io::h5 {
+
+static_assert(std::is_same_v<hid_t, hid>, "HDF5 >= 1.10 uses 64-bit identifiers");
+
+namespace {
+
+// HDF5 prints its error stack to stderr by default; we report errors ourselves. The setting is per
+// thread in the thread-safe library Debian ships, hence thread_local.
+void quiet() {
+  thread_local bool done = false;
+  if (!done) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    done = true;
+  }
+}
+
+herr_t innermost(unsigned n, const H5E_error2_t* e, void* out) {
+  if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+  return 0;
+}
+
+std::string paren(const std::string& why) { return why.empty() ? std::string() : fmt::format(" ({})", why); }
+
+// The most specific message of the current error stack, then clears the stack.
+std::string hdf5_reason() {
+  std::string msg;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost, &msg);
+  H5Eclear2(H5E_DEFAULT);
+  return msg;
+}
+
+hid_t native(Type t) {
+  switch (t) {
+    case Type::Double: return H5T_NATIVE_DOUBLE;
+    case Type::Int64: return H5T_NATIVE_INT64;
+    case Type::UInt8: return H5T_NATIVE_UINT8;
+  }
+  return H5T_NATIVE_DOUBLE;
+}
+
+std::size_t type_size(Type t) { return t == Type::UInt8 ? 1 : 8; }
+
+const char* type_name(Type t) {
+  switch (t) {
+    case Type::Double: return "double";
+    case Type::Int64: return "int64";
+    case Type::UInt8: return "uint8";
+  }
+  return "?";
+}
+
+int close_file(hid id) { return H5Fclose(id); }
+int close_group(hid id) { return H5Gclose(id); }
+int close_dataset(hid id) { return H5Dclose(id); }
+int close_attr(hid id) { return H5Aclose(id); }
+int close_space(hid id) { return H5Sclose(id); }
+int close_type(hid id) { return H5Tclose(id); }
+int close_plist(hid id) { return H5Pclose(id); }
+
+// Variable-length UTF-8 strings: h5py reads them as str.
+Handle string_type() {
+  Handle t(H5Tcopy(H5T_C_S1), close_type);
+  H5Tset_size(t.get(), H5T_VARIABLE);
+  H5Tset_cset(t.get(), H5T_CSET_UTF8);
+  return t;
+}
+
+}  // namespace
+
+// ---- Handle ----------------------------------------------------------------------------------
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+void Handle::reset() {
+  if (id_ >= 0 && close_) close_(id_);
+  id_ = -1;
+}
+
+// ---- Object: errors and attributes ------------------------------------------------------------
+
+void Object::fail(const std::string& what) const {
+  const std::string why = hdf5_reason();
+  throw InputError(fmt::format("{}: {}: {}{}", file_, path_, what, paren(why)));
+}
+
+std::string Object::child_path(const std::string& name) const {
+  return fmt::format("{}/{}", path_ == "/" ? "" : path_, name);
+}
+
+namespace {
+
+// Creates attribute `name` with the given type and space on `obj`, replacing an existing one.
+Handle new_attr(hid obj, const std::string& name, hid type, hid space) {
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  return Handle(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), close_attr);
+}
+
+}  // namespace
+
+void Object::set_attr(const std::string& name, const std::string& value) {
+  quiet();
+  const Handle type = string_type();
+  const Handle space(H5Screate(H5S_SCALAR), close_space);
+  const Handle a = new_attr(id(), name, type.get(), space.get());
+  const char* p = value.c_str();
+  if (!a || H5Awrite(a.get(), type.get(), &p) < 0) fail(fmt::format("cannot write attribute '{}'", name));
+}
+
+void Object::set_attr(const std::string& name, double value) {
+  quiet();
+  const Handle space(H5Screate(H5S_SCALAR), close_space);
+  const Handle a = new_attr(id(), name, H5T_NATIVE_DOUBLE, space.get());
+  if (!a || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value) < 0)
+    fail(fmt::format("cannot write attribute '{}'", name));
+}
+
+void Object::set_attr(const std::string& name, std::int64_t value) {
+  quiet();
+  const Handle space(H5Screate(H5S_SCALAR), close_space);
+  const Handle a = new_attr(id(), name, H5T_NATIVE_INT64, space.get());
+  if (!a || H5Awrite(a.get(), H5T_NATIVE_INT64, &value) < 0)
+    fail(fmt::format("cannot write attribute '{}'", name));
+}
+
+void Object::set_attr(const std::string& name, const std::vector<double>& value) {
+  quiet();
+  const hsize_t n = value.size();
+  const Handle space(H5Screate_simple(1, &n, nullptr), close_space);
+  const Handle a = new_attr(id(), name, H5T_NATIVE_DOUBLE, space.get());
+  if (!a || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, value.data()) < 0)
+    fail(fmt::format("cannot write attribute '{}'", name));
+}
+
+bool Object::has_attr(const std::string& name) const {
+  quiet();
+  const htri_t e = H5Aexists(id(), name.c_str());
+  if (e < 0) fail(fmt::format("cannot look up attribute '{}'", name));
+  return e > 0;
+}
+
+namespace {
+herr_t collect_attr(hid_t, const char* name, const H5A_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> Object::attr_names() const {
+  quiet();
+  std::vector<std::string> names;
+  hsize_t idx = 0;
+  if (H5Aiterate2(id(), H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attr, &names) < 0)
+    fail("cannot list attributes");
+  return names;
+}
+
+namespace {
+Handle open_attr(const Object& o, const std::string& name) {
+  return Handle(H5Aopen(o.id(), name.c_str(), H5P_DEFAULT), close_attr);
+}
+}  // namespace
+
+std::string Object::attr_string(const std::string& name) const {
+  quiet();
+  const Handle a = open_attr(*this, name);
+  if (!a) fail(fmt::format("no attribute '{}'", name));
+  const Handle ftype(H5Aget_type(a.get()), close_type);
+  if (H5Tget_class(ftype.get()) != H5T_STRING) fail(fmt::format("attribute '{}' is not a string", name));
+  if (H5Tis_variable_str(ftype.get()) > 0) {
+    const Handle mtype = string_type();
+    char* p = nullptr;
+    if (H5Aread(a.get(), mtype.get(), &p) < 0) fail(fmt::format("cannot read attribute '{}'", name));
+    std::string out = p ? p : "";
+    H5free_memory(p);
+    return out;
+  }
+  // Fixed-length strings (written by other tools): read as such, drop the padding.
+  const std::size_t size = H5Tget_size(ftype.get());
+  Handle mtype(H5Tcopy(H5T_C_S1), close_type);
+  H5Tset_size(mtype.get(), size + 1);
+  std::string buf(size + 1, '\0');
+  if (H5Aread(a.get(), mtype.get(), buf.data()) < 0) fail(fmt::format("cannot read attribute '{}'", name));
+  buf.resize(buf.find('\0') == std::string::npos ? size : buf.find('\0'));
+  return buf;
+}
+
+namespace {
+template <class T>
+T read_scalar_attr(const Object& o, const std::string& name, hid_t mtype, const char* what,
+                   void (*fail)(const Object&, const std::string&)) {
+  const Handle a = open_attr(o, name);
+  if (!a) fail(o, fmt::format("no attribute '{}'", name));
+  const Handle space(H5Aget_space(a.get()), close_space);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) fail(o, fmt::format("attribute '{}' is not a scalar", name));
+  const Handle ftype(H5Aget_type(a.get()), close_type);
+  const H5T_class_t c = H5Tget_class(ftype.get());
+  if (c != H5T_INTEGER && c != H5T_FLOAT) fail(o, fmt::format("attribute '{}' is not {}", name, what));
+  T v{};
+  if (H5Aread(a.get(), mtype, &v) < 0) fail(o, fmt::format("cannot read attribute '{}' as {}", name, what));
+  return v;
+}
+}  // namespace
+
+double Object::attr_double(const std::string& name) const {
+  quiet();
+  return read_scalar_attr<double>(*this, name, H5T_NATIVE_DOUBLE, "a number",
+                                  [](const Object& o, const std::string& w) { o.fail(w); });
+}
+
+std::int64_t Object::attr_int64(const std::string& name) const {
+  quiet();
+  return read_scalar_attr<std::int64_t>(*this, name, H5T_NATIVE_INT64, "an integer",
+                                        [](const Object& o, const std::string& w) { o.fail(w); });
+}
+
+std::vector<double> Object::attr_doubles(const std::string& name) const {
+  quiet();
+  const Handle a = open_attr(*this, name);
+  if (!a) fail(fmt::format("no attribute '{}'", name));
+  const Handle space(H5Aget_space(a.get()), close_space);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0) fail(fmt::format("cannot read attribute '{}'", name));
+  std::vector<double> v(static_cast<std::size_t>(n));
+  if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, v.data()) < 0)
+    fail(fmt::format("cannot read attribute '{}' as numbers", name));
+  return v;
+}
+
+void set_stress_components(Object& dataset) { dataset.set_attr("components", std::string(kStressComponents)); }
+
+// ---- Dataset --------------------------------------------------------------------------------
+
+Dataset::Dataset(Handle h, std::string file, std::string path, Type t)
+    : Object(std::move(h), std::move(file), std::move(path)), type_(t) {}
+
+std::vector<std::uint64_t> Dataset::dims() const {
+  quiet();
+  const Handle space(H5Dget_space(id()), close_space);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail("cannot read the dataset's shape");
+  std::vector<hsize_t> d(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), d.data(), nullptr);
+  if (rank == 0) return {1};  // a scalar reads as one element
+  return std::vector<std::uint64_t>(d.begin(), d.end());
+}
+
+std::size_t Dataset::cols() const {
+  const auto d = dims();
+  return d.size() < 2 ? 0 : static_cast<std::size_t>(d[1]);
+}
+
+std::size_t Dataset::element_count() const {
+  std::size_t n = 1;
+  for (const auto d : dims()) n *= static_cast<std::size_t>(d);
+  return n;
+}
+
+void Dataset::append_raw(Type t, const void* data, std::size_t count) {
+  quiet();
+  if (t != type_)
+    throw InputError(fmt::format("{}: {}: appending {} values to a {} dataset", file_, path_, type_name(t),
+                                 type_name(type_)));
+  const auto d = dims();
+  if (d.size() > 2) fail("append supports 1-D and n x C datasets only");
+  const std::size_t width = d.size() == 2 ? static_cast<std::size_t>(d[1]) : 1;
+  if (count % width != 0)
+    throw InputError(fmt::format("{}: {}: {} values are not whole rows of {}", file_, path_, count, width));
+  const hsize_t add = count / width;
+  if (add == 0) return;
+  hsize_t start[2] = {d[0], 0};
+  hsize_t size[2] = {add, width};
+  hsize_t extent[2] = {d[0] + add, width};
+  const int rank = static_cast<int>(d.size());
+  if (H5Dset_extent(id(), extent) < 0) fail(fmt::format("cannot extend to {} rows", extent[0]));
+  const Handle fspace(H5Dget_space(id()), close_space);
+  if (H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, size, nullptr) < 0)
+    fail("cannot select the new rows");
+  const Handle mspace(H5Screate_simple(rank, size, nullptr), close_space);
+  if (H5Dwrite(id(), native(t), mspace.get(), fspace.get(), H5P_DEFAULT, data) < 0)
+    fail(fmt::format("cannot write {} rows", add));
+}
+
+void Dataset::read_raw(Type t, void* out) const {
+  quiet();
+  if (element_count() == 0) return;
+  if (H5Dread(id(), native(t), H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
+    fail(fmt::format("cannot read as {}", type_name(t)));
+}
+
+// ---- Group ----------------------------------------------------------------------------------
+
+bool Group::exists(const std::string& name) const {
+  quiet();
+  // H5Lexists needs every intermediate link to exist: walk "a/b/c" one level at a time.
+  std::string sofar;
+  std::size_t pos = 0;
+  while (pos <= name.size()) {
+    const std::size_t slash = name.find('/', pos);
+    const std::string part = name.substr(pos, slash == std::string::npos ? std::string::npos : slash - pos);
+    if (!part.empty()) {
+      if (!sofar.empty()) sofar += '/';
+      sofar += part;
+      if (H5Lexists(id(), sofar.c_str(), H5P_DEFAULT) <= 0) {
+        H5Eclear2(H5E_DEFAULT);
+        return false;
+      }
+    }
+    if (slash == std::string::npos) break;
+    pos = slash + 1;
+  }
+  return true;
+}
+
+Group Group::group(const std::string& name) {
+  quiet();
+  if (exists(name)) return open_group(name);
+  // Create missing parents too, so group("analysis/k4") works on a fresh file.
+  const Handle lcpl(H5Pcreate(H5P_LINK_CREATE), close_plist);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  Handle g(H5Gcreate2(id(), name.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), close_group);
+  if (!g) fail(fmt::format("cannot create group '{}'", name));
+  return Group(std::move(g), file_, child_path(name));
+}
+
+Group Group::open_group(const std::string& name) const {
+  quiet();
+  Handle g(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), close_group);
+  if (!g) {
+    const std::string why = hdf5_reason();
+    throw InputError(fmt::format("{}: {}: no group here{}", file_, child_path(name), paren(why)));
+  }
+  return Group(std::move(g), file_, child_path(name));
+}
+
+namespace {
+herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> Group::children() const {
+  quiet();
+  std::vector<std::string> names;
+  hsize_t idx = 0;
+  if (H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, &idx, collect_link, &names) < 0)
+    fail("cannot list the group");
+  return names;
+}
+
+Dataset Group::create_dataset(const std::string& name, Type type, std::size_t cols, std::size_t chunk_rows) {
+  quiet();
+  const std::size_t width = std::max<std::size_t>(cols, 1);
+  if (chunk_rows == 0) chunk_rows = std::max<std::size_t>(16, 16384 / (width * type_size(type)));
+  const int rank = cols == 0 ? 1 : 2;
+  const hsize_t dims[2] = {0, cols};
+  const hsize_t maxdims[2] = {H5S_UNLIMITED, cols};
+  const hsize_t chunk[2] = {chunk_rows, cols};
+  const Handle space(H5Screate_simple(rank, dims, maxdims), close_space);
+  const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), close_plist);
+  H5Pset_chunk(dcpl.get(), rank, chunk);
+  const Handle lcpl(H5Pcreate(H5P_LINK_CREATE), close_plist);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  Handle d(H5Dcreate2(id(), name.c_str(), native(type), space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
+           close_dataset);
+  if (!d) {
+    const std::string why = hdf5_reason();
+    throw InputError(fmt::format("{}: {}: cannot create dataset{}", file_, child_path(name),
+                                 paren(why)));
+  }
+  return Dataset(std::move(d), file_, child_path(name), type);
+}
+
+Dataset Group::open_dataset(const std::string& name) const {
+  quiet();
+  Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), close_dataset);
+  if (!d) {
+    const std::string why = hdf5_reason();
+    throw InputError(fmt::format("{}: {}: no dataset here{}", file_, child_path(name), paren(why)));
+  }
+  // Remember the stored element class so that append() can insist on matching types.
+  const Handle t(H5Dget_type(d.get()), close_type);
+  Type type = Type::Double;
+  if (H5Tget_class(t.get()) == H5T_INTEGER) type = H5Tget_size(t.get()) == 1 ? Type::UInt8 : Type::Int64;
+  return Dataset(std::move(d), file_, child_path(name), type);
+}
+
+// ---- File -----------------------------------------------------------------------------------
+
+File File::create(const std::string& path) {
+  quiet();
+  const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), close_plist);
+  H5Pset_file_locking(fapl.get(), 0, 1);
+  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), close_file);
+  if (!f) {
+    const std::string why = hdf5_reason();
+    throw InputError(fmt::format("{}: cannot create HDF5 file{}", path, paren(why)));
+  }
+  return File(std::move(f), path, "/");
+}
+
+File File::open(const std::string& path) {
+  quiet();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(fmt::format("{}: HDF5 file not found", path));
+  if (H5Fis_hdf5(path.c_str()) <= 0) {
+    const std::string why = hdf5_reason();
+    throw InputError(fmt::format("{}: not a readable HDF5 file{}", path, paren(why)));
+  }
+  // No lock either: a reader must not stop a run from reopening its own file, and vice versa.
+  const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), close_plist);
+  H5Pset_file_locking(fapl.get(), 0, 1);
+  Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), close_file);
+  if (!f) {
+    const std::string why = hdf5_reason();
+    throw InputError(fmt::format("{}: cannot open HDF5 file{}", path, paren(why)));
+  }
+  return File(std::move(f), path, "/");
+}
+
+void File::flush() {
+  quiet();
+  if (h_ && H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
+}
+
+void File::close() {
+  if (!h_) return;
+  flush();
+  h_.reset();
+}
+
+}  // namespace thicken::io::h5

@@ -1,0 +1,63 @@
+#include "io/run_output.hpp"
+
+#include <unistd.h>
+
+#include "io/scene.hpp"
+
+namespace thicken::io {
+
+RunOutput::RunOutput(const std::string& path, const Scene& scene, const std::array<bool, NTERMS>& terms,
+                     int threads)
+    : file_(h5::File::create(path)), terms_(terms), last_flush_(std::chrono::steady_clock::now()) {
+  auto params = file_.group("parameters");
+  for (const auto& [key, value] : scene_flat(scene)) params.set_attr(key, value);
+  params.set_attr("scene_toml", scene_to_toml(scene));
+  params.set_attr("thicken_version", THICKEN_VERSION);
+  params.set_attr("git_revision", THICKEN_GIT_REV);
+  params.set_attr("threads", threads);
+  char host[256] = {0};
+  gethostname(host, sizeof(host) - 1);
+  params.set_attr("host", std::string(host));
+
+  auto ts = file_.group("timeseries");
+  strain_ = ts.create_dataset<double>("strain");
+  time_ = ts.create_dataset<double>("time");
+  dt_ = ts.create_dataset<double>("dt");
+  stress_ = ts.create_dataset<double>("stress", 6);
+  h5::set_stress_components(stress_);
+  stress_.set_attr("definition", "virial, symmetrised: (1/V)[sum_pairs sym(r_ij F_i) - sum_i m v' v'] (model.md 3)");
+  for (int t = 0; t < NTERMS; ++t) {
+    if (!terms_[t]) continue;
+    term_[t] = ts.create_dataset<double>(std::string("stress_") + kTermNames[t], 6);
+    h5::set_stress_components(term_[t]);
+  }
+  eta_r_ = ts.create_dataset<double>("eta_r");
+  eta_r_.set_attr("definition", "sigma_xz / (eta0 rate); the solvent's 1 is not included");
+  max_overlap_ = ts.create_dataset<double>("max_overlap");
+  mean_contacts_ = ts.create_dataset<double>("mean_contacts");
+  file_.flush();
+}
+
+void RunOutput::append(const TimeSample& s) {
+  strain_.append(s.strain);
+  time_.append(s.time);
+  dt_.append(s.dt);
+  const Stress total = s.stress.total();
+  stress_.append(std::span<const double>(total.data(), 6));
+  for (int t = 0; t < NTERMS; ++t)
+    if (terms_[t]) term_[t].append(std::span<const double>(s.stress.term[t].data(), 6));
+  eta_r_.append(s.eta_r);
+  max_overlap_.append(s.max_overlap);
+  mean_contacts_.append(s.mean_contacts);
+}
+
+void RunOutput::flush(double min_interval) {
+  const auto now = std::chrono::steady_clock::now();
+  if (min_interval > 0 && std::chrono::duration<double>(now - last_flush_).count() < min_interval) return;
+  file_.flush();
+  last_flush_ = now;
+}
+
+h5::Group RunOutput::summary() { return file_.group("summary"); }
+
+}  // namespace thicken::io

@@ -1,0 +1,42 @@
+#pragma once
+// The progress line on stderr: one updating line on a terminal, plain periodic lines otherwise.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace thicken::app {
+
+class Progress {
+ public:
+  Progress(bool quiet, double every_s)
+      : quiet_(quiet), tty_(isatty(2)), every_(tty_ ? every_s : std::max(every_s, 10.0)),
+        start_(std::chrono::steady_clock::now()), last_(start_) {}
+
+  double elapsed() const { return seconds_since(start_); }
+
+  // fraction in [0, 1]; returns true when a line was printed.
+  void update(double strain, double rate, double eta_r, double steps_per_s, double fraction, bool force = false) {
+    if (quiet_) return;
+    if (!force && seconds_since(last_) < every_) return;
+    last_ = std::chrono::steady_clock::now();
+    const double eta = fraction > 0 ? elapsed() * (1 - fraction) / fraction : 0.0;
+    std::fprintf(stderr, "%sstrain %.4g  rate %.4g  eta_r %.5g  steps/s %.4g  ETA %.0f s%s", tty_ ? "\r" : "",
+                 strain, rate, eta_r, steps_per_s, eta, tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (!quiet_ && tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  static double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  }
+  bool quiet_, tty_;
+  double every_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace thicken::app

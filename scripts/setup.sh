@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian packages thicken needs, only those missing (one apt-get update first).
+# Called by `make run` and `make test`; safe to run again.
+set -euo pipefail
+packages=(
+  cmake ninja-build g++ pkg-config git
+  libeigen3-dev libhdf5-dev libfftw3-dev libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev
+  librandom123-dev libgtest-dev libgmock-dev libbenchmark-dev
+  python3-numpy python3-scipy python3-h5py python3-matplotlib python3-networkx
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo=""
+  [[ $(id -u) == 0 ]] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi

@@ -12,7 +12,7 @@ constexpr std::int64_t kChunk = 256;  // fixed chunks: kinetic sums in an order 
 }
 
 VerletIntegrator::VerletIntegrator(const Physics& phys, std::uint64_t seed)
-    : ph_(phys), noise_(seed, NoiseConsumer::particle) {
+    : ph_(phys), noise_(seed, NoiseConsumer::particle, phys.gaussian_noise) {
   c_ = std::exp(-ph_.zeta * ph_.dt / ph_.mass);
   c_rot_ = std::exp(-ph_.zeta_r * ph_.dt / ph_.inertia);
   sigma_ = ph_.thermal ? std::sqrt((1 - c_ * c_) * ph_.kT / ph_.mass) : 0.0;
@@ -58,8 +58,8 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
       if (thermal) {
         double g[8];
         const auto tag = static_cast<std::uint32_t>(p.tag[i]);
-        noise_.gaussians4(step, tag, 0, 0, g);
-        noise_.gaussians4(step, tag, 0, 1, g + 4);
+        noise_.unit4(step, tag, 0, 0, g);
+        noise_.unit4(step, tag, 0, 1, g + 4);
         vx += sg * g[0], vy += sg * g[1], vz += sg * g[2];
         wx += sgr * g[3], wy += sgr * g[4], wz += sgr * g[5];
       }

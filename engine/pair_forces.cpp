@@ -127,8 +127,8 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
               // Pairwise noise on the squeeze, shear and pump modes, obeying FDT mode by mode (§1.5).
               double g[8];
               const std::uint32_t ti = static_cast<std::uint32_t>(p.tag[i]), tj = static_cast<std::uint32_t>(p.tag[j]);
-              noise_.gaussians4(step, std::min(ti, tj), std::max(ti, tj), 0, g);
-              noise_.gaussians4(step, std::min(ti, tj), std::max(ti, tj), 1, g + 4);
+              noise_.unit4(step, std::min(ti, tj), std::max(ti, tj), 0, g);
+              noise_.unit4(step, std::min(ti, tj), std::max(ti, tj), 1, g + 4);
               const double sgn = ti < tj ? 1.0 : -1.0;  // the same physical noise whichever is i
               const double bn = sgn * noise_scale * std::sqrt(a_sq) * g[0];
               const double bt = sgn * noise_scale * std::sqrt(a_sh);

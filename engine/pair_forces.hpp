@@ -23,7 +23,7 @@ struct PairForceResult {
 
 class PairForces {
  public:
-  PairForces(const Physics& phys, std::uint64_t seed) : phys_(phys), noise_(seed, NoiseConsumer::pair) {}
+  PairForces(const Physics& phys, std::uint64_t seed) : phys_(phys), noise_(seed, NoiseConsumer::pair, phys.gaussian_noise) {}
 
   // Forces and torques of all pair terms into p.f*, p.t*. spring_dt is the time over which the
   // tangential springs are advanced (dt in a step, 0 for the initial evaluation). With want_stress

@@ -43,6 +43,7 @@ Physics make_physics(const Scene& s) {
   p.kT = s.thermal.kT;
   p.thermal = p.kT > 0;
   p.lubrication_noise = p.thermal && p.lubrication && s.thermal.lubrication_noise;
+  p.gaussian_noise = s.thermal.noise == "gaussian";
 
   p.skin = s.integrator.skin;
   p.cutoff = p.lubrication ? 2 * a + p.lub_max_gap * a : 2 * a;

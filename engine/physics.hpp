@@ -27,6 +27,7 @@ struct Physics {
   // thermal (§1.5)
   double kT = 0.0;
   bool thermal = false, lubrication_noise = false;
+  bool gaussian_noise = false;  // Gaussian or variance-matched uniform random numbers
   // integration
   double dt = 0.0;
   // ranges: a pair interacts when r < cutoff; the list keeps pairs with r < cutoff + skin

@@ -35,6 +35,7 @@ const std::vector<SceneKey>& scene_keys() {
         THICKEN_KEY(drag, rotation),
         THICKEN_KEY(thermal, kT),
         THICKEN_KEY(thermal, lubrication_noise),
+        THICKEN_KEY(thermal, noise),
         THICKEN_KEY(integrator, type),
         THICKEN_KEY(integrator, dt),
         THICKEN_KEY(integrator, safety),

@@ -184,6 +184,7 @@ void check_physics(const Scene& s, const Checker& c) {
 
   c.require(s.drag.eta0 >= 0, "drag.eta0", fmt::format("must be >= 0, got {}", s.drag.eta0));
   c.one_of(s.drag.rotation, {"flow", "zero"}, "drag.rotation");
+  c.one_of(s.thermal.noise, {"uniform", "gaussian"}, "thermal.noise");
   c.require(s.thermal.kT >= 0, "thermal.kT", fmt::format("must be >= 0, got {}", s.thermal.kT));
 }
 

@@ -17,7 +17,7 @@ std::vector<double> run_with_threads(int threads) {
   s.contact.k0 = 1e5;
   s.thermal.lubrication_noise = true;
   s.integrator.dt = 2e-5;
-  InitialState st = jittered_lattice(14, 0.56, 0.1, 11);  // 2744 particles: above the serial threshold
+  InitialState st = jittered_lattice(14, 0.56, 0.1, 11);  // 2744 particles: well above the serial threshold
   Simulation sim(s, st);
   StressByTerm stress;
   for (int k = 0; k < 300; ++k) sim.step(k % 10 == 0, &stress);

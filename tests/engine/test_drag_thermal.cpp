@@ -69,9 +69,11 @@ TEST(Drag, FreeSphereJoinsTheImposedFlow) {
   EXPECT_NEAR(p.wy[0], 1.0, 1e-9);
 }
 
-TEST(Thermal, EquipartitionAndDiffusion) {
-  // Non-interacting Brownian spheres: <m v_a^2> = kT, <I w_a^2> = kT, MSD -> 6 D t with D = kT/zeta.
+namespace {
+// Non-interacting Brownian spheres: <m v_a^2> = kT, <I w_a^2> = kT, MSD -> 6 D t with D = kT/zeta.
+void check_equipartition_and_diffusion(const char* noise) {
   Scene s = bare_scene();
+  s.thermal.noise = noise;
   s.drag.eta0 = 1.0;
   s.thermal.kT = 1.0;
   s.integrator.dt = 2e-3;
@@ -121,3 +123,7 @@ TEST(Thermal, EquipartitionAndDiffusion) {
   const double expect = 6 * D * (t - tau * (1 - std::exp(-t / tau)));
   EXPECT_NEAR(msd / expect, 1.0, 0.1);
 }
+}  // namespace
+
+TEST(Thermal, EquipartitionAndDiffusionUniformNoise) { check_equipartition_and_diffusion("uniform"); }
+TEST(Thermal, EquipartitionAndDiffusionGaussianNoise) { check_equipartition_and_diffusion("gaussian"); }

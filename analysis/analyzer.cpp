@@ -1,5 +1,6 @@
 #include "analysis/analyzer.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -39,28 +40,31 @@ void Analyzer::analyze(const Snapshot& snap, SampleResult& out) {
   out.n_particles = static_cast<std::int64_t>(graph_.size());
   out.n_contacts = static_cast<std::int64_t>(graph_.n_contacts());
   out.mean_degree = graph_.size() ? 2.0 * double(out.n_contacts) / double(graph_.size()) : 0.0;
-  out.kneighbour.resize(opt_.k.size());
-  for (std::size_t q = 0; q < opt_.k.size(); ++q)
-    analyze_k(opt_.k[q], Membership::kneighbour, out.kneighbour[q]);
+  analyze_membership(Membership::kneighbour, out.kneighbour);
   out.kcore.clear();
-  if (opt_.kcore) {
-    core_numbers(graph_, core_, kcore_work_);
-    out.kcore.resize(opt_.k.size());
-    for (std::size_t q = 0; q < opt_.k.size(); ++q)
-      analyze_k(opt_.k[q], Membership::kcore, out.kcore[q]);
-  }
+  if (opt_.kcore) analyze_membership(Membership::kcore, out.kcore);
 }
 
-void Analyzer::analyze_k(int k, Membership m, KResult& r) {
-  if (m == Membership::kneighbour)
-    kneighbour_mask(graph_, k, mask_);
-  else
-    kcore_mask(core_, k, mask_);
-  find_clusters(graph_, mask_, clusters_, uf_);
-  slab_percolation(clusters_, slabs_, slab_axes_, slab_work_);
+void Analyzer::analyze_membership(Membership m, std::vector<KResult>& out) {
+  if (m == Membership::kneighbour) {
+    level_.resize(graph_.size());
+    for (std::size_t i = 0; i < graph_.size(); ++i) level_[i] = graph_.degree(i);
+  } else {
+    core_numbers(graph_, level_, kcore_work_);
+  }
+  out.resize(opt_.k.size());
+  find_nested_clusters(graph_, level_, opt_.k, nested_, [&](int k, const ClusterSet& cs) {
+    for (std::size_t q = 0; q < opt_.k.size(); ++q)
+      if (opt_.k[q] == k) {
+        out[q].k = k;
+        fill_k(cs, out[q]);
+      }
+  });
+}
 
-  const std::size_t nc = clusters_.n_clusters();
-  r.k = k;
+void Analyzer::fill_k(const ClusterSet& cs, KResult& r) {
+  slab_percolation(cs, slabs_, slab_axes_, slab_work_);
+  const std::size_t nc = cs.n_clusters();
   r.slab_axes = {false, false, false};
   r.wrap_axes = {false, false, false};
   r.percolating_axes = {false, false, false};
@@ -68,7 +72,7 @@ void Analyzer::analyze_k(int k, Membership m, KResult& r) {
   r.wrap_rank = 0;
   perc_.resize(nc);
   for (std::size_t c = 0; c < nc; ++c) {
-    const std::uint8_t s = slab_axes_[c], w = clusters_.wrap_axes[c];
+    const std::uint8_t s = slab_axes_[c], w = cs.wrap_axes[c];
     const std::uint8_t chosen = opt_.criterion == Criterion::slab ? s : w;
     for (int a = 0; a < 3; ++a) {
       r.slab_axes[a] = r.slab_axes[a] || (s >> a & 1);
@@ -77,11 +81,11 @@ void Analyzer::analyze_k(int k, Membership m, KResult& r) {
     }
     r.percolating_slab = r.percolating_slab || s == 7;
     r.percolating_wrap = r.percolating_wrap || w == 7;
-    r.wrap_rank = std::max<int>(r.wrap_rank, clusters_.wrap_rank[c]);
+    r.wrap_rank = std::max<int>(r.wrap_rank, cs.wrap_rank[c]);
     perc_[c] = chosen == 7 ? 1 : 0;
   }
-  cluster_statistics(clusters_.size, perc_, static_cast<std::int64_t>(graph_.size()),
-                     clusters_.n_members, r, hist_);
+  cluster_statistics(cs.size, perc_, static_cast<std::int64_t>(graph_.size()), cs.n_members, r,
+                     hist_);
 }
 
 }  // namespace thicken::analysis

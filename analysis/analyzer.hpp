@@ -37,20 +37,21 @@ class Analyzer {
   void analyze(const Snapshot& snap, SampleResult& out);
   const AnalysisOptions& options() const { return opt_; }
   const ContactGraph& graph() const { return graph_; }  // of the last snapshot analysed
-  const ClusterSet& clusters() const { return clusters_; }  // of the last k analysed
+  // Clusters of the smallest k of the last snapshot (labels index the snapshot's particles).
+  const ClusterSet& clusters() const { return nested_.clusters; }
 
  private:
-  void analyze_k(int k, Membership m, KResult& r);
+  void analyze_membership(Membership m, std::vector<KResult>& out);
+  void fill_k(const ClusterSet& cs, KResult& r);
   AnalysisOptions opt_;
   ContactGraph graph_;
   CellListWorkspace cells_;
   SlabIndex slabs_;
   SlabWorkspace slab_work_;
-  ImageUnionFind uf_;
-  ClusterSet clusters_;
+  NestedClustersWorkspace nested_;
   KCoreWorkspace kcore_work_;
-  std::vector<std::int32_t> core_;
-  std::vector<std::uint8_t> mask_, slab_axes_, perc_;
+  std::vector<std::int32_t> level_;
+  std::vector<std::uint8_t> slab_axes_, perc_;
   std::vector<std::int64_t> hist_;
 };
 

@@ -3,8 +3,11 @@
 // Cells are at least as wide as the largest contact distance 2 max(a), so every contact partner of
 // a particle lies in the 3 x 3 x 3 block around its cell. Across the z boundary the block in the
 // other layer is centred on the x position moved by the LE offset (LF-DEM's "moving neighbours"),
-// so partners straddling the sheared boundary are found too. The separation itself always goes
-// through min_image(), the same function the O(N^2) reference uses, so both agree exactly.
+// so partners straddling the sheared boundary are found too. Each block row is scanned as runs of
+// consecutive cells with one known image shift, so the inner loop is a plain distance test with no
+// minimum-image arithmetic; each pair is tested once, from the particle earlier in cell order.
+// With at least 3 cells per edge the image found is the unique one within L/3, i.e. the minimum
+// image of model.md §4; tests compare with the O(N^2) reference that uses min_image().
 #include <algorithm>
 #include <cmath>
 
@@ -74,52 +77,93 @@ void search_cells(const Snapshot& s, ContactGraph& g, CellListWorkspace& w) {
     w.cr[p] = has_r ? s.radius[i] : 0.5;
   }
 
-  g.neighbour.reserve(8 * n);
-  g.shift.reserve(8 * n);
-  const double Lx = g.box.L[0];
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = g.x[i], yi = g.y[i], zi = g.z[i];
-    const double ai = has_r ? s.radius[i] : 0.5;
-    const int cy = cell_index(yi, inv_w[1], nc[1]);
-    const int cz = cell_index(zi, inv_w[2], nc[2]);
-    for (int dz = -1; dz <= 1; ++dz) {
-      int lz = cz + dz;
-      double xs = xi;
-      // Partners in the layer across the boundary touch through their image shifted by the
-      // offset: below z = 0 the image sits at x_j - delta, above z = Lz at x_j + delta.
-      if (lz < 0) {
-        lz += nc[2];
-        xs += g.box.le_offset;
-      } else if (lz >= nc[2]) {
-        lz -= nc[2];
-        xs -= g.box.le_offset;
-      }
-      xs -= std::floor(xs / Lx) * Lx;
-      const int cxs = cell_index(xs, inv_w[0], nc[0]);
-      for (int dy = -1; dy <= 1; ++dy) {
-        int ly = cy + dy;
-        ly += ly < 0 ? nc[1] : (ly >= nc[1] ? -nc[1] : 0);
-        const std::int32_t rowbase = (lz * nc[1] + ly) * nc[0];
-        for (int dx = -1; dx <= 1; ++dx) {
-          int lx = cxs + dx;
-          lx += lx < 0 ? nc[0] : (lx >= nc[0] ? -nc[0] : 0);
-          const std::int32_t c = rowbase + lx;
-          for (std::int32_t p = w.cell_start[c], e = w.cell_start[c + 1]; p < e; ++p) {
-            const std::int32_t j = w.order[p];
-            if (static_cast<std::size_t>(j) == i) continue;
-            double ddx = w.cx[p] - xi, ddy = w.cy[p] - yi, ddz = w.cz[p] - zi;
-            Shift sh;
-            min_image(ddx, ddy, ddz, g.box, sh);
-            const double r = ai + w.cr[p];
-            if (ddx * ddx + ddy * ddy + ddz * ddz < r * r) {
-              g.neighbour.push_back(j);
-              g.shift.push_back(sh);
+  // Pairs (p < q in cell order) found from the lower one, then scattered into CSR rows. The inner
+  // loop writes every candidate and advances only on a contact (branch free); capacity is ensured
+  // per run of cells, so it needs no checks either.
+  const double Lx = g.box.L[0], Ly = g.box.L[1], Lz = g.box.L[2], delta = g.box.le_offset;
+  const double *X = w.cx.data(), *Y = w.cy.data(), *Z = w.cz.data(), *R = w.cr.data();
+  const std::int32_t* order = w.order.data();
+  const std::int32_t* start = w.cell_start.data();
+  if (w.pairs.size() < 8 * n + 64) w.pairs.resize(8 * n + 64);
+  std::size_t np = 0;
+  for (int cz = 0; cz < nc[2]; ++cz)
+    for (int cy = 0; cy < nc[1]; ++cy)
+      for (int cx = 0; cx < nc[0]; ++cx) {
+        const std::int32_t cell = (cz * nc[1] + cy) * nc[0] + cx;
+        for (std::int32_t p = start[cell]; p < start[cell + 1]; ++p) {
+          const double xi = X[p], yi = Y[p], zi = Z[p], ai = R[p];
+          const std::int32_t i = order[p];
+          for (int dz = -1; dz <= 1; ++dz) {
+            int lz = cz + dz;
+            // c: the partner touches through its image at z_j + c Lz, whose x is x_j + c delta, so
+            // its x cells are the ones around x_i - c delta (LF-DEM's moving neighbours across z).
+            const int c = lz < 0 ? -1 : (lz >= nc[2] ? 1 : 0);
+            lz -= c * nc[2];
+            int m = 0, cxs = cx;
+            if (c != 0) {
+              const double xraw = xi - c * delta;
+              const double fm = std::floor(xraw / Lx);
+              m = static_cast<int>(fm);
+              cxs = cell_index(xraw - fm * Lx, inv_w[0], nc[0]);
+            }
+            // the three x cells as at most two runs of consecutive cells, each with one x wrap
+            int run_lo[2], run_hi[2], run_wx[2], nrun = 0;
+            if (cxs == 0) {
+              run_lo[0] = nc[0] - 1, run_hi[0] = nc[0] - 1, run_wx[0] = -1;
+              run_lo[1] = 0, run_hi[1] = 1, run_wx[1] = 0;
+              nrun = 2;
+            } else if (cxs == nc[0] - 1) {
+              run_lo[0] = cxs - 1, run_hi[0] = cxs, run_wx[0] = 0;
+              run_lo[1] = 0, run_hi[1] = 0, run_wx[1] = 1;
+              nrun = 2;
+            } else {
+              run_lo[0] = cxs - 1, run_hi[0] = cxs + 1, run_wx[0] = 0;
+              nrun = 1;
+            }
+            for (int dy = -1; dy <= 1; ++dy) {
+              int ly = cy + dy;
+              const int b = ly < 0 ? -1 : (ly >= nc[1] ? 1 : 0);
+              ly -= b * nc[1];
+              const std::int32_t rowbase = (lz * nc[1] + ly) * nc[0];
+              for (int r = 0; r < nrun; ++r) {
+                const std::int32_t q0 = std::max(start[rowbase + run_lo[r]], p + 1);
+                const std::int32_t q1 = start[rowbase + run_hi[r] + 1];
+                if (q0 >= q1) continue;
+                if (np + static_cast<std::size_t>(q1 - q0) > w.pairs.size())
+                  w.pairs.resize(2 * w.pairs.size() + (q1 - q0));
+                PairEntry* out = w.pairs.data();
+                const int a = run_wx[r] + m;
+                const Shift sh{std::int8_t(a), std::int8_t(b), std::int8_t(c)};
+                // partner image r_j + T(a, b, c) of lees_edwards.hpp, relative to r_i
+                const double tx = a * Lx + c * delta - xi, ty = b * Ly - yi, tz = c * Lz - zi;
+                for (std::int32_t q = q0; q < q1; ++q) {
+                  const double dx = X[q] + tx, dy2 = Y[q] + ty, dz2 = Z[q] + tz;
+                  const double reach_ij = ai + R[q];
+                  out[np] = PairEntry{i, order[q], sh};
+                  np += dx * dx + dy2 * dy2 + dz2 * dz2 < reach_ij * reach_ij;
+                }
+              }
             }
           }
         }
       }
-    }
-    g.offset[i + 1] = static_cast<std::int64_t>(g.neighbour.size());
+  // CSR by counting sort on the first index, both orientations
+  const PairEntry* pairs = w.pairs.data();
+  for (std::size_t e = 0; e < np; ++e) {
+    ++g.offset[pairs[e].i + 1];
+    ++g.offset[pairs[e].j + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) g.offset[i + 1] += g.offset[i];
+  g.neighbour.resize(g.offset[n]);
+  g.shift.resize(g.offset[n]);
+  w.next.assign(g.offset.begin(), g.offset.end() - 1);
+  for (std::size_t e = 0; e < np; ++e) {
+    const PairEntry& pe = pairs[e];
+    const std::int64_t fi = w.next[pe.i]++, fj = w.next[pe.j]++;
+    g.neighbour[fi] = pe.j;
+    g.shift[fi] = pe.s;
+    g.neighbour[fj] = pe.i;
+    g.shift[fj] = -pe.s;
   }
 }
 

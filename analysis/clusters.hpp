@@ -3,6 +3,7 @@
 // the members, i.e. joined through contacts between two members, found by union-find. Each cluster
 // also gets its wrapping flags from the loops it closes (winding.hpp).
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -21,8 +22,26 @@ struct ClusterSet {
 };
 
 // Cluster ids are numbered in order of each cluster's lowest particle index (deterministic).
+// The simple form: one union-find pass over the contacts between members.
 void find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member, ClusterSet& out,
                    ImageUnionFind& uf);
 ClusterSet find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member);
+
+// Several k at once when membership is nested in k: member(k) = {i : level[i] >= k} (level = the
+// degree for k-neighbour particles, the core number for k-cores, membership.hpp). The contacts
+// between members of k are those with min(level_i, level_j) >= k, so with contacts sorted by that
+// key the union-find grows from the largest k down and every contact is linked once in total,
+// instead of once per k. visit(k, clusters) is called for each distinct k, largest first; the
+// ClusterSet equals find_clusters() with the mask of that k.
+struct NestedClustersWorkspace {
+  ImageUnionFind uf;
+  ClusterSet clusters;
+  std::vector<std::int32_t> key_start;
+  std::vector<PairEntry> edges;
+  std::vector<int> ks;
+};
+void find_nested_clusters(const ContactGraph& g, std::span<const std::int32_t> level,
+                          std::span<const int> ks, NestedClustersWorkspace& work,
+                          const std::function<void(int, const ClusterSet&)>& visit);
 
 }  // namespace thicken::analysis

@@ -31,10 +31,17 @@ struct ContactGraph {
   }
 };
 
+struct PairEntry {
+  std::int32_t i, j;
+  Shift s;
+};
+
 // Reusable scratch of the cell-list search, so that repeated calls do not allocate.
 struct CellListWorkspace {
   std::vector<std::int32_t> cell_start, cell_of, order, fill;
   std::vector<double> cx, cy, cz, cr;  // positions and radii sorted by cell
+  std::vector<PairEntry> pairs;
+  std::vector<std::int64_t> next;
 };
 
 // The graph of a snapshot: snapshot.contacts when given (each unordered pair once; duplicates and

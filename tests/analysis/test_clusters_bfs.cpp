@@ -102,3 +102,33 @@ TEST(Clusters, UnionFindEqualsBfsOnRandomGraphs) {
 
 }  // namespace
 }  // namespace thicken::analysis
+
+namespace thicken::analysis {
+namespace {
+
+// The one-pass nested union-find over several k gives the same clusters as one pass per k, for
+// degree levels and core-number levels.
+TEST(Clusters, NestedEqualsOnePassPerK) {
+  const Snapshot s = testing::random_config(2500, 8.0, 5, true, 2.9);
+  const ContactGraph g = build_contact_graph(s);
+  std::vector<std::int32_t> degree(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) degree[i] = g.degree(i);
+  const std::vector<int> ks = {3, 0, 6, 2, 4, 5, 1, 40, 3};
+  NestedClustersWorkspace w;
+  int visited = 0;
+  find_nested_clusters(g, degree, ks, w, [&](int k, const ClusterSet& cs) {
+    std::vector<std::uint8_t> mask;
+    kneighbour_mask(g, k, mask);
+    const ClusterSet ref = find_clusters(g, mask);
+    EXPECT_EQ(cs.label, ref.label) << k;
+    EXPECT_EQ(cs.size, ref.size) << k;
+    EXPECT_EQ(cs.wrap_axes, ref.wrap_axes) << k;
+    EXPECT_EQ(cs.wrap_rank, ref.wrap_rank) << k;
+    EXPECT_EQ(cs.n_members, ref.n_members) << k;
+    ++visited;
+  });
+  EXPECT_EQ(visited, 8);  // distinct k only
+}
+
+}  // namespace
+}  // namespace thicken::analysis

@@ -91,11 +91,17 @@ TEST(Welch, RejectsBadInput) {
   EXPECT_THROW(welch(x, 1.0, o), std::invalid_argument);
 }
 
-// Runs scipy.signal.welch through Debian's interpreter on data written to a temporary file.
-std::string run_scipy(const std::vector<double>& x, double fs, int nperseg, int noverlap) {
+struct Case {
+  int seg, overlap;
+  std::size_t n;
+};
+
+// Runs scipy.signal.welch through Debian's interpreter on data written to a temporary file, once
+// for all cases (starting Python with scipy costs a second). Returns one output block per case.
+std::vector<std::string> run_scipy(const std::vector<double>& x, double fs,
+                                   const std::vector<Case>& cases) {
   const auto dir = std::filesystem::temp_directory_path();
-  const std::string stem = "thicken_welch_" + std::to_string(::getpid()) + "_" +
-                           std::to_string(nperseg) + "_" + std::to_string(noverlap);
+  const std::string stem = "thicken_welch_" + std::to_string(::getpid());
   const auto data = dir / (stem + ".txt");
   const auto script = dir / (stem + ".py");
   {
@@ -108,23 +114,32 @@ std::string run_scipy(const std::vector<double>& x, double fs, int nperseg, int 
   }
   {
     std::ofstream f(script);
+    char fsbuf[40];
+    std::snprintf(fsbuf, sizeof fsbuf, "%.17g", fs);
     f << "import sys, numpy as np, scipy.signal as ss, warnings\n"
          "warnings.simplefilter('ignore')\n"
-         "x = np.loadtxt(sys.argv[1])\n"
-         "nov = None if int(sys.argv[4]) < 0 else int(sys.argv[4])\n"
-         "f, p = ss.welch(x, fs=float(sys.argv[2]), nperseg=int(sys.argv[3]), noverlap=nov)\n"
-         "for a, b in zip(f, p): print(repr(float(a)), repr(float(b)))\n";
+         "x = np.loadtxt(sys.argv[1])\n";
+    for (const Case& c : cases) {
+      f << "f, p = ss.welch(x[:" << c.n << "], fs=" << fsbuf << ", nperseg=" << c.seg
+        << ", noverlap=" << (c.overlap < 0 ? std::string("None") : std::to_string(c.overlap))
+        << ")\n"
+           "for a, b in zip(f, p): print(repr(float(a)), repr(float(b)))\n"
+           "print('end')\n";
+    }
   }
-  char fsbuf[40];
-  std::snprintf(fsbuf, sizeof fsbuf, "%.17g", fs);
-  const std::string cmd = "/usr/bin/python3 " + script.string() + " " + data.string() + " " +
-                          fsbuf + " " + std::to_string(nperseg) + " " + std::to_string(noverlap);
-  std::string out;
+  const std::string cmd = "/usr/bin/python3 " + script.string() + " " + data.string();
+  std::vector<std::string> out(1);
   if (FILE* p = ::popen(cmd.c_str(), "r")) {
     char line[256];
-    while (std::fgets(line, sizeof line, p)) out += line;
+    while (std::fgets(line, sizeof line, p)) {
+      if (std::string(line) == "end\n")
+        out.emplace_back();
+      else
+        out.back() += line;
+    }
     ::pclose(p);
   }
+  out.pop_back();
   std::filesystem::remove(data);
   std::filesystem::remove(script);
   return out;
@@ -141,31 +156,31 @@ TEST(Welch, EqualsScipy) {
     ar = 0.9 * ar + g(rng);
     x[n] = 400.0 + 0.01 * n + 30.0 * ar;
   }
-  struct Case {
-    int seg, overlap;
-    std::size_t n;
-  };
-  for (const Case c : {Case{256, -1, 5000}, Case{255, -1, 5000}, Case{128, 100, 5000},
-                       Case{512, -1, 300}, Case{64, 0, 4999}}) {
+  const double fs = 20.0;
+  // even and odd segments (Nyquist bin), explicit and zero overlap, a series shorter than a segment
+  const std::vector<Case> cases = {
+      {256, -1, 5000}, {255, -1, 5000}, {128, 100, 5000}, {512, -1, 300}, {64, 0, 4999}};
+  const std::vector<std::string> outs = run_scipy(x, fs, cases);
+  ASSERT_EQ(outs.size(), cases.size());
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    const Case c = cases[ci];
     SCOPED_TRACE("segment " + std::to_string(c.seg) + " overlap " + std::to_string(c.overlap) +
                  " n " + std::to_string(c.n));
     const std::vector<double> xs(x.begin(), x.begin() + c.n);
     WelchOptions o;
     o.segment = c.seg;
     o.overlap = c.overlap;
-    const double fs = 20.0;
     const Spectrum sp = welch(xs, fs, o);
-    const std::string out = run_scipy(xs, fs, c.seg, c.overlap);
     std::vector<double> f, p;
     double a, b;
-    const char* s = out.c_str();
+    const char* s = outs[ci].c_str();
     int used = 0;
     while (std::sscanf(s, "%lf %lf%n", &a, &b, &used) == 2) {
       f.push_back(a);
       p.push_back(b);
       s += used;
     }
-    ASSERT_EQ(f.size(), sp.psd.size()) << out.substr(0, 500);
+    ASSERT_EQ(f.size(), sp.psd.size()) << outs[ci].substr(0, 500);
     for (std::size_t k = 0; k < f.size(); ++k) {
       EXPECT_NEAR(sp.frequency[k], f[k], 1e-12 * fs);
       EXPECT_NEAR(sp.psd[k], p[k], 1e-10 * std::abs(p[k])) << "bin " << k;

@@ -1,0 +1,87 @@
+#include "analysis/bootstrap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "analysis/autocorrelation.hpp"
+
+namespace thicken::analysis {
+
+namespace {
+
+// splitmix64 (Steele, Lea & Flood 2014): tiny, portable, the same numbers on every platform.
+struct SplitMix64 {
+  std::uint64_t s;
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  // uniform in [0, n): multiply-shift, bias below 2^-40 for any n we use
+  std::uint64_t below(std::uint64_t n) {
+    return static_cast<std::uint64_t>((static_cast<unsigned __int128>(next()) * n) >> 64);
+  }
+};
+
+}  // namespace
+
+std::string BootstrapResult::method() const {
+  std::string m = "circular block bootstrap, " + std::to_string(resamples) + " resamples, block " +
+                  std::to_string(block) + " samples";
+  if (block_capped) m += " (capped at n/5: error likely underestimated)";
+  return m;
+}
+
+std::int64_t automatic_block_length(std::span<const double> x, double* tau_out, bool* capped) {
+  const double n = static_cast<double>(x.size());
+  const double tau = integrated_autocorrelation_time(x);
+  double b = std::max(std::ceil(10.0 * tau), std::ceil(std::cbrt(n)));
+  const double cap = std::max(1.0, std::floor(n / 5.0));
+  const bool hit = b > cap;
+  b = std::min(b, cap);
+  if (tau_out) *tau_out = tau;
+  if (capped) *capped = hit;
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(b));
+}
+
+BootstrapResult block_bootstrap_mean(std::span<const double> x, const BootstrapOptions& o) {
+  BootstrapResult r;
+  const std::size_t n = x.size();
+  r.resamples = o.resamples;
+  if (n == 0) return r;
+  double sum = 0;
+  for (const double v : x) sum += v;
+  r.mean = sum / double(n);
+  r.block = o.block > 0 ? std::min<std::int64_t>(o.block, std::int64_t(n))
+                        : automatic_block_length(x, &r.tau_int, &r.block_capped);
+  if (o.block > 0) r.tau_int = integrated_autocorrelation_time(x);
+  if (n < 2 || o.resamples < 2) return r;
+  // prefix sums of the series taken twice, so that a circular block is one difference
+  std::vector<double> pre(2 * n + 1, 0.0);
+  for (std::size_t i = 0; i < 2 * n; ++i) pre[i + 1] = pre[i] + x[i % n];
+  const std::size_t b = static_cast<std::size_t>(r.block);
+  const std::size_t nblocks = (n + b - 1) / b;
+  const std::size_t last = n - (nblocks - 1) * b;  // the final block is cut to total n samples
+  SplitMix64 rng{o.seed};
+  double m1 = 0, m2 = 0;
+  for (int rep = 0; rep < o.resamples; ++rep) {
+    double s = 0;
+    for (std::size_t k = 0; k < nblocks; ++k) {
+      const std::size_t start = rng.below(n);
+      const std::size_t len = k + 1 < nblocks ? b : last;
+      s += pre[start + len] - pre[start];
+    }
+    const double mean = s / double(n);
+    // Welford-free two sums are fine: values are O(1) and resamples few
+    m1 += mean;
+    m2 += mean * mean;
+  }
+  const double R = o.resamples;
+  const double var = (m2 - m1 * m1 / R) / (R - 1);
+  r.error = var > 0 ? std::sqrt(var) : 0.0;
+  return r;
+}
+
+}  // namespace thicken::analysis

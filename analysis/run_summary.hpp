@@ -1,0 +1,25 @@
+#pragma once
+// Per-run figures from the per-sample results (model.md §8): R = the fraction of samples with
+// strain > strain_min at which a cluster percolates in all directions, and the means of P, P_k,
+// S, S_max and N_k, each with a block-bootstrap error over strain (bootstrap.hpp).
+#include <span>
+
+#include "analysis/bootstrap.hpp"
+#include "analysis/results.hpp"
+
+namespace thicken::analysis {
+
+struct SummaryOptions {
+  double strain_min = 10.0;  // the paper averages over gamma > 10 (scene: run.strain_min)
+  // Block length in strain units; 0 = automatic per quantity (bootstrap.hpp). Converted to samples
+  // with the median strain step of the samples used.
+  double block_strain = 0.0;
+  int resamples = 1000;
+  std::uint64_t seed = 20221001;
+  Criterion criterion = Criterion::slab;  // recorded in the summary (which test defined R)
+};
+
+// Samples may come in any order; they are taken in order of strain.
+RunSummary summarize(std::span<const SampleResult> samples, const SummaryOptions& o = {});
+
+}  // namespace thicken::analysis

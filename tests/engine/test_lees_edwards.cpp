@@ -94,3 +94,42 @@ TEST(Virial, PairSignAndMagnitude) {
     EXPECT_NEAR(s[YY], 0.0, 1e-15);
   }
 }
+
+TEST(LeesEdwards, TangentialSpringIsContinuousAcrossTheBoundary) {
+  // A sticking contact straddles the z boundary and drifts up through it; j slides along y at 0.01
+  // relative to i. In the image frame nothing else moves, so the spring follows the sticking
+  // oscillator y'' = -k_t (2/m + 2 a^2/I) y (translation plus the spin the friction torques give
+  // both spheres): y = 0.01 sin(w t) / w. A wrong image velocity (the jump is
+  // rate * Lz = 6 here) would add ~6e-4 per step to a spring of ~1e-5.
+  Scene s = bare_scene();
+  s.flow.rate = 1.0;
+  s.contact.enabled = true;
+  s.contact.k = 100.0;
+  s.contact.mu = 1.0;
+  s.integrator.dt = 1e-4;
+  const double L = 6.0, r = 0.999, nx = 0.6, nz = 0.8, strain0 = 0.3, offset = strain0 * L;
+  const double zi = L - 0.01, xi = 2.0;
+  double xj = xi + r * nx - offset, zj = zi + r * nz - L;  // j's copy below the top image
+  xj -= L * std::floor(xj / L);
+  const double a[3] = {xi, 3.0, zi}, b[3] = {xj, 3.0, zj};
+  InitialState st = two_particles(L, a, b);
+  st.strain = strain0;
+  const double vxi = 0.0, vxj = vxi - s.flow.rate * L;  // j's image moves with i
+  st.vx = {vxi, vxj}, st.vy = {0.0, 0.01}, st.vz = {1.0, 1.0};
+  st.wx = {0, 0}, st.wy = {0, 0}, st.wz = {0, 0};
+  Simulation sim(s, st);
+  bool crossed = false;
+  for (int k = 1; k <= 200; ++k) {
+    sim.step(false);
+    const auto& p = sim.particles();
+    crossed = crossed || p.z[index_of(p, 0)] < 1.0;
+    const auto& list = sim.pairs();
+    ASSERT_EQ(list.pairs(), 1u);
+    const double sign = p.tag[0] == 0 ? 1.0 : -1.0;  // the list orients i -> j by storage order
+    const double w = std::sqrt(100.0 * (2.0 + 2 * 0.25 / 0.1)), expect = 0.01 * std::sin(w * sim.time()) / w;
+    ASSERT_NEAR(sign * list.hy[0], expect, 1e-3 * expect + 1e-12) << "step " << k;
+    ASSERT_NEAR(list.hx[0], 0.0, 1e-7);  // only the tilt of n by the y sliding projects into x, z
+    ASSERT_NEAR(list.hz[0], 0.0, 1e-7);
+  }
+  EXPECT_TRUE(crossed);
+}

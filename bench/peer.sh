@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Side-by-side throughput of thicken and the LAMMPS peer on the peer scene (../shared/peer/):
+# same packing, N, phi, rate 5, k0 1e7, dt 5e-6 and active terms (friction with history,
+# lubrication, Stokes drag, Brownian noise on the lubrication modes).
+# Prints one line per run in the conventions.md format, then the ratios.
+#   bench/peer.sh                 N = 1688 and 13500, 1 and 2 threads/ranks, both engines
+#   bench/peer.sh --thicken-only N   thicken alone at 2 threads on the peer scene of size N
+# Env: STEPS (default 2000), REPEAT (default 3; the median is reported), BUILD (default build).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+peer=${PEER_DIR:-$root/../shared/peer}
+build=${BUILD:-$root/build}
+steps=${STEPS:-2000}
+repeat=${REPEAT:-3}
+export PEER_CACHE=${PEER_CACHE:-${TMPDIR:-/tmp}/thicken-peer}
+mkdir -p "$PEER_CACHE"
+
+need_lammps() {
+  command -v lmp >/dev/null && command -v mpirun >/dev/null && return
+  sudo=""; [[ $(id -u) == 0 ]] || sudo=sudo
+  $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq lammps openmpi-bin >&2
+}
+
+box_of() { case $1 in 1688) echo 11.64 ;; 13500) echo 23.28 ;; 45563) echo 34.92 ;; *) echo "no peer box for N=$1" >&2; exit 2 ;; esac; }
+
+data_of() {  # the packing both engines start from; the LAMMPS packer makes and caches it
+  local n=$1
+  if [[ $n == 1688 ]]; then echo "$peer/packed-1688.data"; return; fi
+  local f=$PEER_CACHE/packed-$n.data
+  if [[ ! -s $f ]]; then
+    need_lammps
+    lmp -in "$peer/in.pack" -var N "$n" -var L "$(box_of "$n")" -var seed 4242 -var out "$f" -log none -screen none
+  fi
+  echo "$f"
+}
+
+median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+
+run_thicken() {  # N threads -> prints the conventions line with the median rate
+  local n=$1 t=$2 rates=() line
+  local strain; strain=$(awk -v s="$steps" 'BEGIN{printf "%.10g", s*5e-6*5}')
+  for ((r = 0; r < repeat; r++)); do
+    line=$("$build/thicken" run "$root/scenes/peer-1688.toml" --set system.init="\"$(data_of "$n")\"" \
+      --set run.strain="$strain" --set analysis.enabled=false -o "$PEER_CACHE/thicken-$n-$t.h5" \
+      --threads "$t" --quiet | grep 'throughput')
+    rates+=("$(echo "$line" | awk '{print $2}')")
+  done
+  local rate; rate=$(printf '%s\n' "${rates[@]}" | median)
+  awk -v n="$n" -v t="$t" -v s="$steps" -v x="$rate" \
+    'BEGIN{printf "thicken N=%d threads=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g\n", n, t, s, n*s/x, x}'
+}
+
+run_lammps() {
+  local n=$1 t=$2 rates=() line
+  need_lammps
+  [[ $n == 1688 ]] || data_of "$n" >/dev/null
+  for ((r = 0; r < repeat; r++)); do
+    line=$(bash "$peer/run-lammps.sh" "$n" "$(box_of "$n")" "$t" "$steps")
+    rates+=("$(echo "$line" | sed 's/.*particle_steps_per_s=//')")
+  done
+  local rate; rate=$(printf '%s\n' "${rates[@]}" | median)
+  awk -v n="$n" -v t="$t" -v s="$steps" -v x="$rate" \
+    'BEGIN{printf "lammps N=%d threads=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g\n", n, t, s, n*s/x, x}'
+}
+
+[[ -x $build/thicken ]] || { echo "build thicken first (make build)" >&2; exit 2; }
+if [[ ${1:-} == --thicken-only ]]; then
+  run_thicken "${2:?N}" 2
+  exit 0
+fi
+declare -A rate
+for n in 1688 13500; do
+  for t in 1 2; do
+    for engine in thicken lammps; do
+      line=$(run_"$engine" "$n" "$t")
+      echo "$line"
+      rate[$engine-$n-$t]=${line##*=}
+    done
+    awk -v a="${rate[thicken-$n-$t]}" -v b="${rate[lammps-$n-$t]}" -v n="$n" -v t="$t" \
+      'BEGIN{printf "ratio N=%d threads=%d thicken/lammps=%.2f\n", n, t, a/b}'
+  done
+done

@@ -120,7 +120,7 @@ void resolve_size(Scene& s, const Checker& c, bool from_file) {
     const double phi = sys.N * kSphereVolume / (sys.L * sys.L * sys.L);
     if (phi_given && !from_file && std::abs(sys.phi - phi) > 1e-6 * phi)
       c.fail("system.phi", fmt::format("phi = {} disagrees with N = {} and L = {}, which give phi = {:.10g}; "
-                                       "give only two of N, L and phi", sys.phi, sys.N, sys.L, phi));
+                                       "give only two of N, L and phi (system.L = 0 derives L)", sys.phi, sys.N, sys.L, phi));
     if (phi_given && from_file && std::abs(sys.phi - phi) > 1e-6 * phi)
       c.fail("system.phi", fmt::format("phi = {} disagrees with system.init '{}', which has phi = {:.10g}; "
                                        "omit system.phi", sys.phi, sys.init, phi));

@@ -1,16 +1,21 @@
 // The resolved scene back out: TOML for reruns and the output file, flat text for HDF5 attributes.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "io/scene.hpp"
 #include "io/scene_keys.hpp"
 
 namespace thicken::io {
 
 std::string scene_to_toml(const Scene& scene) {
+  // The source goes into a comment: a newline in it would end the comment early.
+  std::string source = scene.source;
+  std::replace(source.begin(), source.end(), '\n', ' ');
   std::string out = fmt::format(
       "# Resolved thicken scene (every key, defaults filled in; from {}).\n"
       "# N, L and phi are all written and agree; system.init is an absolute path.\n",
-      scene.source);
+      source);
   std::string_view table;
   for (const auto& k : scene_keys()) {
     if (k.table != table) {

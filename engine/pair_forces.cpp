@@ -163,7 +163,13 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
     chunks_[c] = part;
   }
 
-  // Gather what each particle received as the second member of its pairs, in ascending pair order.
+  gather(p, list);
+}
+
+
+void PairForces::gather(Particles& p, const PairList& list) const {
+  const auto n = static_cast<std::int64_t>(p.size());
+  // What each particle received as the second member of its pairs, in ascending pair order.
   const std::int32_t* trow = list.trow.data();
   const std::int32_t* tpair = list.tpair.data();
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)

@@ -31,6 +31,10 @@ class PairForces {
   PairForceResult compute(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt,
                           bool want_stress);
 
+  // Adds to each particle what it received as the second member of its pairs (list.fj*, list.tj*),
+  // in ascending pair order: the fixed-order half of the force pass.
+  void gather(Particles& p, const PairList& list) const;
+
  private:
   struct ChunkPartial {
     StressByTerm virial;

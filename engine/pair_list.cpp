@@ -70,8 +70,9 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   ++list.builds;
 }
 
-void PairListBuilder::sort_into_cells(Particles& p, const Box& box, double) {
+void PairListBuilder::sort_into_cells(Particles& p, const Box& box, double r_list) {
   const std::size_t n = p.size();
+  for (int d = 0; d < 3; ++d) nc_[d] = std::max(1, static_cast<int>(std::floor(box.L[d] / r_list)));
   for (int d = 0; d < 3; ++d) cell_[d] = box.L[d] / nc_[d];
   const std::size_t ncell = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
   cell_of_.resize(n);

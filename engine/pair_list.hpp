@@ -36,8 +36,10 @@ class PairListBuilder {
     return 2 * max_nonaffine + strain_since_build * r_list > skin;
   }
 
- private:
+  // The counting sort of the particles into cell order alone (part of rebuild; public for benchmarks).
   void sort_into_cells(Particles& p, const Box& box, double r_list);
+
+ private:
   void find_pairs(const Particles& p, const Box& box, PairList& list) const;
   void find_pairs_brute(const Particles& p, const Box& box, PairList& list) const;
   void build_transpose(std::size_t n, PairList& list) const;

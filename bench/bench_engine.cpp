@@ -1,0 +1,104 @@
+// Micro-benchmarks of the engine's parts on a sheared peer-like state (rate 5, k0 1e7, all terms):
+// pair kernels, the gather, the neighbour build, the sort, and a whole step. Items = particles.
+//   build/bench/bench_engine --benchmark_filter=1688
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "engine/packing.hpp"
+#include "engine/pair_forces.hpp"
+#include "engine/pair_list.hpp"
+#include "engine/simulation.hpp"
+
+using namespace thicken;
+
+namespace {
+
+Scene peer_scene() {
+  Scene s;
+  s.flow.rate = 5.0;
+  s.contact.k0 = 1e7;
+  s.lubrication.pump = "lammps";
+  s.lubrication.squeeze_log = true;
+  s.thermal.lubrication_noise = true;
+  s.integrator.dt = 5e-6;
+  return s;
+}
+
+// One sheared state per N, made once: a packing sheared for 3000 steps so contacts have formed.
+Simulation& sheared(std::int64_t n) {
+  static std::map<std::int64_t, std::unique_ptr<Simulation>> cache;
+  auto& slot = cache[n];
+  if (!slot) {
+    const Packing pk = make_packing(n, packing_box_length(n, 0.56), 4242);
+    InitialState st;
+    st.L[0] = st.L[1] = st.L[2] = pk.L;
+    st.x = pk.x, st.y = pk.y, st.z = pk.z;
+    slot = std::make_unique<Simulation>(peer_scene(), st);
+    for (int k = 0; k < 3000; ++k) slot->step(false);
+  }
+  return *slot;
+}
+
+void BM_Step(benchmark::State& state) {
+  Simulation& sim = sheared(state.range(0));
+  for (auto _ : state) sim.step(false);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_StepWithStress(benchmark::State& state) {
+  Simulation& sim = sheared(state.range(0));
+  StressByTerm s;
+  for (auto _ : state) sim.step(true, &s);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_PairForces(benchmark::State& state) {
+  Simulation& sim = sheared(state.range(0));
+  Particles p = sim.particles();
+  PairList list = sim.pairs();
+  PairForces forces(sim.physics(), 1);
+  std::uint64_t step = 1;
+  for (auto _ : state) forces.compute(p, sim.box(), list, step++, sim.dt(), state.range(1) != 0);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["pairs_per_particle"] = double(list.pairs()) / p.size();
+}
+
+void BM_Gather(benchmark::State& state) {
+  Simulation& sim = sheared(state.range(0));
+  Particles p = sim.particles();
+  const PairList& list = sim.pairs();
+  PairForces forces(sim.physics(), 1);
+  for (auto _ : state) forces.gather(p, list);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_PairListBuild(benchmark::State& state) {
+  Simulation& sim = sheared(state.range(0));
+  Particles p = sim.particles();
+  PairList list = sim.pairs();
+  PairListBuilder builder;
+  const double r_list = sim.physics().cutoff + sim.physics().skin;
+  for (auto _ : state) builder.rebuild(p, sim.box(), r_list, sim.strain(), list);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_Sort(benchmark::State& state) {
+  Simulation& sim = sheared(state.range(0));
+  Particles p = sim.particles();
+  PairListBuilder builder;
+  const double r_list = sim.physics().cutoff + sim.physics().skin;
+  for (auto _ : state) builder.sort_into_cells(p, sim.box(), r_list);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+}  // namespace
+
+BENCHMARK(BM_Step)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepWithStress)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PairForces)->Args({1688, 0})->Args({1688, 1})->Args({13500, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Gather)->Arg(1688)->Arg(13500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairListBuild)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sort)->Arg(1688)->Arg(13500)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();

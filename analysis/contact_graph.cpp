@@ -103,20 +103,19 @@ void graph_from_contacts(const Snapshot& s, ContactGraph& g) {
     g.neighbour[fill[c.j]] = c.i;
     g.shift[fill[c.j]++] = -sh;
   }
-  // Merge duplicates (a list holding both (i,j) and (j,i), as some LAMMPS outputs do).
-  std::vector<std::pair<std::int32_t, Shift>> rowbuf;
+  // Merge duplicates (a list holding both (i,j) and (j,i), as some LAMMPS outputs do): a stamp per
+  // neighbour marks who was seen in the current row, so rows keep their order and cost O(degree).
+  std::vector<std::int64_t> seen(n, -1);
   std::int64_t w = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::int64_t b = off[i], e = off[i + 1];
-    rowbuf.clear();
-    for (std::int64_t k = b; k < e; ++k) rowbuf.emplace_back(g.neighbour[k], g.shift[k]);
-    std::sort(rowbuf.begin(), rowbuf.end(),
-              [](const auto& p, const auto& q) { return p.first < q.first; });
     off[i] = w;
-    for (std::size_t k = 0; k < rowbuf.size(); ++k) {
-      if (k > 0 && rowbuf[k].first == rowbuf[k - 1].first) continue;
-      g.neighbour[w] = rowbuf[k].first;
-      g.shift[w++] = rowbuf[k].second;
+    for (std::int64_t k = b; k < e; ++k) {
+      const std::int32_t j = g.neighbour[k];
+      if (seen[j] == static_cast<std::int64_t>(i)) continue;
+      seen[j] = static_cast<std::int64_t>(i);
+      g.neighbour[w] = j;
+      g.shift[w++] = g.shift[k];
     }
   }
   off[n] = w;

@@ -17,7 +17,8 @@ struct ContactGraph {
   std::vector<std::int64_t> offset;    // size N + 1
   std::vector<std::int32_t> neighbour;  // size 2 E
   std::vector<Shift> shift;             // size 2 E
-  // Positions wrapped into the primary box (the slab criterion bins these).
+  // Positions wrapped into the primary box (the slab criterion bins these), and the box with the
+  // LE offset reduced into [0, Lx): the shifts above refer to this offset.
   std::vector<double> x, y, z;
   Box box;
 

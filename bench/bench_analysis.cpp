@@ -1,7 +1,8 @@
 // Analysis of one snapshot at the paper's largest size (N = 45563, L = 34.92, phi = 0.56) for
 // k = 2..6 on one core; goal < 20 ms (issue 3). The configuration: random positions relaxed by a
 // few hundred overdamped steps of soft repulsion, which leaves a liquid-like packing whose
-// contact numbers (r < d) are in the range the sheared suspension shows (printed as counters).
+// contact numbers (r < d) are in the range the sheared suspension shows (printed as counters:
+// mean degree, N_k and R_k). Particles are numbered in cell order, as a sorting engine has them.
 //   build-analysis/bench/bench_analysis --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -80,9 +81,14 @@ Snapshot sorted_by_cell(const Snapshot& s) {
   return t;
 }
 
-const Snapshot& paper_snapshot() {
-  static const Snapshot s = sorted_by_cell(relaxed_configuration(45563, 34.92, 1.0, 300, 0.2));
-  return s;
+// Two states of the same packing: relaxed at diameter 1 (mean degree 4.6, even 6-neighbour
+// clusters percolate: the heaviest graph) and at diameter 1.0018 (mean degree 2.1, 4-neighbour
+// clusters percolate and 5-neighbour ones do not: near the paper's threshold).
+const Snapshot& paper_snapshot(int which = 0) {
+  static const Snapshot dense = sorted_by_cell(relaxed_configuration(45563, 34.92, 1.0, 300, 0.2));
+  static const Snapshot threshold =
+      sorted_by_cell(relaxed_configuration(45563, 34.92, 1.0018, 300, 0.2));
+  return which == 0 ? dense : threshold;
 }
 
 void report(benchmark::State& state, const SampleResult& r) {
@@ -99,10 +105,10 @@ void report(benchmark::State& state, const SampleResult& r) {
 
 // The whole per-snapshot analysis, contact search included: what the analysis thread does.
 void BM_AnalyzeSnapshot(benchmark::State& state) {
-  const Snapshot& s = paper_snapshot();
+  const Snapshot& s = paper_snapshot(static_cast<int>(state.range(0)));
   AnalysisOptions o;
   o.k = {2, 3, 4, 5, 6};
-  o.kcore = state.range(0) != 0;
+  o.kcore = state.range(1) != 0;
   Analyzer an(o);
   SampleResult r;
   for (auto _ : state) {
@@ -111,11 +117,14 @@ void BM_AnalyzeSnapshot(benchmark::State& state) {
   }
   report(state, r);
 }
-BENCHMARK(BM_AnalyzeSnapshot)->Arg(0)->Arg(1)->ArgName("kcore")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnalyzeSnapshot)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"state", "kcore"})
+    ->Unit(benchmark::kMillisecond);
 
 // The same with the engine's contact list handed over (no search).
 void BM_AnalyzeSnapshotGivenContacts(benchmark::State& state) {
-  Snapshot s = paper_snapshot();
+  Snapshot s = paper_snapshot(static_cast<int>(state.range(0)));
   const ContactGraph g = build_contact_graph(s);
   for (std::size_t i = 0; i < g.size(); ++i)
     for (const auto j : g.row(i))
@@ -128,10 +137,10 @@ void BM_AnalyzeSnapshotGivenContacts(benchmark::State& state) {
   }
   report(state, r);
 }
-BENCHMARK(BM_AnalyzeSnapshotGivenContacts)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnalyzeSnapshotGivenContacts)->Arg(0)->Arg(1)->ArgName("state")->Unit(benchmark::kMillisecond);
 
 void BM_ContactGraph(benchmark::State& state) {
-  const Snapshot& s = paper_snapshot();
+  const Snapshot& s = paper_snapshot(static_cast<int>(state.range(0)));
   ContactGraph g;
   CellListWorkspace w;
   for (auto _ : state) {
@@ -140,7 +149,7 @@ void BM_ContactGraph(benchmark::State& state) {
   }
   state.counters["contacts"] = double(g.n_contacts());
 }
-BENCHMARK(BM_ContactGraph)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContactGraph)->Arg(0)->Arg(1)->ArgName("state")->Unit(benchmark::kMillisecond);
 
 // Welch spectrum of a long stress series (40 strain units at 1000 samples per strain).
 void BM_Welch(benchmark::State& state) {

@@ -88,7 +88,7 @@ struct CellList {
       return order;
     }
     std::vector<std::int64_t> c(n);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 4096)
     for (std::int64_t i = 0; i < n; ++i)
       c[i] = grid.index(grid.coord(r[3 * i]), grid.coord(r[3 * i + 1]), grid.coord(r[3 * i + 2]));
     // Serial counting sort: O(N) and keeps the previous relative order within a cell.
@@ -131,7 +131,7 @@ struct CellList {
 
 void wrap_positions(std::vector<double>& r, double L, double inv_L, int threads) {
   const auto m = static_cast<std::int64_t>(r.size());
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 8192)
   for (std::int64_t k = 0; k < m; ++k) {
     double w = r[k] - L * std::floor(r[k] * inv_L);
     if (w >= L) w -= L;  // r slightly below 0 rounds to exactly L
@@ -169,9 +169,9 @@ class Relaxation {
   }
 
   // One pass over cells: every particle of a cell sees the same candidates (its 27 cells, with the
-  // periodic shift of each cell known, so no minimum image is needed here). Threads take
-  // contiguous cell ranges and fill private buffers that are then concatenated in cell order, so
-  // the list is the same for any thread count.
+  // periodic shift of each cell known, so no minimum image is needed here). Each fixed block of
+  // cells fills its own buffer; buffers are concatenated in block order, so the list is the same
+  // for any thread count.
   void build_list() {
     const double rl2 = rlist_ * rlist_;
     offset_.assign(n_ + 1, 0);
@@ -187,85 +187,95 @@ class Relaxation {
     const CellGrid& g = cells_.grid;
     const std::vector<std::int64_t>& start = cells_.start;
     const std::int64_t ncells = g.cells();
-    std::vector<std::vector<std::int32_t>> buffers(threads_);
+    // Fixed blocks of cells (independent of the thread count), handed out dynamically so that a
+    // thread preempted on a shared machine does not hold up the others.
+    const std::int64_t nblocks = std::clamp<std::int64_t>(n_ / 2048, 1, ncells);
+    block_buf_.resize(nblocks);
+    block_used_.assign(nblocks, 0);
 #pragma omp parallel num_threads(threads_)
     {
-      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-      std::vector<std::int32_t>& buf = buffers[t];  // first `used` entries are valid
-      std::size_t used = 0;
       std::vector<double> cx, cy, cz;
       std::vector<std::int32_t> cj;
       const int nc = g.nc;
-      const std::int64_t c_begin = ncells * t / nt, c_end = ncells * (t + 1) / nt;
-      int ix = static_cast<int>(c_begin % nc), iy = static_cast<int>((c_begin / nc) % nc),
-          iz = static_cast<int>(c_begin / (std::int64_t(nc) * nc));
-      for (std::int64_t c = c_begin; c < c_end; ++c, ++ix) {
-        if (ix == nc) {  // running cell coordinates, c = (iz nc + iy) nc + ix
-          ix = 0;
-          if (++iy == nc) iy = 0, ++iz;
-        }
-        if (start[c] == start[c + 1]) continue;
-        // The 27 cells in a fixed order, each with its periodic image shift (no integer division
-        // here: with ~2 particles per cell, index arithmetic would cost more than the distances).
-        std::int64_t cell27[27];
-        double shift27[27][3];
-        std::size_t m = 0;
-        int q = 0;
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int kz = iz + dz, wz = kz < 0 ? nc - 1 : (kz >= nc ? 0 : kz);
-          const double sz = kz < 0 ? -L_ : (kz >= nc ? L_ : 0.0);
-          for (int dy = -1; dy <= 1; ++dy) {
-            const int ky = iy + dy, wy = ky < 0 ? nc - 1 : (ky >= nc ? 0 : ky);
-            const double sy = ky < 0 ? -L_ : (ky >= nc ? L_ : 0.0);
-            for (int dx = -1; dx <= 1; ++dx, ++q) {
-              const int kx = ix + dx, wx = kx < 0 ? nc - 1 : (kx >= nc ? 0 : kx);
-              cell27[q] = g.index(wx, wy, wz);
-              shift27[q][0] = kx < 0 ? -L_ : (kx >= nc ? L_ : 0.0);
-              shift27[q][1] = sy;
-              shift27[q][2] = sz;
-              m += static_cast<std::size_t>(start[cell27[q] + 1] - start[cell27[q]]);
+#pragma omp for schedule(dynamic, 1)
+      for (std::int64_t blk = 0; blk < nblocks; ++blk) {
+        std::vector<std::int32_t>& buf = block_buf_[blk];  // first `used` entries are valid
+        std::size_t used = 0;
+        const std::int64_t c_begin = ncells * blk / nblocks, c_end = ncells * (blk + 1) / nblocks;
+        int ix = static_cast<int>(c_begin % nc), iy = static_cast<int>((c_begin / nc) % nc),
+            iz = static_cast<int>(c_begin / (std::int64_t(nc) * nc));
+        for (std::int64_t c = c_begin; c < c_end; ++c, ++ix) {
+          if (ix == nc) {  // running cell coordinates, c = (iz nc + iy) nc + ix
+            ix = 0;
+            if (++iy == nc) iy = 0, ++iz;
+          }
+          if (start[c] == start[c + 1]) continue;
+          // The 27 cells in a fixed order, each with its periodic image shift (no integer division
+          // here: with ~2 particles per cell, index arithmetic would cost more than the distances).
+          std::int64_t cell27[27];
+          double shift27[27][3];
+          std::size_t m = 0;
+          int q = 0;
+          for (int dz = -1; dz <= 1; ++dz) {
+            const int kz = iz + dz, wz = kz < 0 ? nc - 1 : (kz >= nc ? 0 : kz);
+            const double sz = kz < 0 ? -L_ : (kz >= nc ? L_ : 0.0);
+            for (int dy = -1; dy <= 1; ++dy) {
+              const int ky = iy + dy, wy = ky < 0 ? nc - 1 : (ky >= nc ? 0 : ky);
+              const double sy = ky < 0 ? -L_ : (ky >= nc ? L_ : 0.0);
+              for (int dx = -1; dx <= 1; ++dx, ++q) {
+                const int kx = ix + dx, wx = kx < 0 ? nc - 1 : (kx >= nc ? 0 : kx);
+                cell27[q] = g.index(wx, wy, wz);
+                shift27[q][0] = kx < 0 ? -L_ : (kx >= nc ? L_ : 0.0);
+                shift27[q][1] = sy;
+                shift27[q][2] = sz;
+                m += static_cast<std::size_t>(start[cell27[q] + 1] - start[cell27[q]]);
+              }
             }
           }
-        }
-        if (cj.size() < m) cx.resize(m), cy.resize(m), cz.resize(m), cj.resize(m);
-        {
-          double *px = cx.data(), *py = cy.data(), *pz = cz.data();
-          std::int32_t* pj = cj.data();
-          std::size_t k = 0;
-          for (q = 0; q < 27; ++q)
-            for (std::int64_t j = start[cell27[q]]; j < start[cell27[q] + 1]; ++j, ++k) {
-              px[k] = r_[3 * j] + shift27[q][0];
-              py[k] = r_[3 * j + 1] + shift27[q][1];
-              pz[k] = r_[3 * j + 2] + shift27[q][2];
-              pj[k] = static_cast<std::int32_t>(j);
-            }
-        }
-        for (std::int64_t i = start[c]; i < start[c + 1]; ++i) {
-          const double xi = r_[3 * i], yi = r_[3 * i + 1], zi = r_[3 * i + 2];
-          // Branch-free append: write every candidate, advance only for a neighbour.
-          if (buf.size() < used + m) buf.resize(std::max(2 * buf.size(), used + m));
-          std::size_t pos = used;
-          const double *px = cx.data(), *py = cy.data(), *pz = cz.data();
-          const std::int32_t* pj = cj.data();
-          std::int32_t* out = buf.data();
-          for (std::size_t k = 0; k < m; ++k) {
-            const double dx = px[k] - xi, dy = py[k] - yi, dz = pz[k] - zi;
-            out[pos] = pj[k];
-            pos += (dx * dx + dy * dy + dz * dz < rl2) & (pj[k] != i);
+          if (cj.size() < m) cx.resize(m), cy.resize(m), cz.resize(m), cj.resize(m);
+          {
+            double *px = cx.data(), *py = cy.data(), *pz = cz.data();
+            std::int32_t* pj = cj.data();
+            std::size_t k = 0;
+            for (q = 0; q < 27; ++q)
+              for (std::int64_t j = start[cell27[q]]; j < start[cell27[q] + 1]; ++j, ++k) {
+                px[k] = r_[3 * j] + shift27[q][0];
+                py[k] = r_[3 * j + 1] + shift27[q][1];
+                pz[k] = r_[3 * j + 2] + shift27[q][2];
+                pj[k] = static_cast<std::int32_t>(j);
+              }
           }
-          offset_[i + 1] = static_cast<std::int64_t>(pos - used);
-          used = pos;
+          for (std::int64_t i = start[c]; i < start[c + 1]; ++i) {
+            const double xi = r_[3 * i], yi = r_[3 * i + 1], zi = r_[3 * i + 2];
+            // Branch-free append: write every candidate, advance only for a neighbour.
+            if (buf.size() < used + m) buf.resize(std::max(2 * buf.size(), used + m));
+            std::size_t pos = used;
+            const double *px = cx.data(), *py = cy.data(), *pz = cz.data();
+            const std::int32_t* pj = cj.data();
+            std::int32_t* out = buf.data();
+            for (std::size_t k = 0; k < m; ++k) {
+              const double dx = px[k] - xi, dy = py[k] - yi, dz = pz[k] - zi;
+              out[pos] = pj[k];
+              pos += (dx * dx + dy * dy + dz * dz < rl2) & (pj[k] != i);
+            }
+            offset_[i + 1] = static_cast<std::int64_t>(pos - used);
+            used = pos;
+          }
         }
-      }
-#pragma omp barrier
+        block_used_[blk] = used;
+      }  // implicit barrier: all rows counted
 #pragma omp single
       {
         for (std::int64_t i = 0; i < n_; ++i) offset_[i + 1] += offset_[i];
         neighbour_.resize(offset_[n_]);
       }
-      // Thread t's buffer starts at the first particle of its first non-empty cell.
-      const std::int64_t first = start[ncells * t / nt];
-      std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(used), neighbour_.begin() + offset_[first]);
+      // Block blk's rows start at the first particle of its first cell.
+#pragma omp for schedule(dynamic, 1)
+      for (std::int64_t blk = 0; blk < nblocks; ++blk) {
+        const std::int64_t first = start[ncells * blk / nblocks];
+        std::copy(block_buf_[blk].begin(), block_buf_[blk].begin() + static_cast<std::ptrdiff_t>(block_used_[blk]),
+                  neighbour_.begin() + offset_[first]);
+      }
     }
   }
 
@@ -278,7 +288,7 @@ class Relaxation {
   Sums forces(double dc) {
     partial_.assign(3 * chunks_, 0.0);
     double min_r2 = std::numeric_limits<double>::infinity();
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(min : min_r2)
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1) reduction(min : min_r2)
     for (std::int64_t c = 0; c < chunks_; ++c) {
       double p = 0.0, f2 = 0.0, v2 = 0.0;
       const std::int64_t end = std::min(n_, (c + 1) * kChunk);
@@ -347,7 +357,7 @@ class Relaxation {
     }
     const double dt = dt_;
     double max_d2 = 0.0;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : max_d2)
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 2048) reduction(max : max_d2)
     for (std::int64_t i = 0; i < n_; ++i) {
       double d2 = 0.0;
       for (std::int64_t k = 3 * i; k < 3 * i + 3; ++k) {
@@ -380,7 +390,7 @@ class Relaxation {
   }
   void permute3(std::vector<double>& a, const std::vector<std::int64_t>& order) const {
     std::vector<double> tmp(a.size());
-#pragma omp parallel for num_threads(threads_) schedule(static)
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 4096)
     for (std::int64_t k = 0; k < n_; ++k)
       for (int d = 0; d < 3; ++d) tmp[3 * k + d] = a[3 * order[k] + d];
     a.swap(tmp);
@@ -394,6 +404,8 @@ class Relaxation {
   std::vector<std::int64_t> id_;        // draw index of each sorted particle
   std::vector<std::int64_t> offset_;    // neighbour row of i: neighbour_[offset_[i] .. offset_[i+1])
   std::vector<std::int32_t> neighbour_;
+  std::vector<std::vector<std::int32_t>> block_buf_;  // list build: rows of each cell block
+  std::vector<std::size_t> block_used_;
   std::int64_t chunks_;
   std::vector<double> partial_;
   std::int64_t builds_ = 0;
@@ -535,7 +547,7 @@ double min_pair_distance(const std::vector<double>& x, const std::vector<double>
   for (std::int64_t k = 0; k < n; ++k)
     for (int d = 0; d < 3; ++d) s[3 * k + d] = r[3 * order[k] + d];
   double min_r2 = cutoff * cutoff;
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(min : min_r2)
+#pragma omp parallel for num_threads(nt) schedule(dynamic, 1024) reduction(min : min_r2)
   for (std::int64_t i = 0; i < n; ++i) {
     cells.for_candidates(i, [&](std::int64_t j) {
       const double dx = min_image(s[3 * j] - s[3 * i], L, inv_L);

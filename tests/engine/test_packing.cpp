@@ -128,7 +128,7 @@ TEST(Packing, BitwiseEqualWithOneAndTwoThreads) {
   ThreadGuard guard;
   // Several reduction chunks, a real cell grid and 2 threads (9000), and the all-pairs path (50).
   for (std::int64_t n : {9000, 50}) {
-    const double L = packing_box_length(n, n > 64 ? 0.58 : 0.3);
+    const double L = packing_box_length(n, n > 64 ? 0.56 : 0.3);
     omp_set_num_threads(1);
     const Packing one = make_packing(n, L, 9);
     omp_set_num_threads(2);

@@ -58,8 +58,7 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
       if (thermal) {
         double g[8];
         const auto tag = static_cast<std::uint32_t>(p.tag[i]);
-        noise_.unit4(step, tag, 0, 0, g);
-        noise_.unit4(step, tag, 0, 1, g + 4);
+        noise_.unit8(step, tag, 0, g);
         vx += sg * g[0], vy += sg * g[1], vz += sg * g[2];
         wx += sgr * g[3], wy += sgr * g[4], wz += sgr * g[5];
       }

@@ -9,6 +9,12 @@ struct Box {
   double L[3] = {1, 1, 1};
   double offset = 0.0;  // LE offset in [0, Lx)
   double rate = 0.0;    // shear rate; the velocity jump across z is rate * Lz
+  double inv_L[3] = {1, 1, 1};  // kept by set_lengths: pair loops multiply, never divide
+
+  void set_lengths(double lx, double ly, double lz) {
+    L[0] = lx, L[1] = ly, L[2] = lz;
+    for (int d = 0; d < 3; ++d) inv_L[d] = 1.0 / L[d];
+  }
 
   double volume() const { return L[0] * L[1] * L[2]; }
   double velocity_jump() const { return rate * L[2]; }
@@ -33,8 +39,8 @@ struct Box {
       dx += offset;
       s = 1;
     }
-    dx -= L[0] * std::nearbyint(dx / L[0]);
-    dy -= L[1] * std::nearbyint(dy / L[1]);
+    dx -= L[0] * std::nearbyint(dx * inv_L[0]);
+    dy -= L[1] * std::nearbyint(dy * inv_L[1]);
     return s;
   }
 

@@ -20,6 +20,7 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
   const double jump = box.velocity_jump();
   const double cut2 = ph.cutoff * ph.cutoff;
   const double noise_scale = LubNoise ? std::sqrt(2 * ph.kT / ph.dt) : 0.0;
+  const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -124,24 +125,23 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
             }
             if constexpr (Stress) add_virial(part.virial.term[LUBRICATION], dx, dy, dz, lfx, lfy, lfz);
             if constexpr (LubNoise) {
-              // Pairwise noise on the squeeze, shear and pump modes, obeying FDT mode by mode (§1.5).
+              // Pairwise noise on the squeeze, shear and pump modes, obeying FDT mode by mode (§1.5):
+              // amplitude sqrt(2 kT A / dt) per mode; tangential vectors are 3 numbers projected.
               double g[8];
               const std::uint32_t ti = static_cast<std::uint32_t>(p.tag[i]), tj = static_cast<std::uint32_t>(p.tag[j]);
-              noise_.unit4(step, std::min(ti, tj), std::max(ti, tj), 0, g);
-              noise_.unit4(step, std::min(ti, tj), std::max(ti, tj), 1, g + 4);
-              const double sgn = ti < tj ? 1.0 : -1.0;  // the same physical noise whichever is i
-              const double bn = sgn * noise_scale * std::sqrt(a_sq) * g[0];
-              const double bt = sgn * noise_scale * std::sqrt(a_sh);
+              noise_.unit8(step, std::min(ti, tj), std::max(ti, tj), g);
+              const double sgn = ti < tj ? noise_scale : -noise_scale;  // the same noise whichever is i
+              const double sqrt_l = std::sqrt(Lg);
+              const double bn = sgn * std::sqrt(a_sq) * g[0];
+              const double bt = sgn * sqrt_c_shear * sqrt_l;
               const double gn = g[1] * nx + g[2] * ny + g[3] * nz;
-              const double bx = bn * nx + bt * (g[1] - gn * nx);
-              const double by = bn * ny + bt * (g[2] - gn * ny);
-              const double bz = bn * nz + bt * (g[3] - gn * nz);
-              fx += bx, fy += by, fz += bz;
               const double btx = bt * (g[1] - gn * nx), bty = bt * (g[2] - gn * ny), btz = bt * (g[3] - gn * nz);
+              const double bx = bn * nx + btx, by = bn * ny + bty, bz = bn * nz + btz;
+              fx += bx, fy += by, fz += bz;
               tx = a * (ny * btz - nz * bty), ty = a * (nz * btx - nx * btz), tz = a * (nx * bty - ny * btx);
               Tx += tx, Ty += ty, Tz += tz;
               tjx += tx, tjy += ty, tjz += tz;
-              const double bp = sgn * noise_scale * std::sqrt(a_pu);
+              const double bp = sgn * sqrt_c_pump * sqrt_l;
               const double gp = g[4] * nx + g[5] * ny + g[6] * nz;
               const double qx = bp * (g[4] - gp * nx), qy = bp * (g[5] - gp * ny), qz = bp * (g[6] - gp * nz);
               Tx += qx, Ty += qy, Tz += qz;

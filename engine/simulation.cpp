@@ -18,7 +18,7 @@ Simulation::Simulation(const Scene& scene, const InitialState& init)
       phys_(make_physics(scene)),
       forces_(phys_, scene.system.seed),
       integrator_(phys_, scene.system.seed) {
-  for (int d = 0; d < 3; ++d) box_.L[d] = init.L[d];
+  box_.set_lengths(init.L[0], init.L[1], init.L[2]);
   box_.rate = phys_.rate;
   strain0_ = init.strain;
   box_.set_strain(strain0_);

@@ -24,7 +24,7 @@ TEST(Friction, SpringGrowsThenSaturatesAtCoulombCap) {
   p.x = {3.0, 4.0 - delta}, p.y = {4.0, 4.0}, p.z = {4.0, 4.0};
   p.vy = {0.0, u};
   Box box;
-  box.L[0] = box.L[1] = box.L[2] = 8.0;
+  box.set_lengths(8.0, 8.0, 8.0);
   PairList list;
   PairListBuilder builder;
   builder.rebuild(p, box, ph.cutoff + ph.skin, 0.0, list);
@@ -58,7 +58,7 @@ TEST(Friction, SpringIsDeletedWhenTheContactOpens) {
   p.x = {3.0, 3.999}, p.y = {4.0, 4.0}, p.z = {4.0, 4.0};
   p.vy = {0.0, 1.0};
   Box box;
-  box.L[0] = box.L[1] = box.L[2] = 8.0;
+  box.set_lengths(8.0, 8.0, 8.0);
   PairList list;
   PairListBuilder builder;
   builder.rebuild(p, box, ph.cutoff + ph.skin, 0.0, list);

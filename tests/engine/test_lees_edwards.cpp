@@ -12,7 +12,7 @@ using namespace thicken::testing;
 
 TEST(LeesEdwards, OffsetAndWrapKeepThePeculiarVelocity) {
   Box box;
-  box.L[0] = box.L[1] = box.L[2] = 11.64;
+  box.set_lengths(11.64, 11.64, 11.64);
   box.rate = 5.0;
   box.set_strain(5.0 * 0.3);
   EXPECT_NEAR(box.offset, 5.82, 1e-12);
@@ -33,7 +33,7 @@ TEST(LeesEdwards, OffsetAndWrapKeepThePeculiarVelocity) {
 
 TEST(LeesEdwards, SeparationAndRelativeVelocityAgreeFromEitherCopy) {
   Box box;
-  box.L[0] = box.L[1] = box.L[2] = 11.64;
+  box.set_lengths(11.64, 11.64, 11.64);
   box.rate = 5.0;
   box.set_strain(1.5);
   // i near the top; j near the bottom, under i's image shifted by the offset.

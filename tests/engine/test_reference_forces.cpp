@@ -87,7 +87,7 @@ TEST(ReferenceForces, CellListPathEqualsBruteForceOnDenseShearedState) {
   Particles p;
   p.resize(st.x.size());
   Box box;
-  for (int d = 0; d < 3; ++d) box.L[d] = st.L[d];
+  box.set_lengths(st.L[0], st.L[1], st.L[2]);
   box.rate = 3.0;
   box.set_strain(0.737);  // a generic LE offset
   std::mt19937_64 rng(5);

@@ -175,3 +175,36 @@ TEST(LatticePercolation, ShearedLatticeWrapsInAllDirections) {
 
 }  // namespace
 }  // namespace thicken::analysis
+
+namespace thicken::analysis {
+namespace {
+
+TEST(LatticePercolation, EmptySingleAndBadSnapshots) {
+  AnalysisOptions o;
+  o.kcore = true;
+  Analyzer an(o);
+  Snapshot s;
+  s.L[0] = s.L[1] = s.L[2] = 5.0;
+  const SampleResult e = an.analyze(s);
+  EXPECT_EQ(e.n_particles, 0);
+  for (const KResult& k : e.kneighbour) EXPECT_EQ(k.n_clusters, 0);
+  s.x = {1.0};
+  s.y = {1.0};
+  s.z = {1.0};
+  Analyzer a0(AnalysisOptions{{0}, 0.45, Criterion::wrap, false});
+  const KResult one = a0.analyze(s).kneighbour[0];
+  EXPECT_EQ(one.n_clusters, 1);
+  EXPECT_DOUBLE_EQ(one.S, 1.0);
+  s.L[2] = 0.0;
+  EXPECT_THROW(an.analyze(s), std::invalid_argument);
+  s.L[2] = 5.0;
+  s.y.clear();
+  EXPECT_THROW(an.analyze(s), std::invalid_argument);
+  EXPECT_THROW(Analyzer(AnalysisOptions{{-1}, 0.45, Criterion::slab, false}), std::invalid_argument);
+  EXPECT_THROW(Analyzer(AnalysisOptions{{2}, 0.0, Criterion::slab, false}), std::invalid_argument);
+  EXPECT_EQ(parse_criterion("wrap"), Criterion::wrap);
+  EXPECT_THROW(parse_criterion("slabs"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace thicken::analysis

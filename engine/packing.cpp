@@ -25,6 +25,7 @@ namespace {
 constexpr double kRandomClosePacking = 0.64;
 // Sums over particles are per chunk of this many, then over chunks in order: thread-count independent.
 constexpr std::int64_t kChunk = 1024;
+constexpr std::int64_t kParticlesPerThread = 16384;
 // Philox key word 2: keeps the packing stream apart from other consumers of the same seed.
 constexpr std::uint64_t kPackingConsumer = 0x5041434B;  // "PACK"
 // Verlet skin of the neighbour list (in d): larger means fewer rebuilds but longer rows.
@@ -447,9 +448,11 @@ Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const Packing
   if (L < 2.0 * (1.0 + opts.inflate))
     throw InputError(fmt::format("packing: box edge L = {} is smaller than twice the inflated diameter {}",
                                  L, 2.0 * (1.0 + opts.inflate)));
-  // Small systems: one thread, since fork/join and barriers would cost more than the work (badly
-  // so on a loaded machine). Safe: the result does not depend on the thread count.
-  const int threads = static_cast<int>(std::min<std::int64_t>(resolve_threads(opts.threads), (N + 4095) / 4096));
+  // At most one thread per kParticlesPerThread: below that, the two barriers per FIRE iteration
+  // cost more than the work once the machine is loaded (N = 13500 ran 3x slower on 2 threads than
+  // on 1 with other jobs running). Safe: the result does not depend on the thread count.
+  const int threads = static_cast<int>(std::min<std::int64_t>(
+      resolve_threads(opts.threads), (N + kParticlesPerThread - 1) / kParticlesPerThread));
 
   double inflate = opts.inflate;
   double dc = 1.0 + inflate;

@@ -15,7 +15,7 @@ struct PackingOptions {
   double min_distance_tolerance = 1e-3;  // accept min centre distance >= 1 - tolerance (in d)
   double inflate = 0.01;                 // relax with diameters 1 + inflate, so that gaps remain
   int max_iterations = 200000;           // FIRE iterations before giving up (InputError)
-  int threads = 0;                       // OpenMP threads; 0 = omp_get_max_threads()
+  int threads = 0;                       // OpenMP threads at most (0 = omp_get_max_threads()); one per 16384 particles
 };
 
 // What the relaxation did; for logs and benchmarks.

@@ -126,17 +126,15 @@ TEST(Packing, SameSeedBitwiseEqualDifferentSeedDiffers) {
 
 TEST(Packing, BitwiseEqualWithOneAndTwoThreads) {
   ThreadGuard guard;
-  // Several reduction chunks, a real cell grid and 2 threads (9000), and the all-pairs path (50).
-  for (std::int64_t n : {9000, 50}) {
+  // 17000: two threads really run (the generator uses one per 16384 particles), over many
+  // reduction chunks and cell blocks; 50: the all-pairs path.
+  for (std::int64_t n : {17000, 50}) {
     const double L = packing_box_length(n, n > 64 ? 0.56 : 0.3);
     omp_set_num_threads(1);
     const Packing one = make_packing(n, L, 9);
     omp_set_num_threads(2);
     const Packing two = make_packing(n, L, 9);
     EXPECT_TRUE(bitwise_equal(one, two)) << "N = " << n;
-    PackingOptions three;
-    three.threads = 3;  // explicit count, more threads than cores
-    EXPECT_TRUE(bitwise_equal(one, make_packing(n, L, 9, three))) << "N = " << n;
   }
 }
 

@@ -6,12 +6,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
-#include "apps/block_average.hpp"
+#include "analysis/analysis_thread.hpp"
+#include "analysis/blocking.hpp"
+#include "analysis/run_summary.hpp"
+#include "analysis/welch.hpp"
+#include "apps/engine_snapshot.hpp"
 #include "apps/initial_state.hpp"
 #include "apps/progress.hpp"
 #include "engine/errors.hpp"
 #include "engine/simulation.hpp"
+#include "io/analysis_output.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 
@@ -21,7 +27,7 @@ namespace {
 
 // When things happen, in steps. Without shear, strain-valued keys are read as times.
 struct Cadence {
-  std::uint64_t total = 0, sample = 1;
+  std::uint64_t total = 0, sample = 1, analysis = 0;  // analysis = 0: no in-situ analysis
   int stress = 1;
 };
 
@@ -31,11 +37,28 @@ Cadence make_cadence(const Scene& s, const Physics& ph) {
   c.total = static_cast<std::uint64_t>(std::ceil(s.run.strain / per_step - 1e-9));
   c.sample = std::max<std::uint64_t>(1, std::llround(s.output.sample_every / per_step));
   c.stress = std::max(1, s.output.stress_every);
+  if (s.analysis.enabled) c.analysis = std::max<std::uint64_t>(1, std::llround(s.analysis.sample_every / per_step));
   return c;
 }
 
 double eta_r_of(const Stress& s, const Physics& ph) {
   return ph.rate > 0 && ph.eta0 > 0 ? s[XZ] / (ph.eta0 * ph.rate) : NAN;
+}
+
+struct Estimate {
+  double mean = NAN, error = NAN;
+  std::int64_t block = 0;
+  std::string method;
+};
+
+// Mean and standard error of a correlated series by blocking (analysis/blocking.hpp).
+Estimate estimate(const std::vector<double>& v) {
+  if (v.size() < 2) return {v.empty() ? NAN : v[0], NAN, 0, "too few samples for an error"};
+  const auto b = analysis::blocking_standard_error(v);
+  Estimate e{b.mean, b.error, std::int64_t(1) << b.level, ""};
+  e.method = fmt::format("blocking (Flyvbjerg-Petersen, Jonsson's test), block {} samples{}", e.block,
+                         b.converged ? "" : ", not converged: run longer");
+  return e;
 }
 
 struct Series {
@@ -51,15 +74,14 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
       if (ser.strain[i] > strain_min) w.push_back(v[i]);
     return w;
   };
-  const std::string method = "block averaging (Flyvbjerg-Petersen), largest error over levels with >= 8 blocks";
   auto put = [&](const std::string& name, const std::vector<double>& v) {
-    const BlockEstimate e = block_average(after(v));
+    const auto w = after(v);
+    const Estimate e = estimate(w);
     sum.set_attr(name + "_mean", e.mean);
     sum.set_attr(name + "_error", e.error);
-    sum.set_attr(name + "_samples", e.n);
+    sum.set_attr(name + "_samples", static_cast<std::int64_t>(w.size()));
     sum.set_attr(name + "_block", e.block);
-    sum.set_attr(name + "_method", method);
-    return e;
+    sum.set_attr(name + "_method", e.method);
   };
   put("eta_r", ser.eta_r);
   put("sigma_xz", ser.sxz);
@@ -79,6 +101,24 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
   sum.set_attr("eta_r_definition", "sigma_xz / (eta0 rate); the solvent's 1 is not included");
 }
 
+analysis::AnalysisOptions analysis_options(const Scene& s) {
+  analysis::AnalysisOptions o;
+  o.k = s.analysis.k;
+  o.slab_width = s.analysis.slab_width;
+  o.criterion = analysis::parse_criterion(s.analysis.criterion);
+  o.kcore = s.analysis.kcore;
+  return o;
+}
+
+void print_estimate(const char* name, const Estimate& e, const char* note = "") {
+  std::printf("  %-17s %.5g +- %.2g%s\n", name, e.mean, e.error, note);
+}
+
+void print_k(const analysis::KSummary& k) {
+  std::printf("  k = %d: R %.3g +- %.2g   P %.4g +- %.2g   S %.4g +- %.2g   S_max %.4g +- %.2g\n", k.k, k.R.mean,
+              k.R.error, k.P.mean, k.P.error, k.S.mean, k.S.error, k.S_max.mean, k.S_max.error);
+}
+
 }  // namespace
 
 int run_command(const RunOptions& opt) {
@@ -90,9 +130,25 @@ int run_command(const RunOptions& opt) {
   const Physics& ph = sim.physics();
   const Cadence cad = make_cadence(scene, ph);
   const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
+  const analysis::AnalysisOptions aopt = analysis_options(scene);
 
   // Everything is validated: only now is the output file created (or overwritten).
   io::RunOutput out(scene.output.file, scene, terms, omp_get_max_threads());
+  std::optional<io::AnalysisOutput> aout;
+  std::optional<analysis::AnalysisThread> worker;
+  if (cad.analysis) {
+    aout.emplace(out.file(), aopt);
+    worker.emplace(aopt, static_cast<std::size_t>(scene.analysis.queue));
+  }
+  std::vector<analysis::SampleResult> analysed;
+  auto collect = [&] {  // results the analysis thread has finished, written on this thread
+    if (!worker) return;
+    for (auto& r : worker->take_results()) {
+      aout->append(r);
+      analysed.push_back(std::move(r));
+    }
+  };
+
   Progress progress(opt.quiet, scene.run.progress_every);
   const std::size_t n = sim.particles().size();
   if (!opt.quiet)
@@ -117,6 +173,11 @@ int run_command(const RunOptions& opt) {
       done = k;
       acc_count += want;
       interval_overlap = std::max(interval_overlap, sim.last_forces().max_overlap);
+      if (cad.analysis && k % cad.analysis == 0) {
+        analysis::Snapshot snap = worker->spare();
+        fill_snapshot(sim, snap);
+        worker->push(std::move(snap));  // waits only if the hand-off is full (counted)
+      }
       if (sample) {
         io::TimeSample s;
         s.strain = sim.strain();
@@ -129,6 +190,7 @@ int run_command(const RunOptions& opt) {
         s.max_overlap = interval_overlap;
         s.mean_contacts = 2.0 * sim.last_forces().contacts / n;
         out.append(s);
+        collect();
         out.flush(1.0);
         ser.strain.push_back(s.strain);
         ser.eta_r.push_back(s.eta_r);
@@ -151,9 +213,38 @@ int run_command(const RunOptions& opt) {
     code = 3;
   }
   progress.finish();
-  const double wall = progress.elapsed();
+  const double wall = progress.elapsed();  // the engine's time: the analysis drain is not counted
   const double psps = double(done) * n / std::max(wall, 1e-9);
+  if (worker) {
+    worker->join();
+    collect();
+  }
   write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n);
+  std::optional<analysis::RunSummary> asum;
+  if (worker) {
+    analysis::SummaryOptions so;
+    so.strain_min = scene.run.strain_min;
+    so.criterion = aopt.criterion;
+    asum = analysis::summarize(analysed, so);
+    aout->write_summary(*asum);
+    const auto st = worker->stats();
+    auto sum = out.summary();
+    sum.set_attr("analysis_snapshots", st.processed);
+    sum.set_attr("analysis_waits", st.waits);
+    sum.set_attr("analysis_wait_s", st.wait_seconds);
+    sum.set_attr("analysis_work_s", st.work_seconds);
+  }
+  std::optional<analysis::Spectrum> spec;
+  if (ser.sxz.size() >= 16) {  // the sigma_xz spectrum over the averaging window
+    std::vector<double> w;
+    for (std::size_t i = 0; i < ser.sxz.size(); ++i)
+      if (ser.strain[i] > scene.run.strain_min) w.push_back(ser.sxz[i]);
+    if (w.size() < 16) w = ser.sxz;
+    analysis::WelchOptions wo;
+    wo.segment = std::min<int>(scene.analysis.welch_segment, static_cast<int>(w.size()));
+    spec = analysis::welch(w, 1.0 / scene.output.sample_every, wo);
+    io::write_spectrum(out.file(), *spec, "sxz");
+  }
   out.flush();
 
   if (code == 3) {
@@ -165,17 +256,26 @@ int run_command(const RunOptions& opt) {
   std::vector<double> late;
   for (std::size_t i = 0; i < ser.eta_r.size(); ++i)
     if (ser.strain[i] > scene.run.strain_min) late.push_back(ser.eta_r[i]);
-  const BlockEstimate e = block_average(late);
+  const Estimate e = estimate(late);
   double max_ov = 0, contacts = 0;
   for (double v : ser.overlap) max_ov = std::max(max_ov, v);
-  if (!ser.contacts.empty()) contacts = block_average(ser.contacts).mean;
-  std::printf("summary: %s\n", scene.output.file.c_str());
-  std::printf("  eta_r            %.5g +- %.2g  (%lld samples with strain > %g, block %lld; solvent 1 not included)\n",
-              e.mean, e.error, static_cast<long long>(e.n), scene.run.strain_min, static_cast<long long>(e.block));
-  std::printf("  max overlap      %.4g d\n", max_ov);
-  std::printf("  contacts/particle %.4g\n", contacts);
-  std::printf("  wall time        %.3f s  (%llu steps, dt %.4g)\n", wall, static_cast<unsigned long long>(done), ph.dt);
-  std::printf("  throughput       %.4g particle-steps/s  (%d threads)\n", psps, omp_get_max_threads());
+  for (double v : ser.contacts) contacts += v / ser.contacts.size();
+  std::printf("summary: %s  (averages over %zu samples with strain > %g)\n", scene.output.file.c_str(), late.size(),
+              scene.run.strain_min);
+  print_estimate("eta_r", e, "  (solvent 1 not included)");
+  std::printf("  %-17s %s\n", "error method", e.method.c_str());
+  std::printf("  %-17s %.4g d\n", "max overlap", max_ov);
+  std::printf("  %-17s %.4g\n", "contacts/particle", contacts);
+  if (asum) {
+    for (const auto& k : asum->kneighbour) print_k(k);
+    const auto st = worker->stats();
+    std::printf("  %-17s %lld snapshots, %.3g s of analysis, engine waited %lld times (%.3g s)\n", "analysis",
+                static_cast<long long>(st.processed), st.work_seconds, static_cast<long long>(st.waits),
+                st.wait_seconds);
+  }
+  std::printf("  %-17s %.3f s  (%llu steps, dt %.4g)\n", "wall time", wall, static_cast<unsigned long long>(done),
+              ph.dt);
+  std::printf("  %-17s %.4g particle-steps/s  (%d threads)\n", "throughput", psps, omp_get_max_threads());
   return 0;
 }
 

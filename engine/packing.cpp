@@ -134,8 +134,10 @@ void wrap_positions(std::vector<double>& r, double L, double inv_L, int threads)
   const auto m = static_cast<std::int64_t>(r.size());
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 8192)
   for (std::int64_t k = 0; k < m; ++k) {
+    // Rounding of r / L can leave w just below 0 or at exactly L; both fixed so that w is in [0, L).
     double w = r[k] - L * std::floor(r[k] * inv_L);
-    if (w >= L) w -= L;  // r slightly below 0 rounds to exactly L
+    if (w < 0.0) w += L;
+    if (w >= L) w -= L;
     r[k] = w;
   }
 }

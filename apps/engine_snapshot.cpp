@@ -4,7 +4,7 @@
 
 namespace thicken::app {
 
-void fill_snapshot(const Simulation& sim, analysis::Snapshot& out) {
+void fill_snapshot(const Simulation& sim, analysis::Snapshot& out, bool with_contacts) {
   const Particles& p = sim.particles();
   const Box& box = sim.box();
   const PairList& list = sim.pairs();
@@ -21,6 +21,7 @@ void fill_snapshot(const Simulation& sim, analysis::Snapshot& out) {
     out.x[t] = p.x[i], out.y[t] = p.y[i], out.z[t] = p.z[i];
   }
   out.contacts.clear();
+  if (!with_contacts) return;
   for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
     for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
       const std::int32_t j = list.col[q];

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "apps/analyze_command.hpp"
 #include "apps/run_command.hpp"
 #include "engine/errors.hpp"
 
@@ -17,6 +18,19 @@ int main(int argc, char** argv) {
   run_cmd->add_option("-o,--output", run.output, "output file (overrides output.file)");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
+  thicken::app::AnalyzeOptions an;
+  auto* an_cmd = app.add_subcommand("analyze", "contact network, k-neighbour clusters and percolation of "
+                                               "thicken trajectories or LAMMPS text dumps");
+  an_cmd->add_option("files", an.files, "thicken HDF5 outputs with a trajectory, or LAMMPS dump files")->required();
+  an_cmd->add_option("-o,--output", an.output, "HDF5 file for the results")->capture_default_str();
+  an_cmd->add_option("--k", an.k, "k values (at least k contacts)")->delimiter(',')->capture_default_str();
+  an_cmd->add_option("--slab-width", an.slab_width, "slab width of the percolation test (d)")->capture_default_str();
+  an_cmd->add_option("--criterion", an.criterion, "slab or wrap")->check(CLI::IsMember({"slab", "wrap"}));
+  an_cmd->add_flag("--kcore", an.kcore, "also k-cores (Sedes et al. 2022)");
+  an_cmd->add_option("--strain-min", an.strain_min, "average frames with strain above this")->capture_default_str();
+  an_cmd->add_option("--dt", an.dt, "LAMMPS dumps: time step, so that strain = rate * timestep * dt");
+  an_cmd->add_option("--rate", an.rate, "LAMMPS dumps: shear rate");
+  an_cmd->add_flag("--json", an.json, "print per-frame and per-run figures as JSON on stdout");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,6 +38,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return thicken::app::run_command(run);
+    if (*an_cmd) return thicken::app::analyze_command(an);
   } catch (const thicken::InputError& e) {
     std::fprintf(stderr, "thicken: error: %s\n", e.what());
     return 2;

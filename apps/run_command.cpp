@@ -19,6 +19,7 @@
 #include "engine/simulation.hpp"
 #include "io/analysis_output.hpp"
 #include "io/run_output.hpp"
+#include "io/trajectory.hpp"
 #include "io/scene.hpp"
 
 namespace thicken::app {
@@ -27,7 +28,7 @@ namespace {
 
 // When things happen, in steps. Without shear, strain-valued keys are read as times.
 struct Cadence {
-  std::uint64_t total = 0, sample = 1, analysis = 0;  // analysis = 0: no in-situ analysis
+  std::uint64_t total = 0, sample = 1, analysis = 0, trajectory = 0;  // 0: not at all
   int stress = 1;
 };
 
@@ -37,6 +38,8 @@ Cadence make_cadence(const Scene& s, const Physics& ph) {
   c.total = static_cast<std::uint64_t>(std::ceil(s.run.strain / per_step - 1e-9));
   c.sample = std::max<std::uint64_t>(1, std::llround(s.output.sample_every / per_step));
   c.stress = std::max(1, s.output.stress_every);
+  if (s.output.trajectory_every > 0)
+    c.trajectory = std::max<std::uint64_t>(1, std::llround(s.output.trajectory_every / per_step));
   if (s.analysis.enabled) c.analysis = std::max<std::uint64_t>(1, std::llround(s.analysis.sample_every / per_step));
   return c;
 }
@@ -140,6 +143,9 @@ int run_command(const RunOptions& opt) {
     aout.emplace(out.file(), aopt);
     worker.emplace(aopt, static_cast<std::size_t>(scene.analysis.queue));
   }
+  std::optional<io::TrajectoryWriter> traj;
+  analysis::Snapshot traj_snap;
+  if (cad.trajectory) traj.emplace(out.file(), sim.particles().size());
   std::vector<analysis::SampleResult> analysed;
   auto collect = [&] {  // results the analysis thread has finished, written on this thread
     if (!worker) return;
@@ -177,6 +183,10 @@ int run_command(const RunOptions& opt) {
         analysis::Snapshot snap = worker->spare();
         fill_snapshot(sim, snap);
         worker->push(std::move(snap));  // waits only if the hand-off is full (counted)
+      }
+      if (cad.trajectory && k % cad.trajectory == 0) {
+        fill_snapshot(sim, traj_snap, false);
+        traj->append(traj_snap, static_cast<std::int64_t>(k));
       }
       if (sample) {
         io::TimeSample s;

@@ -1,0 +1,22 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace thicken::app {
+
+struct AnalyzeOptions {
+  std::vector<std::string> files;  // thicken HDF5 outputs with a trajectory, or LAMMPS text dumps
+  std::string output = "analysis.h5";
+  std::vector<int> k = {2, 3, 4, 5, 6};
+  double slab_width = 0.45;
+  std::string criterion = "slab";
+  bool kcore = false;
+  double strain_min = 0.0;
+  double dt = 0.0, rate = 0.0;  // for LAMMPS dumps: strain = rate * timestep * dt
+  bool json = false;
+};
+
+// `thicken analyze`: the in-situ analyses on files; returns the exit code.
+int analyze_command(const AnalyzeOptions& opt);
+
+}  // namespace thicken::app

@@ -16,3 +16,7 @@ foreach(area engine io analysis apps)
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()
 endforeach()
+# The command-line tests run the thicken executable.
+if(TARGET test_apps)
+  add_dependencies(test_apps thicken)
+endif()

@@ -1,0 +1,139 @@
+// The thicken executable end to end: exit codes and messages for bad input, the output file of a
+// run, and `thicken analyze` reproducing the in-situ analysis from the trajectory and from a dump.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/h5.hpp"
+#include "io/lammps_dump.hpp"
+#include "io/trajectory.hpp"
+
+namespace fs = std::filesystem;
+using namespace thicken;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr together
+};
+
+Result sh(const std::string& args) {
+  const std::string cmd = std::string(THICKEN_BINARY_DIR) + "/thicken " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path tmp(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "thicken-test-cli";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+// A small, fast scene: 400 particles at phi 0.5, a short strain, every term on.
+std::string small_scene(const std::string& extra = "") {
+  const fs::path p = tmp("small.toml");
+  std::ofstream(p) << "[system]\nN = 400\nphi = 0.5\nseed = 3\n[flow]\nrate = 5.0\n[contact]\nk0 = 1e5\n"
+                   << "[thermal]\nlubrication_noise = true\n[run]\nstrain = 0.2\nstrain_min = 0.05\n"
+                   << "[output]\nsample_every = 0.005\ntrajectory_every = 0.05\n[analysis]\nsample_every = 0.05\n"
+                   << extra;
+  return p.string();
+}
+
+}  // namespace
+
+TEST(Cli, BadInputExitsWithCode2BeforeWritingOutput) {
+  const fs::path out = tmp("never.h5");
+  fs::remove(out);
+  const auto missing = sh("run /no/such/scene.toml -o " + out.string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("/no/such/scene.toml"), std::string::npos) << missing.out;
+  const auto unknown = sh("run " + small_scene() + " --set contact.mu_s=1 -o " + out.string());
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("contact.mu_s"), std::string::npos) << unknown.out;
+  EXPECT_NE(unknown.out.find("did you mean 'contact.mu'"), std::string::npos) << unknown.out;
+  const auto range = sh("run " + small_scene() + " --set integrator.dt=-1 -o " + out.string());
+  EXPECT_EQ(range.code, 2);
+  EXPECT_NE(range.out.find("integrator.dt"), std::string::npos) << range.out;
+  EXPECT_FALSE(fs::exists(out));
+  const auto dump = tmp("truncated.dump");
+  std::ofstream(dump) << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n5\nITEM: BOX BOUNDS pp pp pp\n0 5\n";
+  const auto bad = sh("analyze " + dump.string() + " -o " + out.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("truncated.dump"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, RunWritesTimeSeriesSummaryAndAnalysisThatAnalyzeReproduces) {
+  const fs::path out = tmp("run.h5");
+  const auto r = sh("run " + small_scene() + " --quiet -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("eta_r"), std::string::npos);
+  EXPECT_NE(r.out.find("+-"), std::string::npos);
+  EXPECT_NE(r.out.find("particle-steps/s"), std::string::npos);
+
+  auto f = io::h5::File::open(out.string());
+  const auto strain = f.read<double>("timeseries/strain");
+  const auto stress = f.read<double>("timeseries/stress");
+  // Samples every 0.005 strain up to 0.2 (the step count rounds, so the last may fall just short).
+  ASSERT_GE(strain.size(), 39u);
+  ASSERT_LE(strain.size(), 40u);
+  EXPECT_NEAR(strain.back(), 0.2, 0.0051);
+  ASSERT_EQ(stress.size(), 6 * strain.size());
+  // The term datasets add up to the total stress.
+  std::vector<double> sum(stress.size(), 0.0);
+  for (const char* t : {"contact", "friction", "lubrication", "brownian", "kinetic"}) {
+    const auto part = f.read<double>(std::string("timeseries/stress_") + t);
+    ASSERT_EQ(part.size(), stress.size()) << t;
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += part[i];
+  }
+  for (std::size_t i = 0; i < sum.size(); ++i) ASSERT_NEAR(sum[i], stress[i], 1e-9 * (1 + std::abs(stress[i])));
+  const auto summary = f.open_group("summary");
+  EXPECT_GT(summary.attr_double("eta_r_mean"), 0.0);
+  EXPECT_GT(summary.attr_double("eta_r_error"), 0.0);
+  EXPECT_GT(summary.attr_double("wall_s"), 0.0);
+  EXPECT_EQ(summary.attr_string("status"), "completed");
+  EXPECT_TRUE(f.exists("spectrum/psd_sxz"));
+  const auto insitu_P = f.read<double>("analysis/k4/P");
+  const auto insitu_S = f.read<double>("analysis/k4/S");
+  ASSERT_EQ(insitu_P.size(), 4u);
+
+  // The same analyses offline, from the HDF5 trajectory and from a LAMMPS dump of it.
+  const fs::path a1 = tmp("a1.h5"), a2 = tmp("a2.h5"), dump = tmp("run.dump");
+  ASSERT_EQ(sh("analyze " + out.string() + " -o " + a1.string()).code, 0);
+  {
+    io::DumpWriter w(dump.string());
+    for (const auto& s : io::read_trajectory(out.string())) w.write(s, 0);
+  }
+  const auto d = sh("analyze " + dump.string() + " -o " + a2.string());
+  ASSERT_EQ(d.code, 0) << d.out;
+  for (const fs::path& p : {a1, a2}) {
+    auto g = io::h5::File::open(p.string());
+    const auto P = g.read<double>("analysis/k4/P");
+    const auto S = g.read<double>("analysis/k4/S");
+    ASSERT_EQ(P.size(), insitu_P.size()) << p;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      EXPECT_NEAR(P[i], insitu_P[i], 1e-12) << p << " frame " << i;
+      EXPECT_NEAR(S[i], insitu_S[i], 1e-9) << p << " frame " << i;
+    }
+  }
+}
+
+TEST(Cli, NumericalFailureExitsWithCode3AndKeepsAReadableFile) {
+  const fs::path out = tmp("blowup.h5");
+  // A time step far above the contact time: particles pass through each other.
+  const auto r = sh("run " + small_scene() + " --set integrator.dt=2e-3 --quiet -o " + out.string());
+  ASSERT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("step"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("integrator.dt"), std::string::npos) << r.out;
+  auto f = io::h5::File::open(out.string());
+  EXPECT_NE(f.open_group("summary").attr_string("status").find("numerical failure"), std::string::npos);
+}

@@ -7,7 +7,7 @@
 namespace thicken {
 
 namespace {
-constexpr std::int64_t kChunkRows = 256;  // fixed, so the stress sum order never depends on threads
+constexpr std::int64_t kChunkRows = 64;  // fixed, so the stress sum order never depends on threads
 }
 
 template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>

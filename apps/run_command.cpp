@@ -252,7 +252,8 @@ int run_command(const RunOptions& opt) {
     if (w.size() < 16) w = ser.sxz;
     analysis::WelchOptions wo;
     wo.segment = std::min<int>(scene.analysis.welch_segment, static_cast<int>(w.size()));
-    spec = analysis::welch(w, 1.0 / scene.output.sample_every, wo);
+    const double per_step = ph.rate > 0 ? ph.rate * ph.dt : ph.dt;
+    spec = analysis::welch(w, 1.0 / (cad.sample * per_step), wo);  // the actual sampling interval
     io::write_spectrum(out.file(), *spec, "sxz");
   }
   out.flush();
@@ -269,7 +270,10 @@ int run_command(const RunOptions& opt) {
   const Estimate e = estimate(late);
   double max_ov = 0, contacts = 0;
   for (double v : ser.overlap) max_ov = std::max(max_ov, v);
-  for (double v : ser.contacts) contacts += v / ser.contacts.size();
+  int late_count = 0;
+  for (std::size_t i = 0; i < ser.contacts.size(); ++i)
+    if (ser.strain[i] > scene.run.strain_min) contacts += ser.contacts[i], ++late_count;
+  if (late_count) contacts /= late_count;
   std::printf("summary: %s  (averages over %zu samples with strain > %g)\n", scene.output.file.c_str(), late.size(),
               scene.run.strain_min);
   print_estimate("eta_r", e, "  (solvent 1 not included)");

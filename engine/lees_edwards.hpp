@@ -58,13 +58,14 @@ struct Box {
       x += offset;
       vx += velocity_jump();
       crossed = -1;
+      // z just below 0 can round up to exactly Lz: stay in this image (the shifts are applied).
+      if (z >= L[2]) z = std::nextafter(L[2], 0.0);
     }
     x -= L[0] * std::floor(x / L[0]);
     y -= L[1] * std::floor(y / L[1]);
     // floor can return L for tiny negative inputs; keep the half-open interval.
     if (x >= L[0]) x -= L[0];
     if (y >= L[1]) y -= L[1];
-    if (z >= L[2]) z -= L[2];
     return crossed;
   }
 };

@@ -130,9 +130,11 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
               double g[8];
               const std::uint32_t ti = static_cast<std::uint32_t>(p.tag[i]), tj = static_cast<std::uint32_t>(p.tag[j]);
               noise_.unit8(step, std::min(ti, tj), std::max(ti, tj), g);
-              const double sgn = ti < tj ? noise_scale : -noise_scale;  // the same noise whichever is i
+              // The same physical noise whichever particle is i: the normal term flips with n by
+              // itself, the tangential and pump vectors (built from g, not n) need the sign.
+              const double sgn = ti < tj ? noise_scale : -noise_scale;
               const double sqrt_l = std::sqrt(Lg);
-              const double bn = sgn * std::sqrt(a_sq) * g[0];
+              const double bn = noise_scale * std::sqrt(a_sq) * g[0];
               const double bt = sgn * sqrt_c_shear * sqrt_l;
               const double gn = g[1] * nx + g[2] * ny + g[3] * nz;
               const double btx = bt * (g[1] - gn * nx), bty = bt * (g[2] - gn * ny), btz = bt * (g[3] - gn * nz);

@@ -50,7 +50,7 @@ struct ThermalParams {
 struct IntegratorParams {
   std::string type = "verlet";  // "verlet" (BAOAB velocity Verlet); others come with issue 5
   double dt = 0.0;              // 0 = "auto": safety * min(contact time, lubrication time)
-  double safety = 0.02;         // fraction of the stiffest time scale used as dt when dt = auto
+  double safety = 0.035;        // fraction of the stiffest contact half-period used as dt when dt = auto
   double skin = 0.15;           // Verlet-list skin in d
 };
 

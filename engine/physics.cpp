@@ -53,14 +53,25 @@ Physics make_physics(const Scene& s) {
   return p;
 }
 
+namespace {
+constexpr double kNearContacts = 10.0;  // model.md §5: sum of C over 6-10 near-contacts
+}
+
 double auto_time_step(const Physics& p, double safety) {
   const double mu_m = p.mass / 2;
   double t = std::numeric_limits<double>::infinity();
-  if (p.contact && p.kn > 0) t = std::min(t, M_PI * std::sqrt(mu_m / std::max(p.kn, p.kt)));
-  if (p.lubrication) t = std::min(t, 2 * mu_m / (p.c_squeeze / p.lub_delta));
+  if (p.contact && p.kn > 0) t = std::min(t, M_PI * std::sqrt(mu_m / p.kn));
+  // The sticking tangential mode moves both spheres and spins them: its effective mass is
+  // 1 / (2/m + 2 a^2 / I) = m/7, so its period is 0.53 of the normal one.
+  if (p.friction) t = std::min(t, M_PI * std::sqrt(1.0 / (2 / p.mass + 2 * p.radius * p.radius / p.inertia) / p.kt));
   // Drag is integrated exactly (OU step), so it sets no bound; without contacts use the drag time.
   if (!std::isfinite(t) && p.zeta > 0) t = p.mass / p.zeta;
-  return safety * t;
+  double dt = safety * t;
+  // Explicit stability of the squeeze dashpots, whatever the safety: a particle can sit at contact
+  // with several neighbours at once (~10 dashpots in parallel), and needs dt < 2 mu_m / sum C; half
+  // of that bound is kept as margin.
+  if (p.lubrication) dt = std::min(dt, 0.5 * 2 * mu_m / (kNearContacts * p.c_squeeze / p.lub_delta));
+  return dt;
 }
 
 }  // namespace thicken

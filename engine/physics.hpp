@@ -39,8 +39,10 @@ struct Physics {
 // Derives the constants; throws InputError for inconsistent combinations.
 Physics make_physics(const Scene& scene);
 
-// dt = safety * min(pi sqrt(mu_m / k), 2 mu_m / C0), where mu_m = m/2 is the pair's reduced mass and
-// C0 the squeeze resistance at contact (explicit stability of the stiffest dashpot). docs/numerics.md.
+// dt = min(safety * min(pi sqrt(mu_m / k), pi sqrt(mu_t / k_t)), mu_m / (10 C0)): the normal contact
+// half-period (mu_m = m/2) and the sticking tangential one (mu_t = m/7 with rotation), scaled by the
+// safety factor, capped by half the explicit stability limit of ~10 squeeze dashpots at contact
+// (C0 = 6 pi eta0 a / (4 delta) = 2356 eta0). docs/numerics.md.
 double auto_time_step(const Physics& p, double safety);
 
 }  // namespace thicken

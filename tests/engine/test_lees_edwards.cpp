@@ -133,3 +133,19 @@ TEST(LeesEdwards, TangentialSpringIsContinuousAcrossTheBoundary) {
   }
   EXPECT_TRUE(crossed);
 }
+
+TEST(LeesEdwards, WrapJustBelowZeroStaysConsistent) {
+  // z = -1e-17 rounds to exactly Lz when Lz is added: the particle must stay in the image it was
+  // shifted into (x + offset, v_x + jump), not fall back to z = 0 with the shifts applied.
+  Box box;
+  box.set_lengths(11.64, 11.64, 11.64);
+  box.rate = 5.0;
+  box.set_strain(0.5);
+  double x = 3.0, y = 1.0, z = -1e-17, vx = 0.2;
+  const double peculiar = vx - 5.0 * z;
+  box.wrap(x, y, z, vx);
+  EXPECT_LT(z, 11.64);
+  EXPECT_GT(z, 11.63);
+  EXPECT_NEAR(x, 3.0 + 5.82, 1e-12);
+  EXPECT_NEAR(vx - 5.0 * z, peculiar, 1e-9);
+}

@@ -65,6 +65,24 @@ void BM_PairForces(benchmark::State& state) {
   state.counters["pairs_per_particle"] = double(list.pairs()) / p.size();
 }
 
+// The pair pass with only some terms on (bit 0 contact, 1 friction, 2 lubrication, 3 pair noise):
+// differences between masks give each term's share of the step.
+void BM_PairTerms(benchmark::State& state) {
+  Simulation& sim = sheared(state.range(0));
+  Particles p = sim.particles();
+  PairList list = sim.pairs();
+  Physics ph = sim.physics();
+  const auto mask = state.range(1);
+  ph.contact = mask & 1;
+  ph.friction = ph.contact && (mask & 2);
+  ph.lubrication = mask & 4;
+  ph.lubrication_noise = ph.lubrication && (mask & 8);
+  PairForces forces(ph, 1);
+  std::uint64_t step = 1;
+  for (auto _ : state) forces.compute(p, sim.box(), list, step++, sim.dt(), false);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
 void BM_Gather(benchmark::State& state) {
   Simulation& sim = sheared(state.range(0));
   Particles p = sim.particles();
@@ -98,6 +116,10 @@ void BM_Sort(benchmark::State& state) {
 BENCHMARK(BM_Step)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepWithStress)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PairForces)->Args({1688, 0})->Args({1688, 1})->Args({13500, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PairTerms)
+    ->ArgsProduct({{1688}, {0, 1, 3, 7, 15}})
+    ->ArgNames({"N", "terms"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Gather)->Arg(1688)->Arg(13500)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairListBuild)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Sort)->Arg(1688)->Arg(13500)->Unit(benchmark::kMicrosecond);

@@ -16,7 +16,7 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
   const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
   chunks_.resize(nchunks);
   const Physics ph = phys_;
-  const double a = ph.radius;
+  const double a = ph.radius, inv_a = 1.0 / ph.radius;
   const double jump = box.velocity_jump();
   const double cut2 = ph.cutoff * ph.cutoff;
   const double noise_scale = LubNoise ? std::sqrt(2 * ph.kT / ph.dt) : 0.0;
@@ -102,7 +102,7 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
           }
           if constexpr (Lub) {
             // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1).
-            const double xi = std::max(-overlap / a, 0.0) + ph.lub_delta;
+            const double xi = std::max(-overlap * inv_a, 0.0) + ph.lub_delta;
             const double X = 1.0 / xi;
             const double Lg = xi < 1.0 ? -std::log(xi) : 0.0;
             const double a_sq = ph.c_squeeze * X + (ph.squeeze_log ? ph.c_squeeze * 0.9 * Lg : 0.0);

@@ -137,3 +137,37 @@ TEST(Cli, NumericalFailureExitsWithCode3AndKeepsAReadableFile) {
   auto f = io::h5::File::open(out.string());
   EXPECT_NE(f.open_group("summary").attr_string("status").find("numerical failure"), std::string::npos);
 }
+
+TEST(Cli, AnalyzeOfADumpWrittenByLammpsMatchesInSitu) {
+  // The last analysed state of a run goes through Debian's LAMMPS (read_dump, write_dump), and
+  // `thicken analyze --json` of what LAMMPS wrote must give the in-situ figures.
+  if (std::system("command -v lmp >/dev/null 2>&1") != 0) GTEST_SKIP() << "lmp (Debian lammps) not installed";
+  const fs::path out = tmp("lmp-run.h5");
+  ASSERT_EQ(sh("run " + small_scene() + " --quiet -o " + out.string()).code, 0);
+  const auto frames = io::read_trajectory(out.string());
+  ASSERT_FALSE(frames.empty());
+  const auto& s = frames.back();
+  const fs::path dir = out.parent_path();
+  io::DumpWriter(tmp("ours.dump").string()).write(s, 100);
+  std::ofstream(dir / "in.lmp-readback")
+      << "units lj\natom_style sphere\nboundary p p p\n"
+      << "region box prism 0 " << s.L[0] << " 0 " << s.L[1] << " 0 " << s.L[2] << " 0 0 0\ncreate_box 1 box\n"
+      << "read_dump ours.dump 100 x y z box yes add yes\n"
+      << "write_dump all custom lammps.dump id x y z modify sort id format float %.17g\n";
+  const std::string cmd = "cd '" + dir.string() + "' && lmp -in in.lmp-readback -log none -screen none >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto a = sh("analyze " + (dir / "lammps.dump").string() + " --json -o " + tmp("lmp-a.h5").string());
+  ASSERT_EQ(a.code, 0) << a.out;
+  EXPECT_NE(a.out.find("\"frames\""), std::string::npos);
+  auto in_situ = io::h5::File::open(out.string());
+  auto offline = io::h5::File::open(tmp("lmp-a.h5").string());
+  for (const char* k : {"k2", "k3", "k4", "k5"}) {
+    const auto P = in_situ.read<double>(std::string("analysis/") + k + "/P");
+    const auto S = in_situ.read<double>(std::string("analysis/") + k + "/S");
+    const auto P2 = offline.read<double>(std::string("analysis/") + k + "/P");
+    const auto S2 = offline.read<double>(std::string("analysis/") + k + "/S");
+    ASSERT_EQ(P2.size(), 1u);
+    EXPECT_NEAR(P2[0], P.back(), 1e-12) << k;
+    EXPECT_NEAR(S2[0], S.back(), 1e-9) << k;
+  }
+}

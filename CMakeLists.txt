@@ -8,8 +8,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -O3 without -ffast-math: results must be bitwise reproducible across thread counts.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+# -O3 without -ffast-math and without FMA contraction: results must be bitwise reproducible across
+# thread counts, and the same whatever instruction set the build targets.
+set(THICKEN_ARCH "native" CACHE STRING "-march= value (native: the building machine, which runs it)")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${THICKEN_ARCH} -ffp-contract=off -DNDEBUG")
 add_compile_options(-Wall -Wextra)
 
 option(THICKEN_BUILD_TESTS "Build the GoogleTest suite" ON)

@@ -1,0 +1,118 @@
+// The stiff and extreme scene suite (issue 5 section 3), short: each scene either runs stably (no
+// NaN or Inf, overlap bounded, stress finite) or stops with exit code 3 and a diagnostic naming the
+// step and strain, with a readable output file.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "io/h5.hpp"
+
+namespace fs = std::filesystem;
+using namespace thicken;
+
+namespace {
+
+struct Case {
+  const char* name;
+  std::string sets;  // --set arguments on top of the base scene
+};
+
+fs::path dir() {
+  const fs::path d = fs::temp_directory_path() / "thicken-test-extreme";
+  fs::create_directories(d);
+  return d;
+}
+
+// 200 particles in 100 pairs overlapping by 10 % of d, in a dilute box of edge 10.
+std::string overlapping_data_file() {
+  const fs::path p = dir() / "overlap10.data";
+  std::ofstream f(p);
+  f << "overlapping pairs\n\n200 atoms\n1 atom types\n\n0 10 xlo xhi\n0 10 ylo yhi\n0 10 zlo zhi\n\nAtoms # sphere\n\n";
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g;
+  int id = 1;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b)
+      for (int c = 0; c < 4; ++c) {
+        double n[3] = {g(rng), g(rng), g(rng)};
+        const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        const double ctr[3] = {2.0 * a + 1.0, 2.0 * b + 1.0, 2.5 * c + 1.25};
+        for (double side : {-0.45, 0.45}) {
+          f << id++ << " 1 1 1.909859";
+          for (int d = 0; d < 3; ++d) f << " " << ctr[d] + side * n[d] / len;
+          f << "\n";
+        }
+      }
+  return p.string();
+}
+
+int run(const std::string& args, std::string& out) {
+  const std::string cmd = std::string(THICKEN_BINARY_DIR) + "/thicken run " + args + " --quiet 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class ExtremeScene : public ::testing::TestWithParam<Case> {};
+
+}  // namespace
+
+TEST_P(ExtremeScene, RunsStablyOrFailsCleanly) {
+  const Case& c = GetParam();
+  const fs::path scene = dir() / "base.toml";
+  std::ofstream(scene) << "[system]\nN = 400\nphi = 0.5\nseed = 2\n[flow]\nrate = 5.0\n"
+                       << "[run]\nstrain = 0.02\nstrain_min = 0.0\n[output]\nsample_every = 0.002\n"
+                       << "[analysis]\nsample_every = 0.01\n";
+  const fs::path out = dir() / (std::string(c.name) + ".h5");
+  std::string text;
+  const int code = run(scene.string() + " " + c.sets + " -o " + out.string(), text);
+  ASSERT_TRUE(code == 0 || code == 3) << c.name << " exited " << code << ": " << text;
+  auto f = io::h5::File::open(out.string());
+  const auto status = f.open_group("summary").attr_string("status");
+  RecordProperty("exit_code", code);
+  if (code == 3) {
+    std::printf("%s: stopped cleanly: %s\n", c.name, text.c_str());
+    EXPECT_NE(text.find("step"), std::string::npos) << text;
+    EXPECT_NE(text.find("strain"), std::string::npos) << text;
+    EXPECT_NE(status.find("numerical failure"), std::string::npos);
+    return;
+  }
+  EXPECT_EQ(status, "completed");
+  const auto stress = f.read<double>("timeseries/stress");
+  const auto overlap = f.read<double>("timeseries/max_overlap");
+  ASSERT_FALSE(stress.empty()) << c.name;
+  for (double s : stress) ASSERT_TRUE(std::isfinite(s)) << c.name;
+  for (double o : overlap) ASSERT_LT(o, 0.25) << c.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Suite, ExtremeScene,
+    ::testing::Values(Case{"soft_k0_1e5", "--set contact.k0=1e5"}, Case{"stiff_k0_1e9", "--set contact.k0=1e9 --set run.strain=0.005"},
+                      Case{"slow_rate_1e-3", "--set flow.rate=1e-3 --set run.strain=1e-4 --set output.sample_every=1e-5 "
+                                             "--set analysis.sample_every=5e-5"},
+                      Case{"fast_rate_1e3", "--set flow.rate=1e3 --set run.strain=0.1 --set output.sample_every=0.01"},
+                      Case{"dilute_phi_0.05", "--set system.phi=0.05"}, Case{"dense_phi_0.62", "--set system.phi=0.62"},
+                      Case{"thin_eta0_0.01", "--set drag.eta0=0.01"},
+                      Case{"thick_eta0_100", "--set drag.eta0=100 --set run.strain=0.002 --set output.sample_every=2e-4 "
+                                             "--set analysis.sample_every=1e-3"},
+                      Case{"athermal", "--set thermal.kT=0"},
+                      Case{"pure_brownian", "--set flow.rate=0 --set contact.k=5e4 --set run.strain=0.05 "
+                                            "--set output.sample_every=0.005"},
+                      Case{"frictionless", "--set contact.mu=0"}, Case{"mu_10", "--set contact.mu=10"},
+                      Case{"two_particles", "--set system.N=2 --set system.phi=0.001"},
+                      Case{"overlaps_10_percent", "--set system.N=200 --set system.phi=0.10471975511965977 --set system.init=\\\"" +
+                                                   overlapping_data_file() + "\\\""}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string s = info.param.name;
+      for (char& ch : s)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return s;
+    });

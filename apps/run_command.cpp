@@ -127,6 +127,9 @@ void print_k(const analysis::KSummary& k) {
 int run_command(const RunOptions& opt) {
   Scene scene = io::load_scene(opt.scene, opt.sets);
   if (!opt.output.empty()) scene.output.file = opt.output;
+  if (scene.output.checkpoint_every > 0)
+    throw InputError(fmt::format("{}: output.checkpoint_every: checkpoints are not implemented yet; set it to 0",
+                                 opt.scene));
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const InitialState init = make_initial_state(scene);
   Simulation sim(scene, init);

@@ -11,6 +11,9 @@
 namespace thicken {
 
 Physics make_physics(const Scene& s) {
+  if (s.integrator.type != "verlet")
+    throw InputError(fmt::format("{}: integrator.type: '{}' is not implemented yet; use \"verlet\"", s.source,
+                                 s.integrator.type));
   Physics p;
   const double a = p.radius;
   p.rate = s.flow.rate;

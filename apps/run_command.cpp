@@ -66,19 +66,27 @@ Estimate estimate(const std::vector<double>& v) {
 
 struct Series {
   std::vector<double> strain, eta_r, sxz, n1, n2, overlap, contacts;
+
+  // The values of v (one per sample) at the samples with strain > strain_min: what averages use.
+  std::vector<double> late(const std::vector<double>& v, double strain_min) const {
+    std::vector<double> w;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (strain[i] > strain_min) w.push_back(v[i]);
+    return w;
+  }
 };
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? NAN : s / v.size();
+}
 
 void write_summary(io::RunOutput& out, const Series& ser, double strain_min, double wall, double psps,
                    std::uint64_t steps, const std::string& status, const Physics& ph, std::size_t n) {
   auto sum = out.summary();
-  auto after = [&](const std::vector<double>& v) {
-    std::vector<double> w;
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (ser.strain[i] > strain_min) w.push_back(v[i]);
-    return w;
-  };
   auto put = [&](const std::string& name, const std::vector<double>& v) {
-    const auto w = after(v);
+    const auto w = ser.late(v, strain_min);
     const Estimate e = estimate(w);
     sum.set_attr(name + "_mean", e.mean);
     sum.set_attr(name + "_error", e.error);
@@ -249,15 +257,16 @@ int run_command(const RunOptions& opt) {
   }
   std::optional<analysis::Spectrum> spec;
   if (ser.sxz.size() >= 16) {  // the sigma_xz spectrum over the averaging window
-    std::vector<double> w;
-    for (std::size_t i = 0; i < ser.sxz.size(); ++i)
-      if (ser.strain[i] > scene.run.strain_min) w.push_back(ser.sxz[i]);
-    if (w.size() < 16) w = ser.sxz;
+    std::vector<double> w = ser.late(ser.sxz, scene.run.strain_min);
+    const bool whole = w.size() < 16;  // too short after strain_min: the whole series, said so
+    if (whole) w = ser.sxz;
     analysis::WelchOptions wo;
     wo.segment = std::min<int>(scene.analysis.welch_segment, static_cast<int>(w.size()));
     const double per_step = ph.rate > 0 ? ph.rate * ph.dt : ph.dt;
     spec = analysis::welch(w, 1.0 / (cad.sample * per_step), wo);  // the actual sampling interval
     io::write_spectrum(out.file(), *spec, "sxz");
+    out.file().open_group("spectrum").set_attr("samples", whole ? "all samples (too few after strain_min)"
+                                                                   : "samples with strain > strain_min");
   }
   out.flush();
 
@@ -267,16 +276,11 @@ int run_command(const RunOptions& opt) {
                  scene.output.file.c_str(), ser.strain.size());
     return code;
   }
-  std::vector<double> late;
-  for (std::size_t i = 0; i < ser.eta_r.size(); ++i)
-    if (ser.strain[i] > scene.run.strain_min) late.push_back(ser.eta_r[i]);
+  const auto late = ser.late(ser.eta_r, scene.run.strain_min);
   const Estimate e = estimate(late);
-  double max_ov = 0, contacts = 0;
+  const double contacts = mean(ser.late(ser.contacts, scene.run.strain_min));
+  double max_ov = 0;
   for (double v : ser.overlap) max_ov = std::max(max_ov, v);
-  int late_count = 0;
-  for (std::size_t i = 0; i < ser.contacts.size(); ++i)
-    if (ser.strain[i] > scene.run.strain_min) contacts += ser.contacts[i], ++late_count;
-  if (late_count) contacts /= late_count;
   std::printf("summary: %s  (averages over %zu samples with strain > %g)\n", scene.output.file.c_str(), late.size(),
               scene.run.strain_min);
   print_estimate("eta_r", e, "  (solvent 1 not included)");

@@ -22,7 +22,6 @@
 namespace thicken {
 namespace {
 
-constexpr double kRandomClosePacking = 0.64;
 // Sums over particles are per chunk of this many, then over chunks in order: thread-count independent.
 constexpr std::int64_t kChunk = 1024;
 constexpr std::int64_t kParticlesPerThread = 16384;

@@ -6,6 +6,9 @@
 
 namespace thicken {
 
+// The densest random packing the generator reaches (monodisperse random close packing).
+inline constexpr double kRandomClosePacking = 0.64;
+
 struct Packing {
   std::vector<double> x, y, z;  // centres, wrapped into [0, L)
   double L = 0.0;               // cubic box edge

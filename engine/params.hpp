@@ -8,7 +8,7 @@
 namespace thicken {
 
 struct SystemParams {
-  std::int64_t N = 1688;   // number of particles (or 0 when L is given)
+  std::int64_t N = 1688;   // number of particles; load_scene derives it from L and phi when only L is given
   double L = 0.0;          // cubic box edge; 0 = derived from N and phi
   double phi = 0.56;       // volume fraction N (pi/6) d^3 / L^3
   std::uint64_t seed = 1;  // seeds the packing and the thermal noise

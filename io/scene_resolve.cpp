@@ -10,12 +10,12 @@
 #include <sstream>
 
 #include "engine/errors.hpp"
+#include "engine/packing.hpp"
 #include "io/lammps_data.hpp"
 
 namespace thicken::io::detail {
 namespace {
 
-constexpr double kRandomClosePacking = 0.64;  // the packing generator cannot go beyond it
 constexpr double kBytesPerParticle = 1024.0;  // positions, velocities, forces, lists, contacts
 constexpr double kSphereVolume = std::numbers::pi / 6.0;  // d = 1
 

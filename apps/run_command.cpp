@@ -12,6 +12,7 @@
 #include "analysis/blocking.hpp"
 #include "analysis/run_summary.hpp"
 #include "analysis/welch.hpp"
+#include "apps/check_dt.hpp"
 #include "apps/engine_snapshot.hpp"
 #include "apps/initial_state.hpp"
 #include "apps/progress.hpp"
@@ -241,6 +242,24 @@ int run_command(const RunOptions& opt) {
     collect();
   }
   write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n);
+  std::optional<DtCheck> dtc;
+  if (scene.run.check_dt && code == 0) {
+    if (!opt.quiet) std::fprintf(stderr, "check_dt: rerunning %g strain at dt and dt/2\n", scene.run.check_window);
+    try {
+      dtc = check_time_step(sim, scene.run.check_window, std::max(1, scene.output.stress_every));
+    } catch (const NumericalError& e) {
+      out.summary().set_attr("check_dt_status", std::string("numerical failure: ") + e.what());
+    }
+    if (dtc) {
+      auto sum = out.summary();
+      sum.set_attr("check_dt_window", dtc->window);
+      sum.set_attr("check_dt_eta_r_dt", dtc->eta_dt);
+      sum.set_attr("check_dt_eta_r_dt_error", dtc->err_dt);
+      sum.set_attr("check_dt_eta_r_half_dt", dtc->eta_half);
+      sum.set_attr("check_dt_eta_r_half_dt_error", dtc->err_half);
+      sum.set_attr("check_dt_difference", dtc->difference());
+    }
+  }
   std::optional<analysis::RunSummary> asum;
   if (worker) {
     analysis::SummaryOptions so;
@@ -294,6 +313,10 @@ int run_command(const RunOptions& opt) {
                 static_cast<long long>(st.processed), st.work_seconds, static_cast<long long>(st.waits),
                 st.wait_seconds);
   }
+  if (dtc)
+    std::printf("  %-17s eta_r %.5g +- %.2g at dt, %.5g +- %.2g at dt/2 over %g strain: difference %.3g +- %.2g\n",
+                "dt check", dtc->eta_dt, dtc->err_dt, dtc->eta_half, dtc->err_half, dtc->window, dtc->difference(),
+                std::hypot(dtc->err_dt, dtc->err_half));
   std::printf("  %-17s %.3f s  (%llu steps, dt %.4g)\n", "wall time", wall, static_cast<unsigned long long>(done),
               ph.dt);
   std::printf("  %-17s %.4g particle-steps/s  (%d threads)\n", "throughput", psps, omp_get_max_threads());

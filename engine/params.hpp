@@ -58,6 +58,8 @@ struct RunParams {
   double strain = 2.0;      // total strain to simulate
   double strain_min = 1.0;  // averages use samples with strain > strain_min
   double progress_every = 1.0;  // seconds between progress lines
+  bool check_dt = false;        // after the run, rerun a window at dt and dt/2 from the final state
+  double check_window = 0.5;    // strain (time without shear) of that window
 };
 
 struct OutputParams {

@@ -62,7 +62,7 @@ void Simulation::refresh(bool want_stress, StressByTerm* stress) {
 void Simulation::step(bool want_stress, StressByTerm* stress) {
   Stress kinetic{};
   ++step_;
-  time_ = static_cast<double>(step_) * phys_.dt;
+  time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
   box_.set_strain(strain());
   const double max_d = integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr);
   first_ = false;
@@ -74,6 +74,22 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
     add_pair_stress(last_, *stress);
     for (int c = 0; c < 6; ++c) stress->term[KINETIC][c] -= kinetic[c] / box_.volume();
   }
+}
+
+void Simulation::set_time_step(double dt) {
+  if (!first_) {
+    const double kick = 0.5 * phys_.dt / phys_.mass, kick_rot = 0.5 * phys_.dt / phys_.inertia;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      p_.vx[i] += kick * p_.fx[i], p_.vy[i] += kick * p_.fy[i], p_.vz[i] += kick * p_.fz[i];
+      p_.wx[i] += kick_rot * p_.tx[i], p_.wy[i] += kick_rot * p_.ty[i], p_.wz[i] += kick_rot * p_.tz[i];
+    }
+  }
+  first_ = true;  // the next step opens with the new dt without a closing kick
+  phys_.dt = dt;
+  forces_ = PairForces(phys_, scene_.system.seed);
+  integrator_ = VerletIntegrator(phys_, scene_.system.seed);
+  time0_ = time_;
+  step0_ = step_;
 }
 
 void Simulation::add_pair_stress(const PairForceResult& r, StressByTerm& s) const {

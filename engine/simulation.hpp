@@ -50,6 +50,10 @@ class Simulation {
   // Positions (what = 0), full-step velocities (1) or spins (2) in tag (input) order, 3 per particle.
   void state_in_tag_order(std::vector<double>& out, int what) const;
 
+  // Continues with another time step from the current state (for the dt/2 check): the pending
+  // closing half kick is applied with the old dt first, so the velocities stay consistent.
+  void set_time_step(double dt);
+
   // Test hook: direct access for tests that set up exact configurations.
   Particles& mutable_particles() { return p_; }
   // Recomputes the pair list and forces for the current state (after tests edit particles).
@@ -68,8 +72,8 @@ class Simulation {
   PairForces forces_;
   VerletIntegrator integrator_;
   PairForceResult last_;
-  std::uint64_t step_ = 0;
-  double time_ = 0.0, strain0_ = 0.0;
+  std::uint64_t step_ = 0, step0_ = 0;  // time = time0_ + (step_ - step0_) dt
+  double time_ = 0.0, time0_ = 0.0, strain0_ = 0.0;
   double r_list_ = 0.0;
   bool first_ = true;
 };

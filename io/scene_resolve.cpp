@@ -198,6 +198,7 @@ void check_run(const Scene& s, const Checker& c) {
 
   c.require(s.run.strain > 0, "run.strain", fmt::format("must be > 0, got {}", s.run.strain));
   c.require(s.run.strain_min >= 0, "run.strain_min", fmt::format("must be >= 0, got {}", s.run.strain_min));
+  c.require(s.run.check_window > 0, "run.check_window", fmt::format("must be > 0, got {}", s.run.check_window));
   c.require(s.run.progress_every >= 0, "run.progress_every",
             fmt::format("must be >= 0 seconds, got {}", s.run.progress_every));
 

@@ -127,3 +127,22 @@ void check_equipartition_and_diffusion(const char* noise) {
 
 TEST(Thermal, EquipartitionAndDiffusionUniformNoise) { check_equipartition_and_diffusion("uniform"); }
 TEST(Thermal, EquipartitionAndDiffusionGaussianNoise) { check_equipartition_and_diffusion("gaussian"); }
+
+TEST(Drag, ChangingTheTimeStepMidRunKeepsTimeAndVelocities) {
+  // The dt/2 check continues from a state: time must go on from where it was, and the pending
+  // half kick must be applied with the old dt (a constant load makes a missing kick visible).
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  s.integrator.dt = 1e-4;
+  InitialState st = one_particle(6, 3, 3, 3);
+  st.vx = {1.0}, st.vy = {0.0}, st.vz = {0.0};
+  Simulation sim(s, st);
+  for (int k = 0; k < 500; ++k) sim.step(false);
+  sim.set_time_step(0.5e-4);
+  for (int k = 0; k < 600; ++k) sim.step(false);
+  const double t = 500 * 1e-4 + 600 * 0.5e-4;
+  EXPECT_NEAR(sim.time(), t, 1e-15);
+  std::vector<double> v;
+  sim.state_in_tag_order(v, 1);
+  EXPECT_NEAR(v[0], std::exp(-3 * M_PI * t), 1e-12);
+}

@@ -1,0 +1,43 @@
+#include "apps/check_dt.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "analysis/blocking.hpp"
+
+namespace thicken::app {
+
+namespace {
+
+// Runs `window` from a copy of the state at time step dt; eta_r sampled every stress_every steps
+// (scaled so both runs sample at the same strain interval).
+void run_window(Simulation sim, double dt, double window, int stress_every, double& mean, double& error) {
+  if (dt != sim.dt()) sim.set_time_step(dt);
+  const Physics& ph = sim.physics();
+  const double per_step = ph.rate > 0 ? ph.rate * dt : dt;
+  const auto steps = static_cast<std::uint64_t>(std::ceil(window / per_step));
+  std::vector<double> eta;
+  for (std::uint64_t k = 1; k <= steps; ++k) {
+    const bool want = k % stress_every == 0;
+    StressByTerm s;
+    sim.step(want, &s);
+    if (want) eta.push_back(ph.rate > 0 && ph.eta0 > 0 ? s.total()[XZ] / (ph.eta0 * ph.rate) : NAN);
+  }
+  const auto b = analysis::blocking_standard_error(eta);
+  mean = b.mean;
+  error = b.error;
+}
+
+}  // namespace
+
+DtCheck check_time_step(const Simulation& final_state, double window, int stress_every) {
+  DtCheck c;
+  c.window = window;
+  const double dt = final_state.dt();
+  const int every = std::max(1, stress_every);
+  run_window(final_state, dt, window, every, c.eta_dt, c.err_dt);
+  run_window(final_state, dt / 2, window, 2 * every, c.eta_half, c.err_half);
+  return c;
+}
+
+}  // namespace thicken::app

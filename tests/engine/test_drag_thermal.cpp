@@ -129,8 +129,8 @@ TEST(Thermal, EquipartitionAndDiffusionUniformNoise) { check_equipartition_and_d
 TEST(Thermal, EquipartitionAndDiffusionGaussianNoise) { check_equipartition_and_diffusion("gaussian"); }
 
 TEST(Drag, ChangingTheTimeStepMidRunKeepsTimeAndVelocities) {
-  // The dt/2 check continues from a state: time must go on from where it was, and the pending
-  // half kick must be applied with the old dt (a constant load makes a missing kick visible).
+  // The dt/2 check continues from a state: time must go on from where it was, and the velocity
+  // follow exp(-zeta t / m) across the switch.
   Scene s = bare_scene();
   s.drag.eta0 = 1.0;
   s.integrator.dt = 1e-4;

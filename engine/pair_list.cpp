@@ -16,15 +16,6 @@ inline std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
   return (lo << 32) | hi;
 }
 
-// Interleaves the bits of (cx, cy, cz): cells close in space get close Morton codes.
-inline std::uint64_t morton(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-  std::uint64_t code = 0;
-  for (int b = 0; b < 21; ++b)
-    code |= ((std::uint64_t(x) >> b & 1) << (3 * b)) | ((std::uint64_t(y) >> b & 1) << (3 * b + 1)) |
-            ((std::uint64_t(z) >> b & 1) << (3 * b + 2));
-  return code;
-}
-
 inline int cell_index(double v, double width, int n) {
   int c = static_cast<int>(v / width);
   return c < 0 ? 0 : (c >= n ? n - 1 : c);
@@ -84,28 +75,13 @@ void PairListBuilder::sort_into_cells(Particles& p, const Box& box, double r_lis
   for (int d = 0; d < 3; ++d) nc_[d] = std::max(1, static_cast<int>(std::floor(box.L[d] / r_list)));
   for (int d = 0; d < 3; ++d) cell_[d] = box.L[d] / nc_[d];
   const std::size_t ncell = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
-  if (rank_dims_[0] != nc_[0] || rank_dims_[1] != nc_[1] || rank_dims_[2] != nc_[2]) {
-    // Cells are stored in Morton order, so that the 27 cells around any cell sit close in memory
-    // also for large boxes (row-major order puts z neighbours nx * ny cells apart).
-    std::vector<std::pair<std::uint64_t, std::int32_t>> codes(ncell);
-    for (int cz = 0; cz < nc_[2]; ++cz)
-      for (int cy = 0; cy < nc_[1]; ++cy)
-        for (int cx = 0; cx < nc_[0]; ++cx) {
-          const std::int32_t c = (cz * nc_[1] + cy) * nc_[0] + cx;
-          codes[c] = {morton(cx, cy, cz), c};
-        }
-    std::sort(codes.begin(), codes.end());
-    rank_.resize(ncell);
-    for (std::size_t k = 0; k < ncell; ++k) rank_[codes[k].second] = static_cast<std::int32_t>(k);
-    for (int d = 0; d < 3; ++d) rank_dims_[d] = nc_[d];
-  }
   cell_of_.resize(n);
   cell_start_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const int cx = cell_index(p.x[i], cell_[0], nc_[0]);
     const int cy = cell_index(p.y[i], cell_[1], nc_[1]);
     const int cz = cell_index(p.z[i], cell_[2], nc_[2]);
-    cell_of_[i] = rank_[(cz * nc_[1] + cy) * nc_[0] + cx];
+    cell_of_[i] = (cz * nc_[1] + cy) * nc_[0] + cx;
     ++cell_start_[cell_of_[i] + 1];
   }
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
@@ -146,7 +122,7 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
         const int cyn = (cy + dy + ncy) % ncy;
         for (int k = 0; k < nx; ++k) {
           const int cxn = ((xlo + k) % ncx + ncx) % ncx;
-          const int c = rank_[(czn * ncy + cyn) * ncx + cxn];
+          const int c = (czn * ncy + cyn) * ncx + cxn;
           for (std::int32_t j = std::max<std::int32_t>(cell_start_[c], static_cast<std::int32_t>(i + 1));
                j < cell_start_[c + 1]; ++j) {
             double ddx = p.x[j] - xi, ddy = p.y[j] - yi, ddz = p.z[j] - zi;

@@ -46,9 +46,7 @@ class PairListBuilder {
 
   int nc_[3] = {0, 0, 0};
   double cell_[3] = {0, 0, 0};
-  std::vector<std::int32_t> rank_;        // storage rank (Morton order) of each row-major cell
-  int rank_dims_[3] = {0, 0, 0};          // the grid rank_ was made for
-  std::vector<std::int32_t> cell_start_;  // particles of rank k are [cell_start_[k], cell_start_[k+1])
+  std::vector<std::int32_t> cell_start_;  // particles of cell c are [cell_start_[c], cell_start_[c+1])
   std::vector<std::int32_t> order_;
   std::vector<std::int32_t> cell_of_;
   struct History {

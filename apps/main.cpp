@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scene", run.scene, "scene file (TOML)")->required();
   run_cmd->add_option("--set", run.sets, "override a key: table.key=value (repeatable)");
   run_cmd->add_option("-o,--output", run.output, "output file (overrides output.file)");
+  run_cmd->add_option("--restart", run.restart, "continue from a checkpoint (output.checkpoint_every)")
+      ->check(CLI::ExistingFile);
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   thicken::app::AnalyzeOptions an;

@@ -19,6 +19,7 @@
 #include "engine/errors.hpp"
 #include "engine/simulation.hpp"
 #include "io/analysis_output.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/trajectory.hpp"
 #include "io/scene.hpp"
@@ -29,7 +30,7 @@ namespace {
 
 // When things happen, in steps. Without shear, strain-valued keys are read as times.
 struct Cadence {
-  std::uint64_t total = 0, sample = 1, analysis = 0, trajectory = 0;  // 0: not at all
+  std::uint64_t total = 0, sample = 1, analysis = 0, trajectory = 0, checkpoint = 0;  // 0: not at all
   int stress = 1;
 };
 
@@ -41,6 +42,8 @@ Cadence make_cadence(const Scene& s, const Physics& ph) {
   c.stress = std::max(1, s.output.stress_every);
   if (s.output.trajectory_every > 0)
     c.trajectory = std::max<std::uint64_t>(1, std::llround(s.output.trajectory_every / per_step));
+  if (s.output.checkpoint_every > 0)
+    c.checkpoint = std::max<std::uint64_t>(1, std::llround(s.output.checkpoint_every / per_step));
   if (s.analysis.enabled) c.analysis = std::max<std::uint64_t>(1, std::llround(s.analysis.sample_every / per_step));
   return c;
 }
@@ -113,6 +116,20 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
   sum.set_attr("eta_r_definition", "sigma_xz / (eta0 rate); the solvent's 1 is not included");
 }
 
+// A start for the constructor from a checkpoint's particles (restore_state then sets everything).
+InitialState state_positions(const SimulationState& st, const Scene& s) {
+  InitialState init;
+  init.L[0] = init.L[1] = init.L[2] = s.system.L;
+  init.strain = st.strain0 + s.flow.rate * st.time;  // the LE offset the positions belong to
+  const std::size_t n = st.particles.size();
+  init.x.resize(n), init.y.resize(n), init.z.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto t = st.particles.tag[i];
+    init.x[t] = st.particles.x[i], init.y[t] = st.particles.y[i], init.z[t] = st.particles.z[i];
+  }
+  return init;
+}
+
 analysis::AnalysisOptions analysis_options(const Scene& s) {
   analysis::AnalysisOptions o;
   o.k = s.analysis.k;
@@ -136,12 +153,13 @@ void print_k(const analysis::KSummary& k) {
 int run_command(const RunOptions& opt) {
   Scene scene = io::load_scene(opt.scene, opt.sets);
   if (!opt.output.empty()) scene.output.file = opt.output;
-  if (scene.output.checkpoint_every > 0)
-    throw InputError(fmt::format("{}: output.checkpoint_every: checkpoints are not implemented yet; set it to 0",
-                                 opt.scene));
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  const InitialState init = make_initial_state(scene);
+  std::optional<SimulationState> saved;
+  if (!opt.restart.empty()) saved = io::read_checkpoint(opt.restart);
+  const InitialState init = saved ? state_positions(*saved, scene) : make_initial_state(scene);
   Simulation sim(scene, init);
+  if (saved) sim.restore_state(*saved);
+  const std::string checkpoint_path = scene.output.file + ".ckpt";
   const Physics& ph = sim.physics();
   const Cadence cad = make_cadence(scene, ph);
   const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
@@ -182,9 +200,10 @@ int run_command(const RunOptions& opt) {
   int eta_count = 0;
   std::string status = "completed";
   int code = 0;
-  std::uint64_t done = 0;
+  const std::uint64_t start = sim.steps();  // > 0 after a restart
+  std::uint64_t done = start;
   try {
-    for (std::uint64_t k = 1; k <= cad.total; ++k) {
+    for (std::uint64_t k = sim.steps() + 1; k <= cad.total; ++k) {
       const bool sample = k % cad.sample == 0;
       const bool want = sample || k % cad.stress == 0;
       sim.step(want, &acc);
@@ -196,6 +215,8 @@ int run_command(const RunOptions& opt) {
         fill_snapshot(sim, snap);
         worker->push(std::move(snap));  // waits only if the hand-off is full (counted)
       }
+      if ((cad.checkpoint && k % cad.checkpoint == 0) || (cad.checkpoint && k == cad.total))
+        io::write_checkpoint(checkpoint_path, sim.save_state(), io::scene_to_toml(scene));
       if (cad.trajectory && k % cad.trajectory == 0) {
         fill_snapshot(sim, traj_snap, false);
         traj->append(traj_snap, static_cast<std::int64_t>(k));
@@ -228,7 +249,8 @@ int run_command(const RunOptions& opt) {
       }
       if ((k & 255) == 0)
         progress.update(sim.strain(), ph.rate, eta_count ? eta_sum / eta_count : NAN,
-                        k / std::max(progress.elapsed(), 1e-9), double(k) / cad.total);
+                        (k - start) / std::max(progress.elapsed(), 1e-9),
+                        double(k - start) / std::max<std::uint64_t>(cad.total - start, 1));
     }
   } catch (const NumericalError& e) {
     status = std::string("numerical failure: ") + e.what();
@@ -236,7 +258,7 @@ int run_command(const RunOptions& opt) {
   }
   progress.finish();
   const double wall = progress.elapsed();  // the engine's time: the analysis drain is not counted
-  const double psps = double(done) * n / std::max(wall, 1e-9);
+  const double psps = double(done - start) * n / std::max(wall, 1e-9);
   if (worker) {
     worker->join();
     collect();

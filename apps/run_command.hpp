@@ -8,6 +8,7 @@ struct RunOptions {
   std::string scene;                // path to the scene file
   std::vector<std::string> sets;    // --set table.key=value
   std::string output;               // -o: overrides output.file
+  std::string restart;              // --restart: continue from this checkpoint
   int threads = 0;                  // 0 = OpenMP default
   bool quiet = false;
 };

@@ -76,6 +76,17 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
   }
 }
 
+void Simulation::restore_state(const SimulationState& st) {
+  if (st.particles.size() != p_.size())
+    throw InputError(fmt::format("checkpoint holds {} particles, the scene {}", st.particles.size(), p_.size()));
+  p_ = st.particles;
+  list_ = st.pairs;
+  const std::size_t np = list_.pairs();
+  for (auto* v : {&list_.fjx, &list_.fjy, &list_.fjz, &list_.tjx, &list_.tjy, &list_.tjz}) v->assign(np, 0.0);
+  step_ = st.step, step0_ = st.step0, time_ = st.time, time0_ = st.time0, strain0_ = st.strain0, first_ = st.first;
+  box_.set_strain(strain());
+}
+
 void Simulation::set_time_step(double dt) {
   if (!first_) {
     const double kick = 0.5 * phys_.dt / phys_.mass, kick_rot = 0.5 * phys_.dt / phys_.inertia;

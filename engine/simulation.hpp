@@ -24,6 +24,16 @@ struct InitialState {
   double strain = 0.0;
 };
 
+// Everything a run needs to continue bit for bit (checkpoints): particles in storage order with
+// their pending forces, the pair list with its springs, and the clock.
+struct SimulationState {
+  Particles particles;
+  PairList pairs;
+  std::uint64_t step = 0, step0 = 0;
+  double time = 0, time0 = 0, strain0 = 0;
+  bool first = true;
+};
+
 // What one step measured, when asked for stress (already divided by V, with the model.md §3 signs).
 struct StepStress {
   StressByTerm stress;
@@ -49,6 +59,10 @@ class Simulation {
 
   // Positions (what = 0), full-step velocities (1) or spins (2) in tag (input) order, 3 per particle.
   void state_in_tag_order(std::vector<double>& out, int what) const;
+
+  SimulationState save_state() const { return {p_, list_, step_, step0_, time_, time0_, strain0_, first_}; }
+  // Continues from a saved state of a run of the same scene; throws InputError if it does not fit.
+  void restore_state(const SimulationState& st);
 
   // Continues with another time step from the current state (for the dt/2 check): the pending
   // closing half kick is applied with the old dt first, so the velocities stay consistent.

@@ -171,3 +171,25 @@ TEST(Cli, AnalyzeOfADumpWrittenByLammpsMatchesInSitu) {
     EXPECT_NEAR(S2[0], S.back(), 1e-9) << k;
   }
 }
+
+TEST(Cli, RestartFromACheckpointContinuesBitForBit) {
+  // A run to strain 0.15 leaves a checkpoint; restarting from it to 0.2 must give exactly the state
+  // and the stress samples of one run straight to 0.2 (same order, springs, clock and noise).
+  const std::string scene = small_scene();
+  const fs::path part = tmp("part.h5"), whole = tmp("whole.h5"), rest = tmp("rest.h5");
+  ASSERT_EQ(sh("run " + scene + " --set run.strain=0.15 --set output.checkpoint_every=0.15 --quiet -o " +
+               part.string()).code, 0);
+  ASSERT_TRUE(fs::exists(part.string() + ".ckpt"));
+  ASSERT_EQ(sh("run " + scene + " --quiet -o " + whole.string()).code, 0);
+  const auto r = sh("run " + scene + " --restart " + part.string() + ".ckpt --quiet -o " + rest.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto a = io::h5::File::open(whole.string()), b = io::h5::File::open(rest.string());
+  const auto pa = a.read<double>("particles/all/position/value"), pb = b.read<double>("particles/all/position/value");
+  ASSERT_FALSE(pb.empty());
+  ASSERT_GE(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pb.size(); ++i) ASSERT_EQ(pa[pa.size() - pb.size() + i], pb[i]) << i;
+  // Stress samples after the first (which averages only the steps since the restart) are equal.
+  const auto sa = a.read<double>("timeseries/stress"), sb = b.read<double>("timeseries/stress");
+  ASSERT_GT(sb.size(), 12u);
+  for (std::size_t i = 6; i < sb.size(); ++i) ASSERT_EQ(sa[sa.size() - sb.size() + i], sb[i]) << i;
+}

@@ -31,8 +31,9 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   if (kinetic) partial_.assign(nchunks, Stress{});
   Stress* partial = partial_.data();
   double max_d2 = 0.0;
+  bool finite = true;
 
-#pragma omp parallel for schedule(static) reduction(max : max_d2) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(&& : finite) if (n >= kParallelMinParticles)
   for (std::int64_t ch = 0; ch < nchunks; ++ch) {
     const std::int64_t end = std::min(n, (ch + 1) * kChunk);
     for (std::int64_t i = ch * kChunk; i < end; ++i) {
@@ -71,8 +72,10 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
       p.wx[i] = wx, p.wy[i] = wy, p.wz[i] = wz;
       p.dx[i] = dx, p.dy[i] = dy, p.dz[i] = dz;
       max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+      finite = finite && std::isfinite(vx + vy + vz + wx + wy + wz);  // max() would hide a NaN
     }
   }
+  finite_ = finite;
   if (kinetic) {
     for (const auto& k : partial_)
       for (int c2 = 0; c2 < 6; ++c2) (*kinetic)[c2] += k[c2];

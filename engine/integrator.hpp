@@ -25,6 +25,9 @@ class VerletIntegrator {
   // Wraps the new positions with `box` (already at the new time's LE offset).
   double advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic);
 
+  // Whether every velocity and spin was finite after the last advance.
+  bool finite() const { return finite_; }
+
   // Kinetic stress sum of the current velocities (without advancing), for the initial state.
   static void kinetic_sum(const Particles& p, double rate, double mass, Stress& out);
 
@@ -33,6 +36,7 @@ class VerletIntegrator {
   ThermalNoise noise_;
   double c_, sigma_, c_rot_, sigma_rot_;
   std::vector<Stress> partial_;
+  bool finite_ = true;
 };
 
 }  // namespace thicken

@@ -66,6 +66,10 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
   box_.set_strain(strain());
   const double max_d = integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr);
   first_ = false;
+  if (!integrator_.finite())
+    throw NumericalError(fmt::format("step {}, strain {:.6g}: a velocity became NaN or Inf; reduce integrator.dt "
+                                     "(now {:.3g})",
+                                     step_, strain(), phys_.dt));
   if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
     builder_.rebuild(p_, box_, r_list_, strain(), list_);
   last_ = forces_.compute(p_, box_, list_, step_, phys_.dt, want_stress);

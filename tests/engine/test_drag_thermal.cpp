@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "engine/errors.hpp"
 #include "helpers.hpp"
 
 using namespace thicken;
@@ -145,4 +146,20 @@ TEST(Drag, ChangingTheTimeStepMidRunKeepsTimeAndVelocities) {
   std::vector<double> v;
   sim.state_in_tag_order(v, 1);
   EXPECT_NEAR(v[0], std::exp(-3 * M_PI * t), 1e-12);
+}
+
+TEST(BlowUpGuard, NonFiniteVelocityStopsTheRunWithItsStep) {
+  // Without lubrication a NaN velocity would not reach any force: the integrator itself must see it.
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  Simulation sim(s, jittered_lattice(6, 0.05, 0.0, 1));
+  sim.step(false);
+  sim.mutable_particles().vx[3] = std::nan("");
+  try {
+    sim.step(false);
+    FAIL() << "no NumericalError";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("step 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("integrator.dt"), std::string::npos) << e.what();
+  }
 }

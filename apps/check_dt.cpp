@@ -14,14 +14,13 @@ namespace {
 void run_window(Simulation sim, double dt, double window, int stress_every, double& mean, double& error) {
   if (dt != sim.dt()) sim.set_time_step(dt);
   const Physics& ph = sim.physics();
-  const double per_step = ph.rate > 0 ? ph.rate * dt : dt;
-  const auto steps = static_cast<std::uint64_t>(std::ceil(window / per_step));
+  const auto steps = static_cast<std::uint64_t>(std::ceil(window / ph.strain_per_step()));
   std::vector<double> eta;
   for (std::uint64_t k = 1; k <= steps; ++k) {
     const bool want = k % stress_every == 0;
     StressByTerm s;
     sim.step(want, &s);
-    if (want) eta.push_back(ph.rate > 0 && ph.eta0 > 0 ? s.total()[XZ] / (ph.eta0 * ph.rate) : NAN);
+    if (want) eta.push_back(ph.eta_r(s.total()[XZ]));
   }
   const auto b = analysis::blocking_standard_error(eta);
   mean = b.mean;

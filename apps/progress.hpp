@@ -2,9 +2,9 @@
 // The progress line on stderr: one updating line on a terminal, plain periodic lines otherwise.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <string>
 
 namespace thicken::app {
 
@@ -16,10 +16,10 @@ class Progress {
 
   double elapsed() const { return seconds_since(start_); }
 
-  // fraction in [0, 1]; returns true when a line was printed.
-  void update(double strain, double rate, double eta_r, double steps_per_s, double fraction, bool force = false) {
+  // Prints a line if `every` seconds passed since the last; fraction of the run done in [0, 1].
+  void update(double strain, double rate, double eta_r, double steps_per_s, double fraction) {
     if (quiet_) return;
-    if (!force && seconds_since(last_) < every_) return;
+    if (seconds_since(last_) < every_) return;
     last_ = std::chrono::steady_clock::now();
     const double eta = fraction > 0 ? elapsed() * (1 - fraction) / fraction : 0.0;
     std::fprintf(stderr, "%sstrain %.4g  rate %.4g  eta_r %.5g  steps/s %.4g  ETA %.0f s%s", tty_ ? "\r" : "",

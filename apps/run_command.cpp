@@ -35,7 +35,7 @@ struct Cadence {
 };
 
 Cadence make_cadence(const Scene& s, const Physics& ph) {
-  const double per_step = ph.rate > 0 ? ph.rate * ph.dt : ph.dt;
+  const double per_step = ph.strain_per_step();
   Cadence c;
   c.total = static_cast<std::uint64_t>(std::ceil(s.run.strain / per_step - 1e-9));
   c.sample = std::max<std::uint64_t>(1, std::llround(s.output.sample_every / per_step));
@@ -46,10 +46,6 @@ Cadence make_cadence(const Scene& s, const Physics& ph) {
     c.checkpoint = std::max<std::uint64_t>(1, std::llround(s.output.checkpoint_every / per_step));
   if (s.analysis.enabled) c.analysis = std::max<std::uint64_t>(1, std::llround(s.analysis.sample_every / per_step));
   return c;
-}
-
-double eta_r_of(const Stress& s, const Physics& ph) {
-  return ph.rate > 0 && ph.eta0 > 0 ? s[XZ] / (ph.eta0 * ph.rate) : NAN;
 }
 
 struct Estimate {
@@ -229,7 +225,7 @@ int run_command(const RunOptions& opt) {
         s.stress = acc;
         s.stress.scale(1.0 / acc_count);
         const Stress total = s.stress.total();
-        s.eta_r = eta_r_of(total, ph);
+        s.eta_r = ph.eta_r(total[XZ]);
         s.max_overlap = interval_overlap;
         s.mean_contacts = 2.0 * sim.last_forces().contacts / n;
         out.append(s);
@@ -242,7 +238,7 @@ int run_command(const RunOptions& opt) {
         ser.n2.push_back(total[ZZ] - total[YY]);
         ser.overlap.push_back(s.max_overlap);
         ser.contacts.push_back(s.mean_contacts);
-        if (s.strain > scene.run.strain_min || eta_count == 0) eta_sum += s.eta_r, ++eta_count;
+        if (s.strain > scene.run.strain_min) eta_sum += s.eta_r, ++eta_count;
         acc = StressByTerm{};
         acc_count = 0;
         interval_overlap = 0;
@@ -303,8 +299,7 @@ int run_command(const RunOptions& opt) {
     if (whole) w = ser.sxz;
     analysis::WelchOptions wo;
     wo.segment = std::min<int>(scene.analysis.welch_segment, static_cast<int>(w.size()));
-    const double per_step = ph.rate > 0 ? ph.rate * ph.dt : ph.dt;
-    spec = analysis::welch(w, 1.0 / (cad.sample * per_step), wo);  // the actual sampling interval
+    spec = analysis::welch(w, 1.0 / (cad.sample * ph.strain_per_step()), wo);  // the actual interval
     io::write_spectrum(out.file(), *spec, "sxz");
     out.file().open_group("spectrum").set_attr("samples", whole ? "all samples (too few after strain_min)"
                                                                    : "samples with strain > strain_min");

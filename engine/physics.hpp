@@ -1,7 +1,7 @@
 #pragma once
 // The model's constants derived once from a scene (model.md §1, §5), in reduced units m = d = kT = 1
 // unless the scene says otherwise. Pair kernels read only this struct.
-#include <string>
+#include <cmath>
 
 #include "engine/params.hpp"
 
@@ -34,6 +34,10 @@ struct Physics {
   double cutoff = 1.0, skin = 0.15;
 
   double omega_flow_y() const { return rotation_towards_flow ? 0.5 * rate : 0.0; }
+  // Strain per step; without shear, strain-valued scene keys are read as times.
+  double strain_per_step() const { return rate > 0 ? rate * dt : dt; }
+  // eta_r = sigma_xz / (eta0 rate), without the solvent's 1; NaN without shear or solvent.
+  double eta_r(double sigma_xz) const { return rate > 0 && eta0 > 0 ? sigma_xz / (eta0 * rate) : NAN; }
 };
 
 // Derives the constants; throws InputError for inconsistent combinations.

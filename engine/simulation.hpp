@@ -1,8 +1,7 @@
 #pragma once
 // A sheared suspension advancing in time: particles, Lees-Edwards box, pair list, forces, integrator.
-// Knows nothing of files or analyses; observers (engine/observer.hpp) see samples and snapshots.
+// Knows nothing of files or analyses: apps/ drive it step by step and read its state.
 #include <cstdint>
-#include <optional>
 #include <vector>
 
 #include "engine/integrator.hpp"
@@ -32,11 +31,6 @@ struct SimulationState {
   std::uint64_t step = 0, step0 = 0;
   double time = 0, time0 = 0, strain0 = 0;
   bool first = true;
-};
-
-// What one step measured, when asked for stress (already divided by V, with the model.md §3 signs).
-struct StepStress {
-  StressByTerm stress;
 };
 
 class Simulation {

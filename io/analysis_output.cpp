@@ -76,6 +76,7 @@ void put(h5::Group& g, const std::string& name, const analysis::Estimate& e) {
   g.set_attr(name + "_mean", e.mean);
   g.set_attr(name + "_error", e.error);
   g.set_attr(name + "_samples", e.n);
+  g.set_attr(name + "_block", e.block);
   g.set_attr(name + "_method", e.method);
 }
 void put_k(h5::Group& g, const analysis::KSummary& s) {

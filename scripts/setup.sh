@@ -6,7 +6,7 @@ packages=(
   cmake ninja-build g++ pkg-config git
   libeigen3-dev libhdf5-dev libfftw3-dev libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev
   librandom123-dev libgtest-dev libgmock-dev libbenchmark-dev
-  python3-numpy python3-scipy python3-h5py python3-matplotlib python3-networkx
+  hdf5-tools python3-numpy python3-scipy python3-h5py python3-matplotlib python3-networkx
   lammps openmpi-bin  # the peer engine: a cross-check in tests, the reference in bench/peer.sh
 )
 missing=()

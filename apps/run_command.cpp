@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "analysis/analysis_thread.hpp"
@@ -112,6 +116,24 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
   sum.set_attr("eta_r_definition", "sigma_xz / (eta0 rate); the solvent's 1 is not included");
 }
 
+// A restart must continue the same physics: every key outside run, output and analysis must equal
+// the checkpoint's (those three may change, e.g. to extend the run).
+void check_restart_scene(const std::string& ckpt, const std::string& saved_toml, const Scene& now) {
+  const auto tmp = std::filesystem::temp_directory_path() / fmt::format("thicken-restart-{}.toml", ::getpid());
+  std::ofstream(tmp) << saved_toml;
+  const Scene saved = io::load_scene(tmp.string());
+  std::filesystem::remove(tmp);
+  const auto a = io::scene_flat(saved), b = io::scene_flat(now);
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    const std::string& key = a[i].first;
+    if (key.starts_with("run.") || key.starts_with("output.") || key.starts_with("analysis.")) continue;
+    if (a[i].second != b[i].second)
+      throw InputError(fmt::format("{}: {}: the checkpoint was made with {}, the scene says {}; a restart "
+                                   "continues the same physics",
+                                   ckpt, key, a[i].second, b[i].second));
+  }
+}
+
 // A start for the constructor from a checkpoint's particles (restore_state then sets everything).
 InitialState state_positions(const SimulationState& st, const Scene& s) {
   InitialState init;
@@ -151,7 +173,11 @@ int run_command(const RunOptions& opt) {
   if (!opt.output.empty()) scene.output.file = opt.output;
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   std::optional<SimulationState> saved;
-  if (!opt.restart.empty()) saved = io::read_checkpoint(opt.restart);
+  if (!opt.restart.empty()) {
+    std::string saved_toml;
+    saved = io::read_checkpoint(opt.restart, &saved_toml);
+    check_restart_scene(opt.restart, saved_toml, scene);
+  }
   const InitialState init = saved ? state_positions(*saved, scene) : make_initial_state(scene);
   Simulation sim(scene, init);
   if (saved) sim.restore_state(*saved);

@@ -68,11 +68,12 @@ void write_checkpoint(const std::string& path, const SimulationState& st, const 
   if (ec) throw InputError(fmt::format("{}: cannot write the checkpoint: {}", path, ec.message()));
 }
 
-SimulationState read_checkpoint(const std::string& path) {
+SimulationState read_checkpoint(const std::string& path, std::string* scene_toml) {
   h5::File f = h5::File::open(path);
   if (!f.exists("checkpoint")) throw InputError(fmt::format("{}: /checkpoint: not a thicken checkpoint", path));
   const auto root = f.open_group("checkpoint");
   SimulationState st;
+  if (scene_toml) *scene_toml = root.attr_string("scene_toml");
   st.step = static_cast<std::uint64_t>(root.attr_int64("step"));
   st.step0 = static_cast<std::uint64_t>(root.attr_int64("step0"));
   st.time = root.attr_double("time");

@@ -9,7 +9,8 @@
 namespace thicken::io {
 
 void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml);
-// InputError naming the file and dataset if it is not a thicken checkpoint.
-SimulationState read_checkpoint(const std::string& path);
+// InputError naming the file and dataset if it is not a thicken checkpoint. scene_toml (if given)
+// receives the resolved scene the checkpoint was written with.
+SimulationState read_checkpoint(const std::string& path, std::string* scene_toml = nullptr);
 
 }  // namespace thicken::io

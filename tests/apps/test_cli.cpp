@@ -181,6 +181,10 @@ TEST(Cli, RestartFromACheckpointContinuesBitForBit) {
                part.string()).code, 0);
   ASSERT_TRUE(fs::exists(part.string() + ".ckpt"));
   ASSERT_EQ(sh("run " + scene + " --quiet -o " + whole.string()).code, 0);
+  const auto changed = sh("run " + scene + " --set contact.k0=2e5 --restart " + part.string() + ".ckpt -o " +
+                          tmp("never-restart.h5").string());
+  EXPECT_EQ(changed.code, 2);
+  EXPECT_NE(changed.out.find("contact.k0"), std::string::npos) << changed.out;
   const auto r = sh("run " + scene + " --restart " + part.string() + ".ckpt --quiet -o " + rest.string());
   ASSERT_EQ(r.code, 0) << r.out;
   auto a = io::h5::File::open(whole.string()), b = io::h5::File::open(rest.string());

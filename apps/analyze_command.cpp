@@ -39,11 +39,17 @@ int analyze_command(const AnalyzeOptions& opt) {
     ao.criterion = analysis::parse_criterion(opt.criterion);
     analysis::validate(ao);
   } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("thicken analyze: {}", e.what()));
+    // The library names its options as the scene does; on this command line they are flags.
+    std::string m = e.what();
+    for (auto [from, to] : {std::pair{"analysis.slab_width", "--slab-width"}, std::pair{"analysis.k", "--k"}})
+      if (auto at = m.find(from); at != std::string::npos) m.replace(at, std::string(from).size(), to);
+    throw InputError(fmt::format("thicken analyze: {}", m));
   }
   // Read every input before creating the output: a bad file must not clobber anything.
   std::vector<analysis::Snapshot> frames;
+  std::vector<std::string> origin;  // "file, frame k" of each frame, for messages
   for (const auto& f : opt.files) {
+    const std::size_t before = frames.size();
     if (is_hdf5(f)) {
       auto t = io::read_trajectory(f);
       for (auto& s : t) frames.push_back(std::move(s));
@@ -52,8 +58,9 @@ int analyze_command(const AnalyzeOptions& opt) {
       io::DumpFrame frame;
       while (reader.next(frame)) frames.push_back(std::move(frame.snap));
     }
+    if (frames.size() == before) throw InputError(fmt::format("{}: no frames in this file", f));
+    for (std::size_t k = before; k < frames.size(); ++k) origin.push_back(fmt::format("{}, frame {}", f, k - before));
   }
-  if (frames.empty()) throw InputError("thicken analyze: the input files hold no frames");
 
   analysis::Analyzer analyzer(ao);
   std::vector<analysis::SampleResult> results;
@@ -62,7 +69,7 @@ int analyze_command(const AnalyzeOptions& opt) {
     try {
       results.push_back(analyzer.analyze(frames[i]));
     } catch (const std::invalid_argument& e) {
-      throw InputError(fmt::format("thicken analyze: frame {}: {}", i, e.what()));
+      throw InputError(fmt::format("{}: {}", origin[i], e.what()));
     }
   }
   analysis::SummaryOptions so;

@@ -33,6 +33,10 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOU
 if(NOT THICKEN_GIT_REV)
   set(THICKEN_GIT_REV "unknown")
 endif()
+# Reconfigure after a commit or checkout, so the recorded revision does not go stale.
+if(EXISTS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(io)

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include "io/scene.hpp"
+#include "io/version.hpp"
 
 namespace thicken::io {
 
@@ -12,8 +13,8 @@ RunOutput::RunOutput(const std::string& path, const Scene& scene, const std::arr
   auto params = file_.group("parameters");
   for (const auto& [key, value] : scene_flat(scene)) params.set_attr(key, value);
   params.set_attr("scene_toml", scene_to_toml(scene));
-  params.set_attr("thicken_version", THICKEN_VERSION);
-  params.set_attr("git_revision", THICKEN_GIT_REV);
+  params.set_attr("thicken_version", thicken_version());
+  params.set_attr("git_revision", git_revision());
   params.set_attr("threads", threads);
   char host[256] = {0};
   gethostname(host, sizeof(host) - 1);

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "apps/analyze_command.hpp"
+#include "apps/pack_command.hpp"
 #include "apps/run_command.hpp"
 #include "engine/errors.hpp"
 
@@ -33,6 +34,12 @@ int main(int argc, char** argv) {
   an_cmd->add_option("--dt", an.dt, "LAMMPS dumps: time step, so that strain = rate * timestep * dt");
   an_cmd->add_option("--rate", an.rate, "LAMMPS dumps: shear rate");
   an_cmd->add_flag("--json", an.json, "print per-frame and per-run figures as JSON on stdout");
+  thicken::app::PackOptions pk;
+  auto* pack_cmd = app.add_subcommand("pack", "an overlap-free random packing as a LAMMPS data file");
+  pack_cmd->add_option("--N", pk.N, "number of spheres (d = 1)")->capture_default_str();
+  pack_cmd->add_option("--phi", pk.phi, "volume fraction")->capture_default_str();
+  pack_cmd->add_option("--seed", pk.seed, "random seed")->capture_default_str();
+  pack_cmd->add_option("-o,--output", pk.output, "data file to write")->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -41,6 +48,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return thicken::app::run_command(run);
     if (*an_cmd) return thicken::app::analyze_command(an);
+    if (*pack_cmd) return thicken::app::pack_command(pk);
   } catch (const thicken::InputError& e) {
     std::fprintf(stderr, "thicken: error: %s\n", e.what());
     return 2;

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <unordered_map>
 
@@ -198,6 +200,23 @@ class DataParser {
 }  // namespace
 
 LammpsData read_lammps_data(const std::string& path) { return DataParser(path).run(false); }
+
+void write_lammps_data(const std::string& path, const std::vector<double>& x, const std::vector<double>& y,
+                       const std::vector<double>& z, const double L[3], const std::string& title) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError(fmt::format("{}: cannot write the data file", path));
+    out << title << "\n\n" << x.size() << " atoms\n1 atom types\n\n";
+    out << fmt::format("0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n", L[0], L[1], L[2]);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      out << fmt::format("{} 1 1 1.909859317102744 {:.17g} {:.17g} {:.17g} 0 0 0\n", i + 1, x[i], y[i], z[i]);
+    if (!out) throw InputError(fmt::format("{}: writing the data file failed", path));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot write the data file: {}", path, ec.message()));
+}
 LammpsData read_lammps_data_header(const std::string& path) { return DataParser(path).run(true); }
 
 }  // namespace thicken::io

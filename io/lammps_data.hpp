@@ -34,4 +34,10 @@ LammpsData read_lammps_data(const std::string& path);
 // Only the header (atom count, box, tilt): cheap, for validating a scene's system.init.
 LammpsData read_lammps_data_header(const std::string& path);
 
+// Writes an atom_style sphere data file (orthogonal box, positions to 17 digits, diameter 1, density
+// 6/pi so that m = 1) that both LAMMPS (read_data) and thicken (system.init) start from. Written to a
+// temporary name and renamed. InputError naming the file if it cannot be written.
+void write_lammps_data(const std::string& path, const std::vector<double>& x, const std::vector<double>& y,
+                       const std::vector<double>& z, const double L[3], const std::string& title);
+
 }  // namespace thicken::io

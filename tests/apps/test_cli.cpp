@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "io/h5.hpp"
+#include "io/lammps_data.hpp"
 #include "io/lammps_dump.hpp"
 #include "io/trajectory.hpp"
 
@@ -196,4 +198,34 @@ TEST(Cli, RestartFromACheckpointContinuesBitForBit) {
   const auto sa = a.read<double>("timeseries/stress"), sb = b.read<double>("timeseries/stress");
   ASSERT_GT(sb.size(), 12u);
   for (std::size_t i = 6; i < sb.size(); ++i) ASSERT_EQ(sa[sa.size() - sb.size() + i], sb[i]) << i;
+}
+
+TEST(Cli, PackWritesADataFileThatBothEnginesRead) {
+  const fs::path data = tmp("packed.data");
+  const auto r = sh("pack --N 500 --phi 0.56 --seed 9 -o " + data.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto d = io::read_lammps_data(data.string());
+  ASSERT_EQ(d.size(), 500u);
+  const double L = std::cbrt(500 * M_PI / 6 / 0.56);
+  EXPECT_NEAR(d.length(0), L, 1e-12);
+  double dmin = 1e9;  // brute force, minimum image
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (std::size_t j = i + 1; j < d.size(); ++j) {
+      double s = 0;
+      for (const auto* v : {&d.x, &d.y, &d.z}) {
+        double c = (*v)[j] - (*v)[i];
+        c -= L * std::nearbyint(c / L);
+        s += c * c;
+      }
+      dmin = std::min(dmin, std::sqrt(s));
+    }
+  EXPECT_GE(dmin, 1 - 1e-3);
+  EXPECT_EQ(sh("pack --phi 0.7 -o " + tmp("never.data").string()).code, 2);
+  if (std::system("command -v lmp >/dev/null 2>&1") != 0) GTEST_SKIP() << "lmp (Debian lammps) not installed";
+  std::ofstream(data.parent_path() / "in.readdata") << "units lj\natom_style sphere\nread_data packed.data\n"
+                                                        "write_data back.data\n";
+  const std::string cmd = "cd '" + data.parent_path().string() +
+                          "' && lmp -in in.readdata -log none -screen none >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_EQ(io::read_lammps_data((data.parent_path() / "back.data").string()).size(), 500u);
 }

@@ -1,0 +1,29 @@
+#include "apps/pack_command.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "engine/errors.hpp"
+#include "engine/packing.hpp"
+#include "io/lammps_data.hpp"
+
+namespace thicken::app {
+
+int pack_command(const PackOptions& opt) {
+  if (opt.N < 1) throw InputError(fmt::format("thicken pack: --N: must be >= 1, got {}", opt.N));
+  if (!(opt.phi > 0 && opt.phi <= kRandomClosePacking))
+    throw InputError(fmt::format("thicken pack: --phi: must be in (0, {}], got {}", kRandomClosePacking, opt.phi));
+  const double L = packing_box_length(opt.N, opt.phi);
+  const Packing p = make_packing(opt.N, L, opt.seed);
+  const double box[3] = {p.L, p.L, p.L};
+  io::write_lammps_data(opt.output, p.x, p.y, p.z, box,
+                        fmt::format("thicken pack: N {} phi {} seed {} (d = 1, m = 1)", opt.N, opt.phi, opt.seed));
+  const double dmin = min_pair_distance(p.x, p.y, p.z, p.L, 1.0);
+  std::printf("pack: %lld spheres, L %.6g, phi %.6g, min centre distance %.6f d -> %s\n",
+              static_cast<long long>(opt.N), p.L, opt.N * 0.5235987755982988 / (p.L * p.L * p.L), dmin,
+              opt.output.c_str());
+  return 0;
+}
+
+}  // namespace thicken::app

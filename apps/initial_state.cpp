@@ -19,10 +19,8 @@ InitialState make_initial_state(const Scene& scene) {
     return st;
   }
   const io::LammpsData d = io::read_lammps_data(scene.system.init);
-  if (d.triclinic && (d.xy != 0 || d.xz != 0 || d.yz != 0))
-    throw InputError(fmt::format("{}: system.init: tilted (triclinic) boxes are not supported as a start; "
-                                 "write the data file from an orthogonal box",
-                                 scene.system.init));
+  // Box shape and atom count were checked against the scene by io::load_scene (header only);
+  // the diameters need the whole file.
   for (std::size_t i = 0; i < d.size(); ++i)
     if (std::abs(d.diameter[i] - 1.0) > 1e-9)
       throw InputError(fmt::format("{}: system.init: atom {} has diameter {}; thicken's spheres are "

@@ -52,17 +52,14 @@ Cadence make_cadence(const Scene& s, const Physics& ph) {
   return c;
 }
 
-struct Estimate {
-  double mean = NAN, error = NAN;
-  std::int64_t block = 0;
-  std::string method;
-};
+using analysis::Estimate;
 
 // Mean and standard error of a correlated series by blocking (analysis/blocking.hpp).
 Estimate estimate(const std::vector<double>& v) {
-  if (v.size() < 2) return {v.empty() ? NAN : v[0], NAN, 0, "too few samples for an error"};
+  const auto n = static_cast<std::int64_t>(v.size());
+  if (v.size() < 2) return {v.empty() ? NAN : v[0], NAN, n, 0, "too few samples for an error"};
   const auto b = analysis::blocking_standard_error(v);
-  Estimate e{b.mean, b.error, std::int64_t(1) << b.level, ""};
+  Estimate e{b.mean, b.error, n, std::int64_t(1) << b.level, ""};
   e.method = fmt::format("blocking (Flyvbjerg-Petersen, Jonsson's test), block {} samples{}", e.block,
                          b.converged ? "" : ", not converged: run longer");
   return e;
@@ -77,6 +74,11 @@ struct Series {
     for (std::size_t i = 0; i < v.size(); ++i)
       if (strain[i] > strain_min) w.push_back(v[i]);
     return w;
+  }
+  double max_overlap() const {
+    double m = 0;
+    for (double v : overlap) m = std::max(m, v);
+    return m;
   }
 };
 
@@ -94,7 +96,7 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
     const Estimate e = estimate(w);
     sum.set_attr(name + "_mean", e.mean);
     sum.set_attr(name + "_error", e.error);
-    sum.set_attr(name + "_samples", static_cast<std::int64_t>(w.size()));
+    sum.set_attr(name + "_samples", e.n);
     sum.set_attr(name + "_block", e.block);
     sum.set_attr(name + "_method", e.method);
   };
@@ -103,9 +105,7 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
   put("N1", ser.n1);
   put("N2", ser.n2);
   put("mean_contacts", ser.contacts);
-  double max_ov = 0;
-  for (double v : ser.overlap) max_ov = std::max(max_ov, v);
-  sum.set_attr("max_overlap", max_ov);
+  sum.set_attr("max_overlap", ser.max_overlap());
   sum.set_attr("strain_min", strain_min);
   sum.set_attr("wall_s", wall);
   sum.set_attr("particle_steps_per_s", psps);
@@ -113,7 +113,7 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
   sum.set_attr("N", static_cast<std::int64_t>(n));
   sum.set_attr("dt", ph.dt);
   sum.set_attr("status", status);
-  sum.set_attr("eta_r_definition", "sigma_xz / (eta0 rate); the solvent's 1 is not included");
+  sum.set_attr("eta_r_definition", kEtaRDefinition);
 }
 
 // A restart must continue the same physics: every key outside run, output and analysis must equal
@@ -341,13 +341,11 @@ int run_command(const RunOptions& opt) {
   const auto late = ser.late(ser.eta_r, scene.run.strain_min);
   const Estimate e = estimate(late);
   const double contacts = mean(ser.late(ser.contacts, scene.run.strain_min));
-  double max_ov = 0;
-  for (double v : ser.overlap) max_ov = std::max(max_ov, v);
   std::printf("summary: %s  (averages over %zu samples with strain > %g)\n", scene.output.file.c_str(), late.size(),
               scene.run.strain_min);
   print_estimate("eta_r", e, "  (solvent 1 not included)");
   std::printf("  %-17s %s\n", "error method", e.method.c_str());
-  std::printf("  %-17s %.4g d\n", "max overlap", max_ov);
+  std::printf("  %-17s %.4g d\n", "max overlap", ser.max_overlap());
   std::printf("  %-17s %.4g\n", "contacts/particle", contacts);
   if (asum) {
     for (const auto& k : asum->kneighbour) print_k(k);

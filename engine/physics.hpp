@@ -7,6 +7,8 @@
 
 namespace thicken {
 
+inline constexpr const char* kEtaRDefinition = "sigma_xz / (eta0 rate); the solvent's 1 is not included";
+
 struct Physics {
   // particle
   double mass = 1.0, radius = 0.5, inertia = 0.1;  // I = (2/5) m a^2

@@ -63,13 +63,7 @@ class DataParser {
   void read_header() {
     if (!in_.next(line_)) in_.fail_eof("empty file, expected a LAMMPS data file");
     // LAMMPS always skips the first line (a title).
-    while (in_.next(line_)) {
-      if (is_section_line(line_)) {
-        have_line_ = true;
-        break;
-      }
-      split_ws(strip_comment(line_), tok_);
-      if (tok_.empty()) continue;
+    for_each_data_line([&] {
       if (tok_.size() == 2 && tok_[1] == "atoms") {
         d_.natoms = in_.to_int(tok_[0], "atom count");
         if (d_.natoms < 1) in_.fail(fmt::format("atom count must be >= 1, got {}", d_.natoms));
@@ -89,7 +83,7 @@ class DataParser {
         d_.yz = in_.to_double(tok_[2], "yz");
       }
       // Other header keywords (atom types, bonds, ellipsoids, ...) do not concern atom_style sphere.
-    }
+    });
     if (!seen_atoms_count_) in_.fail_eof("the header has no 'N atoms' line");
     for (int a = 0; a < 3; ++a)
       if (!seen_box_[a]) in_.fail_eof(fmt::format("the header has no '{0}lo {0}hi' line", char('x' + a)));

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include "engine/physics.hpp"
 #include "io/scene.hpp"
 #include "io/version.hpp"
 
@@ -33,7 +34,7 @@ RunOutput::RunOutput(const std::string& path, const Scene& scene, const std::arr
     h5::set_stress_components(term_[t]);
   }
   eta_r_ = ts.create_dataset<double>("eta_r");
-  eta_r_.set_attr("definition", "sigma_xz / (eta0 rate); the solvent's 1 is not included");
+  eta_r_.set_attr("definition", kEtaRDefinition);
   max_overlap_ = ts.create_dataset<double>("max_overlap");
   mean_contacts_ = ts.create_dataset<double>("mean_contacts");
   file_.flush();

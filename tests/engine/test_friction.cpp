@@ -10,24 +10,36 @@
 using namespace thicken;
 using namespace thicken::testing;
 
+namespace {
+// Two frictional spheres (k = k_t = 1e4, mu = 1) along x at overlap `delta`, j sliding along +y at
+// speed u; the pair list built, the particles in its order.
+struct SlidingPair {
+  Physics ph;
+  Particles p;
+  Box box;
+  PairList list;
+
+  SlidingPair(double delta, double u) {
+    Scene s = bare_scene();
+    s.contact.enabled = true;
+    s.contact.k = 1e4;
+    s.contact.mu = 1.0;
+    s.integrator.dt = 1e-4;
+    ph = make_physics(s);
+    p.resize(2);
+    p.x = {3.0, 4.0 - delta}, p.y = {4.0, 4.0}, p.z = {4.0, 4.0};
+    p.vy = {0.0, u};
+    box.set_lengths(8.0, 8.0, 8.0);
+    PairListBuilder().rebuild(p, box, ph.cutoff + ph.skin, 0.0, list);
+  }
+};
+}  // namespace
+
 TEST(Friction, SpringGrowsThenSaturatesAtCoulombCap) {
   // Two spheres held at overlap delta along x; j slides along +y at speed u relative to i.
-  Scene s = bare_scene();
-  s.contact.enabled = true;
-  s.contact.k = 1e4;
-  s.contact.mu = 1.0;
-  s.integrator.dt = 1e-4;
-  const Physics ph = make_physics(s);
   const double delta = 1e-3, u = 0.5, k = 1e4;
-  Particles p;
-  p.resize(2);
-  p.x = {3.0, 4.0 - delta}, p.y = {4.0, 4.0}, p.z = {4.0, 4.0};
-  p.vy = {0.0, u};
-  Box box;
-  box.set_lengths(8.0, 8.0, 8.0);
-  PairList list;
-  PairListBuilder builder;
-  builder.rebuild(p, box, ph.cutoff + ph.skin, 0.0, list);
+  SlidingPair sp(delta, u);
+  auto& [ph, p, box, list] = sp;
   PairForces forces(ph, 1);
   const std::size_t i = index_of(p, 0), j = index_of(p, 1);
   const double fn = k * delta, cap = 1.0 * fn;
@@ -49,19 +61,8 @@ TEST(Friction, SpringGrowsThenSaturatesAtCoulombCap) {
 }
 
 TEST(Friction, SpringIsDeletedWhenTheContactOpens) {
-  Scene s = bare_scene();
-  s.contact.enabled = true;
-  s.contact.k = 1e4;
-  const Physics ph = make_physics(s);
-  Particles p;
-  p.resize(2);
-  p.x = {3.0, 3.999}, p.y = {4.0, 4.0}, p.z = {4.0, 4.0};
-  p.vy = {0.0, 1.0};
-  Box box;
-  box.set_lengths(8.0, 8.0, 8.0);
-  PairList list;
-  PairListBuilder builder;
-  builder.rebuild(p, box, ph.cutoff + ph.skin, 0.0, list);
+  SlidingPair sp(1e-3, 1.0);
+  auto& [ph, p, box, list] = sp;
   PairForces forces(ph, 1);
   forces.compute(p, box, list, 1, 1e-4, false);
   EXPECT_GT(std::abs(list.hy[0]), 0.0);

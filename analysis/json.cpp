@@ -169,14 +169,10 @@ void write_json(JsonWriter& w, const Estimate& e) {
 void write_json(JsonWriter& w, const KSummary& s) {
   w.begin_object();
   w.field("k", s.k);
-  const std::pair<const char*, const Estimate*> est[] = {
-      {"R", &s.R},     {"R_slab", &s.R_slab}, {"R_wrap", &s.R_wrap},
-      {"P", &s.P},     {"P_k", &s.P_k},       {"S", &s.S},
-      {"S_max", &s.S_max}, {"n_kparticles", &s.n_kparticles}};
-  for (const auto& [name, e] : est) {
+  s.for_each_estimate([&](const char* name, const Estimate& e) {
     w.key(name);
-    write_json(w, *e);
-  }
+    write_json(w, e);
+  });
   w.end_object();
 }
 

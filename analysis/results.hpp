@@ -61,6 +61,13 @@ struct KSummary {
   int k = 0;
   Estimate R, P, P_k, S, S_max, n_kparticles;
   Estimate R_slab, R_wrap;  // R by each criterion
+
+  // Every estimate with its output name, in output order (JSON, HDF5 attributes).
+  template <class F>
+  void for_each_estimate(F&& f) const {
+    f("R", R), f("R_slab", R_slab), f("R_wrap", R_wrap), f("P", P), f("P_k", P_k), f("S", S);
+    f("S_max", S_max), f("n_kparticles", n_kparticles);
+  }
 };
 
 struct RunSummary {

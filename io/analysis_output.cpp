@@ -80,14 +80,7 @@ void put(h5::Group& g, const std::string& name, const analysis::Estimate& e) {
   g.set_attr(name + "_method", e.method);
 }
 void put_k(h5::Group& g, const analysis::KSummary& s) {
-  put(g, "R", s.R);
-  put(g, "R_slab", s.R_slab);
-  put(g, "R_wrap", s.R_wrap);
-  put(g, "P", s.P);
-  put(g, "P_k", s.P_k);
-  put(g, "S", s.S);
-  put(g, "S_max", s.S_max);
-  put(g, "n_kparticles", s.n_kparticles);
+  s.for_each_estimate([&](const char* name, const analysis::Estimate& e) { put(g, name, e); });
 }
 }  // namespace
 

@@ -89,7 +89,8 @@ double mean(const std::vector<double>& v) {
 }
 
 void write_summary(io::RunOutput& out, const Series& ser, double strain_min, double wall, double psps,
-                   std::uint64_t steps, const std::string& status, const Physics& ph, std::size_t n) {
+                   std::uint64_t steps, const std::string& status, const Physics& ph, std::size_t n,
+                   const SolverStats& solver) {
   auto sum = out.summary();
   auto put = [&](const std::string& name, const std::vector<double>& v) {
     const auto w = ser.late(v, strain_min);
@@ -114,6 +115,12 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
   sum.set_attr("dt", ph.dt);
   sum.set_attr("status", status);
   sum.set_attr("eta_r_definition", kEtaRDefinition);
+  if (solver.solves > 0) {  // implicit and overdamped: the cost of the sparse solves
+    sum.set_attr("solver_solves", solver.solves);
+    sum.set_attr("solver_iterations_mean", double(solver.iterations) / double(solver.solves));
+    sum.set_attr("solver_iterations_max", static_cast<std::int64_t>(solver.max_iterations));
+    sum.set_attr("solver_residual_max", solver.max_error);
+  }
 }
 
 // A restart must continue the same physics: every key outside run, output and analysis must equal
@@ -285,7 +292,7 @@ int run_command(const RunOptions& opt) {
     worker->join();
     collect();
   }
-  write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n);
+  write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n, sim.solver_stats());
   std::optional<DtCheck> dtc;
   if (scene.run.check_dt && code == 0) {
     if (!opt.quiet) std::fprintf(stderr, "check_dt: rerunning %g strain at dt and dt/2\n", scene.run.check_window);
@@ -358,6 +365,14 @@ int run_command(const RunOptions& opt) {
     std::printf("  %-17s eta_r %.5g +- %.2g at dt, %.5g +- %.2g at dt/2 over %g strain: difference %.3g +- %.2g\n",
                 "dt check", dtc->eta_dt, dtc->err_dt, dtc->eta_half, dtc->err_half, dtc->window, dtc->difference(),
                 std::hypot(dtc->err_dt, dtc->err_half));
+  if (const SolverStats sv = sim.solver_stats(); sv.solves > 0) {
+    if (ph.direct_solver)
+      std::printf("  %-17s %lld sparse LDLT solves\n", "solver", static_cast<long long>(sv.solves));
+    else
+      std::printf("  %-17s %lld CG solves, %.1f iterations on average (max %d), residual <= %.2g\n", "solver",
+                  static_cast<long long>(sv.solves), double(sv.iterations) / double(sv.solves), sv.max_iterations,
+                  sv.max_error);
+  }
   std::printf("  %-17s %.3f s  (%llu steps, dt %.4g)\n", "wall time", wall, static_cast<unsigned long long>(done),
               ph.dt);
   std::printf("  %-17s %.4g particle-steps/s  (%d threads)\n", "throughput", psps, omp_get_max_threads());

@@ -188,8 +188,8 @@ void PairForces::gather(Particles& p, const PairList& list) const {
 }
 
 PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list, std::uint64_t step,
-                                    double spring_dt, bool want_stress) {
-  const bool c = phys_.contact, f = phys_.friction, l = phys_.lubrication, ln = phys_.lubrication_noise;
+                                    double spring_dt, bool want_stress, bool noise) {
+  const bool c = phys_.contact, f = phys_.friction, l = phys_.lubrication, ln = phys_.lubrication_noise && noise;
   // Five flags -> 32 instantiations, selected by a switch on the bit pattern.
   const int code = (c ? 16 : 0) | (f ? 8 : 0) | (l ? 4 : 0) | (ln ? 2 : 0) | (want_stress ? 1 : 0);
   switch (code) {

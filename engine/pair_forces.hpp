@@ -27,9 +27,10 @@ class PairForces {
 
   // Forces and torques of all pair terms into p.f*, p.t*. spring_dt is the time over which the
   // tangential springs are advanced (dt in a step, 0 for the initial evaluation). With want_stress
-  // the virial is accumulated per term; otherwise that work is compiled out.
+  // the virial is accumulated per term; otherwise that work is compiled out. noise = false leaves the
+  // pairwise Brownian forces out even when the scene has them (the overdamped midpoint corrector).
   PairForceResult compute(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt,
-                          bool want_stress);
+                          bool want_stress, bool noise = true);
 
   // Adds to each particle what it received as the second member of its pairs (list.fj*, list.tj*),
   // in ascending pair order: the fixed-order half of the force pass.

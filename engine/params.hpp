@@ -48,10 +48,15 @@ struct ThermalParams {
 };
 
 struct IntegratorParams {
-  std::string type = "verlet";  // "verlet" (BAOAB velocity Verlet); others come with issue 5
-  double dt = 0.0;              // 0 = "auto": safety * min(contact time, lubrication time)
-  double safety = 0.035;        // fraction of the stiffest contact half-period used as dt when dt = auto
+  std::string type = "verlet";  // "verlet" (BAOAB), "implicit" (drag + lubrication implicit) or "overdamped"
+  double dt = 0.0;              // 0 = "auto": safety * the type's stiffest time scale (docs/numerics.md)
+  double safety = 0.035;        // fraction of that time scale used as dt when dt = auto
   double skin = 0.15;           // Verlet-list skin in d
+  // implicit and overdamped only
+  double theta = 1.0;           // implicit: weight of the new velocity in the dissipative forces (1 = backward Euler)
+  std::string solver = "cg";    // "cg" (Jacobi-preconditioned, warm-started) or "ldlt" (sparse Cholesky)
+  double tolerance = 1e-8;      // CG: relative residual |b - A x| / |b|
+  int max_iterations = 5000;    // CG: iterations before the step fails (exit 3)
 };
 
 struct RunParams {

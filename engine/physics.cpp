@@ -11,10 +11,18 @@
 namespace thicken {
 
 Physics make_physics(const Scene& s) {
-  if (s.integrator.type != "verlet")
-    throw InputError(fmt::format("{}: integrator.type: '{}' is not implemented yet; use \"verlet\"", s.source,
-                                 s.integrator.type));
   Physics p;
+  const auto& in = s.integrator;
+  if (in.type == "verlet") p.scheme = Scheme::verlet;
+  else if (in.type == "implicit") p.scheme = Scheme::implicit;
+  else if (in.type == "overdamped") p.scheme = Scheme::overdamped;
+  else
+    throw InputError(fmt::format("{}: integrator.type: unknown '{}'; use \"verlet\", \"implicit\" or \"overdamped\"",
+                                 s.source, in.type));
+  p.theta = in.theta;
+  p.tolerance = in.tolerance;
+  p.max_iterations = in.max_iterations;
+  p.direct_solver = in.solver == "ldlt";
   const double a = p.radius;
   p.rate = s.flow.rate;
 
@@ -48,6 +56,10 @@ Physics make_physics(const Scene& s) {
   p.lubrication_noise = p.thermal && p.lubrication && s.thermal.lubrication_noise;
   p.gaussian_noise = s.thermal.noise == "gaussian";
 
+  if (p.scheme == Scheme::overdamped && !(p.eta0 > 0))
+    throw InputError(fmt::format("{}: drag.eta0: overdamped integration needs a solvent (eta0 > 0) so that the "
+                                 "resistance matrix is positive definite",
+                                 s.source));
   p.skin = s.integrator.skin;
   p.cutoff = p.lubrication ? 2 * a + p.lub_max_gap * a : 2 * a;
   p.dt = s.integrator.dt > 0 ? s.integrator.dt : auto_time_step(p, s.integrator.safety);
@@ -63,6 +75,14 @@ constexpr double kNearContacts = 10.0;  // model.md §5: sum of C over 6-10 near
 double auto_time_step(const Physics& p, double safety) {
   const double mu_m = p.mass / 2;
   double t = std::numeric_limits<double>::infinity();
+  if (p.scheme == Scheme::overdamped) {
+    // Without inertia a contact spring relaxes at k times the mobility of its mode: forward Euler in
+    // the springs is stable below 2 / (that rate), divided by the number of simultaneous contacts.
+    const double a = p.radius;
+    if (p.contact && p.kn > 0) t = std::min(t, 1.0 / (2 / p.zeta * p.kn));
+    if (p.friction) t = std::min(t, 1.0 / ((2 / p.zeta + 2 * a * a / p.zeta_r) * p.kt));
+    return safety * M_PI * t;
+  }
   if (p.contact && p.kn > 0) t = std::min(t, M_PI * std::sqrt(mu_m / p.kn));
   // The sticking tangential mode moves both spheres and spins them: its effective mass is
   // 1 / (2/m + 2 a^2 / I) = m/7, so its period is 0.53 of the normal one.
@@ -73,7 +93,8 @@ double auto_time_step(const Physics& p, double safety) {
   // Explicit stability of the squeeze dashpots, whatever the safety: a particle can sit at contact
   // with several neighbours at once (~10 dashpots in parallel), and needs dt < 2 mu_m / sum C; half
   // of that bound is kept as margin.
-  if (p.lubrication) dt = std::min(dt, 0.5 * 2 * mu_m / (kNearContacts * p.c_squeeze / p.lub_delta));
+  if (p.lubrication && p.scheme == Scheme::verlet)
+    dt = std::min(dt, 0.5 * 2 * mu_m / (kNearContacts * p.c_squeeze / p.lub_delta));
   return dt;
 }
 

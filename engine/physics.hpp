@@ -9,6 +9,8 @@ namespace thicken {
 
 inline constexpr const char* kEtaRDefinition = "sigma_xz / (eta0 rate); the solvent's 1 is not included";
 
+enum class Scheme { verlet, implicit, overdamped };
+
 struct Physics {
   // particle
   double mass = 1.0, radius = 0.5, inertia = 0.1;  // I = (2/5) m a^2
@@ -31,7 +33,11 @@ struct Physics {
   bool thermal = false, lubrication_noise = false;
   bool gaussian_noise = false;  // Gaussian or variance-matched uniform random numbers
   // integration
+  Scheme scheme = Scheme::verlet;
   double dt = 0.0;
+  double theta = 1.0, tolerance = 1e-8;  // implicit / overdamped solves (engine/dissipative_integrator.hpp)
+  int max_iterations = 5000;
+  bool direct_solver = false;
   // ranges: a pair interacts when r < cutoff; the list keeps pairs with r < cutoff + skin
   double cutoff = 1.0, skin = 0.15;
 
@@ -45,10 +51,14 @@ struct Physics {
 // Derives the constants; throws InputError for inconsistent combinations.
 Physics make_physics(const Scene& scene);
 
-// dt = min(safety * min(pi sqrt(mu_m / k), pi sqrt(mu_t / k_t)), mu_m / (10 C0)): the normal contact
-// half-period (mu_m = m/2) and the sticking tangential one (mu_t = m/7 with rotation), scaled by the
-// safety factor, capped by half the explicit stability limit of ~10 squeeze dashpots at contact
-// (C0 = 6 pi eta0 a / (4 delta) = 2356 eta0). docs/numerics.md.
+// verlet: dt = min(safety * min(pi sqrt(mu_m / k), pi sqrt(mu_t / k_t)), mu_m / (10 C0)): the normal
+// contact half-period (mu_m = m/2) and the sticking tangential one (mu_t = m/7 with rotation), scaled
+// by the safety factor, capped by half the explicit stability limit of ~10 squeeze dashpots at
+// contact (C0 = 6 pi eta0 a / (4 delta) = 2356 eta0).
+// implicit: the same without the dashpot cap (drag and lubrication are implicit).
+// overdamped: safety * pi * min(1 / (b_n k), 1 / (b_t k_t)), the relaxation times of a contact's
+// normal and sticking tangential modes under drag alone (mobilities b_n = 2/zeta, b_t = 2/zeta +
+// 2 a^2/zeta_r). docs/numerics.md.
 double auto_time_step(const Physics& p, double safety);
 
 }  // namespace thicken

@@ -22,6 +22,7 @@ Simulation::Simulation(const Scene& scene, const InitialState& init)
   box_.rate = phys_.rate;
   strain0_ = init.strain;
   box_.set_strain(strain0_);
+  if (phys_.scheme != Scheme::verlet) dissipative_.emplace(phys_, scene.system.seed);
   r_list_ = phys_.cutoff + phys_.skin;
   if (box_.L[2] <= 2 * r_list_ || box_.L[0] <= 2 * r_list_ || box_.L[1] <= 2 * r_list_)
     throw InputError(fmt::format("{}: system.L: the box ({:.4g} x {:.4g} x {:.4g}) must exceed twice the "
@@ -47,9 +48,24 @@ Simulation::Simulation(const Scene& scene, const InitialState& init)
   refresh();
 }
 
+void Simulation::compute_forces(double spring_dt, bool want_stress, bool noise) {
+  last_ = forces_.compute(p_, box_, list_, step_, spring_dt, want_stress, noise);
+  if (!external_.empty())
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (auto it = external_.find(p_.tag[i]); it != external_.end())
+        p_.fx[i] += it->second[0], p_.fy[i] += it->second[1], p_.fz[i] += it->second[2];
+}
+
+void Simulation::set_external_force(std::int32_t tag, double fx, double fy, double fz) {
+  const std::array<double, 3> old = external_.count(tag) ? external_[tag] : std::array<double, 3>{0, 0, 0};
+  external_[tag] = {fx, fy, fz};
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.tag[i] == tag) p_.fx[i] += fx - old[0], p_.fy[i] += fy - old[1], p_.fz[i] += fz - old[2];
+}
+
 void Simulation::refresh(bool want_stress, StressByTerm* stress) {
   builder_.rebuild(p_, box_, r_list_, strain(), list_);
-  last_ = forces_.compute(p_, box_, list_, step_, 0.0, want_stress);
+  compute_forces(0.0, want_stress);
   check(last_);
   if (want_stress && stress) {
     add_pair_stress(last_, *stress);
@@ -60,6 +76,7 @@ void Simulation::refresh(bool want_stress, StressByTerm* stress) {
 }
 
 void Simulation::step(bool want_stress, StressByTerm* stress) {
+  if (dissipative_) return step_dissipative(want_stress, stress);
   Stress kinetic{};
   ++step_;
   time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
@@ -72,12 +89,79 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
                                      step_, strain(), phys_.dt));
   if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
     builder_.rebuild(p_, box_, r_list_, strain(), list_);
-  last_ = forces_.compute(p_, box_, list_, step_, phys_.dt, want_stress);
+  compute_forces(phys_.dt, want_stress);
   check(last_);
   if (want_stress && stress) {
     add_pair_stress(last_, *stress);
     for (int c = 0; c < 6; ++c) stress->term[KINETIC][c] -= kinetic[c] / box_.volume();
   }
+}
+
+void Simulation::step_dissipative(bool want_stress, StressByTerm* stress) {
+  // The kinetic part belongs to the velocities the step starts from; a massless system has none.
+  Stress kinetic{};
+  if (want_stress && phys_.scheme == Scheme::implicit)
+    VerletIntegrator::kinetic_sum(p_, phys_.rate, phys_.mass, kinetic);
+  ++step_;
+  // Brownian overdamped dynamics with a configuration-dependent R needs the midpoint scheme for the
+  // drift kT div(R^-1); without noise or without lubrication one solve per step is enough.
+  const bool midpoint = phys_.scheme == Scheme::overdamped && phys_.thermal && phys_.lubrication;
+  double max_d;
+  if (midpoint) {
+    max_d = midpoint_move();
+  } else {
+    const Eigen::VectorXd& dv = dissipative_->solve(p_, box_, list_, step_);  // at the old positions
+    time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
+    box_.set_strain(strain());
+    max_d = dissipative_->move(p_, box_, dv);
+  }
+  first_ = false;
+  if (!dissipative_->finite())
+    throw NumericalError(fmt::format("step {}, strain {:.6g}: a velocity became NaN or Inf; reduce integrator.dt "
+                                     "(now {:.3g})",
+                                     step_, strain(), phys_.dt));
+  if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
+    builder_.rebuild(p_, box_, r_list_, strain(), list_);
+  compute_forces(phys_.dt, want_stress);
+  check(last_);
+  if (want_stress && stress) {
+    add_pair_stress(last_, *stress);
+    for (int c = 0; c < 6; ++c) stress->term[KINETIC][c] -= kinetic[c] / box_.volume();
+  }
+}
+
+double Simulation::midpoint_move() {
+  // LF-DEM's midpoint scheme: U0 at x_n, a trial move to x~ = x_n + dt U0, U1 at x~ with the same
+  // Brownian forces, then x_{n+1} = x_n + dt (U0 + U1)/2. p_.f holds F(x_n) with this step's noise.
+  const Particles start = p_;
+  const std::vector<double> hx = list_.hx, hy = list_.hy, hz = list_.hz;
+  const Eigen::VectorXd dv0 = dissipative_->solve(p_, box_, list_, step_);
+  // The pairwise Brownian forces at x_n are what remains after the same pass without noise.
+  std::vector<double> brownian;
+  if (phys_.lubrication_noise) {
+    compute_forces(0.0, false, false);
+    brownian.resize(6 * p_.size());
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      double* b = &brownian[6 * i];
+      b[0] = start.fx[i] - p_.fx[i], b[1] = start.fy[i] - p_.fy[i], b[2] = start.fz[i] - p_.fz[i];
+      b[3] = start.tx[i] - p_.tx[i], b[4] = start.ty[i] - p_.ty[i], b[5] = start.tz[i] - p_.tz[i];
+    }
+  }
+  time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
+  box_.set_strain(strain());
+  dissipative_->move(p_, box_, dv0);
+  compute_forces(phys_.dt, false, false);
+  if (!brownian.empty())
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const double* b = &brownian[6 * i];
+      p_.fx[i] += b[0], p_.fy[i] += b[1], p_.fz[i] += b[2];
+      p_.tx[i] += b[3], p_.ty[i] += b[4], p_.tz[i] += b[5];
+    }
+  // The same drag noise too: the corrector solves with this step's counter again.
+  const Eigen::VectorXd dv = dv0 + 0.5 * dissipative_->solve(p_, box_, list_, step_);
+  p_ = start;
+  list_.hx = hx, list_.hy = hy, list_.hz = hz;
+  return dissipative_->move(p_, box_, dv);
 }
 
 void Simulation::restore_state(const SimulationState& st) {
@@ -92,7 +176,7 @@ void Simulation::restore_state(const SimulationState& st) {
 }
 
 void Simulation::set_time_step(double dt) {
-  if (!first_) {
+  if (!first_ && phys_.scheme == Scheme::verlet) {
     const double kick = 0.5 * phys_.dt / phys_.mass, kick_rot = 0.5 * phys_.dt / phys_.inertia;
     for (std::size_t i = 0; i < p_.size(); ++i) {
       p_.vx[i] += kick * p_.fx[i], p_.vy[i] += kick * p_.fy[i], p_.vz[i] += kick * p_.fz[i];
@@ -103,6 +187,7 @@ void Simulation::set_time_step(double dt) {
   phys_.dt = dt;
   forces_ = PairForces(phys_, scene_.system.seed);
   integrator_ = VerletIntegrator(phys_, scene_.system.seed);
+  if (dissipative_) dissipative_.emplace(phys_, scene_.system.seed);
   time0_ = time_;
   step0_ = step_;
 }
@@ -129,12 +214,12 @@ void Simulation::state_in_tag_order(std::vector<double>& out, int what) const {
   out.resize(3 * n);
   const std::vector<double>* src[3][3] = {{&p_.x, &p_.y, &p_.z}, {&p_.vx, &p_.vy, &p_.vz}, {&p_.wx, &p_.wy, &p_.wz}};
   const std::vector<double>* load[3][3] = {{nullptr, nullptr, nullptr}, {&p_.fx, &p_.fy, &p_.fz}, {&p_.tx, &p_.ty, &p_.tz}};
-  // Between steps the stored velocities still lack the closing half kick (BAOAB's last B): add it,
-  // so that what is reported is the full-step velocity.
+  // Between Verlet steps the stored velocities still lack the closing half kick (BAOAB's last B):
+  // add it, so that what is reported is the full-step velocity.
   const double kick = what == 1 ? 0.5 * phys_.dt / phys_.mass : 0.5 * phys_.dt / phys_.inertia;
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d)
-      out[3 * p_.tag[i] + d] = (*src[what][d])[i] + (what == 0 || first_ ? 0.0 : kick * (*load[what][d])[i]);
+      out[3 * p_.tag[i] + d] = (*src[what][d])[i] + (what == 0 || first_ || dissipative_ ? 0.0 : kick * (*load[what][d])[i]);
 }
 
 }  // namespace thicken

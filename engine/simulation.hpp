@@ -1,9 +1,13 @@
 #pragma once
 // A sheared suspension advancing in time: particles, Lees-Edwards box, pair list, forces, integrator.
 // Knows nothing of files or analyses: apps/ drive it step by step and read its state.
+#include <array>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <vector>
 
+#include "engine/dissipative_integrator.hpp"
 #include "engine/integrator.hpp"
 #include "engine/lees_edwards.hpp"
 #include "engine/pair_forces.hpp"
@@ -62,12 +66,23 @@ class Simulation {
   // closing half kick is applied with the old dt first, so the velocities stay consistent.
   void set_time_step(double dt);
 
+  // A constant force on one particle (by tag), added to its pair forces every step; for driven
+  // cross-checks such as two spheres pushed together (model.md §10 item 3).
+  // Takes effect at once: the forces already computed for the next step include it.
+  void set_external_force(std::int32_t tag, double fx, double fy, double fz);
+
+  // Solver work of the implicit and overdamped integrators (zero for verlet).
+  SolverStats solver_stats() const { return dissipative_ ? dissipative_->stats() : SolverStats{}; }
+
   // Test hook: direct access for tests that set up exact configurations.
   Particles& mutable_particles() { return p_; }
   // Recomputes the pair list and forces for the current state (after tests edit particles).
   void refresh(bool want_stress = false, StressByTerm* stress = nullptr);
 
  private:
+  void step_dissipative(bool want_stress, StressByTerm* stress);
+  double midpoint_move();
+  void compute_forces(double spring_dt, bool want_stress, bool noise = true);
   void check(const PairForceResult& r) const;
   void add_pair_stress(const PairForceResult& r, StressByTerm& s) const;
 
@@ -79,6 +94,8 @@ class Simulation {
   PairListBuilder builder_;
   PairForces forces_;
   VerletIntegrator integrator_;
+  std::optional<DissipativeIntegrator> dissipative_;  // set for "implicit" and "overdamped"
+  std::map<std::int32_t, std::array<double, 3>> external_;
   PairForceResult last_;
   std::uint64_t step_ = 0, step0_ = 0;  // time = time0_ + (step_ - step0_) dt
   double time_ = 0.0, time0_ = 0.0, strain0_ = 0.0;

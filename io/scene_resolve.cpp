@@ -195,6 +195,13 @@ void check_run(const Scene& s, const Checker& c) {
   c.require(in.safety > 0 && in.safety <= 1, "integrator.safety",
             fmt::format("must be in (0, 1], got {}", in.safety));
   c.require(in.skin >= 0, "integrator.skin", fmt::format("must be >= 0, got {}", in.skin));
+  c.require(in.theta >= 0.5 && in.theta <= 1, "integrator.theta",
+            fmt::format("must be in [0.5, 1] (unconditionally stable damping), got {}", in.theta));
+  c.one_of(in.solver, {"cg", "ldlt"}, "integrator.solver");
+  c.require(in.tolerance > 0 && in.tolerance < 1, "integrator.tolerance",
+            fmt::format("must be in (0, 1), got {}", in.tolerance));
+  c.require(in.max_iterations >= 1, "integrator.max_iterations",
+            fmt::format("must be >= 1, got {}", in.max_iterations));
 
   c.require(s.run.strain > 0, "run.strain", fmt::format("must be > 0, got {}", s.run.strain));
   c.require(s.run.strain_min >= 0, "run.strain_min", fmt::format("must be >= 0, got {}", s.run.strain_min));

@@ -126,6 +126,7 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
       "drag.eta0=2", "drag.rotation=zero", "thermal.kT=0.1", "thermal.lubrication_noise=true",
       "thermal.noise=gaussian",
       "integrator.type=implicit", "integrator.dt=1.5e-6", "integrator.safety=0.5", "integrator.skin=0.3",
+      "integrator.theta=0.5", "integrator.solver=ldlt", "integrator.tolerance=1e-6", "integrator.max_iterations=77",
       "run.strain=7", "run.strain_min=3", "run.progress_every=2", "run.check_dt=true", "run.check_window=0.25",
       "output.file=\"with \\\"quotes\\\" and spaces.h5\"", "output.sample_every=0.02", "output.stress_every=3",
       "output.checkpoint_every=1", "output.trajectory_every=0.5",

@@ -1,0 +1,241 @@
+// The implicit and overdamped integrators: the resistance matrix against the force pass it
+// linearises, and the physics they share with explicit Verlet (model.md §10 items 3-5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "engine/errors.hpp"
+#include "engine/pair_forces.hpp"
+#include "engine/resistance.hpp"
+#include "helpers.hpp"
+
+using namespace thicken;
+using namespace thicken::testing;
+
+namespace {
+
+InitialState dilute_gas(int n_side, double spacing) {
+  InitialState st;
+  st.L[0] = st.L[1] = st.L[2] = n_side * spacing;
+  for (int a = 0; a < n_side; ++a)
+    for (int b = 0; b < n_side; ++b)
+      for (int c = 0; c < n_side; ++c) {
+        st.x.push_back((a + 0.5) * spacing);
+        st.y.push_back((b + 0.5) * spacing);
+        st.z.push_back((c + 0.5) * spacing);
+      }
+  return st;
+}
+
+// 6N velocities (v, w) per particle in storage order.
+std::vector<double> random_velocities(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<double> v(6 * n);
+  for (auto& x : v) x = g(rng);
+  return v;
+}
+
+void set_velocities(Particles& p, const std::vector<double>& v) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vx[i] = v[6 * i], p.vy[i] = v[6 * i + 1], p.vz[i] = v[6 * i + 2];
+    p.wx[i] = v[6 * i + 3], p.wy[i] = v[6 * i + 4], p.wz[i] = v[6 * i + 5];
+  }
+}
+
+std::vector<double> forces(const Particles& p) {
+  std::vector<double> f(6 * p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    f[6 * i] = p.fx[i], f[6 * i + 1] = p.fy[i], f[6 * i + 2] = p.fz[i];
+    f[6 * i + 3] = p.tx[i], f[6 * i + 4] = p.ty[i], f[6 * i + 5] = p.tz[i];
+  }
+  return f;
+}
+
+// Time for two spheres pushed together by +-F to close from h0 to h under drag and squeeze
+// lubrication, overdamped (model.md §10 item 3): dh/dt = -2F / (zeta + 2C(h)), C = (3 pi/2) a^2 /
+// (h + delta a) for eta0 = 1.
+double squeeze_time(double h0, double h, double F) {
+  const double zeta = 3 * M_PI, c = 1.5 * M_PI * 0.25, da = 5e-4;
+  return (zeta * (h0 - h) + 2 * c * std::log((h0 + da) / (h + da))) / (2 * F);
+}
+
+}  // namespace
+
+TEST(Resistance, IsTheExactJacobianOfTheLubricationForces) {
+  // On a dense sheared state, F_lub(V1) - F_lub(V2) = -R (V1 - V2) for any two velocity fields,
+  // with the image jumps across the Lees-Edwards boundary cancelling.
+  Scene s = bare_scene();
+  s.flow.rate = 2.0;
+  s.lubrication.enabled = true;
+  s.drag.eta0 = 1.0;
+  Simulation sim(s, jittered_lattice(7, 0.55, 0.12, 3));
+  Particles p = sim.particles();
+  PairList list = sim.pairs();
+  Box box = sim.box();
+  box.set_strain(0.37);
+  PairForces pf(sim.physics(), 1);
+  const auto v1 = random_velocities(p.size(), 1), v2 = random_velocities(p.size(), 2);
+  set_velocities(p, v1);
+  pf.compute(p, box, list, 0, 0.0, false);
+  const auto f1 = forces(p);
+  set_velocities(p, v2);
+  pf.compute(p, box, list, 0, 0.0, false);
+  const auto f2 = forces(p);
+
+  ResistanceMatrix r(sim.physics());
+  r.assemble(p, box, list, 0.0, 0.0, 1.0);
+  Eigen::VectorXd dv(6 * p.size());
+  for (Eigen::Index k = 0; k < dv.size(); ++k) dv[k] = v1[k] - v2[k];
+  const Eigen::VectorXd rdv = r.matrix() * dv;
+  double worst = 0, scale = 0;
+  for (Eigen::Index k = 0; k < dv.size(); ++k) {
+    worst = std::max(worst, std::abs(f1[k] - f2[k] + rdv[k]));
+    scale = std::max(scale, std::abs(rdv[k]));
+  }
+  EXPECT_GT(scale, 100.0);  // near-contact pairs are in the state
+  EXPECT_LT(worst, 1e-11 * scale);
+
+  // Symmetric, and positive semi-definite (the dissipation of any field is >= 0).
+  const SparseRowMatrix& m = r.matrix();
+  EXPECT_LT((SparseRowMatrix(m.transpose()) - m).norm(), 1e-12 * m.norm());
+  for (std::uint64_t seed = 3; seed < 8; ++seed) {
+    const auto v = random_velocities(p.size(), seed);
+    const Eigen::Map<const Eigen::VectorXd> x(v.data(), v.size());
+    EXPECT_GE(x.dot(m * x), 0.0);
+  }
+}
+
+TEST(Overdamped, SphereMovesAtTerminalVelocityAndJoinsTheFlow) {
+  // No inertia: under F the velocity is F / (3 pi eta0) from the first step; a free sphere in shear
+  // moves with u = rate z x_hat and spins at rate/2 (model.md §10 items 4 and 6).
+  Scene s = bare_scene();
+  s.drag.eta0 = 2.0;
+  s.flow.rate = 1.5;
+  s.integrator.type = "overdamped";
+  s.integrator.dt = 1e-3;
+  const double a[3] = {1, 2, 3}, b[3] = {4, 5, 1};
+  Simulation sim(s, two_particles(8, a, b));
+  sim.set_external_force(0, 1.0, 0.0, -2.0);
+  sim.step(false);
+  std::vector<double> v, w;
+  sim.state_in_tag_order(v, 1);
+  sim.state_in_tag_order(w, 2);
+  const double zeta = 3 * M_PI * 2.0;
+  EXPECT_NEAR(v[0], 1.5 * 3.0 + 1.0 / zeta, 1e-12);
+  EXPECT_NEAR(v[2], -2.0 / zeta, 1e-12);
+  EXPECT_NEAR(v[3], 1.5 * 1.0, 1e-12);
+  EXPECT_NEAR(v[5], 0.0, 1e-12);
+  EXPECT_NEAR(w[1], 0.75, 1e-12);
+  EXPECT_NEAR(w[4], 0.75, 1e-12);
+}
+
+TEST(Implicit, DragRelaxationIsBackwardEulerOfTheExponential) {
+  // m dv/dt = -zeta v with theta = 1: v_n = v0 / (1 + zeta dt/m)^n, which tends to exp(-zeta t/m).
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  s.integrator.type = "implicit";
+  s.integrator.dt = 1e-4;
+  InitialState st = dilute_gas(1, 6.0);
+  st.vx = {1.0}, st.vy = {0.0}, st.vz = {0.0}, st.wx = {0.0}, st.wy = {2.0}, st.wz = {0.0};
+  Simulation sim(s, st);
+  const int steps = 1061;
+  for (int k = 0; k < steps; ++k) sim.step(false);
+  const double c = 3 * M_PI * 1e-4, cr = M_PI * 1e-4 / 0.1;
+  EXPECT_NEAR(sim.particles().vx[0], std::pow(1 + c, -steps), 1e-10);
+  EXPECT_NEAR(sim.particles().wy[0], 2.0 * std::pow(1 + cr, -steps), 1e-10);
+  EXPECT_NEAR(sim.particles().vx[0], std::exp(-3 * M_PI * steps * 1e-4), 2e-4);
+}
+
+TEST(Implicit, ThermalGasKeepsEquipartitionAtLargeSteps) {
+  // With zeta dt / m = 0.19 backward Euler alone would cool the gas by 9 %; the noise amplitude
+  // carries the correction, so <m v_a^2> = <I w_a^2> = kT.
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  s.thermal.kT = 1.0;
+  s.integrator.type = "implicit";
+  s.integrator.dt = 0.02;
+  Simulation sim(s, dilute_gas(6, 3.0));
+  double sv = 0, sw = 0;
+  int samples = 0;
+  for (int k = 0; k < 6000; ++k) {
+    sim.step(false);
+    if (k < 200 || k % 5) continue;
+    const Particles& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      sv += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+      sw += 0.1 * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+    }
+    ++samples;
+  }
+  const double dof = 3.0 * samples * 216;
+  EXPECT_NEAR(sv / dof, 1.0, 0.02);
+  EXPECT_NEAR(sw / dof, 1.0, 0.02);
+}
+
+TEST(Overdamped, BrownianGasDiffusesWithStokesEinsteinD) {
+  // MSD = 6 D t with D = kT / zeta = 0.10610 (model.md §10 item 5), exact for Euler-Maruyama.
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  s.thermal.kT = 1.0;
+  s.integrator.type = "overdamped";
+  s.integrator.dt = 0.01;
+  const InitialState st = dilute_gas(10, 3.0);
+  Simulation sim(s, st);
+  const int steps = 200;
+  // Unwrapped displacement from the per-step velocities (no shear: no LE shifts).
+  std::vector<double> disp(3 * st.x.size(), 0.0), v;
+  for (int k = 0; k < steps; ++k) {
+    sim.step(false);
+    sim.state_in_tag_order(v, 1);
+    for (std::size_t q = 0; q < v.size(); ++q) disp[q] += 0.01 * v[q];
+  }
+  double msd = 0;
+  for (double d : disp) msd += d * d;
+  msd /= st.x.size();
+  const double expect = 6 * (1.0 / (3 * M_PI)) * steps * 0.01;
+  EXPECT_NEAR(msd / expect, 1.0, 0.1);  // 3000 Gaussian components: one sigma is 2.6 %
+}
+
+TEST(Squeeze, TwoSpheresCloseAsTheOverdampedLawWithEachIntegrator) {
+  // model.md §10 item 3: h from 0.1 to 0.01 takes t = [zeta (h0 - h) + 2 C0 ln((h0 + da)/(h + da))]
+  // / 2F = 3.0852 for F = 1, eta0 = 1, and the same for F = eta0 = 10. At eta0 = 10 the inertial
+  // time m / (zeta + 2C) < 3e-3 << t, so the implicit integrator and explicit Verlet must give it too.
+  const double t_expect = squeeze_time(0.1, 0.01, 1.0);
+  EXPECT_NEAR(t_expect, 3.0852, 1e-4);
+  for (const char* type : {"overdamped", "implicit", "verlet"}) {
+    Scene s = bare_scene();
+    s.drag.eta0 = 10.0;
+    s.lubrication.enabled = true;
+    s.lubrication.log_terms = false;  // the squeeze mode alone, as in the closed form
+    s.integrator.type = type;
+    // Verlet evaluates lubrication with the half-step velocities, an O(dt) error in this closing
+    // law (0.9 % at dt = 2e-4, 0.17 % at 2e-5); the implicit solve has no such lag.
+    const bool verlet = std::string(type) == "verlet";
+    const double dt = verlet ? 2e-5 : 2e-4;
+    s.integrator.dt = dt;
+    const double a[3] = {2.0, 3.0, 3.0}, b[3] = {3.1, 3.0, 3.0};
+    InitialState st = two_particles(6.5, a, b);
+    // The inertial engines start at the overdamped closing speed, so no start-up transient remains.
+    const double v0 = 1.0 / (3 * M_PI + 2 * 1.5 * M_PI * 0.25 / (0.1 + 5e-4));  // F / eta0 = 1
+    st.vx = {v0, -v0}, st.vy = {0, 0}, st.vz = {0, 0};
+    Simulation sim(s, st);
+    sim.set_external_force(0, 10.0, 0, 0);
+    sim.set_external_force(1, -10.0, 0, 0);
+    auto gap = [&] {
+      std::vector<double> x;
+      sim.state_in_tag_order(x, 0);
+      return x[3] - x[0] - 1.0;
+    };
+    double t_cross = -1, h_prev = gap();
+    for (int k = 0; k < 400000 && t_cross < 0; ++k) {
+      sim.step(false);
+      const double h = gap();
+      if (h <= 0.01) t_cross = sim.time() - dt * (0.01 - h) / (h_prev - h);
+      h_prev = h;
+    }
+    EXPECT_NEAR(t_cross, t_expect, (verlet ? 2.5e-3 : 1e-3) * t_expect) << type;
+  }
+}

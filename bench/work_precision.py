@@ -1,14 +1,15 @@
 #!/usr/bin/python3
 """Error against run time for thicken's integrators (issue 5, section 1).
 
-For rates 1, 5 and 20 (N = 1688, phi = 0.56, common start from the packing, noise off) each
-integrator runs at dt = dt_auto x 4, 2, 1, 1/2, 1/4, 1/8. Per run: the wall time, the error of
-<eta_r> over the strain window [0, window] against the finest dt, and the RMS error of the particle
-positions after 0.1 strain against the finest dt. A second part gives the standard error of
-<eta_r> (blocking) against the strain simulated, for a run with noise at dt_auto and rate 5.
+For rates 1, 5 and 20 (N = 1688, phi = 0.56, common start from the packing, noise off) Verlet runs
+at dt = dt_auto x 4, 2, 1, 1/2, 1/4, 1/8 and the implicit integrator at x 4 .. 1/2; a low-Stokes
+scene (N = 400, eta0 = 100) adds the overdamped integrator. Per run: the wall time, the error of
+<eta_r> over a strain window against one reference run per scene, and the RMS error of the particle
+positions after a fixed strain against it. A second part gives the standard error of <eta_r>
+(blocking) against the strain simulated, for a run with noise at dt_auto and rate 5.
 
-    /usr/bin/python3 bench/work_precision.py            # full: about 6 minutes on 2 cores
-    /usr/bin/python3 bench/work_precision.py --quick    # smoke run: N = 400, short windows
+    /usr/bin/python3 bench/work_precision.py            # full: about 40 minutes on 2 cores
+    /usr/bin/python3 bench/work_precision.py --quick    # smoke run: N = 400, short windows (~3 min)
 
 Writes bench/work_precision/results.md and bench/work_precision/work_precision.png (or --out DIR).
 """
@@ -22,8 +23,17 @@ import h5py
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FACTORS = [4, 2, 1, 0.5, 0.25, 0.125]
-INTEGRATORS = ["verlet"]  # the others of issue 5 join here when they exist
+LADDER = [4, 2, 1, 0.5, 0.25, 0.125]
+# Per integrator the dt ladder (in units of its own dt_auto) on the paper's scenes: the implicit
+# step costs several Verlet steps, so its finest rungs are left out to keep the script short.
+PAPER_LADDERS = {"verlet": LADDER, "implicit": [4, 2, 1, 0.5]}
+# The low-Stokes cross-check (N = 400, eta0 = 100, rate 0.5, k0 = 1e6: overlaps as in the paper,
+# k / (eta0 rate a) = 2e4, and contacts nearly overdamped, m k / zeta^2 = 0.56): there the dashpot
+# cap makes Verlet's dt 280 times smaller than the others', and the overdamped limit is meaningful.
+STOKES_SETS = ["--set", "system.N=400", "--set", "drag.eta0=100", "--set", "flow.rate=0.5", "--set",
+               "contact.k0=1e6", "--set", "run.strain=0.05", "--set", "output.sample_every=0.0005",
+               "--set", "output.trajectory_every=0.025"]
+STOKES_LADDERS = {"verlet": [4, 2, 1], "implicit": [4, 2, 1, 0.5, 0.25, 0.125], "overdamped": [4, 2, 1, 0.5, 0.25]}
 
 
 def thicken(args):
@@ -38,6 +48,15 @@ def auto_dt(scene, sets):
         sys.exit("probe failed: " + r.stdout + r.stderr)
     with h5py.File(out, "r") as f:
         return float(f["summary"].attrs["dt"])
+
+
+def frame_time(scene, sets):
+    """Time of the first trajectory frame: output.trajectory_every (strain) over the rate."""
+    out = "/tmp/thicken-wp-probe.h5"
+    thicken([scene] + sets + ["--set", "run.strain=1e-6", "-o", out])
+    with h5py.File(out, "r") as f:
+        p = f["parameters"].attrs
+        return float(p["output.trajectory_every"]) / float(p["flow.rate"])
 
 
 def le_rms(a, b, L, offset):
@@ -70,6 +89,8 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "work_precision"))
     ap.add_argument("--rates", default="1,5,20")
     ap.add_argument("--stat-strain", type=float, default=2.0)
+    ap.add_argument("--integrators", default="verlet,implicit,overdamped")
+    ap.add_argument("--no-stokes", action="store_true", help="leave out the low-Stokes cross-check scene")
     a = ap.parse_args()
     scene = os.path.join(ROOT, "bench", "work_precision", "base.toml")
     base = []
@@ -80,31 +101,46 @@ def main():
     rates = [float(r) for r in a.rates.split(",")]
     os.makedirs(a.out, exist_ok=True)
     rows = []
-    for integ in INTEGRATORS:
-        for rate in rates:
-            sets = base + ["--set", f"flow.rate={rate}", "--set", f"integrator.type=\"{integ}\""]
+    cases = [(f"rate {rate:g}", base + ["--set", f"flow.rate={rate}"], PAPER_LADDERS, ("verlet", LADDER[-1]))
+             for rate in rates]
+    if not a.no_stokes:
+        stokes = STOKES_SETS + (["--set", "run.strain=0.01", "--set", "output.trajectory_every=0.005"] if a.quick else [])
+        cases.append(("low Stokes", stokes, STOKES_LADDERS, ("implicit", STOKES_LADDERS["implicit"][-1])))
+    for case, sets0, ladders, (ref_integ, ref_f) in cases:
+        runs = {}
+        for integ, ladder in ladders.items():
+            if integ not in a.integrators.split(","):
+                continue
+            sets = sets0 + ["--set", f"integrator.type=\"{integ}\""]
             dt0 = auto_dt(scene, sets)
-            runs = []
-            for f in FACTORS:
-                out = os.path.join("/tmp", f"thicken-wp-{integ}-{rate}-{f}.h5")
-                r = thicken([scene] + sets + ["--set", f"integrator.dt={dt0 * f!r}", "-o", out])
-                runs.append((f, dt0 * f, r.returncode, out))
-                print(f"{integ} rate {rate} dt {dt0 * f:.3g}: exit {r.returncode}", file=sys.stderr)
-            ref = h5py.File(runs[-1][3], "r")
+            t_frame = frame_time(scene, sets)
+            for f in ladder:
+                # A whole number of steps to the compared frame, so every run is compared at one time.
+                dt = t_frame / max(1, round(t_frame / (dt0 * f)))
+                out = os.path.join("/tmp", f"thicken-wp-{integ}-{case.replace(' ', '_')}-{f}.h5")
+                r = thicken([scene] + sets + ["--set", f"integrator.dt={dt!r}", "-o", out])
+                runs[(integ, f)] = (dt, r.returncode, out)
+                print(f"{case}: {integ} dt {dt:.3g}: exit {r.returncode}", file=sys.stderr)
+        # Every integrator is measured against one reference: the finest run of the most trusted.
+        ref_dt, ref_code, ref_file = runs[(ref_integ, ref_f)]
+        if ref_code != 0:
+            sys.exit(f"{case}: the reference run failed with exit {ref_code}")
+        with h5py.File(ref_file, "r") as ref:
             ref_eta = float(np.mean(ref["timeseries/eta_r"][:]))
             ref_pos = ref["particles/all/position/value"][0].reshape(-1, 3)
             L = ref["particles/all/box/edges"][0]
             off = float(ref["particles/all/box/le_offset"][0])
-            for f, dt, code, out in runs:
-                if code != 0:
-                    rows.append((integ, rate, f, dt, math.nan, math.nan, math.nan, math.nan, "exit %d" % code))
-                    continue
-                with h5py.File(out, "r") as h:
-                    eta = h["timeseries/eta_r"][:]
-                    wall = float(h["summary"].attrs["wall_s"])
-                    pos = h["particles/all/position/value"][0].reshape(-1, 3)
-                    rows.append((integ, rate, f, dt, wall, abs(float(np.mean(eta)) - ref_eta),
-                                 le_rms(ref_pos, pos, L, off), blocking_error(eta), "ok"))
+        for (integ, f), (dt, code, out) in runs.items():
+            if code != 0:
+                rows.append((integ, case, f, dt, math.nan, math.nan, math.nan, math.nan, math.nan, "exit %d" % code))
+                continue
+            with h5py.File(out, "r") as h:
+                eta = h["timeseries/eta_r"][:]
+                wall = float(h["summary"].attrs["wall_s"])
+                pos = h["particles/all/position/value"][0].reshape(-1, 3)
+                status = "reference" if (integ, f) == (ref_integ, ref_f) else "ok"
+                rows.append((integ, case, f, dt, wall, float(np.mean(eta)), abs(float(np.mean(eta)) - ref_eta),
+                             le_rms(ref_pos, pos, L, off), blocking_error(eta), status))
     # statistical side: SE of <eta_r> against strain simulated, with noise, dt_auto, rate 5
     stat_out = "/tmp/thicken-wp-stat.h5"
     r = thicken([scene] + base + ["--set", "flow.rate=5", "--set", "thermal.kT=1", "--set",
@@ -122,13 +158,15 @@ def main():
     with open(os.path.join(a.out, "results.md"), "w") as md:
         md.write(f"# Work-precision results ({'quick' if a.quick else 'full'})\n\n")
         md.write(f"Command: `/usr/bin/python3 bench/work_precision.py{' --quick' if a.quick else ''}`. Noise off, common "
-                 f"start from the packing; errors against the finest dt (dt_auto/8); <eta_r> over strain [0, {window}]; "
-                 "positions after 0.1 strain (0.05 with --quick). stat. error = blocking standard error of that "
-                 "<eta_r>, for scale.\n\n")
-        md.write("| integrator | rate | dt / dt_auto | dt | wall s | error <eta_r> | RMS position error (d) | stat. error | status |\n")
-        md.write("|---|---|---|---|---|---|---|---|---|\n")
+                 "start from the packing. Paper scenes (N = 1688, phi 0.56, k0 1e7, eta0 1): errors against Verlet at "
+                 f"dt_auto/8, <eta_r> over strain [0, {window}], positions after 0.1 strain. Low-Stokes scene (N = 400, "
+                 "eta0 100, rate 0.5, k0 1e6): errors against the implicit integrator at its dt_auto/8, <eta_r> over "
+                 "strain [0, 0.05], positions after 0.025 strain. dt_auto is each integrator's own (docs/numerics.md). "
+                 "stat. error = blocking standard error of that <eta_r>, for scale.\n\n")
+        md.write("| integrator | scene | dt / dt_auto | dt | wall s | <eta_r> | error <eta_r> | RMS position error (d) | stat. error | status |\n")
+        md.write("|---|---|---|---|---|---|---|---|---|---|\n")
         for row in rows:
-            md.write("| {} | {:g} | {:g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {} |\n".format(*row))
+            md.write("| {} | {} | {:g} | {:.3g} | {:.3g} | {:.5g} | {:.3g} | {:.3g} | {:.3g} | {} |\n".format(*row))
         md.write("\n## Standard error of <eta_r> against strain simulated (rate 5, kT = 1, dt_auto)\n\n")
         md.write("| strain averaged | <eta_r> | standard error |\n|---|---|---|\n")
         for srow in stat:
@@ -137,24 +175,26 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
-        for integ in INTEGRATORS:
-            for rate in rates:
-                sel = [r for r in rows if r[0] == integ and r[1] == rate and r[8] == "ok" and r[2] != FACTORS[-1]]
+        names = [c[0] for c in cases]
+        fig, ax = plt.subplots(2, len(names) + 1, figsize=(4.2 * (len(names) + 1), 8), squeeze=False)
+        for col, case in enumerate(names):
+            for integ in ("verlet", "implicit", "overdamped"):
+                sel = sorted((r for r in rows if r[0] == integ and r[1] == case and r[9] == "ok"), key=lambda r: r[4])
                 if not sel:
                     continue
                 w = [r[4] for r in sel]
-                ax[0].loglog(w, [max(r[5], 1e-12) for r in sel], "o-", label=f"{integ}, rate {rate:g}")
-                ax[1].loglog(w, [max(r[6], 1e-16) for r in sel], "o-", label=f"{integ}, rate {rate:g}")
-        ax[0].set(xlabel="wall time (s)", ylabel="|<eta_r> - <eta_r>_finest|", title="viscosity")
-        ax[1].set(xlabel="wall time (s)", ylabel="RMS position error (d)", title="trajectory after 0.1 strain")
+                ax[0][col].loglog(w, [max(r[6], 1e-12) for r in sel], "o-", label=integ)
+                ax[1][col].loglog(w, [max(r[7], 1e-16) for r in sel], "o-", label=integ)
+            ax[0][col].set(xlabel="wall time (s)", ylabel="|<eta_r> - reference|", title=f"viscosity, {case}")
+            ax[1][col].set(xlabel="wall time (s)", ylabel="RMS position error (d)", title=f"trajectory, {case}")
+            ax[0][col].legend()
+            ax[1][col].legend()
         if stat:
-            ax[2].loglog([s[0] for s in stat], [s[2] for s in stat], "o-")
-        ax[2].set(xlabel="strain averaged", ylabel="standard error of <eta_r>", title="statistics (rate 5, kT = 1)")
-        for x in ax[:2]:
-            x.legend()
+            ax[0][-1].loglog([s[0] for s in stat], [s[2] for s in stat], "o-")
+        ax[0][-1].set(xlabel="strain averaged", ylabel="standard error of <eta_r>", title="statistics (rate 5, kT = 1)")
+        ax[1][-1].axis("off")
         fig.tight_layout()
-        fig.savefig(os.path.join(a.out, "work_precision.png"), dpi=110)
+        fig.savefig(os.path.join(a.out, "work_precision.png"), dpi=100)
     except ImportError:
         print("matplotlib missing: no plot", file=sys.stderr)
     print(open(os.path.join(a.out, "results.md")).read())

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cstring>
+#include <string>
 
 #include "helpers.hpp"
 
@@ -10,17 +11,21 @@ using namespace thicken;
 using namespace thicken::testing;
 
 namespace {
-std::vector<double> run_with_threads(int threads) {
+std::vector<double> run_with_threads(int threads, const char* type = "verlet", int steps = 300, int n_side = 14,
+                                     double skin = 0.15) {
   omp_set_num_threads(threads);
   Scene s;  // every term on: friction, lubrication, drag, Brownian noise on drag and lubrication
   s.flow.rate = 5.0;
   s.contact.k0 = 1e5;
   s.thermal.lubrication_noise = true;
+  s.integrator.type = type;
   s.integrator.dt = 2e-5;
-  InitialState st = jittered_lattice(14, 0.56, 0.1, 11);  // 2744 particles: well above the serial threshold
+  s.integrator.skin = skin;
+  // 2744 particles by default: well above the serial threshold
+  InitialState st = jittered_lattice(n_side, 0.56, 0.1, 11);
   Simulation sim(s, st);
   StressByTerm stress;
-  for (int k = 0; k < 300; ++k) sim.step(k % 10 == 0, &stress);
+  for (int k = 0; k < steps; ++k) sim.step(k % 10 == 0, &stress);
   std::vector<double> out, v, w;
   sim.state_in_tag_order(out, 0);
   sim.state_in_tag_order(v, 1);
@@ -39,4 +44,17 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseEqualResults) {
   omp_set_num_threads(omp_get_num_procs());
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+TEST(Determinism, ImplicitAndOverdampedAreBitwiseEqualWithOneAndTwoThreads) {
+  // The sparse solves too: row-parallel products and serial dot products in Eigen's CG.
+  for (const char* type : {"implicit", "overdamped"}) {
+    // 729 particles (above the serial threshold) and a thin skin, so that the list is rebuilt.
+    const int steps = std::string(type) == "implicit" ? 60 : 20;
+    const auto a = run_with_threads(1, type, steps, 9, 0.01);
+    const auto b = run_with_threads(2, type, steps, 9, 0.01);
+    omp_set_num_threads(omp_get_num_procs());
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << type;
+  }
 }

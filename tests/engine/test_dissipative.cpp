@@ -239,3 +239,31 @@ TEST(Squeeze, TwoSpheresCloseAsTheOverdampedLawWithEachIntegrator) {
     EXPECT_NEAR(t_cross, t_expect, (verlet ? 2.5e-3 : 1e-3) * t_expect) << type;
   }
 }
+
+TEST(Solvers, ConjugateGradientAndSparseCholeskyAgreeOnADenseShearedState) {
+  // One implicit and one overdamped step from the same dense state, every term on, athermal: CG at
+  // a tolerance of 1e-12 and LDLT must give the same velocities.
+  for (const char* type : {"implicit", "overdamped"}) {
+    std::vector<double> v[2];
+    for (int k = 0; k < 2; ++k) {
+      Scene s;
+      s.flow.rate = 2.0;
+      s.contact.k0 = 1e4;
+      s.thermal.kT = 0.0;
+      s.integrator.type = type;
+      s.integrator.dt = 1e-4;
+      s.integrator.solver = k == 0 ? "cg" : "ldlt";
+      s.integrator.tolerance = 1e-12;
+      Simulation sim(s, jittered_lattice(6, 0.56, 0.1, 5));
+      for (int n = 0; n < 3; ++n) sim.step(false);
+      sim.state_in_tag_order(v[k], 1);
+    }
+    double worst = 0, scale = 0;
+    for (std::size_t q = 0; q < v[0].size(); ++q) {
+      worst = std::max(worst, std::abs(v[0][q] - v[1][q]));
+      scale = std::max(scale, std::abs(v[1][q]));
+    }
+    EXPECT_GT(scale, 1.0) << type;
+    EXPECT_LT(worst, 1e-9 * scale) << type;
+  }
+}

@@ -267,3 +267,40 @@ TEST(Solvers, ConjugateGradientAndSparseCholeskyAgreeOnADenseShearedState) {
     EXPECT_LT(worst, 1e-9 * scale) << type;
   }
 }
+
+TEST(Overdamped, MidpointSchemeSamplesTheBoltzmannPairDistributionNearContact) {
+  // Brownian spheres with lubrication and soft contacts (no friction), no shear: the equilibrium
+  // is uniform in configuration space times exp(-U_contact / kT). The mobility of a pair's normal
+  // mode vanishes as h -> 0, so without the drift kT div(R^-1) (which the midpoint scheme supplies)
+  // pairs pile up near contact: one Euler-Maruyama solve per step gives 1.27 (measured) for the ratio
+  // below instead of
+  //   [V(1 < r < 1.05) + sqrt(pi kT / 2k)] / V(1.05 < r < 1.25) = (0.0525 + 0.0125) / 0.265 = 0.245
+  // (shell volumes over 4 pi, the overlap layer weighted by the Boltzmann factor of the contact).
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  s.lubrication.enabled = true;
+  s.contact.enabled = true;
+  s.contact.k = 1e4;
+  s.contact.mu = 0.0;
+  s.thermal.kT = 1.0;
+  s.thermal.lubrication_noise = true;
+  s.integrator.type = "overdamped";
+  s.integrator.dt = 2e-4;
+  Simulation sim(s, dilute_gas(2, 2.0));
+  double near = 0, far = 0;
+  for (int k = 0; k < 250000; ++k) {
+    sim.step(false);
+    if (k < 5000 || k % 4) continue;
+    const Particles& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+        sim.box().minimum_image(dx, dy, dz);
+        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (r < 1.05) near += 1;
+        else if (r < 1.25) far += 1;
+      }
+  }
+  ASSERT_GT(far, 1000);
+  EXPECT_NEAR(near / far, 0.245, 0.05) << near << " near, " << far << " far";
+}

@@ -108,6 +108,14 @@ INSTANTIATE_TEST_SUITE_P(
                                             "--set output.sample_every=0.005"},
                       Case{"frictionless", "--set contact.mu=0"}, Case{"mu_10", "--set contact.mu=10"},
                       Case{"two_particles", "--set system.N=2 --set system.phi=0.001"},
+                      Case{"implicit_stiff_k0_1e9", "--set integrator.type=implicit --set contact.k0=1e9 --set run.strain=0.005"},
+                      Case{"implicit_thick_eta0_100", "--set integrator.type=implicit --set drag.eta0=100 --set run.strain=0.002 "
+                                                      "--set output.sample_every=2e-4 --set analysis.sample_every=1e-3"},
+                      Case{"overdamped_low_stokes", "--set integrator.type=overdamped --set drag.eta0=100 --set flow.rate=0.5 "
+                                                    "--set contact.k0=1e6 --set thermal.lubrication_noise=true "
+                                                    "--set run.strain=0.002 --set output.sample_every=2e-4 --set analysis.sample_every=1e-3"},
+                      Case{"overdamped_pure_brownian", "--set integrator.type=overdamped --set flow.rate=0 --set contact.k=1e3 "
+                                                       "--set run.strain=0.02 --set output.sample_every=0.002"},
                       Case{"overlaps_10_percent", "--set system.N=200 --set system.phi=0.10471975511965977 --set system.init=\\\"" +
                                                    overlapping_data_file() + "\\\""}),
     [](const ::testing::TestParamInfo<Case>& info) {

@@ -1,5 +1,6 @@
 #pragma once
-// Error types that map to the exit codes of conventions.md: InputError -> 2, NumericalError -> 3.
+// Error types that map to the exit codes of conventions.md: InputError -> 2, NumericalError -> 3,
+// IoError (and anything else) -> 1.
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +15,12 @@ struct InputError : std::runtime_error {
 // A blow-up detected while running (NaN, runaway overlap, ...). The message names the step, strain,
 // particles involved and the parameter to change; the CLI exits with code 3 after closing the output.
 struct NumericalError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A file that was fine could not be written any more (disk full, file removed): not the user's
+// input, so exit code 1. What was flushed before stays readable.
+struct IoError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 

@@ -104,6 +104,11 @@ void Object::fail(const std::string& what) const {
   throw InputError(fmt::format("{}: {}: {}{}", file_, path_, what, paren(why)));
 }
 
+void Object::fail_write(const std::string& what) const {
+  const std::string why = hdf5_reason();
+  throw IoError(fmt::format("{}: {}: {}{}", file_, path_, what, paren(why)));
+}
+
 std::string Object::child_path(const std::string& name) const {
   return fmt::format("{}/{}", path_ == "/" ? "" : path_, name);
 }
@@ -124,7 +129,7 @@ void Object::set_attr(const std::string& name, const std::string& value) {
   const Handle space(H5Screate(H5S_SCALAR), close_space);
   const Handle a = new_attr(id(), name, type.get(), space.get());
   const char* p = value.c_str();
-  if (!a || H5Awrite(a.get(), type.get(), &p) < 0) fail(fmt::format("cannot write attribute '{}'", name));
+  if (!a || H5Awrite(a.get(), type.get(), &p) < 0) fail_write(fmt::format("cannot write attribute '{}'", name));
 }
 
 void Object::set_attr(const std::string& name, double value) {
@@ -132,7 +137,7 @@ void Object::set_attr(const std::string& name, double value) {
   const Handle space(H5Screate(H5S_SCALAR), close_space);
   const Handle a = new_attr(id(), name, H5T_NATIVE_DOUBLE, space.get());
   if (!a || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value) < 0)
-    fail(fmt::format("cannot write attribute '{}'", name));
+    fail_write(fmt::format("cannot write attribute '{}'", name));
 }
 
 void Object::set_attr(const std::string& name, std::int64_t value) {
@@ -140,7 +145,7 @@ void Object::set_attr(const std::string& name, std::int64_t value) {
   const Handle space(H5Screate(H5S_SCALAR), close_space);
   const Handle a = new_attr(id(), name, H5T_NATIVE_INT64, space.get());
   if (!a || H5Awrite(a.get(), H5T_NATIVE_INT64, &value) < 0)
-    fail(fmt::format("cannot write attribute '{}'", name));
+    fail_write(fmt::format("cannot write attribute '{}'", name));
 }
 
 void Object::set_attr(const std::string& name, const std::vector<double>& value) {
@@ -149,7 +154,7 @@ void Object::set_attr(const std::string& name, const std::vector<double>& value)
   const Handle space(H5Screate_simple(1, &n, nullptr), close_space);
   const Handle a = new_attr(id(), name, H5T_NATIVE_DOUBLE, space.get());
   if (!a || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, value.data()) < 0)
-    fail(fmt::format("cannot write attribute '{}'", name));
+    fail_write(fmt::format("cannot write attribute '{}'", name));
 }
 
 bool Object::has_attr(const std::string& name) const {
@@ -292,13 +297,13 @@ void Dataset::append_raw(Type t, const void* data, std::size_t count) {
   hsize_t size[2] = {add, width};
   hsize_t extent[2] = {d[0] + add, width};
   const int rank = static_cast<int>(d.size());
-  if (H5Dset_extent(id(), extent) < 0) fail(fmt::format("cannot extend to {} rows", extent[0]));
+  if (H5Dset_extent(id(), extent) < 0) fail_write(fmt::format("cannot extend to {} rows", extent[0]));
   const Handle fspace(H5Dget_space(id()), close_space);
   if (H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, size, nullptr) < 0)
-    fail("cannot select the new rows");
+    fail_write("cannot select the new rows");
   const Handle mspace(H5Screate_simple(rank, size, nullptr), close_space);
   if (H5Dwrite(id(), native(t), mspace.get(), fspace.get(), H5P_DEFAULT, data) < 0)
-    fail(fmt::format("cannot write {} rows", add));
+    fail_write(fmt::format("cannot write {} rows", add));
 }
 
 void Dataset::read_raw(Type t, void* out) const {
@@ -339,7 +344,7 @@ Group Group::group(const std::string& name) {
   const Handle lcpl(H5Pcreate(H5P_LINK_CREATE), close_plist);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   Handle g(H5Gcreate2(id(), name.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), close_group);
-  if (!g) fail(fmt::format("cannot create group '{}'", name));
+  if (!g) fail_write(fmt::format("cannot create group '{}'", name));
   return Group(std::move(g), file_, child_path(name));
 }
 
@@ -386,7 +391,7 @@ Dataset Group::create_dataset(const std::string& name, Type type, std::size_t co
            close_dataset);
   if (!d) {
     const std::string why = hdf5_reason();
-    throw InputError(fmt::format("{}: {}: cannot create dataset{}", file_, child_path(name),
+    throw IoError(fmt::format("{}: {}: cannot create dataset{}", file_, child_path(name),
                                  paren(why)));
   }
   return Dataset(std::move(d), file_, child_path(name), type);
@@ -441,7 +446,7 @@ File File::open(const std::string& path) {
 
 void File::flush() {
   quiet();
-  if (h_ && H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
+  if (h_ && H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) fail_write("cannot flush");
 }
 
 void File::close() {

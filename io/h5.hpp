@@ -68,7 +68,8 @@ class Object {
   Object(Handle h, std::string file, std::string path)
       : h_(std::move(h)), file_(std::move(file)), path_(std::move(path)) {}
   // InputError "<file>: <path>: <what> (<innermost HDF5 message>)".
-  [[noreturn]] void fail(const std::string& what) const;
+  [[noreturn]] void fail(const std::string& what) const;        // reading: InputError (exit 2)
+  [[noreturn]] void fail_write(const std::string& what) const;  // writing: IoError (exit 1)
   std::string child_path(const std::string& name) const;
 
   Handle h_;

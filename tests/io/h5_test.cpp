@@ -33,13 +33,16 @@ class H5Test : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir / name).string(); }
 };
 
+// The message of the InputError (reading) or IoError (writing) that f throws.
 std::string message_of(auto&& f) {
   try {
     f();
   } catch (const InputError& e) {
     return e.what();
+  } catch (const thicken::IoError& e) {
+    return e.what();
   }
-  return "(no InputError)";
+  return "(no InputError or IoError)";
 }
 
 bool have_h5py() { return std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") == 0; }
@@ -213,4 +216,18 @@ TEST_F(H5Test, KilledWriterLeavesAReadableFile) {
   ASSERT_GE(strain.size(), 100u);
   for (std::size_t i = 0; i < 100; ++i) ASSERT_EQ(strain[i], static_cast<double>(i));
   EXPECT_EQ(f.open_dataset("timeseries/stress").rows(), 100u);
+}
+
+TEST_F(H5Test, WriteFailuresAreIoErrorsNotInputErrors) {
+  // A file opened for reading cannot be written: that is exit code 1 (IoError), while reading a
+  // bad file stays a bad-input error (exit code 2).
+  {
+    auto f = h5::File::create(path("ro.h5"));
+    f.set_attr("x", 1.0);
+  }
+  auto f = h5::File::open(path("ro.h5"));
+  EXPECT_THROW(f.set_attr("y", 2.0), thicken::IoError);
+  EXPECT_THROW(f.group("g"), thicken::IoError);
+  EXPECT_THROW(f.attr_double("missing"), thicken::InputError);
+  EXPECT_DOUBLE_EQ(f.attr_double("x"), 1.0);
 }

@@ -3,3 +3,6 @@ file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(thicken_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(thicken_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(thicken_engine PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt)
+# The pair pass's loops vectorise only if sqrt needs no errno branch; -fno-math-errno changes no
+# result (IEEE sqrt either way), it only drops the errno write for negative arguments.
+set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -44,6 +44,17 @@ struct Box {
     return s;
   }
 
+  // The same minimum image written with selects instead of branches, so that pair loops over many
+  // pairs vectorise; identical results. Returns s as a double.
+  double minimum_image_select(double& dx, double& dy, double& dz) const {
+    const bool up = dz > 0.5 * L[2], down = dz < -0.5 * L[2];
+    dz = up ? dz - L[2] : down ? dz + L[2] : dz;
+    dx = up ? dx - offset : down ? dx + offset : dx;
+    dx -= L[0] * std::nearbyint(dx * inv_L[0]);
+    dy -= L[1] * std::nearbyint(dy * inv_L[1]);
+    return up ? -1.0 : down ? 1.0 : 0.0;
+  }
+
   // Wraps a particle into [0, L) (LF-DEM periodize): crossing z shifts x by the offset and v_x by
   // the velocity jump, so the peculiar velocity v - rate z x_hat is unchanged. Returns the z crossing.
   int wrap(double& x, double& y, double& z, double& vx) const {

@@ -1,8 +1,12 @@
 #include "engine/pair_forces.hpp"
 #include "engine/parallel.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+
+#include "engine/fast_log.hpp"
 
 namespace thicken {
 
@@ -11,16 +15,20 @@ constexpr std::int64_t kChunkRows = 64;  // fixed, so the stress sum order never
 }
 
 template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
-void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt) {
+void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint64_t step, double spring_dt) {
+  constexpr bool Noise = Lub && LubNoise;
   const auto n = static_cast<std::int64_t>(p.size());
   const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
   chunks_.resize(nchunks);
   const Physics ph = phys_;
+  const Box box = box_in;
   const double a = ph.radius, inv_a = 1.0 / ph.radius;
   const double jump = box.velocity_jump();
   const double cut2 = ph.cutoff * ph.cutoff;
-  const double noise_scale = LubNoise ? std::sqrt(2 * ph.kT / ph.dt) : 0.0;
+  const double noise_scale = Noise ? std::sqrt(2 * ph.kT / ph.dt) : 0.0;
   const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
+  const double c_squeeze = ph.c_squeeze, c_squeeze_log = ph.squeeze_log ? ph.c_squeeze * 0.9 : 0.0;
+  const double c_shear = ph.c_shear, c_pump = ph.c_pump, delta = ph.lub_delta;
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -31,138 +39,264 @@ void PairForces::pass(Particles& p, const Box& box, PairList& list, std::uint64_
   const double* __restrict wx = p.wx.data();
   const double* __restrict wy = p.wy.data();
   const double* __restrict wz = p.wz.data();
-  const std::int32_t* row = list.row.data();
-  const std::int32_t* col = list.col.data();
+  const std::int32_t* __restrict tag = p.tag.data();
+  const std::int32_t* __restrict row = list.row.data();
+  const std::int32_t* __restrict col = list.col.data();
+  double* __restrict hxs = list.hx.data();
+  double* __restrict hys = list.hy.data();
+  double* __restrict hzs = list.hz.data();
+  double* __restrict fjx = list.fjx.data();
+  double* __restrict fjy = list.fjy.data();
+  double* __restrict fjz = list.fjz.data();
+  double* __restrict tjxs = list.tjx.data();
+  double* __restrict tjys = list.tjy.data();
+  double* __restrict tjzs = list.tjz.data();
 
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
-  for (std::int64_t c = 0; c < nchunks; ++c) {
-    ChunkPartial part{};
-    part.worst_i = part.worst_j = -1;
-    part.finite = true;
-    const std::int64_t i_end = std::min(n, (c + 1) * kChunkRows);
-    for (std::int64_t i = c * kChunkRows; i < i_end; ++i) {
-      double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-      for (std::int32_t q = row[i]; q < row[i + 1]; ++q) {
-        const std::int32_t j = col[q];
+  // The most pairs any chunk holds: the size of every per-thread buffer.
+  std::int32_t cap = 0;
+  for (std::int64_t c = 0; c < nchunks; ++c)
+    cap = std::max(cap, row[std::min(n, (c + 1) * kChunkRows)] - row[c * kChunkRows]);
+  const bool parallel = n >= kParallelMinParticles;
+  const int nthreads = parallel ? omp_get_max_threads() : 1;
+  if (static_cast<int>(scratch_.size()) < nthreads) scratch_.resize(nthreads);
+
+  // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
+#pragma omp parallel if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
+                                                    fjy, fjz, tjxs, tjys, tjzs, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
+                                                    c_pump, delta, n, ph)
+  {
+    Scratch& sc = scratch_[omp_get_thread_num()];
+    sc.reserve(cap);
+    const Scratch::View b = sc.view();
+#pragma omp for schedule(static)
+    for (std::int64_t c = 0; c < nchunks; ++c) {
+      ChunkPartial part{};
+      part.worst_i = part.worst_j = -1;
+      part.finite = true;
+      const std::int64_t i0 = c * kChunkRows, i1 = std::min(n, (c + 1) * kChunkRows);
+      const std::int32_t q0 = row[i0], np = row[i1] - q0;
+      const std::int32_t* __restrict cj = col + q0;
+
+      // Phase 1 (vectorised): geometry of every listed pair, then the in-cutoff ones compacted.
+      for (std::int64_t i = i0; i < i1; ++i)
+        for (std::int32_t q = row[i]; q < row[i + 1]; ++q) b.pi[q - q0] = static_cast<std::int32_t>(i);
+#pragma GCC ivdep
+      for (std::int32_t k = 0; k < np; ++k) {
+        const std::int32_t i = b.pi[k], j = cj[k];
         double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-        const int s = box.minimum_image(dx, dy, dz);
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        double fx = 0, fy = 0, fz = 0;       // force on i
-        double tjx = 0, tjy = 0, tjz = 0;    // torque on j (torque on i accumulates into T)
-        if (r2 < cut2) {
-          const double r = std::sqrt(r2), inv_r = 1.0 / r;
-          const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
-          // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
-          const double dvx = vx[j] - vx[i] + s * jump, dvy = vy[j] - vy[i], dvz = vz[j] - vz[i];
-          const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
-          const double vn = dvx * nx + dvy * ny + dvz * nz;
-          // du = dv - a (w_i + w_j) x n; its tangential part
-          double utx = dvx - a * (sy * nz - sz * ny) - vn * nx;
-          double uty = dvy - a * (sz * nx - sx * nz) - vn * ny;
-          double utz = dvz - a * (sx * ny - sy * nx) - vn * nz;
-          const double overlap = 2 * a - r;
-          if constexpr (Contact) {
-            if (overlap > 0) {
-              const double fn = ph.kn * overlap;  // Hookean repulsion (§1.2)
-              const double cx = -fn * nx, cy = -fn * ny, cz = -fn * nz;
-              fx += cx, fy += cy, fz += cz;
-              ++part.contacts;
-              if (overlap > part.max_overlap) {
-                part.max_overlap = overlap;
-                part.worst_i = p.tag[i];
-                part.worst_j = p.tag[j];
-              }
-              if constexpr (Stress) add_virial(part.virial.term[CONTACT], dx, dy, dz, cx, cy, cz);
-              if constexpr (Friction) {
-                // Cundall-Strack spring: increment, project onto the tangent plane, cap (§1.3).
-                double hx = list.hx[q] + utx * spring_dt;
-                double hy = list.hy[q] + uty * spring_dt;
-                double hz = list.hz[q] + utz * spring_dt;
-                const double hn = hx * nx + hy * ny + hz * nz;
-                hx -= hn * nx, hy -= hn * ny, hz -= hn * nz;
-                double ftx = ph.kt * hx, fty = ph.kt * hy, ftz = ph.kt * hz;
-                const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-                const double cap = ph.mu * fn;
-                if (ft2 > cap * cap) {  // slip: the stored spring sits on the Coulomb cone
-                  const double scale = cap / std::sqrt(ft2);
-                  hx *= scale, hy *= scale, hz *= scale;
-                  ftx *= scale, fty *= scale, ftz *= scale;
-                }
-                list.hx[q] = hx, list.hy[q] = hy, list.hz[q] = hz;
-                fx += ftx, fy += fty, fz += ftz;
-                const double tx = a * (ny * ftz - nz * fty), ty = a * (nz * ftx - nx * ftz),
-                             tz = a * (nx * fty - ny * ftx);
-                Tx += tx, Ty += ty, Tz += tz;
-                tjx += tx, tjy += ty, tjz += tz;
-                if constexpr (Stress) add_virial(part.virial.term[FRICTION], dx, dy, dz, ftx, fty, ftz);
-              }
-            } else if constexpr (Friction) {
-              list.hx[q] = list.hy[q] = list.hz[q] = 0.0;  // springs die when the contact opens
-            }
-          }
-          if constexpr (Lub) {
-            // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1).
-            const double xi = std::max(-overlap * inv_a, 0.0) + ph.lub_delta;
-            const double X = 1.0 / xi;
-            const double Lg = xi < 1.0 ? -std::log(xi) : 0.0;
-            const double a_sq = ph.c_squeeze * X + (ph.squeeze_log ? ph.c_squeeze * 0.9 * Lg : 0.0);
-            const double a_sh = ph.c_shear * Lg;
-            const double a_pu = ph.c_pump * Lg;
-            const double lfx = a_sq * vn * nx + a_sh * utx;
-            const double lfy = a_sq * vn * ny + a_sh * uty;
-            const double lfz = a_sq * vn * nz + a_sh * utz;
-            fx += lfx, fy += lfy, fz += lfz;
-            const double shx = a_sh * utx, shy = a_sh * uty, shz = a_sh * utz;
-            double tx = a * (ny * shz - nz * shy), ty = a * (nz * shx - nx * shz), tz = a * (nx * shy - ny * shx);
-            Tx += tx, Ty += ty, Tz += tz;
-            tjx += tx, tjy += ty, tjz += tz;
-            if (a_pu != 0.0) {  // pump torque -c_p (I - nn)(w_i - w_j) on i, the opposite on j
-              const double ox = wx[i] - wx[j], oy = wy[i] - wy[j], oz = wz[i] - wz[j];
-              const double on = ox * nx + oy * ny + oz * nz;
-              const double px = a_pu * (ox - on * nx), py = a_pu * (oy - on * ny), pz = a_pu * (oz - on * nz);
-              Tx -= px, Ty -= py, Tz -= pz;
-              tjx += px, tjy += py, tjz += pz;
-            }
-            if constexpr (Stress) add_virial(part.virial.term[LUBRICATION], dx, dy, dz, lfx, lfy, lfz);
-            if constexpr (LubNoise) {
-              // Pairwise noise on the squeeze, shear and pump modes, obeying FDT mode by mode (§1.5):
-              // amplitude sqrt(2 kT A / dt) per mode; tangential vectors are 3 numbers projected.
-              double g[8];
-              const std::uint32_t ti = static_cast<std::uint32_t>(p.tag[i]), tj = static_cast<std::uint32_t>(p.tag[j]);
-              noise_.unit8(step, std::min(ti, tj), std::max(ti, tj), g);
-              // The same physical noise whichever particle is i: the normal term flips with n by
-              // itself, the tangential and pump vectors (built from g, not n) need the sign.
-              const double sgn = ti < tj ? noise_scale : -noise_scale;
-              const double sqrt_l = std::sqrt(Lg);
-              const double bn = noise_scale * std::sqrt(a_sq) * g[0];
-              const double bt = sgn * sqrt_c_shear * sqrt_l;
-              const double gn = g[1] * nx + g[2] * ny + g[3] * nz;
-              const double btx = bt * (g[1] - gn * nx), bty = bt * (g[2] - gn * ny), btz = bt * (g[3] - gn * nz);
-              const double bx = bn * nx + btx, by = bn * ny + bty, bz = bn * nz + btz;
-              fx += bx, fy += by, fz += bz;
-              tx = a * (ny * btz - nz * bty), ty = a * (nz * btx - nx * btz), tz = a * (nx * bty - ny * btx);
-              Tx += tx, Ty += ty, Tz += tz;
-              tjx += tx, tjy += ty, tjz += tz;
-              const double bp = sgn * sqrt_c_pump * sqrt_l;
-              const double gp = g[4] * nx + g[5] * ny + g[6] * nz;
-              const double qx = bp * (g[4] - gp * nx), qy = bp * (g[5] - gp * ny), qz = bp * (g[6] - gp * nz);
-              Tx += qx, Ty += qy, Tz += qz;
-              tjx -= qx, tjy -= qy, tjz -= qz;
-              if constexpr (Stress) add_virial(part.virial.term[BROWNIAN], dx, dy, dz, bx, by, bz);
-            }
-          }
-        } else if constexpr (Friction) {
-          list.hx[q] = list.hy[q] = list.hz[q] = 0.0;
-        }
-        Fx += fx, Fy += fy, Fz += fz;
-        list.fjx[q] = -fx, list.fjy[q] = -fy, list.fjz[q] = -fz;
-        list.tjx[q] = tjx, list.tjy[q] = tjy, list.tjz[q] = tjz;
+        const double s = box.minimum_image_select(dx, dy, dz);
+        b.dx[k] = dx, b.dy[k] = dy, b.dz[k] = dz, b.s[k] = s;
+        b.r2[k] = dx * dx + dy * dy + dz * dz;
       }
-      p.fx[i] = Fx, p.fy[i] = Fy, p.fz[i] = Fz;
-      p.tx[i] = Tx, p.ty[i] = Ty, p.tz[i] = Tz;
-      if (!std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz)) part.finite = false;
+      // Branch-free compaction in ascending pair order; row i's pairs are [mrow[i - i0], mrow[i - i0 + 1]).
+      std::int32_t nm = 0, mrow[kChunkRows + 1];
+      for (std::int64_t i = i0; i < i1; ++i) {
+        mrow[i - i0] = nm;
+        for (std::int32_t k = row[i] - q0; k < row[i + 1] - q0; ++k) {
+          b.ck[nm] = k;
+          nm += b.r2[k] < cut2;
+        }
+      }
+      mrow[i1 - i0] = nm;
+
+      // Phase 2 (vectorised): normal, relative surface velocity and the lubrication terms of the
+      // compacted pairs; per pair the force on i and the torques on i and j.
+#pragma GCC ivdep  // the scratch arrays never overlap
+      for (std::int32_t m = 0; m < nm; ++m) {
+        const std::int32_t k = b.ck[m];
+        const std::int32_t i = b.pi[k], j = cj[k];
+        const double dx = b.dx[k], dy = b.dy[k], dz = b.dz[k];
+        const double r = std::sqrt(b.r2[k]), inv_r = 1.0 / r;
+        const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
+        // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
+        const double dvx = vx[j] - vx[i] + b.s[k] * jump, dvy = vy[j] - vy[i], dvz = vz[j] - vz[i];
+        const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+        const double vn = dvx * nx + dvy * ny + dvz * nz;
+        // du = dv - a (w_i + w_j) x n; its tangential part
+        const double utx = dvx - a * (sy * nz - sz * ny) - vn * nx;
+        const double uty = dvy - a * (sz * nx - sx * nz) - vn * ny;
+        const double utz = dvz - a * (sx * ny - sy * nx) - vn * nz;
+        const double overlap = 2 * a - r;
+        b.nx[m] = nx, b.ny[m] = ny, b.nz[m] = nz, b.overlap[m] = overlap;
+        if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
+        double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
+        if constexpr (Lub) {
+          // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1).
+          const double xi = std::max(-overlap * inv_a, 0.0) + delta;
+          const double X = 1.0 / xi;
+          // log(1/xi) for xi < 1, else 0 (log of 1 is exactly 0): no branch, so the loop vectorises
+          const double Lg = 0.0 - log_branch_free(std::min(xi, 1.0));
+          const double a_sq = c_squeeze * X + c_squeeze_log * Lg;
+          const double a_sh = c_shear * Lg;
+          const double a_pu = c_pump * Lg;
+          fx = a_sq * vn * nx + a_sh * utx;
+          fy = a_sq * vn * ny + a_sh * uty;
+          fz = a_sq * vn * nz + a_sh * utz;
+          const double shx = a_sh * utx, shy = a_sh * uty, shz = a_sh * utz;
+          const double tx = a * (ny * shz - nz * shy), ty = a * (nz * shx - nx * shz), tz = a * (nx * shy - ny * shx);
+          // pump torque -c_p (I - nn)(w_i - w_j) on i, the opposite on j
+          const double ox = wx[i] - wx[j], oy = wy[i] - wy[j], oz = wz[i] - wz[j];
+          const double on = ox * nx + oy * ny + oz * nz;
+          const double px = a_pu * (ox - on * nx), py = a_pu * (oy - on * ny), pz = a_pu * (oz - on * nz);
+          tix = tx - px, tiy = ty - py, tiz = tz - pz;
+          tjx = tx + px, tjy = ty + py, tjz = tz + pz;
+          if constexpr (Stress) b.lfx[m] = fx, b.lfy[m] = fy, b.lfz[m] = fz;
+          if constexpr (Noise) b.sq_asq[m] = std::sqrt(a_sq), b.sq_l[m] = std::sqrt(Lg);
+        }
+        b.fx[m] = fx, b.fy[m] = fy, b.fz[m] = fz;
+        b.tix[m] = tix, b.tiy[m] = tiy, b.tiz[m] = tiz;
+        b.tjx[m] = tjx, b.tjy[m] = tjy, b.tjz[m] = tjz;
+      }
+
+      // Contacts (overlap > 0, a few per cent of the pairs): compacted again, then a scalar loop.
+      if constexpr (Contact) {
+        std::int32_t nc = 0;
+        for (std::int32_t m = 0; m < nm; ++m) {
+          b.cm[nc] = m;
+          nc += b.overlap[m] > 0;
+        }
+        part.contacts = nc;
+        if constexpr (Friction)
+          for (std::int32_t k = 0; k < np; ++k) b.touch[k] = 0;
+        for (std::int32_t t = 0; t < nc; ++t) {
+          const std::int32_t m = b.cm[t], k = b.ck[m], q = q0 + k;
+          const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m], overlap = b.overlap[m];
+          const double fn = ph.kn * overlap;  // Hookean repulsion (§1.2)
+          const double cx = -fn * nx, cy = -fn * ny, cz = -fn * nz;
+          double fx = cx, fy = cy, fz = cz;
+          if (overlap > part.max_overlap) {
+            part.max_overlap = overlap;
+            part.worst_i = tag[b.pi[k]];
+            part.worst_j = tag[cj[k]];
+          }
+          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.dx[k], b.dy[k], b.dz[k], cx, cy, cz);
+          if constexpr (Friction) {
+            b.touch[k] = 1;
+            // Cundall-Strack spring: increment, project onto the tangent plane, cap (§1.3).
+            double hx = hxs[q] + b.utx[m] * spring_dt;
+            double hy = hys[q] + b.uty[m] * spring_dt;
+            double hz = hzs[q] + b.utz[m] * spring_dt;
+            const double hn = hx * nx + hy * ny + hz * nz;
+            hx -= hn * nx, hy -= hn * ny, hz -= hn * nz;
+            double ftx = ph.kt * hx, fty = ph.kt * hy, ftz = ph.kt * hz;
+            const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
+            const double cap_t = ph.mu * fn;
+            if (ft2 > cap_t * cap_t) {  // slip: the stored spring sits on the Coulomb cone
+              const double scale = cap_t / std::sqrt(ft2);
+              hx *= scale, hy *= scale, hz *= scale;
+              ftx *= scale, fty *= scale, ftz *= scale;
+            }
+            hxs[q] = hx, hys[q] = hy, hzs[q] = hz;
+            fx += ftx, fy += fty, fz += ftz;
+            const double tx = a * (ny * ftz - nz * fty), ty = a * (nz * ftx - nx * ftz), tz = a * (nx * fty - ny * ftx);
+            b.tix[m] = tx + b.tix[m], b.tiy[m] = ty + b.tiy[m], b.tiz[m] = tz + b.tiz[m];
+            b.tjx[m] = tx + b.tjx[m], b.tjy[m] = ty + b.tjy[m], b.tjz[m] = tz + b.tjz[m];
+            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.dx[k], b.dy[k], b.dz[k], ftx, fty, ftz);
+          }
+          b.fx[m] = fx + b.fx[m], b.fy[m] = fy + b.fy[m], b.fz[m] = fz + b.fz[m];
+        }
+        if constexpr (Friction)  // springs die when the contact opens
+          for (std::int32_t k = 0; k < np; ++k) {
+            const bool keep = b.touch[k];
+            hxs[q0 + k] = keep ? hxs[q0 + k] : 0.0;
+            hys[q0 + k] = keep ? hys[q0 + k] : 0.0;
+            hzs[q0 + k] = keep ? hzs[q0 + k] : 0.0;
+          }
+      }
+
+      if constexpr (Noise) {
+        // Pairwise noise on the squeeze, shear and pump modes, obeying FDT mode by mode (§1.5):
+        // amplitude sqrt(2 kT A / dt) per mode; tangential vectors are 3 numbers projected.
+        // The random numbers: one Philox call per pair. The same physical noise whichever particle
+        // is i: the normal term flips with n by itself, the tangential and pump vectors (built from
+        // g, not n) need the sign.
+        if (noise_.gaussian()) {
+          for (std::int32_t m = 0; m < nm; ++m) {
+            const std::int32_t k = b.ck[m];
+            const std::uint32_t ti = static_cast<std::uint32_t>(tag[b.pi[k]]), tj = static_cast<std::uint32_t>(tag[cj[k]]);
+            double g[8];
+            noise_.unit8(step, std::min(ti, tj), std::max(ti, tj), g);
+            b.g0[m] = g[0], b.g1[m] = g[1], b.g2[m] = g[2], b.g3[m] = g[3];
+            b.g4[m] = g[4], b.g5[m] = g[5], b.g6[m] = g[6];
+            b.sgn[m] = ti < tj ? noise_scale : -noise_scale;
+          }
+        } else {  // the 64-bit words here, their conversion to uniforms below (vectorised)
+          std::uint64_t* __restrict w0 = b.w0;
+          std::uint64_t* __restrict w1 = b.w1;
+          std::uint64_t* __restrict w2 = b.w2;
+          std::uint64_t* __restrict w3 = b.w3;
+          for (std::int32_t m = 0; m < nm; ++m) {
+            const std::int32_t k = b.ck[m];
+            const std::uint32_t ti = static_cast<std::uint32_t>(tag[b.pi[k]]), tj = static_cast<std::uint32_t>(tag[cj[k]]);
+            std::uint64_t r[4];
+            noise_.words(step, std::min(ti, tj), std::max(ti, tj), r);
+            w0[m] = r[0], w1[m] = r[1], w2[m] = r[2], w3[m] = r[3];
+            b.sgn[m] = ti < tj ? noise_scale : -noise_scale;
+          }
+#pragma GCC ivdep
+          for (std::int32_t m = 0; m < nm; ++m) {
+            b.g0[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m]));
+            b.g1[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m] >> 32));
+            b.g2[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1[m]));
+            b.g3[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1[m] >> 32));
+            b.g4[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2[m]));
+            b.g5[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2[m] >> 32));
+            b.g6[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w3[m]));
+          }
+        }
+#pragma GCC ivdep
+        for (std::int32_t m = 0; m < nm; ++m) {  // vectorised
+          const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
+          const double g1 = b.g1[m], g2 = b.g2[m], g3 = b.g3[m], g4 = b.g4[m], g5 = b.g5[m], g6 = b.g6[m];
+          const double sgn = b.sgn[m], sqrt_l = b.sq_l[m];
+          const double bn = noise_scale * b.sq_asq[m] * b.g0[m];
+          const double bt = sgn * sqrt_c_shear * sqrt_l;
+          const double gn = g1 * nx + g2 * ny + g3 * nz;
+          const double btx = bt * (g1 - gn * nx), bty = bt * (g2 - gn * ny), btz = bt * (g3 - gn * nz);
+          const double bx = bn * nx + btx, by = bn * ny + bty, bz = bn * nz + btz;
+          b.fx[m] += bx, b.fy[m] += by, b.fz[m] += bz;
+          const double tx = a * (ny * btz - nz * bty), ty = a * (nz * btx - nx * btz), tz = a * (nx * bty - ny * btx);
+          const double bp = sgn * sqrt_c_pump * sqrt_l;
+          const double gp = g4 * nx + g5 * ny + g6 * nz;
+          const double qx = bp * (g4 - gp * nx), qy = bp * (g5 - gp * ny), qz = bp * (g6 - gp * nz);
+          b.tix[m] = (b.tix[m] + tx) + qx, b.tiy[m] = (b.tiy[m] + ty) + qy, b.tiz[m] = (b.tiz[m] + tz) + qz;
+          b.tjx[m] = (b.tjx[m] + tx) - qx, b.tjy[m] = (b.tjy[m] + ty) - qy, b.tjz[m] = (b.tjz[m] + tz) - qz;
+          if constexpr (Stress) b.bx[m] = bx, b.by[m] = by, b.bz[m] = bz;
+        }
+      }
+
+      // Sums in ascending pair order: per row for i, per pair into the buffer gathered for j.
+      for (std::int32_t k = 0; k < np; ++k) {
+        fjx[q0 + k] = fjy[q0 + k] = fjz[q0 + k] = 0.0;
+        tjxs[q0 + k] = tjys[q0 + k] = tjzs[q0 + k] = 0.0;
+      }
+      for (std::int32_t m = 0; m < nm; ++m) {
+        const std::int32_t q = q0 + b.ck[m];
+        fjx[q] = -b.fx[m], fjy[q] = -b.fy[m], fjz[q] = -b.fz[m];
+        tjxs[q] = b.tjx[m], tjys[q] = b.tjy[m], tjzs[q] = b.tjz[m];
+      }
+      for (std::int64_t i = i0; i < i1; ++i) {
+        double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
+        for (std::int32_t m = mrow[i - i0]; m < mrow[i - i0 + 1]; ++m) {
+          Fx += b.fx[m], Fy += b.fy[m], Fz += b.fz[m];
+          Tx += b.tix[m], Ty += b.tiy[m], Tz += b.tiz[m];
+        }
+        p.fx[i] = Fx, p.fy[i] = Fy, p.fz[i] = Fz;
+        p.tx[i] = Tx, p.ty[i] = Ty, p.tz[i] = Tz;
+        if (!std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz)) part.finite = false;
+      }
+      if constexpr (Stress) {
+        for (std::int32_t m = 0; m < nm; ++m) {
+          const std::int32_t k = b.ck[m];
+          if constexpr (Lub)
+            add_virial(part.virial.term[LUBRICATION], b.dx[k], b.dy[k], b.dz[k], b.lfx[m], b.lfy[m], b.lfz[m]);
+          if constexpr (Noise)
+            add_virial(part.virial.term[BROWNIAN], b.dx[k], b.dy[k], b.dz[k], b.bx[m], b.by[m], b.bz[m]);
+        }
+      }
+      chunks_[c] = part;
     }
-    chunks_[c] = part;
   }
 
   gather(p, list);

@@ -43,12 +43,56 @@ class PairForces {
     std::int32_t worst_i, worst_j;
     bool finite;
   };
+  // Per-thread buffers of the two-phase pass over one chunk: arrays indexed by the chunk's pair k
+  // (geometry of every listed pair) or by the compacted in-cutoff pair m.
+  struct Scratch {
+    static constexpr int kDoubles = 37;
+    struct View {
+      std::int32_t *pi, *ck, *cm;  // row of pair k; k of compacted pair m; m of contact t
+      std::uint8_t* touch;         // pair k is in contact (its spring survives)
+      double *dx, *dy, *dz, *s, *r2;
+      double *nx, *ny, *nz, *overlap, *utx, *uty, *utz;
+      double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;  // force on i, torques on i and j
+      double *lfx, *lfy, *lfz, *bx, *by, *bz;                     // lubrication and noise forces (stress)
+      double *sq_asq, *sq_l, *sgn, *g0, *g1, *g2, *g3, *g4, *g5, *g6;
+      std::uint64_t *w0, *w1, *w2, *w3;  // raw Philox words of pair m
+    };
+    std::vector<double> d;
+    std::vector<std::int32_t> idx;
+    std::vector<std::uint8_t> flags;
+    std::vector<std::uint64_t> words;
+    std::size_t cap = 0;
+    void reserve(std::size_t c) {
+      if (c <= cap) return;
+      cap = c + 64;
+      d.assign(kDoubles * cap, 0.0);
+      idx.assign(3 * cap, 0);
+      flags.assign(cap, 0);
+      words.assign(4 * cap, 0);
+    }
+    View view() {
+      View v;
+      v.pi = idx.data(), v.ck = v.pi + cap, v.cm = v.ck + cap;
+      v.touch = flags.data();
+      v.w0 = words.data(), v.w1 = v.w0 + cap, v.w2 = v.w1 + cap, v.w3 = v.w2 + cap;
+      double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.s,   &v.r2,  &v.nx,     &v.ny,   &v.nz,  &v.overlap, &v.utx,
+                          &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix,    &v.tiy,  &v.tiz, &v.tjx,     &v.tjy,
+                          &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sq_asq, &v.sq_l, &v.sgn,
+                          &v.g0,  &v.g1,  &v.g2,  &v.g3,  &v.g4,  &v.g5,     &v.g6};
+      static_assert(sizeof(slots) / sizeof(slots[0]) == kDoubles);
+      double* base = d.data();
+      for (double** s : slots) *s = base, base += cap;
+      return v;
+    }
+  };
+
   template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
   void pass(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt);
 
   Physics phys_;
   ThermalNoise noise_;
   std::vector<ChunkPartial> chunks_;
+  std::vector<Scratch> scratch_;  // one per OpenMP thread
 };
 
 }  // namespace thicken

@@ -20,17 +20,29 @@ class ThermalNoise {
     key_ = {{seed, static_cast<std::uint64_t>(who)}};
   }
 
-  // Eight unit-variance numbers for (step, a, b).
-  void unit8(std::uint64_t step, std::uint32_t a, std::uint32_t b, double g[8]) const {
+  bool gaussian() const { return gaussian_; }
+
+  // The 256 random bits for (step, a, b): four 64-bit words, each two 32-bit uniforms (low half first).
+  void words(std::uint64_t step, std::uint32_t a, std::uint32_t b, std::uint64_t w[4]) const {
     const r123::Philox4x64::ctr_type c = {{step, (std::uint64_t(a) << 32) | b, 0, 0}};
     const auto r = rng_(c, key_);
+    for (int k = 0; k < 4; ++k) w[k] = r[k];
+  }
+
+  // One 32-bit uniform as a unit-variance number on (-sqrt 3, sqrt 3] (the non-Gaussian mode).
+  static double uniform_unit(std::uint32_t u) { return (r123::u01<double>(u) - 0.5) * 3.4641016151377544; }
+
+  // Eight unit-variance numbers for (step, a, b).
+  void unit8(std::uint64_t step, std::uint32_t a, std::uint32_t b, double g[8]) const {
+    std::uint64_t w[4];
+    words(step, a, b, w);
     std::uint32_t u[8];
     for (int k = 0; k < 4; ++k) {
-      u[2 * k] = static_cast<std::uint32_t>(r[k]);
-      u[2 * k + 1] = static_cast<std::uint32_t>(r[k] >> 32);
+      u[2 * k] = static_cast<std::uint32_t>(w[k]);
+      u[2 * k + 1] = static_cast<std::uint32_t>(w[k] >> 32);
     }
     if (!gaussian_) {  // uniform on (-sqrt 3, sqrt 3]: variance 1
-      for (int k = 0; k < 8; ++k) g[k] = (r123::u01<double>(u[k]) - 0.5) * 3.4641016151377544;
+      for (int k = 0; k < 8; ++k) g[k] = uniform_unit(u[k]);
       return;
     }
     for (int k = 0; k < 4; ++k) {

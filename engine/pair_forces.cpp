@@ -226,14 +226,14 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           std::uint64_t* __restrict w1 = b.w1;
           std::uint64_t* __restrict w2 = b.w2;
           std::uint64_t* __restrict w3 = b.w3;
+          std::uint64_t* __restrict ctr = b.ctr;
           for (std::int32_t m = 0; m < nm; ++m) {
             const std::int32_t k = b.ck[m];
             const std::uint32_t ti = static_cast<std::uint32_t>(tag[b.pi[k]]), tj = static_cast<std::uint32_t>(tag[cj[k]]);
-            std::uint64_t r[4];
-            noise_.words(step, std::min(ti, tj), std::max(ti, tj), r);
-            w0[m] = r[0], w1[m] = r[1], w2[m] = r[2], w3[m] = r[3];
+            ctr[m] = (std::uint64_t(std::min(ti, tj)) << 32) | std::max(ti, tj);
             b.sgn[m] = ti < tj ? noise_scale : -noise_scale;
           }
+          noise_.words_batch(step, ctr, nm, w0, w1, w2, w3);
 #pragma GCC ivdep
           for (std::int32_t m = 0; m < nm; ++m) {
             b.g0[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m]));

@@ -55,7 +55,7 @@ class PairForces {
       double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;  // force on i, torques on i and j
       double *lfx, *lfy, *lfz, *bx, *by, *bz;                     // lubrication and noise forces (stress)
       double *sq_asq, *sq_l, *sgn, *g0, *g1, *g2, *g3, *g4, *g5, *g6;
-      std::uint64_t *w0, *w1, *w2, *w3;  // raw Philox words of pair m
+      std::uint64_t *ctr, *w0, *w1, *w2, *w3;  // Philox counter word and the raw words of pair m
     };
     std::vector<double> d;
     std::vector<std::int32_t> idx;
@@ -68,13 +68,13 @@ class PairForces {
       d.assign(kDoubles * cap, 0.0);
       idx.assign(3 * cap, 0);
       flags.assign(cap, 0);
-      words.assign(4 * cap, 0);
+      words.assign(5 * cap, 0);
     }
     View view() {
       View v;
       v.pi = idx.data(), v.ck = v.pi + cap, v.cm = v.ck + cap;
       v.touch = flags.data();
-      v.w0 = words.data(), v.w1 = v.w0 + cap, v.w2 = v.w1 + cap, v.w3 = v.w2 + cap;
+      v.ctr = words.data(), v.w0 = v.ctr + cap, v.w1 = v.w0 + cap, v.w2 = v.w1 + cap, v.w3 = v.w2 + cap;
       double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.s,   &v.r2,  &v.nx,     &v.ny,   &v.nz,  &v.overlap, &v.utx,
                           &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix,    &v.tiy,  &v.tiz, &v.tjx,     &v.tjy,
                           &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sq_asq, &v.sq_l, &v.sgn,

@@ -29,6 +29,34 @@ class ThermalNoise {
     for (int k = 0; k < 4; ++k) w[k] = r[k];
   }
 
+  // words() for the counters {step, ctr1[m], 0, 0}, m < count, into w0[m] .. w3[m]: Philox4x64-10
+  // written out so that GCC vectorises it across m (the 64 x 64 -> 128-bit products from 32-bit
+  // halves); bitwise equal to words() (tests/engine/test_drag_thermal.cpp).
+  void words_batch(std::uint64_t step, const std::uint64_t* __restrict ctr1, std::int32_t count,
+                   std::uint64_t* __restrict w0, std::uint64_t* __restrict w1, std::uint64_t* __restrict w2,
+                   std::uint64_t* __restrict w3) const {
+    constexpr std::uint64_t kM0 = 0xD2E7470EE14C6C93ULL, kM1 = 0xCA5A826395121157ULL;  // multipliers
+    constexpr std::uint64_t kW0 = 0x9E3779B97F4A7C15ULL, kW1 = 0xBB67AE8584CAA73BULL;  // key increments
+    std::uint64_t k0[10], k1[10];  // the key of each round
+    k0[0] = key_[0], k1[0] = key_[1];
+    for (int r = 1; r < 10; ++r) k0[r] = k0[r - 1] + kW0, k1[r] = k1[r - 1] + kW1;
+#pragma GCC ivdep
+    for (std::int32_t m = 0; m < count; ++m) {
+      std::uint64_t c0 = step, c1 = ctr1[m], c2 = 0, c3 = 0;
+#pragma GCC unroll 10
+      for (int r = 0; r < 10; ++r) {
+        std::uint64_t hi0, lo0, hi1, lo1;
+        mul_wide(kM0, c0, hi0, lo0);
+        mul_wide(kM1, c2, hi1, lo1);
+        c0 = hi1 ^ c1 ^ k0[r];
+        c1 = lo1;
+        c2 = hi0 ^ c3 ^ k1[r];
+        c3 = lo0;
+      }
+      w0[m] = c0, w1[m] = c1, w2[m] = c2, w3[m] = c3;
+    }
+  }
+
   // One 32-bit uniform as a unit-variance number on (-sqrt 3, sqrt 3] (the non-Gaussian mode).
   static double uniform_unit(std::uint32_t u) { return (r123::u01<double>(u) - 0.5) * 3.4641016151377544; }
 
@@ -54,6 +82,16 @@ class ThermalNoise {
   }
 
  private:
+  // hi:lo = a * b, from four 32 x 32 -> 64-bit products (vectorisable, unlike unsigned __int128).
+  static void mul_wide(std::uint64_t a, std::uint64_t b, std::uint64_t& hi, std::uint64_t& lo) {
+    constexpr std::uint64_t kLow = 0xffffffffULL;
+    const std::uint64_t al = a & kLow, ah = a >> 32, bl = b & kLow, bh = b >> 32;
+    const std::uint64_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+    const std::uint64_t mid = (ll >> 32) + (lh & kLow) + (hl & kLow);  // < 2^34
+    hi = hh + (lh >> 32) + (hl >> 32) + (mid >> 32);
+    lo = (mid << 32) | (ll & kLow);
+  }
+
   bool gaussian_;
   r123::Philox4x64 rng_;
   r123::Philox4x64::key_type key_;

@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "engine/errors.hpp"
+#include "engine/thermal_noise.hpp"
 #include "helpers.hpp"
 
 using namespace thicken;
@@ -161,5 +164,26 @@ TEST(BlowUpGuard, NonFiniteVelocityStopsTheRunWithItsStep) {
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("step 2"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("integrator.dt"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Thermal, BatchedPhiloxEqualsRandom123) {
+  // The pair pass's vectorisable Philox4x64-10 gives the library's words bit for bit.
+  const ThermalNoise noise(987654321, NoiseConsumer::pair);
+  std::mt19937_64 rng(3);
+  constexpr int kCount = 1000;
+  std::vector<std::uint64_t> ctr(kCount), w0(kCount), w1(kCount), w2(kCount), w3(kCount);
+  for (auto& c : ctr) c = rng();
+  ctr[0] = 0, ctr[1] = ~std::uint64_t(0);
+  for (std::uint64_t step : {std::uint64_t(0), std::uint64_t(17), ~std::uint64_t(0), rng()}) {
+    noise.words_batch(step, ctr.data(), kCount, w0.data(), w1.data(), w2.data(), w3.data());
+    for (int m = 0; m < kCount; ++m) {
+      std::uint64_t w[4];
+      noise.words(step, static_cast<std::uint32_t>(ctr[m] >> 32), static_cast<std::uint32_t>(ctr[m]), w);
+      ASSERT_EQ(w0[m], w[0]) << m;
+      ASSERT_EQ(w1[m], w[1]) << m;
+      ASSERT_EQ(w2[m], w[2]) << m;
+      ASSERT_EQ(w3[m], w[3]) << m;
+    }
   }
 }

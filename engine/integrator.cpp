@@ -26,7 +26,7 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   const double hkick = hdt / ph_.mass, hkick_rot = hdt / ph_.inertia;
   const double rate = ph_.rate, wflow = ph_.omega_flow_y(), m = ph_.mass;
   const double c = c_, cr = c_rot_, sg = sigma_, sgr = sigma_rot_;
-  const bool thermal = ph_.thermal;
+  const bool thermal = ph_.thermal, gaussian = noise_.gaussian();
   const std::int64_t nchunks = (n + kChunk - 1) / kChunk;
   if (kinetic) partial_.assign(nchunks, Stress{});
   Stress* partial = partial_.data();
@@ -35,8 +35,14 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
 
 #pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(&& : finite) if (n >= kParallelMinParticles)
   for (std::int64_t ch = 0; ch < nchunks; ++ch) {
-    const std::int64_t end = std::min(n, (ch + 1) * kChunk);
-    for (std::int64_t i = ch * kChunk; i < end; ++i) {
+    const std::int64_t begin = ch * kChunk, end = std::min(n, (ch + 1) * kChunk);
+    // The chunk's Philox words in one vectorised call (uniform noise); Gaussian noise draws per particle.
+    std::uint64_t ctr[kChunk], w0[kChunk], w1[kChunk], w2[kChunk], w3[kChunk];
+    if (thermal && !gaussian) {
+      for (std::int64_t i = begin; i < end; ++i) ctr[i - begin] = std::uint64_t(static_cast<std::uint32_t>(p.tag[i])) << 32;
+      noise_.words_batch(step, ctr, static_cast<std::int32_t>(end - begin), w0, w1, w2, w3);
+    }
+    for (std::int64_t i = begin; i < end; ++i) {
       // B (closing the previous step)
       double vx = p.vx[i] + kick * p.fx[i], vy = p.vy[i] + kick * p.fy[i], vz = p.vz[i] + kick * p.fz[i];
       double wx = p.wx[i] + kick_rot * p.tx[i], wy = p.wy[i] + kick_rot * p.ty[i], wz = p.wz[i] + kick_rot * p.tz[i];
@@ -58,8 +64,16 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
       wx = cr * wx, wy = wflow + cr * (wy - wflow), wz = cr * wz;
       if (thermal) {
         double g[8];
-        const auto tag = static_cast<std::uint32_t>(p.tag[i]);
-        noise_.unit8(step, tag, 0, g);
+        if (gaussian) {
+          noise_.unit8(step, static_cast<std::uint32_t>(p.tag[i]), 0, g);
+        } else {  // unit8's numbers from the batched words
+          const std::int64_t l = i - begin;
+          for (int k = 0; k < 3; ++k) {
+            const std::uint64_t w = k == 0 ? w0[l] : k == 1 ? w1[l] : w2[l];
+            g[2 * k] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w));
+            g[2 * k + 1] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w >> 32));
+          }
+        }
         vx += sg * g[0], vy += sg * g[1], vz += sg * g[2];
         wx += sgr * g[3], wy += sgr * g[4], wz += sgr * g[5];
       }

@@ -7,3 +7,6 @@ target_link_libraries(thicken_engine PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen fmt
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dissipative_integrator.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/resistance.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# The pair pass's loops vectorise only if sqrt needs no errno branch; -fno-math-errno changes no
+# result (IEEE sqrt either way), it only drops the errno write for negative arguments.
+set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

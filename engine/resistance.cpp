@@ -1,4 +1,5 @@
 #include "engine/resistance.hpp"
+#include "engine/fast_log.hpp"
 #include "engine/parallel.hpp"
 
 #include <algorithm>
@@ -103,7 +104,7 @@ void ResistanceMatrix::pair_coefficients(const Particles& p, const Box& box, con
       const double overlap = 2 * a - r;
       const double xi = std::max(-overlap * inv_a, 0.0) + ph_.lub_delta;
       const double X = 1.0 / xi;
-      const double Lg = xi < 1.0 ? -std::log(xi) : 0.0;
+      const double Lg = 0.0 - log_branch_free(std::min(xi, 1.0));
       double* c = &coef_[6 * q];
       c[0] = dx * inv_r, c[1] = dy * inv_r, c[2] = dz * inv_r;
       c[3] = ph_.c_squeeze * X + (ph_.squeeze_log ? ph_.c_squeeze * 0.9 * Lg : 0.0);

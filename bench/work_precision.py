@@ -3,7 +3,7 @@
 
 For rates 1, 5 and 20 (N = 1688, phi = 0.56, common start from the packing, noise off) Verlet runs
 at dt = dt_auto x 4, 2, 1, 1/2, 1/4, 1/8 and the implicit integrator at x 4 .. 1/2; a low-Stokes
-scene (N = 400, eta0 = 100) adds the overdamped integrator. Per run: the wall time, the error of
+scene (N = 400, eta0 = 100, Verlet as the reference) adds the overdamped integrator. Per run: the wall time, the error of
 <eta_r> over a strain window against one reference run per scene, and the RMS error of the particle
 positions after a fixed strain against it. A second part gives the standard error of <eta_r>
 (blocking) against the strain simulated, for a run with noise at dt_auto and rate 5.
@@ -33,7 +33,7 @@ PAPER_LADDERS = {"verlet": LADDER, "implicit": [4, 2, 1, 0.5]}
 STOKES_SETS = ["--set", "system.N=400", "--set", "drag.eta0=100", "--set", "flow.rate=0.5", "--set",
                "contact.k0=1e6", "--set", "run.strain=0.05", "--set", "output.sample_every=0.0005",
                "--set", "output.trajectory_every=0.025"]
-STOKES_LADDERS = {"verlet": [4, 2, 1], "implicit": [4, 2, 1, 0.5, 0.25, 0.125], "overdamped": [4, 2, 1, 0.5, 0.25]}
+STOKES_LADDERS = {"verlet": [4, 2, 1], "implicit": [4, 2, 1, 0.5], "overdamped": [4, 2, 1, 0.5]}
 
 
 def thicken(args):
@@ -105,7 +105,8 @@ def main():
              for rate in rates]
     if not a.no_stokes:
         stokes = STOKES_SETS + (["--set", "run.strain=0.01", "--set", "output.trajectory_every=0.005"] if a.quick else [])
-        cases.append(("low Stokes", stokes, STOKES_LADDERS, ("implicit", STOKES_LADDERS["implicit"][-1])))
+        # Verlet's dt_auto there is 280 times below the others': it is the reference.
+        cases.append(("low Stokes", stokes, STOKES_LADDERS, ("verlet", 1)))
     for case, sets0, ladders, (ref_integ, ref_f) in cases:
         runs = {}
         for integ, ladder in ladders.items():
@@ -160,7 +161,7 @@ def main():
         md.write(f"Command: `/usr/bin/python3 bench/work_precision.py{' --quick' if a.quick else ''}`. Noise off, common "
                  "start from the packing. Paper scenes (N = 1688, phi 0.56, k0 1e7, eta0 1): errors against Verlet at "
                  f"dt_auto/8, <eta_r> over strain [0, {window}], positions after 0.1 strain. Low-Stokes scene (N = 400, "
-                 "eta0 100, rate 0.5, k0 1e6): errors against the implicit integrator at its dt_auto/8, <eta_r> over "
+                 "eta0 100, rate 0.5, k0 1e6): errors against Verlet at its dt_auto (280 times below the others'), <eta_r> over "
                  "strain [0, 0.05], positions after 0.025 strain. dt_auto is each integrator's own (docs/numerics.md). "
                  "stat. error = blocking standard error of that <eta_r>, for scale.\n\n")
         md.write("| integrator | scene | dt / dt_auto | dt | wall s | <eta_r> | error <eta_r> | RMS position error (d) | stat. error | status |\n")

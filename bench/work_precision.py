@@ -158,7 +158,9 @@ def main():
 
     with open(os.path.join(a.out, "results.md"), "w") as md:
         md.write(f"# Work-precision results ({'quick' if a.quick else 'full'})\n\n")
-        md.write(f"Command: `/usr/bin/python3 bench/work_precision.py{' --quick' if a.quick else ''}`. Noise off, common "
+        env = f"OMP_WAIT_POLICY={os.environ['OMP_WAIT_POLICY']} " if "OMP_WAIT_POLICY" in os.environ else ""
+        cmd = " ".join(["/usr/bin/python3 bench/work_precision.py"] + sys.argv[1:])
+        md.write(f"Command: `{env}{cmd}`. Noise off, common "
                  "start from the packing. Paper scenes (N = 1688, phi 0.56, k0 1e7, eta0 1): errors against Verlet at "
                  f"dt_auto/8, <eta_r> over strain [0, {window}], positions after 0.1 strain. Low-Stokes scene (N = 400, "
                  "eta0 100, rate 0.5, k0 1e6): errors against Verlet at its dt_auto (280 times below the others'), <eta_r> over "

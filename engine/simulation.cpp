@@ -83,10 +83,7 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
   box_.set_strain(strain());
   const double max_d = integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr);
   first_ = false;
-  if (!integrator_.finite())
-    throw NumericalError(fmt::format("step {}, strain {:.6g}: a velocity became NaN or Inf; reduce integrator.dt "
-                                     "(now {:.3g})",
-                                     step_, strain(), phys_.dt));
+  check_velocities(integrator_.finite());
   if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
     builder_.rebuild(p_, box_, r_list_, strain(), list_);
   compute_forces(phys_.dt, want_stress);
@@ -116,10 +113,7 @@ void Simulation::step_dissipative(bool want_stress, StressByTerm* stress) {
     max_d = dissipative_->move(p_, box_, dv);
   }
   first_ = false;
-  if (!dissipative_->finite())
-    throw NumericalError(fmt::format("step {}, strain {:.6g}: a velocity became NaN or Inf; reduce integrator.dt "
-                                     "(now {:.3g})",
-                                     step_, strain(), phys_.dt));
+  check_velocities(dissipative_->finite());
   if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
     builder_.rebuild(p_, box_, r_list_, strain(), list_);
   compute_forces(phys_.dt, want_stress);
@@ -196,6 +190,13 @@ void Simulation::add_pair_stress(const PairForceResult& r, StressByTerm& s) cons
   const double inv_v = 1.0 / box_.volume();
   for (int t = 0; t < KINETIC; ++t)
     for (int c = 0; c < 6; ++c) s.term[t][c] += r.virial.term[t][c] * inv_v;
+}
+
+void Simulation::check_velocities(bool finite) const {
+  if (!finite)
+    throw NumericalError(fmt::format("step {}, strain {:.6g}: a velocity became NaN or Inf; reduce integrator.dt "
+                                     "(now {:.3g})",
+                                     step_, strain(), phys_.dt));
 }
 
 void Simulation::check(const PairForceResult& r) const {

@@ -84,6 +84,7 @@ class Simulation {
   double midpoint_move();
   void compute_forces(double spring_dt, bool want_stress, bool noise = true);
   void check(const PairForceResult& r) const;
+  void check_velocities(bool finite) const;
   void add_pair_stress(const PairForceResult& r, StressByTerm& s) const;
 
   Scene scene_;

@@ -211,17 +211,35 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         // The random numbers: one Philox call per pair. The same physical noise whichever particle
         // is i: the normal term flips with n by itself, the tangential and pump vectors (built from
         // g, not n) need the sign.
+        // Adds pair m's noise force and torques, from its seven unit-variance numbers g0 .. g6.
+        const auto project = [&](std::int32_t m, double g0, double g1, double g2, double g3, double g4, double g5,
+                                 double g6) __attribute__((always_inline)) {
+          const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
+          const double sgn = b.sgn[m], sqrt_l = b.sq_l[m];
+          const double bn = noise_scale * b.sq_asq[m] * g0;
+          const double bt = sgn * sqrt_c_shear * sqrt_l;
+          const double gn = g1 * nx + g2 * ny + g3 * nz;
+          const double btx = bt * (g1 - gn * nx), bty = bt * (g2 - gn * ny), btz = bt * (g3 - gn * nz);
+          const double bx = bn * nx + btx, by = bn * ny + bty, bz = bn * nz + btz;
+          b.fx[m] += bx, b.fy[m] += by, b.fz[m] += bz;
+          const double tx = a * (ny * btz - nz * bty), ty = a * (nz * btx - nx * btz), tz = a * (nx * bty - ny * btx);
+          const double bp = sgn * sqrt_c_pump * sqrt_l;
+          const double gp = g4 * nx + g5 * ny + g6 * nz;
+          const double qx = bp * (g4 - gp * nx), qy = bp * (g5 - gp * ny), qz = bp * (g6 - gp * nz);
+          b.tix[m] = (b.tix[m] + tx) + qx, b.tiy[m] = (b.tiy[m] + ty) + qy, b.tiz[m] = (b.tiz[m] + tz) + qz;
+          b.tjx[m] = (b.tjx[m] + tx) - qx, b.tjy[m] = (b.tjy[m] + ty) - qy, b.tjz[m] = (b.tjz[m] + tz) - qz;
+          if constexpr (Stress) b.bx[m] = bx, b.by[m] = by, b.bz[m] = bz;
+        };
         if (noise_.gaussian()) {
           for (std::int32_t m = 0; m < nm; ++m) {
             const std::int32_t k = b.ck[m];
             const std::uint32_t ti = static_cast<std::uint32_t>(tag[b.pi[k]]), tj = static_cast<std::uint32_t>(tag[cj[k]]);
             double g[8];
             noise_.unit8(step, std::min(ti, tj), std::max(ti, tj), g);
-            b.g0[m] = g[0], b.g1[m] = g[1], b.g2[m] = g[2], b.g3[m] = g[3];
-            b.g4[m] = g[4], b.g5[m] = g[5], b.g6[m] = g[6];
             b.sgn[m] = ti < tj ? noise_scale : -noise_scale;
+            project(m, g[0], g[1], g[2], g[3], g[4], g[5], g[6]);
           }
-        } else {  // the 64-bit words here, their conversion to uniforms below (vectorised)
+        } else {  // the 64-bit words here, their conversion to uniforms in the projection loop (vectorised)
           std::uint64_t* __restrict w0 = b.w0;
           std::uint64_t* __restrict w1 = b.w1;
           std::uint64_t* __restrict w2 = b.w2;
@@ -235,34 +253,14 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           }
           noise_.words_batch(step, ctr, nm, w0, w1, w2, w3);
 #pragma GCC ivdep
-          for (std::int32_t m = 0; m < nm; ++m) {
-            b.g0[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m]));
-            b.g1[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m] >> 32));
-            b.g2[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1[m]));
-            b.g3[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1[m] >> 32));
-            b.g4[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2[m]));
-            b.g5[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2[m] >> 32));
-            b.g6[m] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w3[m]));
-          }
-        }
-#pragma GCC ivdep
-        for (std::int32_t m = 0; m < nm; ++m) {  // vectorised
-          const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
-          const double g1 = b.g1[m], g2 = b.g2[m], g3 = b.g3[m], g4 = b.g4[m], g5 = b.g5[m], g6 = b.g6[m];
-          const double sgn = b.sgn[m], sqrt_l = b.sq_l[m];
-          const double bn = noise_scale * b.sq_asq[m] * b.g0[m];
-          const double bt = sgn * sqrt_c_shear * sqrt_l;
-          const double gn = g1 * nx + g2 * ny + g3 * nz;
-          const double btx = bt * (g1 - gn * nx), bty = bt * (g2 - gn * ny), btz = bt * (g3 - gn * nz);
-          const double bx = bn * nx + btx, by = bn * ny + bty, bz = bn * nz + btz;
-          b.fx[m] += bx, b.fy[m] += by, b.fz[m] += bz;
-          const double tx = a * (ny * btz - nz * bty), ty = a * (nz * btx - nx * btz), tz = a * (nx * bty - ny * btx);
-          const double bp = sgn * sqrt_c_pump * sqrt_l;
-          const double gp = g4 * nx + g5 * ny + g6 * nz;
-          const double qx = bp * (g4 - gp * nx), qy = bp * (g5 - gp * ny), qz = bp * (g6 - gp * nz);
-          b.tix[m] = (b.tix[m] + tx) + qx, b.tiy[m] = (b.tiy[m] + ty) + qy, b.tiz[m] = (b.tiz[m] + tz) + qz;
-          b.tjx[m] = (b.tjx[m] + tx) - qx, b.tjy[m] = (b.tjy[m] + ty) - qy, b.tjz[m] = (b.tjz[m] + tz) - qz;
-          if constexpr (Stress) b.bx[m] = bx, b.by[m] = by, b.bz[m] = bz;
+          for (std::int32_t m = 0; m < nm; ++m)  // vectorised
+            project(m, ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m])),
+                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m] >> 32)),
+                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1[m])),
+                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1[m] >> 32)),
+                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2[m])),
+                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2[m] >> 32)),
+                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w3[m])));
         }
       }
 

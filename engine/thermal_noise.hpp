@@ -58,7 +58,14 @@ class ThermalNoise {
   }
 
   // One 32-bit uniform as a unit-variance number on (-sqrt 3, sqrt 3] (the non-Gaussian mode).
-  static double uniform_unit(std::uint32_t u) { return (r123::u01<double>(u) - 0.5) * 3.4641016151377544; }
+  // Bitwise equal to (r123::u01<double>(u) - 0.5) * sqrt(12): u01 is u 2^-32 + 2^-33, and that minus
+  // 1/2 is exactly (int32(u - 2^31) + 1/2) 2^-32 (34 significant bits at most), so one int-to-double
+  // conversion, one addition and one product by sqrt(12) 2^-32 (a power-of-two scaling, exact) give
+  // the same rounding as the three operations of the definition.
+  static double uniform_unit(std::uint32_t u) {
+    const auto s = static_cast<std::int32_t>(u ^ 0x80000000U);
+    return (static_cast<double>(s) + 0.5) * (3.4641016151377544 * 0x1p-32);
+  }
 
   // Eight unit-variance numbers for (step, a, b).
   void unit8(std::uint64_t step, std::uint32_t a, std::uint32_t b, double g[8]) const {
@@ -83,13 +90,16 @@ class ThermalNoise {
 
  private:
   // hi:lo = a * b, from four 32 x 32 -> 64-bit products (vectorisable, unlike unsigned __int128).
+  // Carries in two steps, t = ah bl + (al bl >> 32) and w = al bh + low(t), neither of which can
+  // overflow: 16 vector operations instead of 20.
   static void mul_wide(std::uint64_t a, std::uint64_t b, std::uint64_t& hi, std::uint64_t& lo) {
     constexpr std::uint64_t kLow = 0xffffffffULL;
     const std::uint64_t al = a & kLow, ah = a >> 32, bl = b & kLow, bh = b >> 32;
     const std::uint64_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
-    const std::uint64_t mid = (ll >> 32) + (lh & kLow) + (hl & kLow);  // < 2^34
-    hi = hh + (lh >> 32) + (hl >> 32) + (mid >> 32);
-    lo = (mid << 32) | (ll & kLow);
+    const std::uint64_t t = hl + (ll >> 32);
+    const std::uint64_t w = lh + (t & kLow);
+    hi = hh + (t >> 32) + (w >> 32);
+    lo = (w << 32) | (ll & kLow);
   }
 
   bool gaussian_;

@@ -84,14 +84,7 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
   const double max_d = integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr);
   first_ = false;
   check_velocities(integrator_.finite());
-  if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
-    builder_.rebuild(p_, box_, r_list_, strain(), list_);
-  compute_forces(phys_.dt, want_stress);
-  check(last_);
-  if (want_stress && stress) {
-    add_pair_stress(last_, *stress);
-    for (int c = 0; c < 6; ++c) stress->term[KINETIC][c] -= kinetic[c] / box_.volume();
-  }
+  finish_step(max_d, want_stress, stress, kinetic);
 }
 
 void Simulation::step_dissipative(bool want_stress, StressByTerm* stress) {
@@ -114,6 +107,10 @@ void Simulation::step_dissipative(bool want_stress, StressByTerm* stress) {
   }
   first_ = false;
   check_velocities(dissipative_->finite());
+  finish_step(max_d, want_stress, stress, kinetic);
+}
+
+void Simulation::finish_step(double max_d, bool want_stress, StressByTerm* stress, const Stress& kinetic) {
   if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
     builder_.rebuild(p_, box_, r_list_, strain(), list_);
   compute_forces(phys_.dt, want_stress);

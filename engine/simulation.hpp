@@ -81,6 +81,8 @@ class Simulation {
 
  private:
   void step_dissipative(bool want_stress, StressByTerm* stress);
+  // After the move: list rebuild if needed, forces at the new state, checks, the step's stress.
+  void finish_step(double max_d, bool want_stress, StressByTerm* stress, const Stress& kinetic);
   double midpoint_move();
   void compute_forces(double spring_dt, bool want_stress, bool noise = true);
   void check(const PairForceResult& r) const;

@@ -91,6 +91,8 @@ def main():
     ap.add_argument("--stat-strain", type=float, default=2.0)
     ap.add_argument("--integrators", default="verlet,implicit,overdamped")
     ap.add_argument("--no-stokes", action="store_true", help="leave out the low-Stokes cross-check scene")
+    ap.add_argument("--full-ladder", action="store_true",
+                    help="every integrator at all six rungs x4 .. x1/8 (the implicit finest rungs take hours at rate 1)")
     a = ap.parse_args()
     scene = os.path.join(ROOT, "bench", "work_precision", "base.toml")
     base = []
@@ -101,12 +103,14 @@ def main():
     rates = [float(r) for r in a.rates.split(",")]
     os.makedirs(a.out, exist_ok=True)
     rows = []
-    cases = [(f"rate {rate:g}", base + ["--set", f"flow.rate={rate}"], PAPER_LADDERS, ("verlet", LADDER[-1]))
+    paper = {k: LADDER for k in PAPER_LADDERS} if a.full_ladder else PAPER_LADDERS
+    stokes_ladders = {k: LADDER for k in STOKES_LADDERS} if a.full_ladder else STOKES_LADDERS
+    cases = [(f"rate {rate:g}", base + ["--set", f"flow.rate={rate}"], paper, ("verlet", LADDER[-1]))
              for rate in rates]
     if not a.no_stokes:
         stokes = STOKES_SETS + (["--set", "run.strain=0.01", "--set", "output.trajectory_every=0.005"] if a.quick else [])
         # Verlet's dt_auto there is 280 times below the others': it is the reference.
-        cases.append(("low Stokes", stokes, STOKES_LADDERS, ("verlet", 1)))
+        cases.append(("low Stokes", stokes, stokes_ladders, ("verlet", 1)))
     for case, sets0, ladders, (ref_integ, ref_f) in cases:
         runs = {}
         for integ, ladder in ladders.items():

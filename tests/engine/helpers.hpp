@@ -37,23 +37,33 @@ inline std::size_t index_of(const Particles& p, std::int32_t tag) {
   return p.size();
 }
 
-// A dense random state: a jittered simple cubic lattice of spacing ~ (pi/6/phi)^(1/3), so that many
-// pairs are in contact or lubrication range; positions in [0, L).
-inline InitialState jittered_lattice(int n_side, double phi, double jitter, std::uint64_t seed) {
+// A simple cubic lattice of n_side^3 sites with this spacing, sites at (k + 1/2) spacing.
+inline InitialState cubic_lattice(int n_side, double spacing) {
   InitialState st;
-  const double spacing = std::cbrt(M_PI / 6 / phi);
-  const double L = n_side * spacing;
-  st.L[0] = st.L[1] = st.L[2] = L;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-jitter, jitter);
+  st.L[0] = st.L[1] = st.L[2] = n_side * spacing;
   for (int a = 0; a < n_side; ++a)
     for (int b = 0; b < n_side; ++b)
       for (int c = 0; c < n_side; ++c) {
-        auto wrap = [L](double v) { return v - L * std::floor(v / L); };
-        st.x.push_back(wrap((a + 0.5) * spacing + u(rng)));
-        st.y.push_back(wrap((b + 0.5) * spacing + u(rng)));
-        st.z.push_back(wrap((c + 0.5) * spacing + u(rng)));
+        st.x.push_back((a + 0.5) * spacing);
+        st.y.push_back((b + 0.5) * spacing);
+        st.z.push_back((c + 0.5) * spacing);
       }
+  return st;
+}
+
+// A dense random state: a jittered simple cubic lattice of spacing ~ (pi/6/phi)^(1/3), so that many
+// pairs are in contact or lubrication range; positions in [0, L).
+inline InitialState jittered_lattice(int n_side, double phi, double jitter, std::uint64_t seed) {
+  InitialState st = cubic_lattice(n_side, std::cbrt(M_PI / 6 / phi));
+  const double L = st.L[0];
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  auto wrap = [L](double v) { return v - L * std::floor(v / L); };
+  for (std::size_t i = 0; i < st.x.size(); ++i) {
+    st.x[i] = wrap(st.x[i] + u(rng));
+    st.y[i] = wrap(st.y[i] + u(rng));
+    st.z[i] = wrap(st.z[i] + u(rng));
+  }
   return st;
 }
 

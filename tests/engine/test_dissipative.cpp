@@ -16,19 +16,6 @@ using namespace thicken::testing;
 
 namespace {
 
-InitialState dilute_gas(int n_side, double spacing) {
-  InitialState st;
-  st.L[0] = st.L[1] = st.L[2] = n_side * spacing;
-  for (int a = 0; a < n_side; ++a)
-    for (int b = 0; b < n_side; ++b)
-      for (int c = 0; c < n_side; ++c) {
-        st.x.push_back((a + 0.5) * spacing);
-        st.y.push_back((b + 0.5) * spacing);
-        st.z.push_back((c + 0.5) * spacing);
-      }
-  return st;
-}
-
 // 6N velocities (v, w) per particle in storage order.
 std::vector<double> random_velocities(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -138,7 +125,7 @@ TEST(Implicit, DragRelaxationIsBackwardEulerOfTheExponential) {
   s.drag.eta0 = 1.0;
   s.integrator.type = "implicit";
   s.integrator.dt = 1e-4;
-  InitialState st = dilute_gas(1, 6.0);
+  InitialState st = cubic_lattice(1, 6.0);
   st.vx = {1.0}, st.vy = {0.0}, st.vz = {0.0}, st.wx = {0.0}, st.wy = {2.0}, st.wz = {0.0};
   Simulation sim(s, st);
   const int steps = 1061;
@@ -157,7 +144,7 @@ TEST(Implicit, ThermalGasKeepsEquipartitionAtLargeSteps) {
   s.thermal.kT = 1.0;
   s.integrator.type = "implicit";
   s.integrator.dt = 0.02;
-  Simulation sim(s, dilute_gas(6, 3.0));
+  Simulation sim(s, cubic_lattice(6, 3.0));
   double sv = 0, sw = 0;
   int samples = 0;
   for (int k = 0; k < 6000; ++k) {
@@ -182,7 +169,7 @@ TEST(Overdamped, BrownianGasDiffusesWithStokesEinsteinD) {
   s.thermal.kT = 1.0;
   s.integrator.type = "overdamped";
   s.integrator.dt = 0.01;
-  const InitialState st = dilute_gas(10, 3.0);
+  const InitialState st = cubic_lattice(10, 3.0);
   Simulation sim(s, st);
   const int steps = 200;
   // Unwrapped displacement from the per-step velocities (no shear: no LE shifts).
@@ -286,7 +273,7 @@ TEST(Overdamped, MidpointSchemeSamplesTheBoltzmannPairDistributionNearContact) {
   s.thermal.lubrication_noise = true;
   s.integrator.type = "overdamped";
   s.integrator.dt = 2e-4;
-  Simulation sim(s, dilute_gas(2, 2.0));
+  Simulation sim(s, cubic_lattice(2, 2.0));
   double near = 0, far = 0;
   for (int k = 0; k < 250000; ++k) {
     sim.step(false);

@@ -90,7 +90,7 @@ double mean(const std::vector<double>& v) {
 
 void write_summary(io::RunOutput& out, const Series& ser, double strain_min, double wall, double psps,
                    std::uint64_t steps, const std::string& status, const Physics& ph, std::size_t n,
-                   const SolverStats& solver) {
+                   const SolverStats& solver, std::int64_t list_builds) {
   auto sum = out.summary();
   auto put = [&](const std::string& name, const std::vector<double>& v) {
     const auto w = ser.late(v, strain_min);
@@ -111,6 +111,7 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
   sum.set_attr("wall_s", wall);
   sum.set_attr("particle_steps_per_s", psps);
   sum.set_attr("steps", static_cast<std::int64_t>(steps));
+  sum.set_attr("list_builds", list_builds);  // how often the skin was used up (cost, docs/numerics.md)
   sum.set_attr("N", static_cast<std::int64_t>(n));
   sum.set_attr("dt", ph.dt);
   sum.set_attr("status", status);
@@ -292,7 +293,7 @@ int run_command(const RunOptions& opt) {
     worker->join();
     collect();
   }
-  write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n, sim.solver_stats());
+  write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n, sim.solver_stats(), sim.pairs().builds);
   std::optional<DtCheck> dtc;
   if (scene.run.check_dt && code == 0) {
     if (!opt.quiet) std::fprintf(stderr, "check_dt: rerunning %g strain at dt and dt/2\n", scene.run.check_window);
@@ -373,8 +374,8 @@ int run_command(const RunOptions& opt) {
                   static_cast<long long>(sv.solves), double(sv.iterations) / double(sv.solves), sv.max_iterations,
                   sv.max_error);
   }
-  std::printf("  %-17s %.3f s  (%llu steps, dt %.4g)\n", "wall time", wall, static_cast<unsigned long long>(done),
-              ph.dt);
+  std::printf("  %-17s %.3f s  (%llu steps, dt %.4g, %lld pair-list builds)\n", "wall time", wall,
+              static_cast<unsigned long long>(done), ph.dt, static_cast<long long>(sim.pairs().builds));
   std::printf("  %-17s %.4g particle-steps/s  (%d threads)\n", "throughput", psps, omp_get_max_threads());
   return 0;
 }

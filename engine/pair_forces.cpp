@@ -12,7 +12,18 @@ namespace thicken {
 
 namespace {
 constexpr std::int64_t kChunkRows = 64;  // fixed, so the stress sum order never depends on threads
+
+// The first chunk whose first pair index is >= q (nchunks if none): chunk c starts at row[c * kChunkRows].
+std::int64_t first_chunk_with_pairs_from(const std::int32_t* row, std::int64_t n, std::int64_t nchunks, std::int64_t q) {
+  std::int64_t lo = 0, hi = nchunks;
+  while (lo < hi) {
+    const std::int64_t mid = (lo + hi) / 2;
+    if (row[std::min(n, mid * kChunkRows)] < q) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
 }
+}  // namespace
 
 template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
 void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint64_t step, double spring_dt) {
@@ -66,11 +77,16 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
-    Scratch& sc = scratch_[omp_get_thread_num()];
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    Scratch& sc = scratch_[t];
     sc.reserve(cap);
     const Scratch::View b = sc.view();
-#pragma omp for schedule(static)
-    for (std::int64_t c = 0; c < nchunks; ++c) {
+    // Contiguous chunk ranges of about equal pair counts (a half list in cell order puts more pairs
+    // in the first rows); which thread runs a chunk never changes what the chunk computes.
+    const std::int64_t c_begin = first_chunk_with_pairs_from(row, n, nchunks, std::int64_t(row[n]) * t / nt);
+    const std::int64_t c_end =
+        t + 1 == nt ? nchunks : first_chunk_with_pairs_from(row, n, nchunks, std::int64_t(row[n]) * (t + 1) / nt);
+    for (std::int64_t c = c_begin; c < c_end; ++c) {
       ChunkPartial part{};
       part.worst_i = part.worst_j = -1;
       part.finite = true;

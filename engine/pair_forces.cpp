@@ -12,6 +12,7 @@ namespace thicken {
 
 namespace {
 constexpr std::int64_t kChunkRows = 64;  // fixed, so the stress sum order never depends on threads
+constexpr int kLanes = 8;                // partial virial sums per chunk: one AVX-512 register of doubles
 
 // The first chunk whose first pair index is >= q (nchunks if none): chunk c starts at row[c * kChunkRows].
 std::int64_t first_chunk_with_pairs_from(const std::int32_t* row, std::int64_t n, std::int64_t nchunks, std::int64_t q) {
@@ -246,13 +247,14 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           b.tjx[m] = (b.tjx[m] + tx) - qx, b.tjy[m] = (b.tjy[m] + ty) - qy, b.tjz[m] = (b.tjz[m] + tz) - qz;
           if constexpr (Stress) b.bx[m] = bx, b.by[m] = by, b.bz[m] = bz;
         };
+        constexpr std::uint64_t kFlipped = std::uint64_t(1) << 63;  // noise_key: i holds the higher tag
+        const std::uint64_t* __restrict nkey = list.noise_key.data() + q0;
         if (noise_.gaussian()) {
           for (std::int32_t m = 0; m < nm; ++m) {
-            const std::int32_t k = b.ck[m];
-            const std::uint32_t ti = static_cast<std::uint32_t>(tag[b.pi[k]]), tj = static_cast<std::uint32_t>(tag[cj[k]]);
+            const std::uint64_t key = nkey[b.ck[m]];
             double g[8];
-            noise_.unit8(step, std::min(ti, tj), std::max(ti, tj), g);
-            b.sgn[m] = ti < tj ? noise_scale : -noise_scale;
+            noise_.unit8(step, static_cast<std::uint32_t>((key & ~kFlipped) >> 32), static_cast<std::uint32_t>(key), g);
+            b.sgn[m] = key & kFlipped ? -noise_scale : noise_scale;
             project(m, g[0], g[1], g[2], g[3], g[4], g[5], g[6]);
           }
         } else {  // the 64-bit words here, their conversion to uniforms in the projection loop (vectorised)
@@ -261,11 +263,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           std::uint64_t* __restrict w2 = b.w2;
           std::uint64_t* __restrict w3 = b.w3;
           std::uint64_t* __restrict ctr = b.ctr;
+#pragma GCC ivdep
           for (std::int32_t m = 0; m < nm; ++m) {
-            const std::int32_t k = b.ck[m];
-            const std::uint32_t ti = static_cast<std::uint32_t>(tag[b.pi[k]]), tj = static_cast<std::uint32_t>(tag[cj[k]]);
-            ctr[m] = (std::uint64_t(std::min(ti, tj)) << 32) | std::max(ti, tj);
-            b.sgn[m] = ti < tj ? noise_scale : -noise_scale;
+            const std::uint64_t key = nkey[b.ck[m]];
+            ctr[m] = key & ~kFlipped;
+            b.sgn[m] = key & kFlipped ? -noise_scale : noise_scale;
           }
           noise_.words_batch(step, ctr, nm, w0, w1, w2, w3);
 #pragma GCC ivdep
@@ -300,14 +302,32 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         p.tx[i] = Tx, p.ty[i] = Ty, p.tz[i] = Tz;
         if (!std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz)) part.finite = false;
       }
-      if constexpr (Stress) {
-        for (std::int32_t m = 0; m < nm; ++m) {
+      if constexpr (Stress && Lub) {
+        // Lubrication and Brownian virials in kLanes fixed lanes (pair m in lane m % kLanes), so that
+        // the loop vectorises; the lanes are then summed in order: the same sum for any thread count.
+        double acc[12][kLanes] = {};  // [term * 6 + component][lane]
+        const auto add_pair = [&](std::int32_t m, int l) __attribute__((always_inline)) {
           const std::int32_t k = b.ck[m];
-          if constexpr (Lub)
-            add_virial(part.virial.term[LUBRICATION], b.dx[k], b.dy[k], b.dz[k], b.lfx[m], b.lfy[m], b.lfz[m]);
-          if constexpr (Noise)
-            add_virial(part.virial.term[BROWNIAN], b.dx[k], b.dy[k], b.dz[k], b.bx[m], b.by[m], b.bz[m]);
-        }
+          const double dx = b.dx[k], dy = b.dy[k], dz = b.dz[k];
+          const auto sym = [&](double* a, double fx, double fy, double fz) __attribute__((always_inline)) {
+            a[XX * kLanes] += dx * fx, a[YY * kLanes] += dy * fy, a[ZZ * kLanes] += dz * fz;
+            a[XY * kLanes] += 0.5 * (dx * fy + dy * fx);
+            a[XZ * kLanes] += 0.5 * (dx * fz + dz * fx);
+            a[YZ * kLanes] += 0.5 * (dy * fz + dz * fy);
+          };
+          sym(&acc[0][l], b.lfx[m], b.lfy[m], b.lfz[m]);
+          if constexpr (Noise) sym(&acc[6][l], b.bx[m], b.by[m], b.bz[m]);
+        };
+        const std::int32_t nfull = nm - nm % kLanes;
+        for (std::int32_t m0 = 0; m0 < nfull; m0 += kLanes)
+#pragma GCC unroll 8
+          for (int l = 0; l < kLanes; ++l) add_pair(m0 + l, l);
+        for (std::int32_t m = nfull; m < nm; ++m) add_pair(m, m - nfull);
+        for (int l = 0; l < kLanes; ++l)
+          for (int comp = 0; comp < 6; ++comp) {
+            part.virial.term[LUBRICATION][comp] += acc[comp][l];
+            if constexpr (Noise) part.virial.term[BROWNIAN][comp] += acc[6 + comp][l];
+          }
       }
       chunks_[c] = part;
     }

@@ -17,12 +17,18 @@ struct PairList {
   std::vector<std::int32_t> tpair;  // ascending pair indices
   std::vector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
   std::vector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force and torque the pair puts on j
+  // Per pair: lower tag << 32 | higher tag (the pair noise's Philox counter word), with bit 63 set
+  // when i holds the higher tag (the sign of the noise seen from i). Derived: set_noise_keys.
+  std::vector<std::uint64_t> noise_key;
   double r_list = 0.0;              // pairs with r < r_list at build time
   double built_strain = 0.0;        // strain at the last build (for the LE-aware criterion)
   std::int64_t builds = 0;
 
   std::size_t pairs() const { return col.size(); }
 };
+
+// Fills list.noise_key from the particles' tags (after a build, or a restore of row/col).
+void set_noise_keys(const Particles& p, PairList& list);
 
 class PairListBuilder {
  public:
@@ -46,7 +52,11 @@ class PairListBuilder {
 
   int nc_[3] = {0, 0, 0};
   double cell_[3] = {0, 0, 0};
-  std::vector<std::int32_t> cell_start_;  // particles of cell c are [cell_start_[c], cell_start_[c+1])
+  // Cells are stored along a Z-order (Morton) curve, so that neighbouring cells in all three
+  // directions stay close in memory even when a z layer of cells outgrows the cache.
+  int rank_dims_[2] = {0, 0};           // nc_[0], nc_[1] that rank_ was made for
+  std::vector<std::int32_t> rank_;        // position along the curve of the cell with linear index c
+  std::vector<std::int32_t> cell_start_;  // particles of the cell of rank r are [cell_start_[r], cell_start_[r+1])
   std::vector<std::int32_t> order_;
   std::vector<std::int32_t> cell_of_;
   struct History {

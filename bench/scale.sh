@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Cost per particle-step against system size (issue 4, goal 3) on the peer scene's physics (all terms,
+# lubrication noise on), from fresh packings at phi 0.56, plus the peak memory per particle.
+# Prints one conventions.md line per N (with peak_rss_MB and the cost relative to the first N), e.g.
+#   bench/scale.sh                  N = 13500, 1e5, 1e6 at 2 threads
+#   THREADS=1 SIZES="13500 100000" bench/scale.sh
+# Env: THREADS (2), SIZES, BUILD (build), REPEAT (1; the median rate), WORK (particle-steps per run, 4e7).
+# Packings are made once by `thicken pack` and cached in $PEER_CACHE (default: thicken-peer in /tmp).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${BUILD:-$root/build}
+threads=${THREADS:-2}
+sizes=${SIZES:-13500 100000 1000000}
+repeat=${REPEAT:-1}
+work=${WORK:-4e7}
+cache=${PEER_CACHE:-${TMPDIR:-/tmp}/thicken-peer}
+mkdir -p "$cache"
+[[ -x $build/thicken ]] || { echo "build thicken first (make build)" >&2; exit 2; }
+[[ -x /usr/bin/time ]] || { echo "bench/scale.sh needs GNU time (apt-get install time)" >&2; exit 2; }
+
+median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+
+first=""
+for n in $sizes; do
+  data=$cache/scale-$n.data
+  [[ -s $data ]] || "$build/thicken" pack --N "$n" --phi 0.56 --seed 7 -o "$data" >/dev/null
+  steps=$(awk -v w="$work" -v n="$n" 'BEGIN{s = int(w / n); print (s < 20 ? 20 : s)}')
+  strain=$(awk -v s="$steps" 'BEGIN{printf "%.10g", s * 5e-6 * 5}')
+  rates=() rss=0
+  for ((r = 0; r < repeat; r++)); do
+    log=$(mktemp)
+    /usr/bin/time -v "$build/thicken" run "$root/scenes/peer-1688.toml" --set system.init="\"$data\"" \
+      --set run.strain="$strain" --set run.strain_min=0 --set analysis.enabled=false \
+      -o "$cache/scale-$n.h5" --threads "$threads" --quiet >"$log" 2>&1
+    rates+=("$(awk '/throughput/ {print $2}' "$log")")
+    kb=$(awk -F: '/Maximum resident/ {gsub(/ /, "", $2); print $2}' "$log")
+    ((kb > rss)) && rss=$kb
+    rm -f "$log"
+  done
+  rate=$(printf '%s\n' "${rates[@]}" | median)
+  [[ -n $first ]] || first=$rate
+  awk -v n="$n" -v t="$threads" -v s="$steps" -v x="$rate" -v kb="$rss" -v f="$first" 'BEGIN{
+    printf "thicken N=%d threads=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g peak_rss_MB=%.0f bytes_per_particle=%.0f cost_vs_first=%.3f\n",
+      n, t, s, n * s / x, x, kb / 1024, kb * 1024 / n, f / x}'
+done

@@ -103,6 +103,9 @@ TEST(Cli, RunWritesTimeSeriesSummaryAndAnalysisThatAnalyzeReproduces) {
   EXPECT_GT(summary.attr_double("eta_r_error"), 0.0);
   EXPECT_GT(summary.attr_double("wall_s"), 0.0);
   EXPECT_EQ(summary.attr_string("status"), "completed");
+  // The initial build at least, and never more than one per step.
+  EXPECT_GE(summary.attr_int64("list_builds"), 1);
+  EXPECT_LE(summary.attr_int64("list_builds"), summary.attr_int64("steps") + 1);
   EXPECT_TRUE(f.exists("spectrum/psd_sxz"));
   const auto insitu_P = f.read<double>("analysis/k4/P");
   const auto insitu_S = f.read<double>("analysis/k4/S");

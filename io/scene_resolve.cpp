@@ -140,6 +140,9 @@ void resolve_size(Scene& s, const Checker& c, bool from_file) {
 void check_system(const Scene& s, const Checker& c) {
   const auto& sys = s.system;
   const std::string size_key = c.given("system.L") ? "system.L" : "system.N";
+  // The thermal noise's Philox4x32 key holds 32 bits of the seed (engine/thermal_noise.hpp).
+  c.require(sys.seed < (std::uint64_t(1) << 32), "system.seed",
+            fmt::format("must be < 2^32 = 4294967296, got {}", sys.seed));
   if (sys.init == "pack")
     c.require(sys.phi > 0 && sys.phi <= kRandomClosePacking, c.given("system.phi") ? "system.phi" : size_key,
               fmt::format("phi = {:.6g} is outside (0, {}] that the packing generator can reach (random close "

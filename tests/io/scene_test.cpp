@@ -208,6 +208,7 @@ TEST_F(SceneTest, BadValuesNameTheirKey) {
       {"[system]\nL = 2.5\n", "system.L"},         // ditto, L given
       {"[system]\nN = 1000000000000\n", "system.N"},  // memory
       {"[system]\nseed = -1\n", "system.seed"},
+      {"[system]\nseed = 4294967296\n", "system.seed"},  // 2^32: the noise key holds 32 bits
       {"[system]\ninit = \"nowhere.data\"\n", "system.init"},
       {"[flow]\nrate = -1\n", "flow.rate"},
       {"[contact]\nk0 = 0\n", "contact.k0"},

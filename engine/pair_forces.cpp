@@ -224,9 +224,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       if constexpr (Noise) {
         // Pairwise noise on the squeeze, shear and pump modes, obeying FDT mode by mode (§1.5):
         // amplitude sqrt(2 kT A / dt) per mode; tangential vectors are 3 numbers projected.
-        // The random numbers: one Philox call per pair. The same physical noise whichever particle
-        // is i: the normal term flips with n by itself, the tangential and pump vectors (built from
-        // g, not n) need the sign.
+        // The random numbers: one words() per pair (two Philox4x32 calls). The same physical noise
+        // whichever particle is i: the normal term flips with n by itself, the tangential and pump
+        // vectors (built from g, not n) need the sign.
         // Adds pair m's noise force and torques, from its seven unit-variance numbers g0 .. g6.
         const auto project = [&](std::int32_t m, double g0, double g1, double g2, double g3, double g4, double g5,
                                  double g6) __attribute__((always_inline)) {

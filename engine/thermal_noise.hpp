@@ -1,59 +1,82 @@
 #pragma once
-// Unit-variance noise from Philox4x64-10, keyed by (seed, consumer) with counter (step, particle or
+// Unit-variance noise from Philox4x32-10, keyed by (seed, consumer) with counter (step, particle or
 // pair): a value depends only on who asks and when, never on thread count or particle order.
-// One call gives 256 random bits, used as eight 32-bit uniforms. Gaussian (Box-Muller) or uniform
+// Two calls give 256 random bits, used as eight 32-bit uniforms. Gaussian (Box-Muller) or uniform
 // with the same variance, as LAMMPS' fix langevin and pair brownian use: a sum of many steps is
 // Gaussian either way (Duenweg & Paul 1991), and uniform skips log and sincos.
+// Key = {seed (< 2^32), consumer}; counter of call c (0 or 1) for (step, a, b) =
+// {a, b, low 32 bits of step, (high 32 bits of step) << 1 | c}: distinct for steps < 2^63.
+// Philox4x32 rather than 4x64: a round is two 32 x 32 -> 64-bit products, one vector multiply each,
+// whereas 4x64 builds each of its two 64 x 64 -> 128-bit products from four of them plus carries
+// (no vector instruction gives the high half): half the cost of the bits, calls included.
 #include <Random123/philox.h>
 #include <Random123/uniform.hpp>
 
 #include <cmath>
 #include <cstdint>
+#include <string>
+
+#include "engine/errors.hpp"
 
 namespace thicken {
 
-enum class NoiseConsumer : std::uint64_t { particle = 1, pair = 2 };
+enum class NoiseConsumer : std::uint32_t { particle = 1, pair = 2 };
 
 class ThermalNoise {
  public:
   ThermalNoise(std::uint64_t seed, NoiseConsumer who, bool gaussian = false) : gaussian_(gaussian) {
-    key_ = {{seed, static_cast<std::uint64_t>(who)}};
+    if (seed >> 32)  // the key holds 32 bits of it: larger seeds would repeat smaller ones' noise
+      throw InputError("system.seed: must be < 2^32 (4294967296), got " + std::to_string(seed));
+    key_ = {{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(who)}};
   }
 
   bool gaussian() const { return gaussian_; }
 
-  // The 256 random bits for (step, a, b): four 64-bit words, each two 32-bit uniforms (low half first).
+  // The 256 random bits for (step, a, b): four 64-bit words, each two 32-bit uniforms (low half
+  // first). Call 0 gives w[0] = out1:out0 and w[1] = out3:out2 (high:low), call 1 likewise w[2], w[3].
   void words(std::uint64_t step, std::uint32_t a, std::uint32_t b, std::uint64_t w[4]) const {
-    const r123::Philox4x64::ctr_type c = {{step, (std::uint64_t(a) << 32) | b, 0, 0}};
-    const auto r = rng_(c, key_);
-    for (int k = 0; k < 4; ++k) w[k] = r[k];
+    const auto s0 = static_cast<std::uint32_t>(step), s1 = static_cast<std::uint32_t>(step >> 32) << 1;
+    for (std::uint32_t call = 0; call < 2; ++call) {
+      const r123::Philox4x32::ctr_type c = {{a, b, s0, s1 | call}};
+      const auto r = rng_(c, key_);
+      w[2 * call] = (std::uint64_t(r[1]) << 32) | r[0];
+      w[2 * call + 1] = (std::uint64_t(r[3]) << 32) | r[2];
+    }
   }
 
-  // words() for the counters {step, ctr1[m], 0, 0}, m < count, into w0[m] .. w3[m]: Philox4x64-10
-  // written out so that GCC vectorises it across m (the 64 x 64 -> 128-bit products from 32-bit
-  // halves); bitwise equal to words() (tests/engine/test_drag_thermal.cpp).
+  // words() for (step, a, b) = (step, ctr1[m] >> 32, low 32 bits of ctr1[m]), m < count, into
+  // w0[m] .. w3[m]: Philox4x32-10 written out so that GCC vectorises it across m. Each 32-bit state
+  // word lives in a 64-bit lane, so that a product is one 64-bit lane multiply: its 64-bit result
+  // is the full 32 x 32-bit product, hi in the upper half and lo in the lower. The upper halves of
+  // the lanes are left holding garbage where that saves an operation: such a half only ever reaches
+  // another upper half (xor), a product through the mask of the operand, or an output through a
+  // mask or a shift left by 32, so the result is bitwise equal to words()
+  // (tests/engine/test_drag_thermal.cpp). GCC 12 with AVX-512DQ emits vpmullq for the masked
+  // products (not vpmuludq, which would not need the masks; it does not use the known-zero halves).
   void words_batch(std::uint64_t step, const std::uint64_t* __restrict ctr1, std::int32_t count,
                    std::uint64_t* __restrict w0, std::uint64_t* __restrict w1, std::uint64_t* __restrict w2,
                    std::uint64_t* __restrict w3) const {
-    constexpr std::uint64_t kM0 = 0xD2E7470EE14C6C93ULL, kM1 = 0xCA5A826395121157ULL;  // multipliers
-    constexpr std::uint64_t kW0 = 0x9E3779B97F4A7C15ULL, kW1 = 0xBB67AE8584CAA73BULL;  // key increments
-    std::uint64_t k0[10], k1[10];  // the key of each round
-    k0[0] = key_[0], k1[0] = key_[1];
-    for (int r = 1; r < 10; ++r) k0[r] = k0[r - 1] + kW0, k1[r] = k1[r - 1] + kW1;
+    constexpr std::uint64_t kLow = 0xffffffffULL;
+    constexpr std::uint64_t kM0 = 0xD2511F53U, kM1 = 0xCD9E8D57U;  // multipliers
+    constexpr std::uint32_t kW0 = 0x9E3779B9U, kW1 = 0xBB67AE85U;  // key increments
+    std::uint64_t k0[10], k1[10];  // the key of each round (32 bits)
+    std::uint32_t r0 = key_[0], r1 = key_[1];
+    for (int r = 0; r < 10; ++r) k0[r] = r0, k1[r] = r1, r0 += kW0, r1 += kW1;
+    const std::uint64_t s0 = step, s1 = (step >> 32) << 1;  // low 32 bits = counter words 2 and 3
 #pragma GCC ivdep
     for (std::int32_t m = 0; m < count; ++m) {
-      std::uint64_t c0 = step, c1 = ctr1[m], c2 = 0, c3 = 0;
+      // Both calls at once (independent chains for the pipeline); x = call 0, y = call 1.
+      std::uint64_t x0 = ctr1[m] >> 32, x1 = ctr1[m], x2 = s0, x3 = s1;
+      std::uint64_t y0 = x0, y1 = x1, y2 = s0, y3 = s1 | 1;
 #pragma GCC unroll 10
       for (int r = 0; r < 10; ++r) {
-        std::uint64_t hi0, lo0, hi1, lo1;
-        mul_wide(kM0, c0, hi0, lo0);
-        mul_wide(kM1, c2, hi1, lo1);
-        c0 = hi1 ^ c1 ^ k0[r];
-        c1 = lo1;
-        c2 = hi0 ^ c3 ^ k1[r];
-        c3 = lo0;
+        const std::uint64_t px0 = kM0 * (x0 & kLow), px1 = kM1 * (x2 & kLow);
+        const std::uint64_t py0 = kM0 * (y0 & kLow), py1 = kM1 * (y2 & kLow);
+        x0 = (px1 >> 32) ^ x1 ^ k0[r], x1 = px1, x2 = (px0 >> 32) ^ x3 ^ k1[r], x3 = px0;
+        y0 = (py1 >> 32) ^ y1 ^ k0[r], y1 = py1, y2 = (py0 >> 32) ^ y3 ^ k1[r], y3 = py0;
       }
-      w0[m] = c0, w1[m] = c1, w2[m] = c2, w3[m] = c3;
+      w0[m] = (x1 << 32) | (x0 & kLow), w1[m] = (x3 << 32) | (x2 & kLow);
+      w2[m] = (y1 << 32) | (y0 & kLow), w3[m] = (y3 << 32) | (y2 & kLow);
     }
   }
 
@@ -89,22 +112,9 @@ class ThermalNoise {
   }
 
  private:
-  // hi:lo = a * b, from four 32 x 32 -> 64-bit products (vectorisable, unlike unsigned __int128).
-  // Carries in two steps, t = ah bl + (al bl >> 32) and w = al bh + low(t), neither of which can
-  // overflow: 16 vector operations instead of 20.
-  static void mul_wide(std::uint64_t a, std::uint64_t b, std::uint64_t& hi, std::uint64_t& lo) {
-    constexpr std::uint64_t kLow = 0xffffffffULL;
-    const std::uint64_t al = a & kLow, ah = a >> 32, bl = b & kLow, bh = b >> 32;
-    const std::uint64_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
-    const std::uint64_t t = hl + (ll >> 32);
-    const std::uint64_t w = lh + (t & kLow);
-    hi = hh + (t >> 32) + (w >> 32);
-    lo = (w << 32) | (ll & kLow);
-  }
-
   bool gaussian_;
-  r123::Philox4x64 rng_;
-  r123::Philox4x64::key_type key_;
+  r123::Philox4x32 rng_;
+  r123::Philox4x32::key_type key_;
 };
 
 }  // namespace thicken

@@ -1,8 +1,10 @@
 // Single-sphere Stokes drag and Langevin thermostat against model.md §10 items 4-6.
+#include <Random123/philox.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "engine/errors.hpp"
@@ -168,22 +170,48 @@ TEST(BlowUpGuard, NonFiniteVelocityStopsTheRunWithItsStep) {
 }
 
 TEST(Thermal, BatchedPhiloxEqualsRandom123) {
-  // The pair pass's vectorisable Philox4x64-10 gives the library's words bit for bit.
-  const ThermalNoise noise(987654321, NoiseConsumer::pair);
+  // The pair pass's vectorisable Philox4x32-10 gives words() bit for bit, and words() is the
+  // library's Philox4x32 with the documented key and counters (engine/thermal_noise.hpp).
+  constexpr std::uint32_t kSeed = 987654321;
+  const ThermalNoise noise(kSeed, NoiseConsumer::pair);
+  const r123::Philox4x32 philox;
+  const r123::Philox4x32::key_type key = {{kSeed, static_cast<std::uint32_t>(NoiseConsumer::pair)}};
   std::mt19937_64 rng(3);
   constexpr int kCount = 1000;
   std::vector<std::uint64_t> ctr(kCount), w0(kCount), w1(kCount), w2(kCount), w3(kCount);
   for (auto& c : ctr) c = rng();
   ctr[0] = 0, ctr[1] = ~std::uint64_t(0);
-  for (std::uint64_t step : {std::uint64_t(0), std::uint64_t(17), ~std::uint64_t(0), rng()}) {
+  // Steps up to ~0 (beyond 2^63 the counter drops the top bit, but both paths must still agree) and
+  // across the 32-bit boundary, where step moves from counter word 2 to word 3.
+  for (std::uint64_t step : {std::uint64_t(0), std::uint64_t(17), ~std::uint64_t(0), rng(),
+                             std::uint64_t(0xffffffff), std::uint64_t(1) << 32}) {
     noise.words_batch(step, ctr.data(), kCount, w0.data(), w1.data(), w2.data(), w3.data());
     for (int m = 0; m < kCount; ++m) {
+      const auto a = static_cast<std::uint32_t>(ctr[m] >> 32), b = static_cast<std::uint32_t>(ctr[m]);
       std::uint64_t w[4];
-      noise.words(step, static_cast<std::uint32_t>(ctr[m] >> 32), static_cast<std::uint32_t>(ctr[m]), w);
+      noise.words(step, a, b, w);
       ASSERT_EQ(w0[m], w[0]) << m;
       ASSERT_EQ(w1[m], w[1]) << m;
       ASSERT_EQ(w2[m], w[2]) << m;
       ASSERT_EQ(w3[m], w[3]) << m;
+      for (std::uint32_t call = 0; call < 2; ++call) {
+        const r123::Philox4x32::ctr_type c = {
+            {a, b, static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32) << 1 | call}};
+        const auto r = philox(c, key);
+        ASSERT_EQ(w[2 * call], std::uint64_t(r[1]) << 32 | r[0]) << m << " call " << call;
+        ASSERT_EQ(w[2 * call + 1], std::uint64_t(r[3]) << 32 | r[2]) << m << " call " << call;
+      }
     }
+  }
+}
+
+TEST(Thermal, SeedMustFitTheKeyWord) {
+  // The key holds 32 bits of the seed: a larger one would silently repeat a smaller seed's noise.
+  EXPECT_NO_THROW(ThermalNoise(0xffffffffULL, NoiseConsumer::particle));
+  try {
+    ThermalNoise(std::uint64_t(1) << 32, NoiseConsumer::particle);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("system.seed"), std::string::npos) << e.what();
   }
 }

@@ -71,6 +71,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const bool parallel = n >= kParallelMinParticles;
   const int nthreads = parallel ? omp_get_max_threads() : 1;
   if (static_cast<int>(scratch_.size()) < nthreads) scratch_.resize(nthreads);
+  thread_work_.assign(nthreads, 0);
+  thread_seconds_.assign(nthreads, 0.0);
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
@@ -82,11 +84,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     Scratch& sc = scratch_[t];
     sc.reserve(cap);
     const Scratch::View b = sc.view();
-    // Contiguous chunk ranges of about equal pair counts (a half list in cell order puts more pairs
-    // in the first rows); which thread runs a chunk never changes what the chunk computes.
-    const std::int64_t c_begin = first_chunk_with_pairs_from(row, n, nchunks, std::int64_t(row[n]) * t / nt);
+    // Contiguous chunk ranges whose pair counts follow the threads' measured speeds (work_split.hpp).
+    const std::int64_t c_begin = first_chunk_with_pairs_from(row, n, nchunks, split_.start(t, nt, row[n]));
     const std::int64_t c_end =
-        t + 1 == nt ? nchunks : first_chunk_with_pairs_from(row, n, nchunks, std::int64_t(row[n]) * (t + 1) / nt);
+        t + 1 == nt ? nchunks : first_chunk_with_pairs_from(row, n, nchunks, split_.start(t + 1, nt, row[n]));
+    const double t_start = omp_get_wtime();
     for (std::int64_t c = c_begin; c < c_end; ++c) {
       ChunkPartial part{};
       part.worst_i = part.worst_j = -1;
@@ -331,7 +333,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
       chunks_[c] = part;
     }
+    if (nt == nthreads) {
+      thread_work_[t] = row[std::min(n, c_end * kChunkRows)] - row[std::min(n, c_begin * kChunkRows)];
+      thread_seconds_[t] = omp_get_wtime() - t_start;
+    }
   }
+  if (nthreads > 1) split_.record(nthreads, thread_work_, thread_seconds_);
 
   gather(p, list);
 }

@@ -10,6 +10,7 @@
 #include "engine/physics.hpp"
 #include "engine/stress.hpp"
 #include "engine/thermal_noise.hpp"
+#include "engine/work_split.hpp"
 
 namespace thicken {
 
@@ -94,6 +95,9 @@ class PairForces {
   ThermalNoise noise_;
   std::vector<ChunkPartial> chunks_;
   std::vector<Scratch> scratch_;  // one per OpenMP thread
+  WorkSplit split_;               // which chunks each thread runs
+  std::vector<std::int64_t> thread_work_;
+  std::vector<double> thread_seconds_;
 };
 
 }  // namespace thicken

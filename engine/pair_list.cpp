@@ -16,13 +16,6 @@ inline std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
   return (lo << 32) | hi;
 }
 
-// Bits of v spread to every third position (v < 2^10): the Morton interleave.
-inline std::uint32_t spread_bits(std::uint32_t v) {
-  std::uint32_t r = 0;
-  for (int b = 0; b < 10; ++b) r |= ((v >> b) & 1u) << (3 * b);
-  return r;
-}
-
 inline int cell_index(double v, double width, int n) {
   int c = static_cast<int>(v / width);
   return c < 0 ? 0 : (c >= n ? n - 1 : c);
@@ -94,28 +87,13 @@ void PairListBuilder::sort_into_cells(Particles& p, const Box& box, double r_lis
   for (int d = 0; d < 3; ++d) nc_[d] = std::max(1, static_cast<int>(std::floor(box.L[d] / r_list)));
   for (int d = 0; d < 3; ++d) cell_[d] = box.L[d] / nc_[d];
   const std::size_t ncell = static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2];
-  if (rank_.size() != ncell || rank_dims_[0] != nc_[0] || rank_dims_[1] != nc_[1]) {
-    // Rank of each cell along the Z-order curve of its (x, y, z) cell coordinates (a stable sort:
-    // boxes whose cell counts are not powers of two leave gaps in the keys, not ties).
-    std::vector<std::pair<std::uint32_t, std::int32_t>> keyed(ncell);
-    for (int cz = 0; cz < nc_[2]; ++cz)
-      for (int cy = 0; cy < nc_[1]; ++cy)
-        for (int cx = 0; cx < nc_[0]; ++cx) {
-          const int c = (cz * nc_[1] + cy) * nc_[0] + cx;
-          keyed[c] = {spread_bits(cx) | spread_bits(cy) << 1 | spread_bits(cz) << 2, c};
-        }
-    std::sort(keyed.begin(), keyed.end());
-    rank_.resize(ncell);
-    for (std::size_t r = 0; r < ncell; ++r) rank_[keyed[r].second] = static_cast<std::int32_t>(r);
-    rank_dims_[0] = nc_[0], rank_dims_[1] = nc_[1];
-  }
   cell_of_.resize(n);
   cell_start_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const int cx = cell_index(p.x[i], cell_[0], nc_[0]);
     const int cy = cell_index(p.y[i], cell_[1], nc_[1]);
     const int cz = cell_index(p.z[i], cell_[2], nc_[2]);
-    cell_of_[i] = rank_[(cz * nc_[1] + cy) * nc_[0] + cx];
+    cell_of_[i] = (cz * nc_[1] + cy) * nc_[0] + cx;
     ++cell_start_[cell_of_[i] + 1];
   }
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
@@ -156,7 +134,7 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
         const int cyn = (cy + dy + ncy) % ncy;
         for (int k = 0; k < nx; ++k) {
           const int cxn = ((xlo + k) % ncx + ncx) % ncx;
-          const int c = rank_[(czn * ncy + cyn) * ncx + cxn];
+          const int c = (czn * ncy + cyn) * ncx + cxn;
           for (std::int32_t j = std::max<std::int32_t>(cell_start_[c], static_cast<std::int32_t>(i + 1));
                j < cell_start_[c + 1]; ++j) {
             double ddx = p.x[j] - xi, ddy = p.y[j] - yi, ddz = p.z[j] - zi;

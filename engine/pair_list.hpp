@@ -52,11 +52,7 @@ class PairListBuilder {
 
   int nc_[3] = {0, 0, 0};
   double cell_[3] = {0, 0, 0};
-  // Cells are stored along a Z-order (Morton) curve, so that neighbouring cells in all three
-  // directions stay close in memory even when a z layer of cells outgrows the cache.
-  int rank_dims_[2] = {0, 0};           // nc_[0], nc_[1] that rank_ was made for
-  std::vector<std::int32_t> rank_;        // position along the curve of the cell with linear index c
-  std::vector<std::int32_t> cell_start_;  // particles of the cell of rank r are [cell_start_[r], cell_start_[r+1])
+  std::vector<std::int32_t> cell_start_;  // particles of cell c are [cell_start_[c], cell_start_[c+1])
   std::vector<std::int32_t> order_;
   std::vector<std::int32_t> cell_of_;
   struct History {

@@ -1,6 +1,8 @@
 #include "engine/integrator.hpp"
 #include "engine/parallel.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -8,7 +10,7 @@
 namespace thicken {
 
 namespace {
-constexpr std::int64_t kChunk = 256;  // fixed chunks: kinetic sums in an order independent of threads
+constexpr std::int64_t kChunk = kChunkRows;  // fixed chunks: kinetic sums in an order independent of threads
 }
 
 VerletIntegrator::VerletIntegrator(const Physics& phys, std::uint64_t seed)
@@ -19,7 +21,8 @@ VerletIntegrator::VerletIntegrator(const Physics& phys, std::uint64_t seed)
   sigma_rot_ = ph_.thermal ? std::sqrt((1 - c_rot_ * c_rot_) * ph_.kT / ph_.inertia) : 0.0;
 }
 
-double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic) {
+double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic,
+                                 const ThreadChunks& chunks) {
   const auto n = static_cast<std::int64_t>(p.size());
   const double hdt = 0.5 * ph_.dt;
   const double kick = first ? 0.0 : hdt / ph_.mass, kick_rot = first ? 0.0 : hdt / ph_.inertia;
@@ -33,8 +36,10 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   double max_d2 = 0.0;
   bool finite = true;
 
-#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(&& : finite) if (n >= kParallelMinParticles)
-  for (std::int64_t ch = 0; ch < nchunks; ++ch) {
+#pragma omp parallel reduction(max : max_d2) reduction(&& : finite) if (n >= kParallelMinParticles)
+  {
+  const auto [ch_begin, ch_end] = chunks.range(omp_get_thread_num(), omp_get_num_threads(), nchunks);
+  for (std::int64_t ch = ch_begin; ch < ch_end; ++ch) {
     const std::int64_t begin = ch * kChunk, end = std::min(n, (ch + 1) * kChunk);
     // The chunk's Philox words in one vectorised call (uniform noise); Gaussian noise draws per particle.
     std::uint64_t ctr[kChunk], w0[kChunk], w1[kChunk], w2[kChunk], w3[kChunk];
@@ -88,6 +93,7 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
       max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
       finite = finite && std::isfinite(vx + vy + vz + wx + wy + wz);  // max() would hide a NaN
     }
+  }
   }
   finite_ = finite;
   if (kinetic) {

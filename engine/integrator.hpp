@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/lees_edwards.hpp"
+#include "engine/parallel.hpp"
 #include "engine/particles.hpp"
 #include "engine/physics.hpp"
 #include "engine/stress.hpp"
@@ -23,7 +24,9 @@ class VerletIntegrator {
   // B A O A. Returns the largest non-affine displacement since the list
   // build. `first` skips the closing kick (there is no previous step).
   // Wraps the new positions with `box` (already at the new time's LE offset).
-  double advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic);
+  // Threads run the chunk ranges of `chunks` (the pair pass's, so each keeps its particles' data).
+  double advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic,
+                 const ThreadChunks& chunks = {});
 
   // Whether every velocity and spin was finite after the last advance.
   bool finite() const { return finite_; }

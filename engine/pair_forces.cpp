@@ -11,7 +11,6 @@
 namespace thicken {
 
 namespace {
-constexpr std::int64_t kChunkRows = 64;  // fixed, so the stress sum order never depends on threads
 constexpr int kLanes = 8;                // partial virial sums per chunk: one AVX-512 register of doubles
 
 // The first chunk whose first pair index is >= q (nchunks if none): chunk c starts at row[c * kChunkRows].
@@ -71,6 +70,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const bool parallel = n >= kParallelMinParticles;
   const int nthreads = parallel ? omp_get_max_threads() : 1;
   if (static_cast<int>(scratch_.size()) < nthreads) scratch_.resize(nthreads);
+  thread_chunks_.first.assign(nthreads + 1, nchunks);
   thread_work_.assign(nthreads, 0);
   thread_seconds_.assign(nthreads, 0.0);
 
@@ -88,6 +88,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     const std::int64_t c_begin = first_chunk_with_pairs_from(row, n, nchunks, split_.start(t, nt, row[n]));
     const std::int64_t c_end =
         t + 1 == nt ? nchunks : first_chunk_with_pairs_from(row, n, nchunks, split_.start(t + 1, nt, row[n]));
+    thread_chunks_.first[t] = c_begin;
     const double t_start = omp_get_wtime();
     for (std::int64_t c = c_begin; c < c_end; ++c) {
       ChunkPartial part{};
@@ -349,16 +350,21 @@ void PairForces::gather(Particles& p, const PairList& list) const {
   // What each particle received as the second member of its pairs, in ascending pair order.
   const std::int32_t* trow = list.trow.data();
   const std::int32_t* tpair = list.tpair.data();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
-  for (std::int64_t j = 0; j < n; ++j) {
-    double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-    for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
-      const std::int32_t q = tpair[k];
-      Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
-      Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
+  // The pass's thread ranges: each thread adds to the particles whose rows it just wrote.
+  const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
+#pragma omp parallel if (n >= kParallelMinParticles)
+  {
+    const auto [c_begin, c_end] = thread_chunks_.range(omp_get_thread_num(), omp_get_num_threads(), nchunks);
+    for (std::int64_t j = c_begin * kChunkRows; j < std::min(n, c_end * kChunkRows); ++j) {
+      double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
+      for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
+        const std::int32_t q = tpair[k];
+        Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
+        Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
+      }
+      p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
+      p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;
     }
-    p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
-    p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "engine/lees_edwards.hpp"
 #include "engine/pair_list.hpp"
+#include "engine/parallel.hpp"
 #include "engine/particles.hpp"
 #include "engine/physics.hpp"
 #include "engine/stress.hpp"
@@ -36,6 +37,9 @@ class PairForces {
   // Adds to each particle what it received as the second member of its pairs (list.fj*, list.tj*),
   // in ascending pair order: the fixed-order half of the force pass.
   void gather(Particles& p, const PairList& list) const;
+
+  // The chunk ranges the threads ran in the last pass (for the integrator to reuse).
+  const ThreadChunks& thread_chunks() const { return thread_chunks_; }
 
  private:
   struct ChunkPartial {
@@ -96,6 +100,7 @@ class PairForces {
   std::vector<ChunkPartial> chunks_;
   std::vector<Scratch> scratch_;  // one per OpenMP thread
   WorkSplit split_;               // which chunks each thread runs
+  ThreadChunks thread_chunks_;    // ... and the resulting ranges
   std::vector<std::int64_t> thread_work_;
   std::vector<double> thread_seconds_;
 };

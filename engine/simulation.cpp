@@ -81,7 +81,8 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
   ++step_;
   time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
   box_.set_strain(strain());
-  const double max_d = integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr);
+  const double max_d =
+      integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr, forces_.thread_chunks());
   first_ = false;
   check_velocities(integrator_.finite());
   finish_step(max_d, want_stress, stress, kinetic);

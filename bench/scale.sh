@@ -4,7 +4,8 @@
 # Prints one conventions.md line per N (with peak_rss_MB and the cost relative to the first N), e.g.
 #   bench/scale.sh                  N = 13500, 1e5, 1e6 at 2 threads
 #   THREADS=1 SIZES="13500 100000" bench/scale.sh
-# Env: THREADS (2), SIZES, BUILD (build), REPEAT (1; the median rate), WORK (particle-steps per run, 4e7).
+# Env: THREADS (2), SIZES, BUILD (build), REPEAT (1; the median rate, use an odd count), WORK
+# (particle-steps per run, 4e7). Steps and strain assume the peer scene's dt 5e-6 and rate 5.
 # Packings are made once by `thicken pack` and cached in $PEER_CACHE (default: thicken-peer in /tmp).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,6 +16,7 @@ repeat=${REPEAT:-1}
 work=${WORK:-4e7}
 cache=${PEER_CACHE:-${TMPDIR:-/tmp}/thicken-peer}
 mkdir -p "$cache"
+cache=$(cd "$cache" && pwd)  # absolute: system.init is resolved relative to the scene file
 [[ -x $build/thicken ]] || { echo "build thicken first (make build)" >&2; exit 2; }
 [[ -x /usr/bin/time ]] || { echo "bench/scale.sh needs GNU time (apt-get install time)" >&2; exit 2; }
 
@@ -23,23 +25,28 @@ median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 first=""
 for n in $sizes; do
   data=$cache/scale-$n.data
-  [[ -s $data ]] || "$build/thicken" pack --N "$n" --phi 0.56 --seed 7 -o "$data" >/dev/null
+  if [[ ! -s $data ]]; then  # written under a temporary name, so an interrupted pack is not reused
+    "$build/thicken" pack --N "$n" --phi 0.56 --seed 7 -o "$data.tmp" >/dev/null && mv "$data.tmp" "$data"
+  fi
   steps=$(awk -v w="$work" -v n="$n" 'BEGIN{s = int(w / n); print (s < 20 ? 20 : s)}')
   strain=$(awk -v s="$steps" 'BEGIN{printf "%.10g", s * 5e-6 * 5}')
-  rates=() rss=0
+  rates=() walls=() rss=0
   for ((r = 0; r < repeat; r++)); do
     log=$(mktemp)
     /usr/bin/time -v "$build/thicken" run "$root/scenes/peer-1688.toml" --set system.init="\"$data\"" \
       --set run.strain="$strain" --set run.strain_min=0 --set analysis.enabled=false \
       -o "$cache/scale-$n.h5" --threads "$threads" --quiet >"$log" 2>&1
     rates+=("$(awk '/throughput/ {print $2}' "$log")")
+    walls+=("$(awk '/wall time/ {print $3}' "$log")")  # the engine's time, set-up excluded
     kb=$(awk -F: '/Maximum resident/ {gsub(/ /, "", $2); print $2}' "$log")
     ((kb > rss)) && rss=$kb
     rm -f "$log"
   done
   rate=$(printf '%s\n' "${rates[@]}" | median)
+  wall=$(printf '%s\n' "${walls[@]}" | median)
   [[ -n $first ]] || first=$rate
-  awk -v n="$n" -v t="$threads" -v s="$steps" -v x="$rate" -v kb="$rss" -v f="$first" 'BEGIN{
+  # bytes_per_particle is the whole process's peak (libraries and buffers included) over N
+  awk -v n="$n" -v t="$threads" -v s="$steps" -v w="$wall" -v x="$rate" -v kb="$rss" -v f="$first" 'BEGIN{
     printf "thicken N=%d threads=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g peak_rss_MB=%.0f bytes_per_particle=%.0f cost_vs_first=%.3f\n",
-      n, t, s, n * s / x, x, kb / 1024, kb * 1024 / n, f / x}'
+      n, t, s, w, x, kb / 1024, kb * 1024 / n, f / x}'
 done

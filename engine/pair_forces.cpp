@@ -70,12 +70,18 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const bool parallel = n >= kParallelMinParticles;
   const int nthreads = parallel ? omp_get_max_threads() : 1;
   if (static_cast<int>(scratch_.size()) < nthreads) scratch_.resize(nthreads);
+  // Contiguous chunk ranges whose pair counts follow the threads' measured speeds (work_split.hpp),
+  // fixed before the region so that every thread reads the same boundaries.
   thread_chunks_.first.assign(nthreads + 1, nchunks);
+  thread_chunks_.first[0] = 0;
+  for (int t = 1; t < nthreads; ++t)
+    thread_chunks_.first[t] = std::max(thread_chunks_.first[t - 1],
+                                       first_chunk_with_pairs_from(row, n, nchunks, split_.start(t, nthreads, row[n])));
   thread_work_.assign(nthreads, 0);
   thread_seconds_.assign(nthreads, 0.0);
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
-#pragma omp parallel if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
+#pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
                                                     fjy, fjz, tjxs, tjys, tjzs, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
@@ -84,11 +90,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     Scratch& sc = scratch_[t];
     sc.reserve(cap);
     const Scratch::View b = sc.view();
-    // Contiguous chunk ranges whose pair counts follow the threads' measured speeds (work_split.hpp).
-    const std::int64_t c_begin = first_chunk_with_pairs_from(row, n, nchunks, split_.start(t, nt, row[n]));
-    const std::int64_t c_end =
-        t + 1 == nt ? nchunks : first_chunk_with_pairs_from(row, n, nchunks, split_.start(t + 1, nt, row[n]));
-    thread_chunks_.first[t] = c_begin;
+    const auto [c_begin, c_end] = thread_chunks_.range(t, nt, nchunks);  // an even split if nt < nthreads
     const double t_start = omp_get_wtime();
     for (std::int64_t c = c_begin; c < c_end; ++c) {
       ChunkPartial part{};

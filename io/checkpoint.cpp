@@ -11,6 +11,8 @@ namespace thicken::io {
 
 namespace {
 
+constexpr const char* kFormat = "thicken checkpoint 2";  // 2: Philox4x32-10 noise
+
 void put(h5::Group& g, const std::string& name, const std::vector<double>& v) {
   g.create_dataset<double>(name).append(v);
 }
@@ -49,7 +51,7 @@ void write_checkpoint(const std::string& path, const SimulationState& st, const 
   {
     h5::File f = h5::File::create(tmp);
     auto root = f.group("checkpoint");
-    root.set_attr("format", "thicken checkpoint 1");
+    root.set_attr("format", kFormat);
     root.set_attr("scene_toml", scene_toml);
     root.set_attr("step", static_cast<std::int64_t>(st.step));
     root.set_attr("step0", static_cast<std::int64_t>(st.step0));
@@ -72,6 +74,11 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
   h5::File f = h5::File::open(path);
   if (!f.exists("checkpoint")) throw InputError(fmt::format("{}: /checkpoint: not a thicken checkpoint", path));
   const auto root = f.open_group("checkpoint");
+  // Format 1 used the Philox4x64 noise: restarting it would not continue the same trajectory.
+  if (!root.has_attr("format") || root.attr_string("format") != kFormat)
+    throw InputError(fmt::format("{}: /checkpoint: format '{}' is not '{}' (written by another thicken version, "
+                                 "whose noise differs); start again from the scene",
+                                 path, root.has_attr("format") ? root.attr_string("format") : "none", kFormat));
   SimulationState st;
   if (scene_toml) *scene_toml = root.attr_string("scene_toml");
   st.step = static_cast<std::uint64_t>(root.attr_int64("step"));

@@ -1,6 +1,7 @@
 // The thicken executable end to end: exit codes and messages for bad input, the output file of a
 // run, and `thicken analyze` reproducing the in-situ analysis from the trajectory and from a dump.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -201,6 +202,19 @@ TEST(Cli, RestartFromACheckpointContinuesBitForBit) {
   const auto sa = a.read<double>("timeseries/stress"), sb = b.read<double>("timeseries/stress");
   ASSERT_GT(sb.size(), 12u);
   for (std::size_t i = 6; i < sb.size(); ++i) ASSERT_EQ(sa[sa.size() - sb.size() + i], sb[i]) << i;
+
+  // A checkpoint of another format (here: none, as if from before formats) is refused, not continued
+  // with different noise.
+  const fs::path old = tmp("old.ckpt");
+  fs::copy_file(part.string() + ".ckpt", old, fs::copy_options::overwrite_existing);
+  const hid_t f = H5Fopen(old.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t g = H5Gopen2(f, "checkpoint", H5P_DEFAULT);
+  ASSERT_GE(H5Adelete(g, "format"), 0);
+  H5Gclose(g), H5Fclose(f);
+  const auto refused = sh("run " + scene + " --restart " + old.string() + " -o " + tmp("never-old.h5").string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.out.find("thicken checkpoint 2"), std::string::npos) << refused.out;
 }
 
 TEST(Cli, PackWritesADataFileThatBothEnginesRead) {

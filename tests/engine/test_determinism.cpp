@@ -46,6 +46,16 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseEqualResults) {
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
 }
 
+TEST(Determinism, ThreeThreadsWithUnevenMeasuredSpeedsGiveTheSameBits) {
+  // Three threads on two cores: one of them is descheduled at times, so the measured speeds and the
+  // chunk ranges (work_split.hpp) move from step to step; what a chunk computes must not.
+  const auto a = run_with_threads(1);
+  const auto c = run_with_threads(3);
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_EQ(a.size(), c.size());
+  EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
+}
+
 TEST(Determinism, ImplicitAndOverdampedAreBitwiseEqualWithOneAndTwoThreads) {
   // The sparse solves too: row-parallel products and serial dot products in Eigen's CG.
   for (const char* type : {"implicit", "overdamped"}) {

@@ -218,13 +218,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           }
           b.fx[m] = fx + b.fx[m], b.fy[m] = fy + b.fy[m], b.fz[m] = fz + b.fz[m];
         }
-        if constexpr (Friction)  // springs die when the contact opens
+        if constexpr (Friction) {  // springs die when the contact opens (a few pairs per step)
+          std::uint8_t* __restrict held = list.spring.data() + q0;
           for (std::int32_t k = 0; k < np; ++k) {
-            const bool keep = b.touch[k];
-            hxs[q0 + k] = keep ? hxs[q0 + k] : 0.0;
-            hys[q0 + k] = keep ? hys[q0 + k] : 0.0;
-            hzs[q0 + k] = keep ? hzs[q0 + k] : 0.0;
+            if (held[k] > b.touch[k]) hxs[q0 + k] = hys[q0 + k] = hzs[q0 + k] = 0.0;
+            held[k] = b.touch[k];
           }
+        }
       }
 
       if constexpr (Noise) {

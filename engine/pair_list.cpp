@@ -66,6 +66,7 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
       }
   }
   set_noise_keys(p, list);
+  set_spring_flags(list);
   for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;
   list.built_strain = strain;
   ++list.builds;
@@ -80,6 +81,12 @@ void set_noise_keys(const Particles& p, PairList& list) {
       const std::int32_t ti = p.tag[i], tj = p.tag[list.col[q]];
       list.noise_key[q] = pair_key(ti, tj) | (ti > tj ? std::uint64_t(1) << 63 : 0);
     }
+}
+
+void set_spring_flags(PairList& list) {
+  list.spring.resize(list.hx.size());
+  for (std::size_t q = 0; q < list.hx.size(); ++q)
+    list.spring[q] = list.hx[q] != 0 || list.hy[q] != 0 || list.hz[q] != 0;
 }
 
 void PairListBuilder::sort_into_cells(Particles& p, const Box& box, double r_list) {

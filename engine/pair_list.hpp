@@ -20,6 +20,9 @@ struct PairList {
   // Per pair: lower tag << 32 | higher tag (the pair noise's Philox counter word), with bit 63 set
   // when i holds the higher tag (the sign of the noise seen from i). Derived: set_noise_keys.
   std::vector<std::uint64_t> noise_key;
+  // Per pair: 1 if its spring may be non-zero (it was a contact at the last pass), so that the pass
+  // clears the springs of opened contacts without reading every pair's spring. Derived: set_spring_flags.
+  std::vector<std::uint8_t> spring;
   double r_list = 0.0;              // pairs with r < r_list at build time
   double built_strain = 0.0;        // strain at the last build (for the LE-aware criterion)
   std::int64_t builds = 0;
@@ -29,6 +32,8 @@ struct PairList {
 
 // Fills list.noise_key from the particles' tags (after a build, or a restore of row/col).
 void set_noise_keys(const Particles& p, PairList& list);
+// Fills list.spring from the springs (after a build, or when hx, hy, hz were set from elsewhere).
+void set_spring_flags(PairList& list);
 
 class PairListBuilder {
  public:

@@ -153,6 +153,7 @@ double Simulation::midpoint_move() {
   const Eigen::VectorXd dv = dv0 + 0.5 * dissipative_->solve(p_, box_, list_, step_);
   p_ = start;
   list_.hx = hx, list_.hy = hy, list_.hz = hz;
+  set_spring_flags(list_);
   return dissipative_->move(p_, box_, dv);
 }
 
@@ -162,6 +163,7 @@ void Simulation::restore_state(const SimulationState& st) {
   p_ = st.particles;
   list_ = st.pairs;
   set_noise_keys(p_, list_);
+  set_spring_flags(list_);
   const std::size_t np = list_.pairs();
   for (auto* v : {&list_.fjx, &list_.fjy, &list_.fjz, &list_.tjx, &list_.tjy, &list_.tjz}) v->assign(np, 0.0);
   step_ = st.step, step0_ = st.step0, time_ = st.time, time0_ = st.time0, strain0_ = st.strain0, first_ = st.first;

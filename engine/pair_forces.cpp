@@ -288,9 +288,15 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
 
       // Sums in ascending pair order: per row for i, per pair into the buffer gathered for j.
+      // Pairs outside the cutoff give j nothing: only those that gave something last pass are cleared.
+      std::uint8_t* __restrict gave = list.gave.data() + q0;
       for (std::int32_t k = 0; k < np; ++k) {
-        fjx[q0 + k] = fjy[q0 + k] = fjz[q0 + k] = 0.0;
-        tjxs[q0 + k] = tjys[q0 + k] = tjzs[q0 + k] = 0.0;
+        const std::uint8_t in = b.r2[k] < cut2;
+        if (gave[k] > in) {
+          fjx[q0 + k] = fjy[q0 + k] = fjz[q0 + k] = 0.0;
+          tjxs[q0 + k] = tjys[q0 + k] = tjzs[q0 + k] = 0.0;
+        }
+        gave[k] = in;
       }
       for (std::int32_t m = 0; m < nm; ++m) {
         const std::int32_t q = q0 + b.ck[m];

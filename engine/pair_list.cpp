@@ -67,6 +67,7 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   }
   set_noise_keys(p, list);
   set_spring_flags(list);
+  list.gave.assign(np, 0);  // fj*, tj* were just zeroed
   for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;
   list.built_strain = strain;
   ++list.builds;

@@ -36,24 +36,23 @@ std::vector<double> run_with_threads(int threads, const char* type = "verlet", i
   EXPECT_GT(sim.pairs().builds, 1);  // the list was rebuilt (and particles re-sorted) on the way
   return out;
 }
-}  // namespace
 
-TEST(Determinism, OneAndTwoThreadsGiveBitwiseEqualResults) {
+// Runs with `threads` and with one thread give the same bits.
+void expect_same_bits_as_one_thread(int threads) {
   const auto a = run_with_threads(1);
-  const auto b = run_with_threads(2);
+  const auto b = run_with_threads(threads);
   omp_set_num_threads(omp_get_num_procs());
   ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << threads << " threads";
 }
+}  // namespace
+
+TEST(Determinism, OneAndTwoThreadsGiveBitwiseEqualResults) { expect_same_bits_as_one_thread(2); }
 
 TEST(Determinism, ThreeThreadsWithUnevenMeasuredSpeedsGiveTheSameBits) {
   // Three threads on two cores: one of them is descheduled at times, so the measured speeds and the
   // chunk ranges (work_split.hpp) move from step to step; what a chunk computes must not.
-  const auto a = run_with_threads(1);
-  const auto c = run_with_threads(3);
-  omp_set_num_threads(omp_get_num_procs());
-  ASSERT_EQ(a.size(), c.size());
-  EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
+  expect_same_bits_as_one_thread(3);
 }
 
 TEST(Determinism, ImplicitAndOverdampedAreBitwiseEqualWithOneAndTwoThreads) {

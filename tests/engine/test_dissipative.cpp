@@ -49,6 +49,16 @@ double squeeze_time(double h0, double h, double F) {
   return (zeta * (h0 - h) + 2 * c * std::log((h0 + da) / (h + da))) / (2 * F);
 }
 
+// A free Brownian gas (drag and its noise only, eta0 = kT = 1) stepped by `type` with time step dt.
+Scene brownian_gas(const char* type, double dt) {
+  Scene s = bare_scene();
+  s.drag.eta0 = 1.0;
+  s.thermal.kT = 1.0;
+  s.integrator.type = type;
+  s.integrator.dt = dt;
+  return s;
+}
+
 }  // namespace
 
 TEST(Resistance, IsTheExactJacobianOfTheLubricationForces) {
@@ -139,12 +149,7 @@ TEST(Implicit, DragRelaxationIsBackwardEulerOfTheExponential) {
 TEST(Implicit, ThermalGasKeepsEquipartitionAtLargeSteps) {
   // With zeta dt / m = 0.19 backward Euler alone would cool the gas by 9 %; the noise amplitude
   // carries the correction, so <m v_a^2> = <I w_a^2> = kT.
-  Scene s = bare_scene();
-  s.drag.eta0 = 1.0;
-  s.thermal.kT = 1.0;
-  s.integrator.type = "implicit";
-  s.integrator.dt = 0.02;
-  Simulation sim(s, cubic_lattice(6, 3.0));
+  Simulation sim(brownian_gas("implicit", 0.02), cubic_lattice(6, 3.0));
   double sv = 0, sw = 0;
   int samples = 0;
   for (int k = 0; k < 6000; ++k) {
@@ -164,13 +169,8 @@ TEST(Implicit, ThermalGasKeepsEquipartitionAtLargeSteps) {
 
 TEST(Overdamped, BrownianGasDiffusesWithStokesEinsteinD) {
   // MSD = 6 D t with D = kT / zeta = 0.10610 (model.md §10 item 5), exact for Euler-Maruyama.
-  Scene s = bare_scene();
-  s.drag.eta0 = 1.0;
-  s.thermal.kT = 1.0;
-  s.integrator.type = "overdamped";
-  s.integrator.dt = 0.01;
   const InitialState st = cubic_lattice(10, 3.0);
-  Simulation sim(s, st);
+  Simulation sim(brownian_gas("overdamped", 0.01), st);
   const int steps = 200;
   // Unwrapped displacement from the per-step velocities (no shear: no LE shifts).
   std::vector<double> disp(3 * st.x.size(), 0.0), v;

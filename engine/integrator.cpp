@@ -21,8 +21,7 @@ VerletIntegrator::VerletIntegrator(const Physics& phys, std::uint64_t seed)
   sigma_rot_ = ph_.thermal ? std::sqrt((1 - c_rot_ * c_rot_) * ph_.kT / ph_.inertia) : 0.0;
 }
 
-double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic,
-                                 const ThreadChunks& chunks) {
+double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic) {
   const auto n = static_cast<std::int64_t>(p.size());
   const double hdt = 0.5 * ph_.dt;
   const double kick = first ? 0.0 : hdt / ph_.mass, kick_rot = first ? 0.0 : hdt / ph_.inertia;
@@ -36,9 +35,14 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   double max_d2 = 0.0;
   bool finite = true;
 
-#pragma omp parallel reduction(max : max_d2) reduction(&& : finite) if (n >= kParallelMinParticles)
+  const bool parallel = n >= kParallelMinParticles;
+  const int nthreads = parallel ? omp_get_max_threads() : 1;
+  split_.plan(nthreads, nchunks, [n](std::int64_t c) { return std::min(n, c * kChunk); });
+#pragma omp parallel num_threads(nthreads) if (parallel) reduction(max : max_d2) reduction(&& : finite)
   {
-  const auto [ch_begin, ch_end] = chunks.range(omp_get_thread_num(), omp_get_num_threads(), nchunks);
+  const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+  const double t_start = omp_get_wtime();
+  const auto [ch_begin, ch_end] = split_.range(t, nt, nchunks);
   for (std::int64_t ch = ch_begin; ch < ch_end; ++ch) {
     const std::int64_t begin = ch * kChunk, end = std::min(n, (ch + 1) * kChunk);
     // The chunk's Philox words in one vectorised call (uniform noise); Gaussian noise draws per particle.
@@ -94,7 +98,9 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
       finite = finite && std::isfinite(vx + vy + vz + wx + wy + wz);  // max() would hide a NaN
     }
   }
+  split_.done(t, nt, std::min(n, ch_end * kChunk) - std::min(n, ch_begin * kChunk), omp_get_wtime() - t_start);
   }
+  split_.learn();
   finite_ = finite;
   if (kinetic) {
     for (const auto& k : partial_)

@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "engine/lees_edwards.hpp"
-#include "engine/parallel.hpp"
 #include "engine/particles.hpp"
 #include "engine/physics.hpp"
 #include "engine/stress.hpp"
 #include "engine/thermal_noise.hpp"
+#include "engine/work_split.hpp"
 
 namespace thicken {
 
@@ -24,9 +24,7 @@ class VerletIntegrator {
   // B A O A. Returns the largest non-affine displacement since the list
   // build. `first` skips the closing kick (there is no previous step).
   // Wraps the new positions with `box` (already at the new time's LE offset).
-  // Threads run the chunk ranges of `chunks` (the pair pass's, so each keeps its particles' data).
-  double advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic,
-                 const ThreadChunks& chunks = {});
+  double advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic);
 
   // Whether every velocity and spin was finite after the last advance.
   bool finite() const { return finite_; }
@@ -39,6 +37,7 @@ class VerletIntegrator {
   ThermalNoise noise_;
   double c_, sigma_, c_rot_, sigma_rot_;
   std::vector<Stress> partial_;
+  LoopSplit split_;  // which chunks each thread advances
   bool finite_ = true;
 };
 

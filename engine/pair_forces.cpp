@@ -12,17 +12,6 @@ namespace thicken {
 
 namespace {
 constexpr int kLanes = 8;                // partial virial sums per chunk: one AVX-512 register of doubles
-
-// The first chunk whose first pair index is >= q (nchunks if none): chunk c starts at row[c * kChunkRows].
-std::int64_t first_chunk_with_pairs_from(const std::int32_t* row, std::int64_t n, std::int64_t nchunks, std::int64_t q) {
-  std::int64_t lo = 0, hi = nchunks;
-  while (lo < hi) {
-    const std::int64_t mid = (lo + hi) / 2;
-    if (row[std::min(n, mid * kChunkRows)] < q) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
-}
 }  // namespace
 
 template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
@@ -72,13 +61,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   if (static_cast<int>(scratch_.size()) < nthreads) scratch_.resize(nthreads);
   // Contiguous chunk ranges whose pair counts follow the threads' measured speeds (work_split.hpp),
   // fixed before the region so that every thread reads the same boundaries.
-  thread_chunks_.first.assign(nthreads + 1, nchunks);
-  thread_chunks_.first[0] = 0;
-  for (int t = 1; t < nthreads; ++t)
-    thread_chunks_.first[t] = std::max(thread_chunks_.first[t - 1],
-                                       first_chunk_with_pairs_from(row, n, nchunks, split_.start(t, nthreads, row[n])));
-  thread_work_.assign(nthreads, 0);
-  thread_seconds_.assign(nthreads, 0.0);
+  pass_split_.plan(nthreads, nchunks, [&](std::int64_t c) { return std::int64_t(row[std::min(n, c * kChunkRows)]); });
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
@@ -90,7 +73,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     Scratch& sc = scratch_[t];
     sc.reserve(cap);
     const Scratch::View b = sc.view();
-    const auto [c_begin, c_end] = thread_chunks_.range(t, nt, nchunks);  // an even split if nt < nthreads
+    const auto [c_begin, c_end] = pass_split_.range(t, nt, nchunks);
     const double t_start = omp_get_wtime();
     for (std::int64_t c = c_begin; c < c_end; ++c) {
       ChunkPartial part{};
@@ -342,27 +325,31 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
       chunks_[c] = part;
     }
-    if (nt == nthreads) {
-      thread_work_[t] = row[std::min(n, c_end * kChunkRows)] - row[std::min(n, c_begin * kChunkRows)];
-      thread_seconds_[t] = omp_get_wtime() - t_start;
-    }
+    pass_split_.done(t, nt, row[std::min(n, c_end * kChunkRows)] - row[std::min(n, c_begin * kChunkRows)],
+                     omp_get_wtime() - t_start);
   }
-  if (nthreads > 1) split_.record(nthreads, thread_work_, thread_seconds_);
+  pass_split_.learn();
 
   gather(p, list);
 }
 
 
-void PairForces::gather(Particles& p, const PairList& list) const {
+void PairForces::gather(Particles& p, const PairList& list) {
   const auto n = static_cast<std::int64_t>(p.size());
   // What each particle received as the second member of its pairs, in ascending pair order.
   const std::int32_t* trow = list.trow.data();
   const std::int32_t* tpair = list.tpair.data();
-  // The pass's thread ranges: each thread adds to the particles whose rows it just wrote.
+  // Ranges by received pairs plus rows: the half list gives the last rows the most pairs.
   const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
-#pragma omp parallel if (n >= kParallelMinParticles)
+  const bool parallel = n >= kParallelMinParticles;
+  const int nthreads = parallel ? omp_get_max_threads() : 1;
+  const auto before = [&](std::int64_t c) { return trow[std::min(n, c * kChunkRows)] + std::min(n, c * kChunkRows); };
+  gather_split_.plan(nthreads, nchunks, before);
+#pragma omp parallel num_threads(nthreads) if (parallel)
   {
-    const auto [c_begin, c_end] = thread_chunks_.range(omp_get_thread_num(), omp_get_num_threads(), nchunks);
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const double t_start = omp_get_wtime();
+    const auto [c_begin, c_end] = gather_split_.range(t, nt, nchunks);
     for (std::int64_t j = c_begin * kChunkRows; j < std::min(n, c_end * kChunkRows); ++j) {
       double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
       for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
@@ -373,7 +360,9 @@ void PairForces::gather(Particles& p, const PairList& list) const {
       p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
       p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;
     }
+    gather_split_.done(t, nt, before(c_end) - before(c_begin), omp_get_wtime() - t_start);
   }
+  gather_split_.learn();
 }
 
 PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list, std::uint64_t step,

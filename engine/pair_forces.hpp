@@ -36,10 +36,7 @@ class PairForces {
 
   // Adds to each particle what it received as the second member of its pairs (list.fj*, list.tj*),
   // in ascending pair order: the fixed-order half of the force pass.
-  void gather(Particles& p, const PairList& list) const;
-
-  // The chunk ranges the threads ran in the last pass (for the integrator to reuse).
-  const ThreadChunks& thread_chunks() const { return thread_chunks_; }
+  void gather(Particles& p, const PairList& list);
 
  private:
   struct ChunkPartial {
@@ -99,10 +96,7 @@ class PairForces {
   ThermalNoise noise_;
   std::vector<ChunkPartial> chunks_;
   std::vector<Scratch> scratch_;  // one per OpenMP thread
-  WorkSplit split_;               // which chunks each thread runs
-  ThreadChunks thread_chunks_;    // ... and the resulting ranges
-  std::vector<std::int64_t> thread_work_;
-  std::vector<double> thread_seconds_;
+  LoopSplit pass_split_, gather_split_;  // which chunks each thread runs in the pass and the gather
 };
 
 }  // namespace thicken

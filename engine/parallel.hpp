@@ -12,9 +12,7 @@ inline constexpr std::int64_t kParallelMinParticles = 512;
 // added in chunk order, so results never depend on the thread count.
 inline constexpr std::int64_t kChunkRows = 64;
 
-// Which contiguous range of chunks each thread runs. The pair pass sets the ranges from measured
-// thread speeds (work_split.hpp); the integrator and the gather reuse them, so that a particle's
-// data stays in one core's cache from loop to loop instead of moving between cores every step.
+// Which contiguous range of chunks each thread runs (set from measured thread speeds: work_split.hpp).
 struct ThreadChunks {
   std::vector<std::int64_t> first;  // thread t runs chunks [first[t], first[t + 1])
 

@@ -82,7 +82,7 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
   time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
   box_.set_strain(strain());
   const double max_d =
-      integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr, forces_.thread_chunks());
+      integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr);
   first_ = false;
   check_velocities(integrator_.finite());
   finish_step(max_d, want_stress, stress, kinetic);

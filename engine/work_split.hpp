@@ -3,8 +3,11 @@
 // speed. Threads do not run equally fast: the cores of a VM or of a hybrid laptop CPU differ (here
 // 20 %), and the half list gives the first rows the pairs that read other threads' data. Only which
 // thread runs a chunk moves, never what a chunk computes, so results stay bitwise the same.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
+
+#include "engine/parallel.hpp"
 
 namespace thicken {
 
@@ -45,6 +48,53 @@ class WorkSplit {
     return k ? s / k : 1.0;
   }
   std::vector<double> speed_;  // work units per second, per thread
+};
+
+// One parallel loop's chunk ranges, sized by its own measured thread speeds: loops differ in which
+// rows are costly (the half list puts more pairs in the first rows, and more received pairs in the
+// last ones), so each loop keeps its own split. plan() before the region, range() and done() inside
+// it, learn() after it.
+class LoopSplit {
+ public:
+  // before(c): the loop's work in chunks [0, c), non-decreasing in c.
+  template <class Before>
+  void plan(int nthreads, std::int64_t nchunks, Before before) {
+    chunks_.first.assign(nthreads + 1, nchunks);
+    chunks_.first[0] = 0;
+    const std::int64_t total = before(nchunks);
+    for (int t = 1; t < nthreads; ++t) {  // the first chunk whose work before it reaches thread t's start
+      const std::int64_t goal = split_.start(t, nthreads, total);
+      std::int64_t lo = chunks_.first[t - 1], hi = nchunks;
+      while (lo < hi) {
+        const std::int64_t mid = (lo + hi) / 2;
+        if (before(mid) < goal) lo = mid + 1;
+        else hi = mid;
+      }
+      chunks_.first[t] = lo;
+    }
+    work_.assign(nthreads, 0);
+    seconds_.assign(nthreads, 0.0);
+  }
+  // Thread t's chunks when nt threads run (an even split if that is not the planned count).
+  std::pair<std::int64_t, std::int64_t> range(int t, int nt, std::int64_t nchunks) const {
+    return chunks_.range(t, nt, nchunks);
+  }
+  // Thread t of nt did `work` units in `seconds` (ignored unless nt is the planned thread count).
+  void done(int t, int nt, std::int64_t work, double seconds) {
+    if (nt + 1 != static_cast<int>(chunks_.first.size())) return;
+    work_[t] = work, seconds_[t] = seconds;
+  }
+  void learn() {
+    const int nthreads = static_cast<int>(work_.size());
+    if (nthreads > 1) split_.record(nthreads, work_, seconds_);
+  }
+  const WorkSplit& speeds() const { return split_; }
+
+ private:
+  WorkSplit split_;
+  ThreadChunks chunks_;
+  std::vector<std::int64_t> work_;
+  std::vector<double> seconds_;
 };
 
 }  // namespace thicken

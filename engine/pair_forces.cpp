@@ -105,8 +105,39 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
       mrow[i1 - i0] = nm;
 
-      // Phase 2 (vectorised): normal, relative surface velocity and the lubrication terms of the
-      // compacted pairs; per pair the force on i and the torques on i and j.
+      // The pair noise's random numbers (§1.5), before phase 2 which projects them: one words() per
+      // compacted pair (two Philox4x32 calls), batched and vectorised for the uniform numbers; the
+      // Gaussian ones drawn per pair into g0 .. g6. The same physical noise whichever particle is i:
+      // the normal term flips with n by itself, the tangential and pump vectors (built from g, not n)
+      // need the sign, kept in sgn with the amplitude.
+      const bool gaussian = noise_.gaussian();
+      if constexpr (Noise) {
+        constexpr std::uint64_t kFlipped = std::uint64_t(1) << 63;  // noise_key: i holds the higher tag
+        const std::uint64_t* __restrict nkey = list.noise_key.data() + q0;
+        if (gaussian) {
+          for (std::int32_t m = 0; m < nm; ++m) {
+            const std::uint64_t key = nkey[b.ck[m]];
+            double g[8];
+            noise_.unit8(step, static_cast<std::uint32_t>((key & ~kFlipped) >> 32), static_cast<std::uint32_t>(key), g);
+            b.sgn[m] = key & kFlipped ? -noise_scale : noise_scale;
+            b.g0[m] = g[0], b.g1[m] = g[1], b.g2[m] = g[2], b.g3[m] = g[3], b.g4[m] = g[4], b.g5[m] = g[5], b.g6[m] = g[6];
+          }
+        } else {
+          std::uint64_t* __restrict ctr = b.ctr;
+#pragma GCC ivdep
+          for (std::int32_t m = 0; m < nm; ++m) {
+            const std::uint64_t key = nkey[b.ck[m]];
+            ctr[m] = key & ~kFlipped;
+            b.sgn[m] = key & kFlipped ? -noise_scale : noise_scale;
+          }
+          noise_.words_batch(step, ctr, nm, b.w0, b.w1, b.w2, b.w3);
+        }
+      }
+
+      // Phase 2 (vectorised): normal, relative surface velocity, the lubrication terms and their noise
+      // for the compacted pairs; per pair the force on i and the torques on i and j. Instantiated once
+      // per source of the noise's unit-variance numbers g0 .. g6 (get_g), so that each loop vectorises.
+      const auto phase2 = [&](auto get_g) __attribute__((always_inline)) {
 #pragma GCC ivdep  // the scratch arrays never overlap
       for (std::int32_t m = 0; m < nm; ++m) {
         const std::int32_t k = b.ck[m];
@@ -147,11 +178,49 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           tix = tx - px, tiy = ty - py, tiz = tz - pz;
           tjx = tx + px, tjy = ty + py, tjz = tz + pz;
           if constexpr (Stress) b.lfx[m] = fx, b.lfy[m] = fy, b.lfz[m] = fz;
-          if constexpr (Noise) b.sq_asq[m] = std::sqrt(a_sq), b.sq_l[m] = std::sqrt(Lg);
+          if constexpr (Noise) {
+            // Amplitude sqrt(2 kT A / dt) per mode, FDT mode by mode (§1.5); the tangential vectors
+            // are 3 numbers projected onto the plane normal to n.
+            double g[7];
+            get_g(m, g);
+            const double sgn = b.sgn[m], sqrt_l = std::sqrt(Lg);
+            const double bn = noise_scale * std::sqrt(a_sq) * g[0];
+            const double bt = sgn * sqrt_c_shear * sqrt_l;
+            const double gn = g[1] * nx + g[2] * ny + g[3] * nz;
+            const double btx = bt * (g[1] - gn * nx), bty = bt * (g[2] - gn * ny), btz = bt * (g[3] - gn * nz);
+            const double bx = bn * nx + btx, by = bn * ny + bty, bz = bn * nz + btz;
+            fx += bx, fy += by, fz += bz;
+            const double nbx = a * (ny * btz - nz * bty), nby = a * (nz * btx - nx * btz), nbz = a * (nx * bty - ny * btx);
+            const double bp = sgn * sqrt_c_pump * sqrt_l;
+            const double gp = g[4] * nx + g[5] * ny + g[6] * nz;
+            const double qx = bp * (g[4] - gp * nx), qy = bp * (g[5] - gp * ny), qz = bp * (g[6] - gp * nz);
+            tix = (tix + nbx) + qx, tiy = (tiy + nby) + qy, tiz = (tiz + nbz) + qz;
+            tjx = (tjx + nbx) - qx, tjy = (tjy + nby) - qy, tjz = (tjz + nbz) - qz;
+            if constexpr (Stress) b.bx[m] = bx, b.by[m] = by, b.bz[m] = bz;
+          }
         }
         b.fx[m] = fx, b.fy[m] = fy, b.fz[m] = fz;
         b.tix[m] = tix, b.tiy[m] = tiy, b.tiz[m] = tiz;
         b.tjx[m] = tjx, b.tjy[m] = tjy, b.tjz[m] = tjz;
+      }
+      };
+      if constexpr (!Noise) {
+        phase2([](std::int32_t, double*) {});
+      } else if (gaussian) {
+        phase2([&](std::int32_t m, double* g) __attribute__((always_inline)) {
+          g[0] = b.g0[m], g[1] = b.g1[m], g[2] = b.g2[m], g[3] = b.g3[m], g[4] = b.g4[m], g[5] = b.g5[m], g[6] = b.g6[m];
+        });
+      } else {
+        phase2([&](std::int32_t m, double* g) __attribute__((always_inline)) {
+          const std::uint64_t w0 = b.w0[m], w1 = b.w1[m], w2 = b.w2[m], w3 = b.w3[m];
+          g[0] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0));
+          g[1] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0 >> 32));
+          g[2] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1));
+          g[3] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1 >> 32));
+          g[4] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2));
+          g[5] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2 >> 32));
+          g[6] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w3));
+        });
       }
 
       // Contacts (overlap > 0, a few per cent of the pairs): compacted again, then a scalar loop.
@@ -207,66 +276,6 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
             if (held[k] > b.touch[k]) hxs[q0 + k] = hys[q0 + k] = hzs[q0 + k] = 0.0;
             held[k] = b.touch[k];
           }
-        }
-      }
-
-      if constexpr (Noise) {
-        // Pairwise noise on the squeeze, shear and pump modes, obeying FDT mode by mode (§1.5):
-        // amplitude sqrt(2 kT A / dt) per mode; tangential vectors are 3 numbers projected.
-        // The random numbers: one words() per pair (two Philox4x32 calls). The same physical noise
-        // whichever particle is i: the normal term flips with n by itself, the tangential and pump
-        // vectors (built from g, not n) need the sign.
-        // Adds pair m's noise force and torques, from its seven unit-variance numbers g0 .. g6.
-        const auto project = [&](std::int32_t m, double g0, double g1, double g2, double g3, double g4, double g5,
-                                 double g6) __attribute__((always_inline)) {
-          const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
-          const double sgn = b.sgn[m], sqrt_l = b.sq_l[m];
-          const double bn = noise_scale * b.sq_asq[m] * g0;
-          const double bt = sgn * sqrt_c_shear * sqrt_l;
-          const double gn = g1 * nx + g2 * ny + g3 * nz;
-          const double btx = bt * (g1 - gn * nx), bty = bt * (g2 - gn * ny), btz = bt * (g3 - gn * nz);
-          const double bx = bn * nx + btx, by = bn * ny + bty, bz = bn * nz + btz;
-          b.fx[m] += bx, b.fy[m] += by, b.fz[m] += bz;
-          const double tx = a * (ny * btz - nz * bty), ty = a * (nz * btx - nx * btz), tz = a * (nx * bty - ny * btx);
-          const double bp = sgn * sqrt_c_pump * sqrt_l;
-          const double gp = g4 * nx + g5 * ny + g6 * nz;
-          const double qx = bp * (g4 - gp * nx), qy = bp * (g5 - gp * ny), qz = bp * (g6 - gp * nz);
-          b.tix[m] = (b.tix[m] + tx) + qx, b.tiy[m] = (b.tiy[m] + ty) + qy, b.tiz[m] = (b.tiz[m] + tz) + qz;
-          b.tjx[m] = (b.tjx[m] + tx) - qx, b.tjy[m] = (b.tjy[m] + ty) - qy, b.tjz[m] = (b.tjz[m] + tz) - qz;
-          if constexpr (Stress) b.bx[m] = bx, b.by[m] = by, b.bz[m] = bz;
-        };
-        constexpr std::uint64_t kFlipped = std::uint64_t(1) << 63;  // noise_key: i holds the higher tag
-        const std::uint64_t* __restrict nkey = list.noise_key.data() + q0;
-        if (noise_.gaussian()) {
-          for (std::int32_t m = 0; m < nm; ++m) {
-            const std::uint64_t key = nkey[b.ck[m]];
-            double g[8];
-            noise_.unit8(step, static_cast<std::uint32_t>((key & ~kFlipped) >> 32), static_cast<std::uint32_t>(key), g);
-            b.sgn[m] = key & kFlipped ? -noise_scale : noise_scale;
-            project(m, g[0], g[1], g[2], g[3], g[4], g[5], g[6]);
-          }
-        } else {  // the 64-bit words here, their conversion to uniforms in the projection loop (vectorised)
-          std::uint64_t* __restrict w0 = b.w0;
-          std::uint64_t* __restrict w1 = b.w1;
-          std::uint64_t* __restrict w2 = b.w2;
-          std::uint64_t* __restrict w3 = b.w3;
-          std::uint64_t* __restrict ctr = b.ctr;
-#pragma GCC ivdep
-          for (std::int32_t m = 0; m < nm; ++m) {
-            const std::uint64_t key = nkey[b.ck[m]];
-            ctr[m] = key & ~kFlipped;
-            b.sgn[m] = key & kFlipped ? -noise_scale : noise_scale;
-          }
-          noise_.words_batch(step, ctr, nm, w0, w1, w2, w3);
-#pragma GCC ivdep
-          for (std::int32_t m = 0; m < nm; ++m)  // vectorised
-            project(m, ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m])),
-                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0[m] >> 32)),
-                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1[m])),
-                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1[m] >> 32)),
-                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2[m])),
-                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2[m] >> 32)),
-                    ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w3[m])));
         }
       }
 

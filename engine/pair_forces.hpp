@@ -49,7 +49,7 @@ class PairForces {
   // Per-thread buffers of the two-phase pass over one chunk: arrays indexed by the chunk's pair k
   // (geometry of every listed pair) or by the compacted in-cutoff pair m.
   struct Scratch {
-    static constexpr int kDoubles = 37;
+    static constexpr int kDoubles = 35;
     struct View {
       std::int32_t *pi, *ck, *cm;  // row of pair k; k of compacted pair m; m of contact t
       std::uint8_t* touch;         // pair k is in contact (its spring survives)
@@ -57,7 +57,7 @@ class PairForces {
       double *nx, *ny, *nz, *overlap, *utx, *uty, *utz;
       double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;  // force on i, torques on i and j
       double *lfx, *lfy, *lfz, *bx, *by, *bz;                     // lubrication and noise forces (stress)
-      double *sq_asq, *sq_l, *sgn, *g0, *g1, *g2, *g3, *g4, *g5, *g6;
+      double *sgn, *g0, *g1, *g2, *g3, *g4, *g5, *g6;
       std::uint64_t *ctr, *w0, *w1, *w2, *w3;  // Philox counter word and the raw words of pair m
     };
     std::vector<double> d;
@@ -80,7 +80,7 @@ class PairForces {
       v.ctr = words.data(), v.w0 = v.ctr + cap, v.w1 = v.w0 + cap, v.w2 = v.w1 + cap, v.w3 = v.w2 + cap;
       double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.s,   &v.r2,  &v.nx,     &v.ny,   &v.nz,  &v.overlap, &v.utx,
                           &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix,    &v.tiy,  &v.tiz, &v.tjx,     &v.tjy,
-                          &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sq_asq, &v.sq_l, &v.sgn,
+                          &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sgn,
                           &v.g0,  &v.g1,  &v.g2,  &v.g3,  &v.g4,  &v.g5,     &v.g6};
       static_assert(sizeof(slots) / sizeof(slots[0]) == kDoubles);
       double* base = d.data();

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "engine/fast_log.hpp"
+#include "engine/row_expand.hpp"
 
 namespace thicken {
 
@@ -99,11 +100,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       for (std::int64_t i = i0; i < i1; ++i) {
         mrow[i - i0] = nm;
         for (std::int32_t k = row[i] - q0; k < row[i + 1] - q0; ++k) {
-          b.ck[nm] = k;
+          b.ck[nm] = k, b.cpi[nm] = static_cast<std::int32_t>(i);
           nm += b.r2[k] < cut2;
         }
       }
       mrow[i1 - i0] = nm;
+      expand_rows<6>({vx, vy, vz, wx, wy, wz}, b.cpi, nm, n, {b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz});
 
       // The pair noise's random numbers (§1.5), before phase 2 which projects them: one words() per
       // compacted pair (two Philox4x32 calls), batched and vectorised for the uniform numbers; the
@@ -141,13 +143,14 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 #pragma GCC ivdep  // the scratch arrays never overlap
       for (std::int32_t m = 0; m < nm; ++m) {
         const std::int32_t k = b.ck[m];
-        const std::int32_t i = b.pi[k], j = cj[k];
+        const std::int32_t j = cj[k];
         const double dx = b.dx[k], dy = b.dy[k], dz = b.dz[k];
         const double r = std::sqrt(b.r2[k]), inv_r = 1.0 / r;
+        const double vix = b.vix[m], viy = b.viy[m], viz = b.viz[m], wix = b.wix[m], wiy = b.wiy[m], wiz = b.wiz[m];
         const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
         // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
-        const double dvx = vx[j] - vx[i] + b.s[k] * jump, dvy = vy[j] - vy[i], dvz = vz[j] - vz[i];
-        const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+        const double dvx = vx[j] - vix + b.s[k] * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
+        const double sx = wix + wx[j], sy = wiy + wy[j], sz = wiz + wz[j];
         const double vn = dvx * nx + dvy * ny + dvz * nz;
         // du = dv - a (w_i + w_j) x n; its tangential part
         const double utx = dvx - a * (sy * nz - sz * ny) - vn * nx;
@@ -172,7 +175,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           const double shx = a_sh * utx, shy = a_sh * uty, shz = a_sh * utz;
           const double tx = a * (ny * shz - nz * shy), ty = a * (nz * shx - nx * shz), tz = a * (nx * shy - ny * shx);
           // pump torque -c_p (I - nn)(w_i - w_j) on i, the opposite on j
-          const double ox = wx[i] - wx[j], oy = wy[i] - wy[j], oz = wz[i] - wz[j];
+          const double ox = wix - wx[j], oy = wiy - wy[j], oz = wiz - wz[j];
           const double on = ox * nx + oy * ny + oz * nz;
           const double px = a_pu * (ox - on * nx), py = a_pu * (oy - on * ny), pz = a_pu * (oz - on * nz);
           tix = tx - px, tiy = ty - py, tiz = tz - pz;

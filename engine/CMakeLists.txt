@@ -8,5 +8,6 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dissipative_integrator.c
                             ${CMAKE_CURRENT_SOURCE_DIR}/resistance.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # The pair pass's loops vectorise only if sqrt needs no errno branch; -fno-math-errno changes no
-# result (IEEE sqrt either way), it only drops the errno write for negative arguments.
-set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# result (IEEE sqrt either way), it only drops the errno write for negative arguments. GCC 12 also
+# reports a false maybe-uninitialized inside its own AVX-512 intrinsics (row_expand.hpp).
+set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-maybe-uninitialized")

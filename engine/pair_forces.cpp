@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "engine/fast_log.hpp"
+#include "engine/pair_compact.hpp"
 #include "engine/row_expand.hpp"
 
 namespace thicken {
@@ -95,16 +96,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         b.dx[k] = dx, b.dy[k] = dy, b.dz[k] = dz, b.s[k] = s;
         b.r2[k] = dx * dx + dy * dy + dz * dz;
       }
-      // Branch-free compaction in ascending pair order; row i's pairs are [mrow[i - i0], mrow[i - i0 + 1]).
-      std::int32_t nm = 0, mrow[kChunkRows + 1];
-      for (std::int64_t i = i0; i < i1; ++i) {
-        mrow[i - i0] = nm;
-        for (std::int32_t k = row[i] - q0; k < row[i + 1] - q0; ++k) {
-          b.ck[nm] = k, b.cpi[nm] = static_cast<std::int32_t>(i);
-          nm += b.r2[k] < cut2;
-        }
-      }
-      mrow[i1 - i0] = nm;
+      // The in-cutoff pairs compacted in ascending order with their geometry and particles; row i's
+      // are [mrow[i - i0], mrow[i - i0 + 1]).
+      const std::int32_t nm = compact_in_cutoff<5, 2>(b.r2, cut2, np, {b.dx, b.dy, b.dz, b.s, b.r2},
+                                                      {b.cdx, b.cdy, b.cdz, b.cs, b.cr2}, {b.pi, cj}, {b.cpi, b.ccj},
+                                                      b.ck, b.kept_before, b.kept_mask);
+      std::int32_t mrow[kChunkRows + 1];
+      for (std::int64_t i = i0; i <= i1; ++i) mrow[i - i0] = kept_before(b.kept_before, b.kept_mask, row[i] - q0);
       expand_rows<6>({vx, vy, vz, wx, wy, wz}, b.cpi, nm, n, {b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz});
 
       // The pair noise's random numbers (§1.5), before phase 2 which projects them: one words() per
@@ -142,14 +140,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       const auto phase2 = [&](auto get_g) __attribute__((always_inline)) {
 #pragma GCC ivdep  // the scratch arrays never overlap
       for (std::int32_t m = 0; m < nm; ++m) {
-        const std::int32_t k = b.ck[m];
-        const std::int32_t j = cj[k];
-        const double dx = b.dx[k], dy = b.dy[k], dz = b.dz[k];
-        const double r = std::sqrt(b.r2[k]), inv_r = 1.0 / r;
+        const std::int32_t j = b.ccj[m];
+        const double dx = b.cdx[m], dy = b.cdy[m], dz = b.cdz[m];
+        const double r = std::sqrt(b.cr2[m]), inv_r = 1.0 / r;
         const double vix = b.vix[m], viy = b.viy[m], viz = b.viz[m], wix = b.wix[m], wiy = b.wiy[m], wiz = b.wiz[m];
         const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
         // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
-        const double dvx = vx[j] - vix + b.s[k] * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
+        const double dvx = vx[j] - vix + b.cs[m] * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
         const double sx = wix + wx[j], sy = wiy + wy[j], sz = wiz + wz[j];
         const double vn = dvx * nx + dvy * ny + dvz * nz;
         // du = dv - a (w_i + w_j) x n; its tangential part
@@ -244,10 +241,10 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           double fx = cx, fy = cy, fz = cz;
           if (overlap > part.max_overlap) {
             part.max_overlap = overlap;
-            part.worst_i = tag[b.pi[k]];
-            part.worst_j = tag[cj[k]];
+            part.worst_i = tag[b.cpi[m]];
+            part.worst_j = tag[b.ccj[m]];
           }
-          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.dx[k], b.dy[k], b.dz[k], cx, cy, cz);
+          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.cdx[m], b.cdy[m], b.cdz[m], cx, cy, cz);
           if constexpr (Friction) {
             b.touch[k] = 1;
             // Cundall-Strack spring: increment, project onto the tangent plane, cap (§1.3).
@@ -269,7 +266,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
             const double tx = a * (ny * ftz - nz * fty), ty = a * (nz * ftx - nx * ftz), tz = a * (nx * fty - ny * ftx);
             b.tix[m] = tx + b.tix[m], b.tiy[m] = ty + b.tiy[m], b.tiz[m] = tz + b.tiz[m];
             b.tjx[m] = tx + b.tjx[m], b.tjy[m] = ty + b.tjy[m], b.tjz[m] = tz + b.tjz[m];
-            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.dx[k], b.dy[k], b.dz[k], ftx, fty, ftz);
+            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.cdx[m], b.cdy[m], b.cdz[m], ftx, fty, ftz);
           }
           b.fx[m] = fx + b.fx[m], b.fy[m] = fy + b.fy[m], b.fz[m] = fz + b.fz[m];
         }
@@ -313,8 +310,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         // the loop vectorises; the lanes are then summed in order: the same sum for any thread count.
         double acc[12][kLanes] = {};  // [term * 6 + component][lane]
         const auto add_pair = [&](std::int32_t m, int l) __attribute__((always_inline)) {
-          const std::int32_t k = b.ck[m];
-          const double dx = b.dx[k], dy = b.dy[k], dz = b.dz[k];
+          const double dx = b.cdx[m], dy = b.cdy[m], dz = b.cdz[m];
           const auto sym = [&](double* a, double fx, double fy, double fz) __attribute__((always_inline)) {
             a[XX * kLanes] += dx * fx, a[YY * kLanes] += dy * fy, a[ZZ * kLanes] += dz * fz;
             a[XY * kLanes] += 0.5 * (dx * fy + dy * fx);

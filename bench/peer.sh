@@ -5,13 +5,17 @@
 # Prints one line per run in the conventions.md format, then the ratios.
 #   bench/peer.sh                 N = 1688 and 13500, 1 and 2 threads/ranks, both engines
 #   bench/peer.sh --thicken-only N   thicken alone at 2 threads on the peer scene of size N
-# Env: STEPS (default 2000), REPEAT (default 3; the median is reported), BUILD (default build).
+# Env: STEPS (default 2000), REPEAT (default 3; the median is reported), BUILD (default build),
+# STRESS_EVERY (default 1000): steps between thicken's stress evaluations. The peer evaluates its
+# virial only for its thermo output (in.peer: thermo 1000), so 1000 is the like-for-like figure;
+# STRESS_EVERY=1 is thicken's default scene cadence (a stress sample every step), which costs more.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 peer=${PEER_DIR:-$root/../shared/peer}
 build=${BUILD:-$root/build}
 steps=${STEPS:-2000}
 repeat=${REPEAT:-3}
+stress_every=${STRESS_EVERY:-1000}
 export PEER_CACHE=${PEER_CACHE:-${TMPDIR:-/tmp}/thicken-peer}
 mkdir -p "$PEER_CACHE"
 
@@ -38,10 +42,12 @@ median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
 run_thicken() {  # N threads -> prints the conventions line with the median rate
   local n=$1 t=$2 rates=() line
-  local strain; strain=$(awk -v s="$steps" 'BEGIN{printf "%.10g", s*5e-6*5}')
+  local strain sample; strain=$(awk -v s="$steps" 'BEGIN{printf "%.10g", s*5e-6*5}')
+  sample=$(awk -v s="$stress_every" 'BEGIN{printf "%.10g", s*5e-6*5}')  # a sample at each evaluation
   for ((r = 0; r < repeat; r++)); do
     line=$("$build/thicken" run "$root/scenes/peer-1688.toml" --set system.init="\"$(data_of "$n")\"" \
-      --set run.strain="$strain" --set analysis.enabled=false -o "$PEER_CACHE/thicken-$n-$t.h5" \
+      --set run.strain="$strain" --set analysis.enabled=false --set output.stress_every="$stress_every" \
+      --set output.sample_every="$sample" -o "$PEER_CACHE/thicken-$n-$t.h5" \
       --threads "$t" --quiet | grep 'throughput')
     rates+=("$(echo "$line" | awk '{print $2}')")
   done

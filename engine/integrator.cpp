@@ -29,6 +29,7 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   const double rate = ph_.rate, wflow = ph_.omega_flow_y(), m = ph_.mass;
   const double c = c_, cr = c_rot_, sg = sigma_, sgr = sigma_rot_;
   const bool thermal = ph_.thermal, gaussian = noise_.gaussian();
+  const double z_top = std::nextafter(box.L[2], 0.0);
   const std::int64_t nchunks = (n + kChunk - 1) / kChunk;
   if (kinetic) partial_.assign(nchunks, Stress{});
   Stress* partial = partial_.data();
@@ -38,64 +39,87 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   const bool parallel = n >= kParallelMinParticles;
   const int nthreads = parallel ? omp_get_max_threads() : 1;
   split_.plan(nthreads, nchunks, [n](std::int64_t c) { return std::min(n, c * kChunk); });
-#pragma omp parallel num_threads(nthreads) if (parallel) reduction(max : max_d2) reduction(&& : finite)
+#pragma omp parallel num_threads(nthreads) if (parallel) reduction(max : max_d2) reduction(&& : finite) \
+    firstprivate(hdt, kick, kick_rot, hkick, hkick_rot, rate, wflow, m, c, cr, sg, sgr, thermal, gaussian, z_top, n, partial)
   {
   const int t = omp_get_thread_num(), nt = omp_get_num_threads();
   const double t_start = omp_get_wtime();
+  const Box bx = box;  // a local copy: the vectoriser must see its fields as loop-invariant
   const auto [ch_begin, ch_end] = split_.range(t, nt, nchunks);
   for (std::int64_t ch = ch_begin; ch < ch_end; ++ch) {
     const std::int64_t begin = ch * kChunk, end = std::min(n, (ch + 1) * kChunk);
-    // The chunk's Philox words in one vectorised call (uniform noise); Gaussian noise draws per particle.
-    std::uint64_t ctr[kChunk], w0[kChunk], w1[kChunk], w2[kChunk], w3[kChunk];
-    if (thermal && !gaussian) {
-      for (std::int64_t i = begin; i < end; ++i) ctr[i - begin] = std::uint64_t(static_cast<std::uint32_t>(p.tag[i])) << 32;
-      noise_.words_batch(step, ctr, static_cast<std::int32_t>(end - begin), w0, w1, w2, w3);
-    }
-    for (std::int64_t i = begin; i < end; ++i) {
-      // B (closing the previous step)
-      double vx = p.vx[i] + kick * p.fx[i], vy = p.vy[i] + kick * p.fy[i], vz = p.vz[i] + kick * p.fz[i];
-      double wx = p.wx[i] + kick_rot * p.tx[i], wy = p.wy[i] + kick_rot * p.ty[i], wz = p.wz[i] + kick_rot * p.tz[i];
-      if (kinetic) {
-        const double ux = vx - rate * p.z[i];
-        Stress& k = partial[ch];
-        k[XX] += m * ux * ux, k[YY] += m * vy * vy, k[ZZ] += m * vz * vz;
-        k[XY] += m * ux * vy, k[XZ] += m * ux * vz, k[YZ] += m * vy * vz;
+    const std::int32_t len = static_cast<std::int32_t>(end - begin);
+    // The chunk's noise numbers first: Philox words in one vectorised call (uniform noise) or unit8
+    // per particle (Gaussian), so that the update loop below has no branch and vectorises.
+    alignas(64) double g[6][kChunk];
+    if (thermal) {
+      if (gaussian) {
+        for (std::int32_t l = 0; l < len; ++l) {
+          double u[8];
+          noise_.unit8(step, static_cast<std::uint32_t>(p.tag[begin + l]), 0, u);
+          for (int k = 0; k < 6; ++k) g[k][l] = u[k];
+        }
+      } else {
+        std::uint64_t ctr[kChunk], w[4][kChunk];
+        for (std::int32_t l = 0; l < len; ++l) ctr[l] = std::uint64_t(static_cast<std::uint32_t>(p.tag[begin + l])) << 32;
+        noise_.words_batch(step, ctr, len, w[0], w[1], w[2], w[3]);
+        for (std::int32_t l = 0; l < len; ++l)
+          for (int k = 0; k < 3; ++k) {
+            g[2 * k][l] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w[k][l]));
+            g[2 * k + 1][l] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w[k][l] >> 32));
+          }
       }
+    }
+    alignas(64) double ku[3][kChunk], d2[kChunk], check[kChunk];
+    double* __restrict px = p.x.data() + begin, *__restrict py = p.y.data() + begin, *__restrict pz = p.z.data() + begin;
+    double* __restrict pvx = p.vx.data() + begin, *__restrict pvy = p.vy.data() + begin, *__restrict pvz = p.vz.data() + begin;
+    double* __restrict pwx = p.wx.data() + begin, *__restrict pwy = p.wy.data() + begin, *__restrict pwz = p.wz.data() + begin;
+    double* __restrict pdx = p.dx.data() + begin, *__restrict pdy = p.dy.data() + begin, *__restrict pdz = p.dz.data() + begin;
+    const double* __restrict fx = p.fx.data() + begin, *__restrict fy = p.fy.data() + begin, *__restrict fz = p.fz.data() + begin;
+    const double* __restrict tx = p.tx.data() + begin, *__restrict ty = p.ty.data() + begin, *__restrict tz = p.tz.data() + begin;
+#pragma GCC ivdep
+    for (std::int32_t l = 0; l < len; ++l) {
+      // B (closing the previous step)
+      double vx = pvx[l] + kick * fx[l], vy = pvy[l] + kick * fy[l], vz = pvz[l] + kick * fz[l];
+      double wx = pwx[l] + kick_rot * tx[l], wy = pwy[l] + kick_rot * ty[l], wz = pwz[l] + kick_rot * tz[l];
+      ku[0][l] = vx - rate * pz[l], ku[1][l] = vy, ku[2][l] = vz;  // the full-step peculiar velocity
       // B (opening this step)
-      vx += hkick * p.fx[i], vy += hkick * p.fy[i], vz += hkick * p.fz[i];
-      wx += hkick_rot * p.tx[i], wy += hkick_rot * p.ty[i], wz += hkick_rot * p.tz[i];
+      vx += hkick * fx[l], vy += hkick * fy[l], vz += hkick * fz[l];
+      wx += hkick_rot * tx[l], wy += hkick_rot * ty[l], wz += hkick_rot * tz[l];
       // A
-      double x = p.x[i] + hdt * vx, y = p.y[i] + hdt * vy, z = p.z[i] + hdt * vz;
-      double dx = p.dx[i] + hdt * (vx - rate * p.z[i]), dy = p.dy[i] + hdt * vy, dz = p.dz[i] + hdt * vz;
+      double x = px[l] + hdt * vx, y = py[l] + hdt * vy, z = pz[l] + hdt * vz;
+      double dx = pdx[l] + hdt * (vx - rate * pz[l]), dy = pdy[l] + hdt * vy, dz = pdz[l] + hdt * vz;
       // O: exact relaxation of the peculiar velocity, with noise that keeps <m v'^2> = kT.
       const double uflow = rate * z;
       vx = uflow + c * (vx - uflow), vy = c * vy, vz = c * vz;
       wx = cr * wx, wy = wflow + cr * (wy - wflow), wz = cr * wz;
-      if (thermal) {
-        double g[8];
-        if (gaussian) {
-          noise_.unit8(step, static_cast<std::uint32_t>(p.tag[i]), 0, g);
-        } else {  // unit8's numbers from the batched words
-          const std::int64_t l = i - begin;
-          for (int k = 0; k < 3; ++k) {
-            const std::uint64_t w = k == 0 ? w0[l] : k == 1 ? w1[l] : w2[l];
-            g[2 * k] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w));
-            g[2 * k + 1] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w >> 32));
-          }
-        }
-        vx += sg * g[0], vy += sg * g[1], vz += sg * g[2];
-        wx += sgr * g[3], wy += sgr * g[4], wz += sgr * g[5];
+      if (thermal) {  // loop-invariant: the vectoriser versions the loop on it
+        vx += sg * g[0][l], vy += sg * g[1][l], vz += sg * g[2][l];
+        wx += sgr * g[3][l], wy += sgr * g[4][l], wz += sgr * g[5][l];
       }
       // A
       dx += hdt * (vx - rate * z), dy += hdt * vy, dz += hdt * vz;
       x += hdt * vx, y += hdt * vy, z += hdt * vz;
-      box.wrap(x, y, z, vx);
-      p.x[i] = x, p.y[i] = y, p.z[i] = z;
-      p.vx[i] = vx, p.vy[i] = vy, p.vz[i] = vz;
-      p.wx[i] = wx, p.wy[i] = wy, p.wz[i] = wz;
-      p.dx[i] = dx, p.dy[i] = dy, p.dz[i] = dz;
-      max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
-      finite = finite && std::isfinite(vx + vy + vz + wx + wy + wz);  // max() would hide a NaN
+      bx.wrap_select(x, y, z, vx, z_top);
+      px[l] = x, py[l] = y, pz[l] = z;
+      pvx[l] = vx, pvy[l] = vy, pvz[l] = vz;
+      pwx[l] = wx, pwy[l] = wy, pwz[l] = wz;
+      pdx[l] = dx, pdy[l] = dy, pdz[l] = dz;
+      d2[l] = dx * dx + dy * dy + dz * dz;
+      check[l] = vx + vy + vz + wx + wy + wz;
+    }
+    // Reductions in particle order (the same sums as a scalar loop: bitwise independent of threads).
+    for (std::int32_t l = 0; l < len; ++l) {
+      max_d2 = std::max(max_d2, d2[l]);
+      finite = finite && std::isfinite(check[l]);  // max() would hide a NaN
+    }
+    if (kinetic) {
+      Stress& k = partial[ch];
+      for (std::int32_t l = 0; l < len; ++l) {
+        const double ux = ku[0][l], vy = ku[1][l], vz = ku[2][l];
+        k[XX] += m * ux * ux, k[YY] += m * vy * vy, k[ZZ] += m * vz * vz;
+        k[XY] += m * ux * vy, k[XZ] += m * ux * vz, k[YZ] += m * vy * vz;
+      }
     }
   }
   split_.done(t, nt, std::min(n, ch_end * kChunk) - std::min(n, ch_begin * kChunk), omp_get_wtime() - t_start);

@@ -55,6 +55,27 @@ struct Box {
     return up ? -1.0 : down ? 1.0 : 0.0;
   }
 
+  // wrap() written with selects instead of branches, so that particle loops vectorise; identical
+  // results. z_top = std::nextafter(L[2], 0.0), computed once outside the loop.
+  void wrap_select(double& x, double& y, double& z, double& vx, double z_top) const {
+    const bool up = z >= L[2], down = z < 0;
+    const double jump = velocity_jump();
+    z = up ? z - L[2] : down ? z + L[2] : z;
+    x = up ? x - offset : down ? x + offset : x;
+    vx = up ? vx - jump : down ? vx + jump : vx;
+    z = down && z >= L[2] ? z_top : z;
+    x -= L[0] * floor_select(x / L[0]);
+    y -= L[1] * floor_select(y / L[1]);
+    x = x >= L[0] ? x - L[0] : x;
+    y = y >= L[1] ? y - L[1] : y;
+  }
+  // std::floor from nearbyint (round to nearest) and a select: the same value for every input, and
+  // GCC vectorises it (it does not vectorise floor itself without -fno-trapping-math).
+  static double floor_select(double v) {
+    const double r = std::nearbyint(v);
+    return r > v ? r - 1.0 : r;
+  }
+
   // Wraps a particle into [0, L) (LF-DEM periodize): crossing z shifts x by the offset and v_x by
   // the velocity jump, so the peculiar velocity v - rate z x_hat is unchanged. Returns the z crossing.
   int wrap(double& x, double& y, double& z, double& vx) const {

@@ -149,3 +149,32 @@ TEST(LeesEdwards, WrapJustBelowZeroStaysConsistent) {
   EXPECT_NEAR(x, 3.0 + 5.82, 1e-12);
   EXPECT_NEAR(vx - 5.0 * z, peculiar, 1e-9);
 }
+
+TEST(LeesEdwards, BranchFreeWrapEqualsWrapBitForBit) {
+  // The integrator's vectorised wrap_select against wrap, on positions inside, just outside, far
+  // outside and on the edges of the box (including -1e-17, which rounds to Lz when shifted).
+  Box box;
+  box.set_lengths(11.64, 9.5, 13.0);
+  box.rate = 5.0;
+  box.set_strain(0.77);
+  const double z_top = std::nextafter(box.L[2], 0.0);
+  const double edges[] = {-1e-17, 0.0, -0.0, 1e-300, 0.3, 5.0, 9.5, 11.64, 13.0, -0.5, 13.4, 25.0, -12.9, 40.1};
+  int cases = 0;
+  for (double x0 : edges)
+    for (double y0 : edges)
+      for (double z0 : edges) {
+        double x = x0, y = y0, z = z0, vx = 1.25;
+        double xs = x0, ys = y0, zs = z0, vxs = 1.25;
+        box.wrap(x, y, z, vx);
+        box.wrap_select(xs, ys, zs, vxs, z_top);
+        ASSERT_EQ(std::signbit(x), std::signbit(xs));
+        ASSERT_EQ(x, xs) << x0 << " " << y0 << " " << z0;
+        ASSERT_EQ(y, ys) << x0 << " " << y0 << " " << z0;
+        ASSERT_EQ(z, zs) << x0 << " " << y0 << " " << z0;
+        ASSERT_EQ(vx, vxs) << x0 << " " << y0 << " " << z0;
+        ++cases;
+      }
+  EXPECT_EQ(cases, 14 * 14 * 14);
+  for (double v : {-3.5, -3.0, -2.5, -0.5, -0.0, 0.0, 0.49999999999999994, 0.5, 2.5, 1e17, -1e17})
+    EXPECT_EQ(Box::floor_select(v), std::floor(v)) << v;
+}

@@ -31,9 +31,8 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
       if (list.hx[q] == 0 && list.hy[q] == 0 && list.hz[q] == 0) continue;
       const std::int32_t ti = p.tag[i], tj = p.tag[list.col[q]];
       const double sgn = ti < tj ? 1.0 : -1.0;
-      history_.push_back({pair_key(ti, tj), sgn * list.hx[q], sgn * list.hy[q], sgn * list.hz[q]});
+      history_.push_back({std::min(ti, tj), std::max(ti, tj), sgn * list.hx[q], sgn * list.hy[q], sgn * list.hz[q]});
     }
-  std::sort(history_.begin(), history_.end(), [](const History& a, const History& b) { return a.key < b.key; });
 
   list.r_list = r_list;
   for (int d = 0; d < 3; ++d) nc_[d] = static_cast<int>(std::floor(box.L[d] / r_list));
@@ -49,21 +48,21 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   const std::size_t np = list.pairs();
   for (auto* v : {&list.hx, &list.hy, &list.hz, &list.fjx, &list.fjy, &list.fjz, &list.tjx, &list.tjy, &list.tjz})
     v->assign(np, 0.0);
+  // Each contact's spring back onto its pair in the new list: a few per cent of the pairs, each
+  // found by a short scan of its first particle's row (tags are 0 .. n-1, see Particles).
   if (!history_.empty()) {
-    const auto n = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
-    for (std::int64_t i = 0; i < n; ++i)
-      for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
-        const std::int32_t ti = p.tag[i], tj = p.tag[list.col[q]];
-        const std::uint64_t key = pair_key(ti, tj);
-        auto it = std::lower_bound(history_.begin(), history_.end(), key,
-                                   [](const History& h, std::uint64_t k) { return h.key < k; });
-        if (it == history_.end() || it->key != key) continue;
-        const double sgn = ti < tj ? 1.0 : -1.0;
-        list.hx[q] = sgn * it->hx;
-        list.hy[q] = sgn * it->hy;
-        list.hz[q] = sgn * it->hz;
-      }
+    position_.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) position_[p.tag[i]] = static_cast<std::int32_t>(i);
+    for (const History& h : history_) {
+      const std::int32_t a = position_[h.lo], b = position_[h.hi];
+      const std::int32_t i = std::min(a, b), j = std::max(a, b);
+      const auto first = list.col.begin() + list.row[i], last = list.col.begin() + list.row[i + 1];
+      const auto it = std::lower_bound(first, last, j);
+      if (it == last || *it != j) continue;  // the pair moved out of the list range: its contact had opened
+      const auto q = it - list.col.begin();
+      const double sgn = p.tag[i] < p.tag[j] ? 1.0 : -1.0;
+      list.hx[q] = sgn * h.hx, list.hy[q] = sgn * h.hy, list.hz[q] = sgn * h.hz;
+    }
   }
   set_noise_keys(p, list);
   set_spring_flags(list);
@@ -122,9 +121,21 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
   // Visits the candidate j > i of particle i. Rows that cross the z boundary look at the x range
   // shifted by the LE offset (model.md §4, "moving neighbours"); x ranges come from i's own x, so
   // at most 3 cells each, and each cell once.
+  // Cell indices wrap by compare and add: the integer divisions of % cost more than the distances.
+  const double inv_cell_x = 1.0 / cell_[0];
   auto visit = [&](std::int64_t i, auto&& emit) {
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
     const int cy = cell_index(yi, cell_[1], ncy), cz = cell_index(zi, cell_[2], ncz);
+    const auto j_first = static_cast<std::int32_t>(i + 1);
+    // Candidates j in [j0, j1); emit(j, in) is called for all and stores or counts those in range,
+    // without a branch on the distance (about one candidate in eight is kept).
+    const auto scan = [&](std::int32_t j0, std::int32_t j1) {
+      for (std::int32_t j = j0; j < j1; ++j) {
+        double ddx = p.x[j] - xi, ddy = p.y[j] - yi, ddz = p.z[j] - zi;
+        box.minimum_image(ddx, ddy, ddz);
+        emit(j, ddx * ddx + ddy * ddy + ddz * ddz < r2max);
+      }
+    };
     for (int dz = -1; dz <= 1; ++dz) {
       int czn = cz + dz;
       double shift = 0.0;
@@ -135,21 +146,19 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
         czn -= ncz;
         shift = -box.offset;  // j's image above sits at x_j + offset
       }
-      const int xlo = static_cast<int>(std::floor((xi + shift - rl) / cell_[0]));
-      const int xhi = static_cast<int>(std::floor((xi + shift + rl) / cell_[0]));
+      const int xlo = static_cast<int>(std::floor((xi + shift - rl) * inv_cell_x));
+      const int xhi = static_cast<int>(std::floor((xi + shift + rl) * inv_cell_x));
       const int nx = std::min(xhi - xlo + 1, ncx);
+      const int cx0 = (xlo % ncx + ncx) % ncx;
+      // The x cells of one (y, z) row are consecutive, and so are their particles: one range of j,
+      // or two where the x range wraps.
+      const int wrapped = std::max(0, cx0 + nx - ncx);
       for (int dy = -1; dy <= 1; ++dy) {
-        const int cyn = (cy + dy + ncy) % ncy;
-        for (int k = 0; k < nx; ++k) {
-          const int cxn = ((xlo + k) % ncx + ncx) % ncx;
-          const int c = (czn * ncy + cyn) * ncx + cxn;
-          for (std::int32_t j = std::max<std::int32_t>(cell_start_[c], static_cast<std::int32_t>(i + 1));
-               j < cell_start_[c + 1]; ++j) {
-            double ddx = p.x[j] - xi, ddy = p.y[j] - yi, ddz = p.z[j] - zi;
-            box.minimum_image(ddx, ddy, ddz);
-            if (ddx * ddx + ddy * ddy + ddz * ddz < r2max) emit(j);
-          }
-        }
+        int cyn = cy + dy;
+        cyn = cyn < 0 ? cyn + ncy : (cyn >= ncy ? cyn - ncy : cyn);
+        const std::int32_t* start = cell_start_.data() + (czn * ncy + cyn) * ncx;
+        scan(std::max(start[cx0], j_first), start[cx0 + nx - wrapped]);
+        if (wrapped > 0) scan(std::max(start[0], j_first), start[wrapped]);
       }
     }
   };
@@ -157,15 +166,26 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (std::int64_t i = 0; i < n; ++i) {
     std::int32_t count = 0;
-    visit(i, [&](std::int32_t) { ++count; });
+    visit(i, [&](std::int32_t, bool in) { count += in; });
     list.row[i + 1] = count;
   }
   std::partial_sum(list.row.begin(), list.row.end(), list.row.begin());
   list.col.resize(list.row[n]);
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (std::int64_t i = 0; i < n; ++i) {
-    std::int32_t at = list.row[i];
-    visit(i, [&](std::int32_t j) { list.col[at++] = j; });
+    // Every candidate is stored at the next free slot, which only advances for a kept one: the
+    // stack buffer has room for the row plus the one rejected candidate that may follow its last.
+    constexpr std::int32_t kBuffer = 256;
+    const std::int32_t len = list.row[i + 1] - list.row[i];
+    std::int32_t* row_out = list.col.data() + list.row[i];
+    if (len < kBuffer) {
+      std::int32_t buffer[kBuffer], at = 0;
+      visit(i, [&](std::int32_t j, bool in) { buffer[at] = j, at += in; });
+      std::copy(buffer, buffer + len, row_out);
+    } else {  // rows this long only come with a skin of a diameter or more
+      std::int32_t at = 0;
+      visit(i, [&](std::int32_t j, bool in) { if (in) row_out[at++] = j; });
+    }
     std::sort(list.col.begin() + list.row[i], list.col.begin() + list.row[i + 1]);
   }
 }

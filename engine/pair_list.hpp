@@ -63,10 +63,11 @@ class PairListBuilder {
   std::vector<std::int32_t> order_;
   std::vector<std::int32_t> cell_of_;
   struct History {
-    std::uint64_t key;
-    double hx, hy, hz;
+    std::int32_t lo, hi;  // the pair's tags, lower first
+    double hx, hy, hz;    // spring oriented from lo to hi
   };
   std::vector<History> history_;
+  std::vector<std::int32_t> position_;  // index of each tag after the sort
 };
 
 }  // namespace thicken

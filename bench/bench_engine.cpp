@@ -88,7 +88,9 @@ void BM_Gather(benchmark::State& state) {
   Particles p = sim.particles();
   const PairList& list = sim.pairs();
   PairForces forces(sim.physics(), 1);
-  for (auto _ : state) forces.gather(p, list);
+  PairList work = list;
+  forces.compute(p, sim.box(), work, sim.steps(), sim.dt(), false);  // the threads' split the gather follows
+  for (auto _ : state) forces.gather(p, work);
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 

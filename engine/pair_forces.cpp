@@ -64,10 +64,16 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   // Contiguous chunk ranges whose pair counts follow the threads' measured speeds (work_split.hpp),
   // fixed before the region so that every thread reads the same boundaries.
   pass_split_.plan(nthreads, nchunks, [&](std::int64_t c) { return std::int64_t(row[std::min(n, c * kChunkRows)]); });
+  pass_bounds_.assign(nthreads + 1, static_cast<std::int32_t>(n));
+  int team = 1;  // threads the region really ran with
+  if (received_.size() != 6 * static_cast<std::size_t>(n)) received_.assign(6 * n, 0.0);
+  const std::int32_t* __restrict giver_lo = list.giver_lo.data();
+  const std::int32_t* __restrict giver_hi = list.giver_hi.data();
+  double* __restrict received = received_.data();
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
-                                                    fjy, fjz, tjxs, tjys, tjzs, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    fjy, fjz, tjxs, tjys, tjzs, giver_lo, giver_hi, received, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -76,6 +82,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     sc.reserve(cap);
     const Scratch::View b = sc.view();
     const auto [c_begin, c_end] = pass_split_.range(t, nt, nchunks);
+    // This thread's rows [row_lo, row_hi): a particle whose givers all lie there is summed here.
+    const auto row_lo = static_cast<std::int32_t>(std::min(n, c_begin * kChunkRows));
+    const auto row_hi = static_cast<std::int32_t>(std::min(n, c_end * kChunkRows));
+    pass_bounds_[t] = row_lo;
+    if (t == 0) team = nt;
     const double t_start = omp_get_wtime();
     for (std::int64_t c = c_begin; c < c_end; ++c) {
       ChunkPartial part{};
@@ -279,21 +290,28 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         }
       }
 
-      // Sums in ascending pair order: per row for i, per pair into the buffer gathered for j.
-      // Pairs outside the cutoff give j nothing: only those that gave something last pass are cleared.
+      // Sums in ascending pair order: per row for i; for j straight into received when all of j's
+      // givers are this thread's rows, else into the pair's buffer that the gather sums. Only the
+      // buffers written last pass are cleared (the pairs that had a j shared between threads).
       std::uint8_t* __restrict gave = list.gave.data() + q0;
-      for (std::int32_t k = 0; k < np; ++k) {
-        const std::uint8_t in = b.r2[k] < cut2;
-        if (gave[k] > in) {
+      for (std::int32_t k = 0; k < np; ++k)
+        if (gave[k]) {
           fjx[q0 + k] = fjy[q0 + k] = fjz[q0 + k] = 0.0;
           tjxs[q0 + k] = tjys[q0 + k] = tjzs[q0 + k] = 0.0;
+          gave[k] = 0;
         }
-        gave[k] = in;
-      }
       for (std::int32_t m = 0; m < nm; ++m) {
-        const std::int32_t q = q0 + b.ck[m];
-        fjx[q] = -b.fx[m], fjy[q] = -b.fy[m], fjz[q] = -b.fz[m];
-        tjxs[q] = b.tjx[m], tjys[q] = b.tjy[m], tjzs[q] = b.tjz[m];
+        const std::int32_t j = b.ccj[m];
+        if (giver_lo[j] >= row_lo && giver_hi[j] < row_hi) {
+          double* r = received + 6 * std::size_t(j);
+          r[0] -= b.fx[m], r[1] -= b.fy[m], r[2] -= b.fz[m];
+          r[3] += b.tjx[m], r[4] += b.tjy[m], r[5] += b.tjz[m];
+        } else {
+          const std::int32_t q = q0 + b.ck[m];
+          fjx[q] = -b.fx[m], fjy[q] = -b.fy[m], fjz[q] = -b.fz[m];
+          tjxs[q] = b.tjx[m], tjys[q] = b.tjy[m], tjzs[q] = b.tjz[m];
+          gave[b.ck[m]] = 1;
+        }
       }
       for (std::int64_t i = i0; i < i1; ++i) {
         double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
@@ -337,6 +355,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
                      omp_get_wtime() - t_start);
   }
   pass_split_.learn();
+  pass_bounds_.resize(team + 1);
+  pass_bounds_[team] = static_cast<std::int32_t>(n);
 
   gather(p, list);
 }
@@ -344,9 +364,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
 void PairForces::gather(Particles& p, const PairList& list) {
   const auto n = static_cast<std::int64_t>(p.size());
-  // What each particle received as the second member of its pairs, in ascending pair order.
+  if (received_.size() != 6 * static_cast<std::size_t>(n)) received_.assign(6 * n, 0.0);
+  if (pass_bounds_.empty()) pass_bounds_ = {0, static_cast<std::int32_t>(n)};
   const std::int32_t* trow = list.trow.data();
   const std::int32_t* tpair = list.tpair.data();
+  const std::int32_t* giver_lo = list.giver_lo.data();
+  const std::int32_t* giver_hi = list.giver_hi.data();
   // Ranges by received pairs plus rows: the half list gives the last rows the most pairs.
   const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
   const bool parallel = n >= kParallelMinParticles;
@@ -359,6 +382,21 @@ void PairForces::gather(Particles& p, const PairList& list) {
     const double t_start = omp_get_wtime();
     const auto [c_begin, c_end] = gather_split_.range(t, nt, nchunks);
     for (std::int64_t j = c_begin * kChunkRows; j < std::min(n, c_end * kChunkRows); ++j) {
+      // The pass summed j itself when its first and last giver are in one thread's rows.
+      const std::int32_t lo = giver_lo[j], hi = giver_hi[j];
+      bool summed = hi < lo;  // no givers
+      if (!summed) {
+        std::size_t owner = 0;  // the thread whose rows hold the first giver
+        while (lo >= pass_bounds_[owner + 1]) ++owner;
+        summed = hi < pass_bounds_[owner + 1];
+      }
+      double* r = received_.data() + 6 * std::size_t(j);
+      if (summed) {
+        p.fx[j] += r[0], p.fy[j] += r[1], p.fz[j] += r[2];
+        p.tx[j] += r[3], p.ty[j] += r[4], p.tz[j] += r[5];
+        r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
+        continue;
+      }
       double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
       for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
         const std::int32_t q = tpair[k];

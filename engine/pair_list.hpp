@@ -15,6 +15,9 @@ struct PairList {
   std::vector<std::int32_t> col;    // second particle j > i
   std::vector<std::int32_t> trow;   // pairs of j (as second) are tpair[trow[j] .. trow[j+1])
   std::vector<std::int32_t> tpair;  // ascending pair indices
+  // Per particle j: the lowest and highest row i among the pairs that give to j (n and -1 if none),
+  // so that the force pass knows which j receive from one thread only. Derived: set_givers.
+  std::vector<std::int32_t> giver_lo, giver_hi;
   std::vector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
   std::vector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force and torque the pair puts on j
   // Per pair: lower tag << 32 | higher tag (the pair noise's Philox counter word), with bit 63 set
@@ -34,6 +37,8 @@ struct PairList {
 
 // Fills list.noise_key from the particles' tags (after a build, or a restore of row/col).
 void set_noise_keys(const Particles& p, PairList& list);
+// Fills list.giver_lo, list.giver_hi from the rows (after a build, or a restore of row/col).
+void set_givers(std::size_t n, PairList& list);
 // Fills list.spring from the springs (after a build, or when hx, hy, hz were set from elsewhere).
 void set_spring_flags(PairList& list);
 

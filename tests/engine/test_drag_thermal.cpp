@@ -177,7 +177,7 @@ TEST(Thermal, BatchedPhiloxEqualsRandom123) {
   const r123::Philox4x32 philox;
   const r123::Philox4x32::key_type key = {{kSeed, static_cast<std::uint32_t>(NoiseConsumer::pair)}};
   std::mt19937_64 rng(3);
-  constexpr int kCount = 1000;
+  constexpr int kCount = 1003;  // not a multiple of 8: the vector blocks and the scalar tail
   std::vector<std::uint64_t> ctr(kCount), w0(kCount), w1(kCount), w2(kCount), w3(kCount);
   for (auto& c : ctr) c = rng();
   ctr[0] = 0, ctr[1] = ~std::uint64_t(0);

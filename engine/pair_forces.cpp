@@ -4,7 +4,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 
 #include "engine/fast_log.hpp"
 #include "engine/pair_compact.hpp"
@@ -294,12 +296,17 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       // givers are this thread's rows, else into the pair's buffer that the gather sums. Only the
       // buffers written last pass are cleared (the pairs that had a j shared between threads).
       std::uint8_t* __restrict gave = list.gave.data() + q0;
-      for (std::int32_t k = 0; k < np; ++k)
-        if (gave[k]) {
-          fjx[q0 + k] = fjy[q0 + k] = fjz[q0 + k] = 0.0;
-          tjxs[q0 + k] = tjys[q0 + k] = tjzs[q0 + k] = 0.0;
-          gave[k] = 0;
-        }
+      for (std::int32_t k8 = 0; k8 < np; k8 += 8) {
+        std::uint64_t any = 1;  // eight flags at a time: almost all are 0 (none with one thread)
+        if (k8 + 8 <= np) std::memcpy(&any, gave + k8, 8);
+        if (any == 0) continue;
+        for (std::int32_t k = k8; k < std::min(np, k8 + 8); ++k)
+          if (gave[k]) {
+            fjx[q0 + k] = fjy[q0 + k] = fjz[q0 + k] = 0.0;
+            tjxs[q0 + k] = tjys[q0 + k] = tjzs[q0 + k] = 0.0;
+            gave[k] = 0;
+          }
+      }
       for (std::int32_t m = 0; m < nm; ++m) {
         const std::int32_t j = b.ccj[m];
         if (giver_lo[j] >= row_lo && giver_hi[j] < row_hi) {
@@ -313,6 +320,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           gave[b.ck[m]] = 1;
         }
       }
+      constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+      std::uint64_t fewest_missing = kExponent;  // exponent bits a row's sum lacks; 0 for Inf or NaN
       for (std::int64_t i = i0; i < i1; ++i) {
         double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
         for (std::int32_t m = mrow[i - i0]; m < mrow[i - i0 + 1]; ++m) {
@@ -321,8 +330,10 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         }
         p.fx[i] = Fx, p.fy[i] = Fy, p.fz[i] = Fz;
         p.tx[i] = Tx, p.ty[i] = Ty, p.tz[i] = Tz;
-        if (!std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz)) part.finite = false;
+        const std::uint64_t missing = ~std::bit_cast<std::uint64_t>(Fx + Fy + Fz + Tx + Ty + Tz) & kExponent;
+        fewest_missing = std::min(fewest_missing, missing);  // no branch
       }
+      if (fewest_missing == 0) part.finite = false;  // a sum had all exponent bits set: Inf or NaN
       if constexpr (Stress && Lub) {
         // Lubrication and Brownian virials in kLanes fixed lanes (pair m in lane m % kLanes), so that
         // the loop vectorises; the lanes are then summed in order: the same sum for any thread count.

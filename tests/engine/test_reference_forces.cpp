@@ -144,3 +144,35 @@ TEST(ReferenceForces, MomentumConservedWithFrictionAndPairNoise) {
     for (double v : sum) ASSERT_NEAR(v, 0.0, 1e-11 * big * p.size());
   }
 }
+
+TEST(ReferenceForces, PassReportsANonFiniteForceAndOnlyThen) {
+  // 729 particles, so the pass runs in chunks (and threads); one velocity set to NaN or Inf makes
+  // the lubrication force of its pairs non-finite, which the pass must report whichever row it is in.
+  Scene s = bare_scene();
+  s.flow.rate = 1.0;
+  s.contact.enabled = true;
+  s.contact.mu = 0.0;  // no springs: a NaN velocity would leave NaN in them for the next pass
+  s.lubrication.enabled = true;
+  s.drag.eta0 = 1.0;
+  const Physics ph = make_physics(s);
+  InitialState st = jittered_lattice(9, 0.56, 0.1, 4);
+  Particles p;
+  p.resize(st.x.size());
+  Box box;
+  box.set_lengths(st.L[0], st.L[1], st.L[2]);
+  for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = st.x[i], p.y[i] = st.y[i], p.z[i] = st.z[i];
+  PairList list;
+  PairListBuilder builder;
+  builder.rebuild(p, box, ph.cutoff + ph.skin, 0.0, list);
+  PairForces forces(ph, 1);
+  EXPECT_TRUE(forces.compute(p, box, list, 1, 0.0, false).finite);
+  for (std::size_t bad : {std::size_t(0), p.size() / 2, p.size() - 1}) {
+    for (double v : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+      const double keep = p.vy[bad];
+      p.vy[bad] = v;
+      EXPECT_FALSE(forces.compute(p, box, list, 1, 0.0, false).finite) << "particle " << bad << ", v " << v;
+      p.vy[bad] = keep;
+    }
+  }
+  EXPECT_TRUE(forces.compute(p, box, list, 1, 0.0, false).finite);
+}

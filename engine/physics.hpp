@@ -39,7 +39,7 @@ struct Physics {
   int max_iterations = 5000;
   bool direct_solver = false;
   // ranges: a pair interacts when r < cutoff; the list keeps pairs with r < cutoff + skin
-  double cutoff = 1.0, skin = 0.15;
+  double cutoff = 1.0, skin = 0.05;
 
   double omega_flow_y() const { return rotation_towards_flow ? 0.5 * rate : 0.0; }
   // Strain per step; without shear, strain-valued scene keys are read as times.

@@ -69,13 +69,14 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   pass_bounds_.assign(nthreads + 1, static_cast<std::int32_t>(n));
   int team = 1;  // threads the region really ran with
   if (received_.size() != 6 * static_cast<std::size_t>(n)) received_.assign(6 * n, 0.0);
+  const std::int32_t* __restrict pair_row = list.pair_row.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
   const std::int32_t* __restrict giver_hi = list.giver_hi.data();
   double* __restrict received = received_.data();
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
-                                                    fjy, fjz, tjxs, tjys, tjzs, giver_lo, giver_hi, received, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, giver_lo, giver_hi, received, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -96,14 +97,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       part.finite = true;
       const std::int64_t i0 = c * kChunkRows, i1 = std::min(n, (c + 1) * kChunkRows);
       const std::int32_t q0 = row[i0], np = row[i1] - q0;
+      const std::int32_t* __restrict ci = pair_row + q0;
       const std::int32_t* __restrict cj = col + q0;
 
       // Phase 1 (vectorised): geometry of every listed pair, then the in-cutoff ones compacted.
-      for (std::int64_t i = i0; i < i1; ++i)
-        for (std::int32_t q = row[i]; q < row[i + 1]; ++q) b.pi[q - q0] = static_cast<std::int32_t>(i);
 #pragma GCC ivdep
       for (std::int32_t k = 0; k < np; ++k) {
-        const std::int32_t i = b.pi[k], j = cj[k];
+        const std::int32_t i = ci[k], j = cj[k];
         double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
         const double s = box.minimum_image_select(dx, dy, dz);
         b.dx[k] = dx, b.dy[k] = dy, b.dz[k] = dz, b.s[k] = s;
@@ -112,7 +112,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       // The in-cutoff pairs compacted in ascending order with their geometry and particles; row i's
       // are [mrow[i - i0], mrow[i - i0 + 1]).
       const std::int32_t nm = compact_in_cutoff<5, 2>(b.r2, cut2, np, {b.dx, b.dy, b.dz, b.s, b.r2},
-                                                      {b.cdx, b.cdy, b.cdz, b.cs, b.cr2}, {b.pi, cj}, {b.cpi, b.ccj},
+                                                      {b.cdx, b.cdy, b.cdz, b.cs, b.cr2}, {ci, cj}, {b.cpi, b.ccj},
                                                       b.ck, b.kept_before, b.kept_mask);
       std::int32_t mrow[kChunkRows + 1];
       for (std::int64_t i = i0; i <= i1; ++i) mrow[i - i0] = kept_before(b.kept_before, b.kept_mask, row[i] - q0);

@@ -53,7 +53,7 @@ class PairForces {
   struct Scratch {
     static constexpr int kDoubles = 46;
     struct View {
-      std::int32_t *pi, *ck, *cm;  // row of pair k; k of compacted pair m; m of contact t
+      std::int32_t *ck, *cm;       // k of compacted pair m; m of contact t
       std::int32_t *cpi, *ccj;     // the two particles of compacted pair m
       std::int32_t* kept_before;   // compacted pairs before block b of 8 pairs k (pair_compact.hpp)
       std::uint8_t* kept_mask;     // which of block b's pairs were kept
@@ -76,13 +76,13 @@ class PairForces {
       if (c <= cap && !d.empty()) return;  // allocated even for no pairs: compaction writes block counts
       cap = c + 64;
       d.assign(kDoubles * cap, 0.0);
-      idx.assign(6 * cap, 0);
+      idx.assign(5 * cap, 0);
       flags.assign(2 * cap, 0);
       words.assign(5 * cap, 0);
     }
     View view() {
       View v;
-      v.pi = idx.data(), v.ck = v.pi + cap, v.cm = v.ck + cap, v.cpi = v.cm + cap, v.ccj = v.cpi + cap;
+      v.ck = idx.data(), v.cm = v.ck + cap, v.cpi = v.cm + cap, v.ccj = v.cpi + cap;
       v.kept_before = v.ccj + cap;
       v.kept_mask = flags.data() + cap;
       v.touch = flags.data();

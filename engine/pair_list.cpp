@@ -66,7 +66,7 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   }
   set_noise_keys(p, list);
   set_spring_flags(list);
-  set_givers(p.size(), list);
+  set_row_maps(p.size(), list);
   list.gave.assign(np, 0);  // fj*, tj* were just zeroed
   for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;
   list.built_strain = strain;
@@ -84,12 +84,14 @@ void set_noise_keys(const Particles& p, PairList& list) {
     }
 }
 
-void set_givers(std::size_t n, PairList& list) {
+void set_row_maps(std::size_t n, PairList& list) {
+  list.pair_row.resize(list.col.size());
   list.giver_lo.assign(n, static_cast<std::int32_t>(n));
   list.giver_hi.assign(n, -1);
   for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
     for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
       const std::int32_t j = list.col[q];
+      list.pair_row[q] = static_cast<std::int32_t>(i);
       list.giver_lo[j] = std::min(list.giver_lo[j], static_cast<std::int32_t>(i));
       list.giver_hi[j] = std::max(list.giver_hi[j], static_cast<std::int32_t>(i));
     }

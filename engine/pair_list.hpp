@@ -15,8 +15,10 @@ struct PairList {
   std::vector<std::int32_t> col;    // second particle j > i
   std::vector<std::int32_t> trow;   // pairs of j (as second) are tpair[trow[j] .. trow[j+1])
   std::vector<std::int32_t> tpair;  // ascending pair indices
-  // Per particle j: the lowest and highest row i among the pairs that give to j (n and -1 if none),
-  // so that the force pass knows which j receive from one thread only. Derived: set_givers.
+  // Per pair: its row i (the force pass reads it instead of expanding row). Per particle j: the
+  // lowest and highest row i among the pairs that give to j (n and -1 if none), so that the force
+  // pass knows which j receive from one thread only. Derived: set_row_maps.
+  std::vector<std::int32_t> pair_row;
   std::vector<std::int32_t> giver_lo, giver_hi;
   std::vector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
   std::vector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force and torque the pair puts on j
@@ -37,8 +39,8 @@ struct PairList {
 
 // Fills list.noise_key from the particles' tags (after a build, or a restore of row/col).
 void set_noise_keys(const Particles& p, PairList& list);
-// Fills list.giver_lo, list.giver_hi from the rows (after a build, or a restore of row/col).
-void set_givers(std::size_t n, PairList& list);
+// Fills list.pair_row, list.giver_lo, list.giver_hi from the rows (after a build, or a restore of row/col).
+void set_row_maps(std::size_t n, PairList& list);
 // Fills list.spring from the springs (after a build, or when hx, hy, hz were set from elsewhere).
 void set_spring_flags(PairList& list);
 

@@ -164,7 +164,7 @@ void Simulation::restore_state(const SimulationState& st) {
   list_ = st.pairs;
   set_noise_keys(p_, list_);
   set_spring_flags(list_);
-  set_givers(p_.size(), list_);
+  set_row_maps(p_.size(), list_);
   const std::size_t np = list_.pairs();
   for (auto* v : {&list_.fjx, &list_.fjy, &list_.fjz, &list_.tjx, &list_.tjy, &list_.tjz}) v->assign(np, 0.0);
   list_.gave.assign(np, 0);

@@ -68,7 +68,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   pass_split_.plan(nthreads, nchunks, [&](std::int64_t c) { return std::int64_t(row[std::min(n, c * kChunkRows)]); });
   pass_bounds_.assign(nthreads + 1, static_cast<std::int32_t>(n));
   int team = 1;  // threads the region really ran with
-  if (received_.size() != 6 * static_cast<std::size_t>(n)) received_.assign(6 * n, 0.0);
+  plan_gather(list, n, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
   const std::int32_t* __restrict giver_hi = list.giver_hi.data();
@@ -364,61 +364,72 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     }
     pass_split_.done(t, nt, row[std::min(n, c_end * kChunkRows)] - row[std::min(n, c_begin * kChunkRows)],
                      omp_get_wtime() - t_start);
+    // Every row sum, received sum and shared-j buffer is written, and pass_bounds_ is complete (its
+    // tail entries hold n): the gather can start without leaving the region.
+#pragma omp barrier
+    gather_range(p, list, t, nt);
   }
   pass_split_.learn();
+  gather_split_.learn();
   pass_bounds_.resize(team + 1);
   pass_bounds_[team] = static_cast<std::int32_t>(n);
-
-  gather(p, list);
 }
 
 
-void PairForces::gather(Particles& p, const PairList& list) {
-  const auto n = static_cast<std::int64_t>(p.size());
+void PairForces::plan_gather(const PairList& list, std::int64_t n, int nthreads) {
   if (received_.size() != 6 * static_cast<std::size_t>(n)) received_.assign(6 * n, 0.0);
   if (pass_bounds_.empty()) pass_bounds_ = {0, static_cast<std::int32_t>(n)};
+  const std::int32_t* trow = list.trow.data();
+  // Ranges by received pairs plus rows: the half list gives the last rows the most pairs.
+  gather_split_.plan(nthreads, (n + kChunkRows - 1) / kChunkRows,
+                     [&](std::int64_t c) { return trow[std::min(n, c * kChunkRows)] + std::min(n, c * kChunkRows); });
+}
+
+void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt) {
+  const auto n = static_cast<std::int64_t>(p.size());
+  const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
   const std::int32_t* trow = list.trow.data();
   const std::int32_t* tpair = list.tpair.data();
   const std::int32_t* giver_lo = list.giver_lo.data();
   const std::int32_t* giver_hi = list.giver_hi.data();
-  // Ranges by received pairs plus rows: the half list gives the last rows the most pairs.
-  const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
+  const auto before = [&](std::int64_t c) { return trow[std::min(n, c * kChunkRows)] + std::min(n, c * kChunkRows); };
+  const double t_start = omp_get_wtime();
+  const auto [c_begin, c_end] = gather_split_.range(t, nt, nchunks);
+  for (std::int64_t j = c_begin * kChunkRows; j < std::min(n, c_end * kChunkRows); ++j) {
+    // The pass summed j itself when its first and last giver are in one thread's rows.
+    const std::int32_t lo = giver_lo[j], hi = giver_hi[j];
+    bool summed = hi < lo;  // no givers
+    if (!summed) {
+      std::size_t owner = 0;  // the thread whose rows hold the first giver
+      while (lo >= pass_bounds_[owner + 1]) ++owner;
+      summed = hi < pass_bounds_[owner + 1];
+    }
+    double* r = received_.data() + 6 * std::size_t(j);
+    if (summed) {
+      p.fx[j] += r[0], p.fy[j] += r[1], p.fz[j] += r[2];
+      p.tx[j] += r[3], p.ty[j] += r[4], p.tz[j] += r[5];
+      r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
+      continue;
+    }
+    double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
+    for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
+      const std::int32_t q = tpair[k];
+      Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
+      Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
+    }
+    p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
+    p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;
+  }
+  gather_split_.done(t, nt, before(c_end) - before(c_begin), omp_get_wtime() - t_start);
+}
+
+void PairForces::gather(Particles& p, const PairList& list) {
+  const auto n = static_cast<std::int64_t>(p.size());
   const bool parallel = n >= kParallelMinParticles;
   const int nthreads = parallel ? omp_get_max_threads() : 1;
-  const auto before = [&](std::int64_t c) { return trow[std::min(n, c * kChunkRows)] + std::min(n, c * kChunkRows); };
-  gather_split_.plan(nthreads, nchunks, before);
+  plan_gather(list, n, nthreads);
 #pragma omp parallel num_threads(nthreads) if (parallel)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const double t_start = omp_get_wtime();
-    const auto [c_begin, c_end] = gather_split_.range(t, nt, nchunks);
-    for (std::int64_t j = c_begin * kChunkRows; j < std::min(n, c_end * kChunkRows); ++j) {
-      // The pass summed j itself when its first and last giver are in one thread's rows.
-      const std::int32_t lo = giver_lo[j], hi = giver_hi[j];
-      bool summed = hi < lo;  // no givers
-      if (!summed) {
-        std::size_t owner = 0;  // the thread whose rows hold the first giver
-        while (lo >= pass_bounds_[owner + 1]) ++owner;
-        summed = hi < pass_bounds_[owner + 1];
-      }
-      double* r = received_.data() + 6 * std::size_t(j);
-      if (summed) {
-        p.fx[j] += r[0], p.fy[j] += r[1], p.fz[j] += r[2];
-        p.tx[j] += r[3], p.ty[j] += r[4], p.tz[j] += r[5];
-        r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
-        continue;
-      }
-      double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-      for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
-        const std::int32_t q = tpair[k];
-        Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
-        Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
-      }
-      p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
-      p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;
-    }
-    gather_split_.done(t, nt, before(c_end) - before(c_begin), omp_get_wtime() - t_start);
-  }
+  gather_range(p, list, omp_get_thread_num(), omp_get_num_threads());
   gather_split_.learn();
 }
 

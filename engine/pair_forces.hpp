@@ -99,6 +99,10 @@ class PairForces {
     }
   };
 
+  // The gather's ranges (before its region) and thread t's share of it (inside the region).
+  void plan_gather(const PairList& list, std::int64_t n, int nthreads);
+  void gather_range(Particles& p, const PairList& list, int t, int nt);
+
   template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
   void pass(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt);
 

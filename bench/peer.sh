@@ -2,7 +2,8 @@
 # Side-by-side throughput of thicken and the LAMMPS peer on the peer scene (../shared/peer/):
 # same packing, N, phi, rate 5, k0 1e7, dt 5e-6 and active terms (friction with history,
 # lubrication, Stokes drag, Brownian noise on the lubrication modes).
-# Prints one line per run in the conventions.md format, then the ratios.
+# Prints one line per engine and configuration in the conventions.md format (medians of REPEAT runs,
+# the two engines alternating run by run), then the ratios.
 #   bench/peer.sh                 N = 1688 and 13500, 1 and 2 threads/ranks, both engines
 #   bench/peer.sh --thicken-only N   thicken alone at 2 threads on the peer scene of size N
 # Env: STEPS (default 2000), REPEAT (default 3; the median is reported), BUILD (default build),
@@ -40,49 +41,45 @@ data_of() {  # the packing both engines start from; the LAMMPS packer makes and 
 
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
-run_thicken() {  # N threads -> prints the conventions line with the median rate
-  local n=$1 t=$2 rates=() line
-  local strain sample; strain=$(awk -v s="$steps" 'BEGIN{printf "%.10g", s*5e-6*5}')
+thicken_rate() {  # N threads -> one run's particle-steps per second
+  local n=$1 t=$2 strain sample
+  strain=$(awk -v s="$steps" 'BEGIN{printf "%.10g", s*5e-6*5}')
   sample=$(awk -v s="$stress_every" 'BEGIN{printf "%.10g", s*5e-6*5}')  # a sample at each evaluation
-  for ((r = 0; r < repeat; r++)); do
-    line=$("$build/thicken" run "$root/scenes/peer-1688.toml" --set system.init="\"$(data_of "$n")\"" \
-      --set run.strain="$strain" --set analysis.enabled=false --set output.stress_every="$stress_every" \
-      --set output.sample_every="$sample" -o "$PEER_CACHE/thicken-$n-$t.h5" \
-      --threads "$t" --quiet | grep 'throughput')
-    rates+=("$(echo "$line" | awk '{print $2}')")
-  done
-  local rate; rate=$(printf '%s\n' "${rates[@]}" | median)
-  awk -v n="$n" -v t="$t" -v s="$steps" -v x="$rate" \
-    'BEGIN{printf "thicken N=%d threads=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g\n", n, t, s, n*s/x, x}'
+  "$build/thicken" run "$root/scenes/peer-1688.toml" --set system.init="\"$(data_of "$n")\"" \
+    --set run.strain="$strain" --set analysis.enabled=false --set output.stress_every="$stress_every" \
+    --set output.sample_every="$sample" -o "$PEER_CACHE/thicken-$n-$t.h5" \
+    --threads "$t" --quiet | awk '/throughput/{print $2}'
 }
 
-run_lammps() {
-  local n=$1 t=$2 rates=() line
+lammps_rate() {  # N ranks -> one run's particle-steps per second
   need_lammps
-  [[ $n == 1688 ]] || data_of "$n" >/dev/null
-  for ((r = 0; r < repeat; r++)); do
-    line=$(bash "$peer/run-lammps.sh" "$n" "$(box_of "$n")" "$t" "$steps")
-    rates+=("$(echo "$line" | sed 's/.*particle_steps_per_s=//')")
-  done
-  local rate; rate=$(printf '%s\n' "${rates[@]}" | median)
-  awk -v n="$n" -v t="$t" -v s="$steps" -v x="$rate" \
-    'BEGIN{printf "lammps N=%d threads=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g\n", n, t, s, n*s/x, x}'
+  [[ $1 == 1688 ]] || data_of "$1" >/dev/null
+  bash "$peer/run-lammps.sh" "$1" "$(box_of "$1")" "$2" "$steps" | sed 's/.*particle_steps_per_s=//'
+}
+
+line_of() {  # engine N threads rate -> the conventions.md line
+  awk -v e="$1" -v n="$2" -v t="$3" -v s="$steps" -v x="$4" \
+    'BEGIN{printf "%s N=%d threads=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g\n", e, n, t, s, n*s/x, x}'
 }
 
 [[ -x $build/thicken ]] || { echo "build thicken first (make build)" >&2; exit 2; }
 if [[ ${1:-} == --thicken-only ]]; then
-  run_thicken "${2:?N}" 2
+  rates=(); for ((r = 0; r < repeat; r++)); do rates+=("$(thicken_rate "${2:?N}" 2)"); done
+  line_of thicken "$2" 2 "$(printf '%s\n' "${rates[@]}" | median)"
   exit 0
 fi
-declare -A rate
+# The two engines alternate run by run, so that the machine's drift (10-25 % within minutes on
+# these shared VMs) reaches both medians alike.
 for n in 1688 13500; do
   for t in 1 2; do
-    for engine in thicken lammps; do
-      line=$(run_"$engine" "$n" "$t")
-      echo "$line"
-      rate[$engine-$n-$t]=${line##*=}
+    th=() lm=()
+    for ((r = 0; r < repeat; r++)); do
+      th+=("$(thicken_rate "$n" "$t")")
+      lm+=("$(lammps_rate "$n" "$t")")
     done
-    awk -v a="${rate[thicken-$n-$t]}" -v b="${rate[lammps-$n-$t]}" -v n="$n" -v t="$t" \
-      'BEGIN{printf "ratio N=%d threads=%d thicken/lammps=%.2f\n", n, t, a/b}'
+    a=$(printf '%s\n' "${th[@]}" | median) b=$(printf '%s\n' "${lm[@]}" | median)
+    line_of thicken "$n" "$t" "$a"
+    line_of lammps "$n" "$t" "$b"
+    awk -v a="$a" -v b="$b" -v n="$n" -v t="$t" 'BEGIN{printf "ratio N=%d threads=%d thicken/lammps=%.2f\n", n, t, a/b}'
   done
 done

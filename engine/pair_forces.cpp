@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "engine/fast_log.hpp"
 #include "engine/pair_compact.hpp"
@@ -71,12 +72,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   plan_gather(list, n, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
-  const std::int32_t* __restrict giver_hi = list.giver_hi.data();
   double* __restrict received = received_.data();
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
-                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, giver_lo, giver_hi, received, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, giver_lo, received, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -85,9 +85,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     sc.reserve(cap);
     const Scratch::View b = sc.view();
     const auto [c_begin, c_end] = pass_split_.range(t, nt, nchunks);
-    // This thread's rows [row_lo, row_hi): a particle whose givers all lie there is summed here.
+    // This thread's rows start at row_lo: a particle whose first giver is one of them is summed here.
     const auto row_lo = static_cast<std::int32_t>(std::min(n, c_begin * kChunkRows));
-    const auto row_hi = static_cast<std::int32_t>(std::min(n, c_end * kChunkRows));
     pass_bounds_[t] = row_lo;
     if (t == 0) team = nt;
     const double t_start = omp_get_wtime();
@@ -292,9 +291,10 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         }
       }
 
-      // Sums in ascending pair order: per row for i; for j straight into received when all of j's
-      // givers are this thread's rows, else into the pair's buffer that the gather sums. Only the
-      // buffers written last pass are cleared (the pairs that had a j shared between threads).
+      // Sums in ascending pair order: per row for i; for j straight into received when j's first
+      // giver is one of this thread's rows (then this thread's pairs are the first of j's sum), else
+      // into the pair's buffer, which the gather adds after them. Only the buffers written last pass
+      // are cleared (the pairs that gave to a j whose first giver is another thread's).
       std::uint8_t* __restrict gave = list.gave.data() + q0;
       for (std::int32_t k8 = 0; k8 < np; k8 += 8) {
         std::uint64_t any = 1;  // eight flags at a time: almost all are 0 (none with one thread)
@@ -309,7 +309,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
       for (std::int32_t m = 0; m < nm; ++m) {
         const std::int32_t j = b.ccj[m];
-        if (giver_lo[j] >= row_lo && giver_hi[j] < row_hi) {
+        if (giver_lo[j] >= row_lo) {  // giver_lo[j] <= i < row_hi: j's first giver is here
           double* r = received + 6 * std::size_t(j);
           r[0] -= b.fx[m], r[1] -= b.fy[m], r[2] -= b.fz[m];
           r[3] += b.tjx[m], r[4] += b.tjy[m], r[5] += b.tjz[m];
@@ -392,30 +392,30 @@ void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt)
   const std::int32_t* tpair = list.tpair.data();
   const std::int32_t* giver_lo = list.giver_lo.data();
   const std::int32_t* giver_hi = list.giver_hi.data();
+  const std::int32_t* pair_row = list.pair_row.data();
   const auto before = [&](std::int64_t c) { return trow[std::min(n, c * kChunkRows)] + std::min(n, c * kChunkRows); };
   const double t_start = omp_get_wtime();
   const auto [c_begin, c_end] = gather_split_.range(t, nt, nchunks);
   for (std::int64_t j = c_begin * kChunkRows; j < std::min(n, c_end * kChunkRows); ++j) {
-    // The pass summed j itself when its first and last giver are in one thread's rows.
+    // The thread whose rows hold j's first giver summed its pairs into received; pairs from later
+    // threads' rows (higher pair indices) are added from their buffers, still in ascending order.
     const std::int32_t lo = giver_lo[j], hi = giver_hi[j];
-    bool summed = hi < lo;  // no givers
-    if (!summed) {
-      std::size_t owner = 0;  // the thread whose rows hold the first giver
+    std::int32_t later = std::numeric_limits<std::int32_t>::max();  // first row after the owner's
+    if (lo <= hi) {
+      std::size_t owner = 0;
       while (lo >= pass_bounds_[owner + 1]) ++owner;
-      summed = hi < pass_bounds_[owner + 1];
+      later = pass_bounds_[owner + 1];
     }
     double* r = received_.data() + 6 * std::size_t(j);
-    if (summed) {
-      p.fx[j] += r[0], p.fy[j] += r[1], p.fz[j] += r[2];
-      p.tx[j] += r[3], p.ty[j] += r[4], p.tz[j] += r[5];
-      r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
-      continue;
-    }
-    double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-    for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
-      const std::int32_t q = tpair[k];
-      Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
-      Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
+    double Fx = r[0], Fy = r[1], Fz = r[2], Tx = r[3], Ty = r[4], Tz = r[5];
+    r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
+    if (hi >= later) {
+      for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
+        const std::int32_t q = tpair[k];
+        if (pair_row[q] < later) continue;  // already in received
+        Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
+        Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
+      }
     }
     p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
     p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;

@@ -35,9 +35,9 @@ class PairForces {
                           bool want_stress, bool noise = true);
 
   // Adds to each particle what it received as the second member of its pairs, summed in ascending
-  // pair order: the fixed-order half of the force pass. A particle whose givers all lie in one
-  // thread's rows of the last pass was summed by that thread into received_; the others are
-  // summed here from the pairs' buffers (list.fj*, list.tj*). The same sum either way.
+  // pair order: the fixed-order half of the force pass. The thread whose rows held a particle's
+  // first giver in the last pass summed its pairs into received_; pairs from later threads' rows
+  // are added here from their buffers (list.fj*, list.tj*). The same sum for any thread count.
   void gather(Particles& p, const PairList& list);
 
  private:
@@ -112,7 +112,7 @@ class PairForces {
   std::vector<Scratch> scratch_;  // one per OpenMP thread
   LoopSplit pass_split_, gather_split_;  // which chunks each thread runs in the pass and the gather
   std::vector<std::int32_t> pass_bounds_;  // first row of each thread in the last pass, then n
-  std::vector<double> received_;           // 6 x n sums into j by the pass; zero between passes
+  std::vector<double> received_;           // 6 x n partial sums into j by the pass; zero between passes
 };
 
 }  // namespace thicken

@@ -17,7 +17,7 @@ struct PairList {
   std::vector<std::int32_t> tpair;  // ascending pair indices
   // Per pair: its row i (the force pass reads it instead of expanding row). Per particle j: the
   // lowest and highest row i among the pairs that give to j (n and -1 if none), so that the force
-  // pass knows which j receive from one thread only. Derived: set_row_maps.
+  // pass knows which thread's pairs come first in j's sum. Derived: set_row_maps.
   std::vector<std::int32_t> pair_row;
   std::vector<std::int32_t> giver_lo, giver_hi;
   std::vector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)

@@ -309,7 +309,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
       for (std::int32_t m = 0; m < nm; ++m) {
         const std::int32_t j = b.ccj[m];
-        if (giver_lo[j] >= row_lo) {  // giver_lo[j] <= i < row_hi: j's first giver is here
+        if (giver_lo[j] >= row_lo) {  // and giver_lo[j] <= i: j's first giver is one of this thread's rows
           double* r = received + 6 * std::size_t(j);
           r[0] -= b.fx[m], r[1] -= b.fy[m], r[2] -= b.fz[m];
           r[3] += b.tjx[m], r[4] += b.tjy[m], r[5] += b.tjz[m];

@@ -73,10 +73,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const std::int32_t* __restrict pair_row = list.pair_row.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
   double* __restrict received = received_.data();
+  std::uint32_t* __restrict given_at = list.given_at.data();
+  const std::uint32_t pass_no = ++list.passes;
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
-                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, giver_lo, received, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, giver_lo, received, given_at, pass_no, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -293,20 +295,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
       // Sums in ascending pair order: per row for i; for j straight into received when j's first
       // giver is one of this thread's rows (then this thread's pairs are the first of j's sum), else
-      // into the pair's buffer, which the gather adds after them. Only the buffers written last pass
-      // are cleared (the pairs that gave to a j whose first giver is another thread's).
-      std::uint8_t* __restrict gave = list.gave.data() + q0;
-      for (std::int32_t k8 = 0; k8 < np; k8 += 8) {
-        std::uint64_t any = 1;  // eight flags at a time: almost all are 0 (none with one thread)
-        if (k8 + 8 <= np) std::memcpy(&any, gave + k8, 8);
-        if (any == 0) continue;
-        for (std::int32_t k = k8; k < std::min(np, k8 + 8); ++k)
-          if (gave[k]) {
-            fjx[q0 + k] = fjy[q0 + k] = fjz[q0 + k] = 0.0;
-            tjxs[q0 + k] = tjys[q0 + k] = tjzs[q0 + k] = 0.0;
-            gave[k] = 0;
-          }
-      }
+      // into the pair's buffer, stamped with this pass, which the gather adds after them.
       for (std::int32_t m = 0; m < nm; ++m) {
         const std::int32_t j = b.ccj[m];
         if (giver_lo[j] >= row_lo) {  // and giver_lo[j] <= i: j's first giver is one of this thread's rows
@@ -317,7 +306,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           const std::int32_t q = q0 + b.ck[m];
           fjx[q] = -b.fx[m], fjy[q] = -b.fy[m], fjz[q] = -b.fz[m];
           tjxs[q] = b.tjx[m], tjys[q] = b.tjy[m], tjzs[q] = b.tjz[m];
-          gave[b.ck[m]] = 1;
+          given_at[q] = pass_no;
         }
       }
       constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
@@ -392,7 +381,7 @@ void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt)
   const std::int32_t* tpair = list.tpair.data();
   const std::int32_t* giver_lo = list.giver_lo.data();
   const std::int32_t* giver_hi = list.giver_hi.data();
-  const std::int32_t* pair_row = list.pair_row.data();
+  const std::uint32_t* given_at = list.given_at.data();
   const auto before = [&](std::int64_t c) { return trow[std::min(n, c * kChunkRows)] + std::min(n, c * kChunkRows); };
   const double t_start = omp_get_wtime();
   const auto [c_begin, c_end] = gather_split_.range(t, nt, nchunks);
@@ -412,7 +401,7 @@ void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt)
     if (hi >= later) {
       for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
         const std::int32_t q = tpair[k];
-        if (pair_row[q] < later) continue;  // already in received
+        if (given_at[q] != list.passes) continue;  // in received, or outside the cutoff
         Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
         Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
       }

@@ -46,8 +46,8 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   build_transpose(p.size(), list);
 
   const std::size_t np = list.pairs();
-  for (auto* v : {&list.hx, &list.hy, &list.hz, &list.fjx, &list.fjy, &list.fjz, &list.tjx, &list.tjy, &list.tjz})
-    v->assign(np, 0.0);
+  for (auto* v : {&list.hx, &list.hy, &list.hz}) v->assign(np, 0.0);
+  for (auto* v : {&list.fjx, &list.fjy, &list.fjz, &list.tjx, &list.tjy, &list.tjz}) v->resize(np);  // read only when stamped
   // Each contact's spring back onto its pair in the new list: a few per cent of the pairs, each
   // found by a short scan of its first particle's row (tags are 0 .. n-1, see Particles).
   if (!history_.empty()) {
@@ -67,7 +67,8 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   set_noise_keys(p, list);
   set_spring_flags(list);
   set_row_maps(p.size(), list);
-  list.gave.assign(np, 0);  // fj*, tj* were just zeroed
+  list.given_at.assign(np, 0);
+  list.passes = 0;
   for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;
   list.built_strain = strain;
   ++list.builds;

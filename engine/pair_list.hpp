@@ -28,8 +28,10 @@ struct PairList {
   // Per pair: 1 if its spring may be non-zero (it was a contact at the last pass), so that the pass
   // clears the springs of opened contacts without reading every pair's spring. Derived: set_spring_flags.
   std::vector<std::uint8_t> spring;
-  // Per pair: 1 if fj*, tj* hold its last pass's values (it was inside the cutoff), 0 if they are zero.
-  std::vector<std::uint8_t> gave;
+  // Per pair: the number of the pass that last wrote fj*, tj* (a pair inside the cutoff whose j is
+  // summed by another thread); 0 if none since the build. Stamps, not flags: nothing is cleared.
+  std::vector<std::uint32_t> given_at;
+  std::uint32_t passes = 0;         // force passes since the build
   double r_list = 0.0;              // pairs with r < r_list at build time
   double built_strain = 0.0;        // strain at the last build (for the LE-aware criterion)
   std::int64_t builds = 0;

@@ -49,7 +49,7 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   for (std::int64_t ch = ch_begin; ch < ch_end; ++ch) {
     const std::int64_t begin = ch * kChunk, end = std::min(n, (ch + 1) * kChunk);
     const std::int32_t len = static_cast<std::int32_t>(end - begin);
-    // The chunk's noise numbers first: Philox words in one vectorised call (uniform noise) or unit8
+    // The chunk's noise numbers first: one Philox call per particle, vectorised (uniform noise), or unit8
     // per particle (Gaussian), so that the update loop below has no branch and vectorises.
     alignas(64) double g[6][kChunk];
     if (thermal) {
@@ -60,14 +60,11 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
           for (int k = 0; k < 6; ++k) g[k][l] = u[k];
         }
       } else {
-        std::uint64_t ctr[kChunk], w[4][kChunk];
+        std::uint64_t ctr[kChunk], w[2][kChunk];
         for (std::int32_t l = 0; l < len; ++l) ctr[l] = std::uint64_t(static_cast<std::uint32_t>(p.tag[begin + l])) << 32;
-        noise_.words_batch(step, ctr, len, w[0], w[1], w[2], w[3]);
+        noise_.words128_batch(step, ctr, len, w[0], w[1]);
         for (std::int32_t l = 0; l < len; ++l)
-          for (int k = 0; k < 3; ++k) {
-            g[2 * k][l] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w[k][l]));
-            g[2 * k + 1][l] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w[k][l] >> 32));
-          }
+          for (int k = 0; k < 6; ++k) g[k][l] = ThermalNoise::uniform16(w[k / 4][l], k % 4);
       }
     }
     alignas(64) double ku[3][kChunk], d2[kChunk], check[kChunk];

@@ -119,9 +119,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       for (std::int64_t i = i0; i <= i1; ++i) mrow[i - i0] = kept_before(b.kept_before, b.kept_mask, row[i] - q0);
       expand_rows<6>({vx, vy, vz, wx, wy, wz}, b.cpi, nm, n, {b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz});
 
-      // The pair noise's random numbers (§1.5), before phase 2 which projects them: one words() per
-      // compacted pair (two Philox4x32 calls), batched and vectorised for the uniform numbers; the
-      // Gaussian ones drawn per pair into g0 .. g6. The same physical noise whichever particle is i:
+      // The pair noise's random numbers (§1.5), before phase 2 which projects them: one Philox4x32
+      // call per compacted pair, batched and vectorised, for the uniform numbers; the Gaussian ones
+      // (two calls) drawn per pair into g0 .. g6. The same physical noise whichever particle is i:
       // the normal term flips with n by itself, the tangential and pump vectors (built from g, not n)
       // need the sign, kept in sgn with the amplitude.
       const bool gaussian = noise_.gaussian();
@@ -144,7 +144,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
             ctr[m] = key & ~kFlipped;
             b.sgn[m] = key & kFlipped ? -noise_scale : noise_scale;
           }
-          noise_.words_batch(step, ctr, nm, b.w0, b.w1, b.w2, b.w3);
+          noise_.words128_batch(step, ctr, nm, b.w0, b.w1);
         }
       }
 
@@ -226,14 +226,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         });
       } else {
         phase2([&](std::int32_t m, double* g) __attribute__((always_inline)) {
-          const std::uint64_t w0 = b.w0[m], w1 = b.w1[m], w2 = b.w2[m], w3 = b.w3[m];
-          g[0] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0));
-          g[1] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w0 >> 32));
-          g[2] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1));
-          g[3] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w1 >> 32));
-          g[4] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2));
-          g[5] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w2 >> 32));
-          g[6] = ThermalNoise::uniform_unit(static_cast<std::uint32_t>(w3));
+          const std::uint64_t w0 = b.w0[m], w1 = b.w1[m];
+          for (int k = 0; k < 4; ++k) g[k] = ThermalNoise::uniform16(w0, k);
+          for (int k = 0; k < 3; ++k) g[4 + k] = ThermalNoise::uniform16(w1, k);
         });
       }
 

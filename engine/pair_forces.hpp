@@ -65,7 +65,7 @@ class PairForces {
       double *cdx, *cdy, *cdz, *cs, *cr2;         // geometry of compacted pair m
       double *vix, *viy, *viz, *wix, *wiy, *wiz;  // velocity and spin of compacted pair m's first particle
       double *sgn, *g0, *g1, *g2, *g3, *g4, *g5, *g6;
-      std::uint64_t *ctr, *w0, *w1, *w2, *w3;  // Philox counter word and the raw words of pair m
+      std::uint64_t *ctr, *w0, *w1;  // Philox counter word and the raw words of pair m
     };
     std::vector<double> d;
     std::vector<std::int32_t> idx;
@@ -78,7 +78,7 @@ class PairForces {
       d.assign(kDoubles * cap, 0.0);
       idx.assign(5 * cap, 0);
       flags.assign(2 * cap, 0);
-      words.assign(5 * cap, 0);
+      words.assign(3 * cap, 0);
     }
     View view() {
       View v;
@@ -86,7 +86,7 @@ class PairForces {
       v.kept_before = v.ccj + cap;
       v.kept_mask = flags.data() + cap;
       v.touch = flags.data();
-      v.ctr = words.data(), v.w0 = v.ctr + cap, v.w1 = v.w0 + cap, v.w2 = v.w1 + cap, v.w3 = v.w2 + cap;
+      v.ctr = words.data(), v.w0 = v.ctr + cap, v.w1 = v.w0 + cap;
       double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.s,   &v.r2,  &v.nx,     &v.ny,   &v.nz,  &v.overlap, &v.utx,
                           &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix,    &v.tiy,  &v.tiz, &v.tjx,     &v.tjy,
                           &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sgn,

@@ -170,30 +170,28 @@ TEST(BlowUpGuard, NonFiniteVelocityStopsTheRunWithItsStep) {
 }
 
 TEST(Thermal, BatchedPhiloxEqualsRandom123) {
-  // The pair pass's vectorisable Philox4x32-10 gives words() bit for bit, and words() is the
+  // The passes' vectorisable Philox4x32-10 gives call 0 of words() bit for bit, and words() is the
   // library's Philox4x32 with the documented key and counters (engine/thermal_noise.hpp).
   constexpr std::uint32_t kSeed = 987654321;
   const ThermalNoise noise(kSeed, NoiseConsumer::pair);
   const r123::Philox4x32 philox;
   const r123::Philox4x32::key_type key = {{kSeed, static_cast<std::uint32_t>(NoiseConsumer::pair)}};
   std::mt19937_64 rng(3);
-  constexpr int kCount = 1003;  // not a multiple of 8: the vector blocks and the scalar tail
-  std::vector<std::uint64_t> ctr(kCount), w0(kCount), w1(kCount), w2(kCount), w3(kCount);
+  constexpr int kCount = 1011;  // 63 blocks of 16, one of 8 and a scalar tail of 3
+  std::vector<std::uint64_t> ctr(kCount), w0(kCount), w1(kCount);
   for (auto& c : ctr) c = rng();
   ctr[0] = 0, ctr[1] = ~std::uint64_t(0);
   // Steps up to ~0 (beyond 2^63 the counter drops the top bit, but both paths must still agree) and
   // across the 32-bit boundary, where step moves from counter word 2 to word 3.
   for (std::uint64_t step : {std::uint64_t(0), std::uint64_t(17), ~std::uint64_t(0), rng(),
                              std::uint64_t(0xffffffff), std::uint64_t(1) << 32}) {
-    noise.words_batch(step, ctr.data(), kCount, w0.data(), w1.data(), w2.data(), w3.data());
+    noise.words128_batch(step, ctr.data(), kCount, w0.data(), w1.data());
     for (int m = 0; m < kCount; ++m) {
       const auto a = static_cast<std::uint32_t>(ctr[m] >> 32), b = static_cast<std::uint32_t>(ctr[m]);
       std::uint64_t w[4];
       noise.words(step, a, b, w);
       ASSERT_EQ(w0[m], w[0]) << m;
       ASSERT_EQ(w1[m], w[1]) << m;
-      ASSERT_EQ(w2[m], w[2]) << m;
-      ASSERT_EQ(w3[m], w[3]) << m;
       for (std::uint32_t call = 0; call < 2; ++call) {
         const r123::Philox4x32::ctr_type c = {
             {a, b, static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32) << 1 | call}};
@@ -201,8 +199,29 @@ TEST(Thermal, BatchedPhiloxEqualsRandom123) {
         ASSERT_EQ(w[2 * call], std::uint64_t(r[1]) << 32 | r[0]) << m << " call " << call;
         ASSERT_EQ(w[2 * call + 1], std::uint64_t(r[3]) << 32 | r[2]) << m << " call " << call;
       }
+      // unit8's uniform numbers are the batch's bits, field by field.
+      double g[8];
+      noise.unit8(step, a, b, g);
+      for (int k = 0; k < 8; ++k) ASSERT_EQ(g[k], ThermalNoise::uniform16(k < 4 ? w0[m] : w1[m], k % 4)) << m << " " << k;
     }
   }
+}
+
+TEST(Thermal, SixteenBitUniformHasUnitVarianceAndZeroMean) {
+  // Over all 2^16 fields the numbers are equally spaced in (-sqrt 3, sqrt 3): mean exactly 0 and
+  // variance (N^2 - 1) / N^2 = 1 - 2^-32 for N = 2^16 levels. Each field of a word is its own.
+  double sum = 0, sum2 = 0, lo = 1e9, hi = -1e9;
+  for (std::uint64_t u = 0; u < 65536; ++u) {
+    const double g = ThermalNoise::uniform16(u << 32 | 0xabcdU, 2);
+    ASSERT_EQ(g, ThermalNoise::uniform16(u, 0));
+    ASSERT_EQ(g, -ThermalNoise::uniform16(65535 - u, 0)) << u;  // symmetric: the mean is exactly 0
+    sum += g, sum2 += g * g, lo = std::min(lo, g), hi = std::max(hi, g);
+  }
+  EXPECT_NEAR(sum / 65536, 0.0, 1e-15);
+  EXPECT_NEAR(sum2 / 65536, 1.0 - std::ldexp(1.0, -32), 1e-13);
+  EXPECT_GT(lo, -std::sqrt(3.0));
+  EXPECT_LT(hi, std::sqrt(3.0));
+  EXPECT_NEAR(hi - lo, 2 * std::sqrt(3.0) * (1 - 1.0 / 65536), 1e-12);
 }
 
 TEST(Thermal, SeedMustFitTheKeyWord) {

@@ -7,7 +7,6 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <limits>
 
 #include "engine/fast_log.hpp"
 #include "engine/pair_compact.hpp"
@@ -72,13 +71,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   plan_gather(list, n, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
-  double* __restrict received = received_.data();
   std::uint32_t* __restrict given_at = list.given_at.data();
   const std::uint32_t pass_no = ++list.passes;
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
-                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, giver_lo, received, given_at, pass_no, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, giver_lo, given_at, pass_no, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -89,6 +87,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     const auto [c_begin, c_end] = pass_split_.range(t, nt, nchunks);
     // This thread's rows start at row_lo: a particle whose first giver is one of them is summed here.
     const auto row_lo = static_cast<std::int32_t>(std::min(n, c_begin * kChunkRows));
+    double* __restrict received = received_[t].data();
     pass_bounds_[t] = row_lo;
     if (t == 0) team = nt;
     const double t_start = omp_get_wtime();
@@ -361,7 +360,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
 
 void PairForces::plan_gather(const PairList& list, std::int64_t n, int nthreads) {
-  if (received_.size() != 6 * static_cast<std::size_t>(n)) received_.assign(6 * n, 0.0);
+  if (static_cast<int>(received_.size()) < nthreads) received_.resize(nthreads);
+  for (auto& r : received_)
+    if (r.size() != 6 * static_cast<std::size_t>(n)) r.assign(6 * n, 0.0);
   if (pass_bounds_.empty()) pass_bounds_ = {0, static_cast<std::int32_t>(n)};
   const std::int32_t* trow = list.trow.data();
   // Ranges by received pairs plus rows: the half list gives the last rows the most pairs.
@@ -384,13 +385,11 @@ void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt)
     // The thread whose rows hold j's first giver summed its pairs into received; pairs from later
     // threads' rows (higher pair indices) are added from their buffers, still in ascending order.
     const std::int32_t lo = giver_lo[j], hi = giver_hi[j];
-    std::int32_t later = std::numeric_limits<std::int32_t>::max();  // first row after the owner's
-    if (lo <= hi) {
-      std::size_t owner = 0;
-      while (lo >= pass_bounds_[owner + 1]) ++owner;
-      later = pass_bounds_[owner + 1];
-    }
-    double* r = received_.data() + 6 * std::size_t(j);
+    if (lo > hi) continue;  // j is no pair's second particle
+    std::size_t owner = 0;
+    while (lo >= pass_bounds_[owner + 1]) ++owner;
+    const std::int32_t later = pass_bounds_[owner + 1];  // first row after the owner's
+    double* r = received_[owner].data() + 6 * std::size_t(j);
     double Fx = r[0], Fy = r[1], Fz = r[2], Tx = r[3], Ty = r[4], Tz = r[5];
     r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
     if (hi >= later) {

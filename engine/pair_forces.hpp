@@ -112,7 +112,9 @@ class PairForces {
   std::vector<Scratch> scratch_;  // one per OpenMP thread
   LoopSplit pass_split_, gather_split_;  // which chunks each thread runs in the pass and the gather
   std::vector<std::int32_t> pass_bounds_;  // first row of each thread in the last pass, then n
-  std::vector<double> received_;           // 6 x n partial sums into j by the pass; zero between passes
+  // Per thread, 6 x n partial sums into the particles whose first giver is one of its rows; zero
+  // between passes. One array each, so that the threads never write the same cache line.
+  std::vector<std::vector<double>> received_;
 };
 
 }  // namespace thicken

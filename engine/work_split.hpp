@@ -24,13 +24,17 @@ class WorkSplit {
     return static_cast<std::int64_t>(static_cast<double>(total) * (before / all));
   }
 
-  // Thread t did `work` units in `seconds`: folded into its speed with weight kMix.
+  // Thread t did `work` units in `seconds`: folded into its mean work and mean time with weight
+  // kMix; its speed is their ratio. (A mean of the ratios would overrate the thread whose times
+  // scatter more, since E[w/T] > w/E[T]: it would get more work and finish last on average.)
   void record(int nthreads, const std::vector<std::int64_t>& work, const std::vector<double>& seconds) {
-    if (static_cast<int>(speed_.size()) != nthreads) speed_.assign(nthreads, 0.0);
+    if (static_cast<int>(speed_.size()) != nthreads) speed_.assign(nthreads, 0.0), work_.assign(nthreads, 0.0), time_.assign(nthreads, 0.0);
     for (int t = 0; t < nthreads; ++t) {
       if (work[t] <= 0 || seconds[t] <= 0) continue;  // nothing measured: keep the estimate
-      const double s = static_cast<double>(work[t]) / seconds[t];
-      speed_[t] = speed_[t] > 0 ? (1 - kMix) * speed_[t] + kMix * s : s;
+      const bool fresh = time_[t] <= 0;
+      work_[t] = fresh ? static_cast<double>(work[t]) : (1 - kMix) * work_[t] + kMix * static_cast<double>(work[t]);
+      time_[t] = fresh ? seconds[t] : (1 - kMix) * time_[t] + kMix * seconds[t];
+      speed_[t] = work_[t] / time_[t];
     }
     for (int t = 0; t < nthreads; ++t)  // a thread never measured gets the mean of the others
       if (speed_[t] <= 0) speed_[t] = mean_positive();
@@ -48,6 +52,7 @@ class WorkSplit {
     return k ? s / k : 1.0;
   }
   std::vector<double> speed_;  // work units per second, per thread
+  std::vector<double> work_, time_;  // per thread: mean work units and mean seconds of a call
 };
 
 // One parallel loop's chunk ranges, sized by its own measured thread speeds: loops differ in which
@@ -62,14 +67,17 @@ class LoopSplit {
     chunks_.first.assign(nthreads + 1, nchunks);
     chunks_.first[0] = 0;
     const std::int64_t total = before(nchunks);
-    for (int t = 1; t < nthreads; ++t) {  // the first chunk whose work before it reaches thread t's start
+    for (int t = 1; t < nthreads; ++t) {  // the chunk boundary nearest to thread t's start
       const std::int64_t goal = split_.start(t, nthreads, total);
       std::int64_t lo = chunks_.first[t - 1], hi = nchunks;
-      while (lo < hi) {
+      while (lo < hi) {  // the first boundary at or past the goal
         const std::int64_t mid = (lo + hi) / 2;
         if (before(mid) < goal) lo = mid + 1;
         else hi = mid;
       }
+      // A chunk is several per cent of a thread's work at small N: always rounding up would hand
+      // the earlier thread up to a chunk more, every step.
+      if (lo > chunks_.first[t - 1] && goal - before(lo - 1) < before(lo) - goal) --lo;
       chunks_.first[t] = lo;
     }
     work_.assign(nthreads, 0);

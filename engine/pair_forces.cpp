@@ -233,11 +233,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
       // Contacts (overlap > 0, a few per cent of the pairs): compacted again, then a scalar loop.
       if constexpr (Contact) {
-        std::int32_t nc = 0;
-        for (std::int32_t m = 0; m < nm; ++m) {
-          b.cm[nc] = m;
-          nc += b.overlap[m] > 0;
-        }
+        const std::int32_t nc = indices_of_positive(b.overlap, nm, b.cm);
         part.contacts = nc;
         if constexpr (Friction)
           for (std::int32_t k = 0; k < np; ++k) b.touch[k] = 0;
@@ -280,9 +276,19 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         }
         if constexpr (Friction) {  // springs die when the contact opens (a few pairs per step)
           std::uint8_t* __restrict held = list.spring.data() + q0;
-          for (std::int32_t k = 0; k < np; ++k) {
-            if (held[k] > b.touch[k]) hxs[q0 + k] = hys[q0 + k] = hzs[q0 + k] = 0.0;
-            held[k] = b.touch[k];
+          for (std::int32_t k8 = 0; k8 < np; k8 += 8) {
+            const std::int32_t k_end = std::min(np, k8 + 8);
+            if (k_end - k8 == 8) {  // eight 0/1 flags at a time: almost always no spring dies
+              std::uint64_t h, t;
+              std::memcpy(&h, held + k8, 8), std::memcpy(&t, b.touch + k8, 8);
+              std::memcpy(held + k8, &t, 8);
+              if ((h & ~t) == 0) continue;
+              std::memcpy(held + k8, &h, 8);  // the per-flag loop below decides
+            }
+            for (std::int32_t k = k8; k < k_end; ++k) {
+              if (held[k] > b.touch[k]) hxs[q0 + k] = hys[q0 + k] = hzs[q0 + k] = 0.0;
+              held[k] = b.touch[k];
+            }
           }
         }
       }

@@ -89,7 +89,7 @@ void BM_Gather(benchmark::State& state) {
   const PairList& list = sim.pairs();
   PairForces forces(sim.physics(), 1);
   PairList work = list;
-  forces.compute(p, sim.box(), work, sim.steps(), sim.dt(), false);  // the threads' split the gather follows
+  forces.compute(p, sim.box(), work, sim.steps(), sim.dt(), false);  // leaves the pending particles and buffers
   for (auto _ : state) forces.gather(p, work);
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }

@@ -68,7 +68,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   pass_split_.plan(nthreads, nchunks, [&](std::int64_t c) { return std::int64_t(row[std::min(n, c * kChunkRows)]); });
   pass_bounds_.assign(nthreads + 1, static_cast<std::int32_t>(n));
   int team = 1;  // threads the region really ran with
-  plan_gather(list, n, nthreads);  // the gather runs in the same region, after a barrier
+  prepare_gather(n, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
   std::uint32_t* __restrict given_at = list.given_at.data();
@@ -88,6 +88,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     // This thread's rows start at row_lo: a particle whose first giver is one of them is summed here.
     const auto row_lo = static_cast<std::int32_t>(std::min(n, c_begin * kChunkRows));
     double* __restrict received = received_[t].data();
+    std::int32_t* __restrict pending = pending_[t].data();
+    std::int32_t npending = 0;
     pass_bounds_[t] = row_lo;
     if (t == 0) team = nt;
     const double t_start = omp_get_wtime();
@@ -309,6 +311,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           given_at[q] = pass_no;
         }
       }
+      // Each row's own sum, then what the row received: all of it is in received when every giver
+      // of i is one of this thread's rows (givers come before i, and the j sums of this chunk are
+      // done), else i waits for the gather.
       constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
       std::uint64_t fewest_missing = kExponent;  // exponent bits a row's sum lacks; 0 for Inf or NaN
       for (std::int64_t i = i0; i < i1; ++i) {
@@ -316,6 +321,16 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         for (std::int32_t m = mrow[i - i0]; m < mrow[i - i0 + 1]; ++m) {
           Fx += b.fx[m], Fy += b.fy[m], Fz += b.fz[m];
           Tx += b.tix[m], Ty += b.tiy[m], Tz += b.tiz[m];
+        }
+        const std::int32_t first_giver = giver_lo[i];  // n if none
+        if (first_giver < i) {
+          if (first_giver >= row_lo) {
+            double* r = received + 6 * std::size_t(i);
+            Fx += r[0], Fy += r[1], Fz += r[2], Tx += r[3], Ty += r[4], Tz += r[5];
+            r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
+          } else {
+            pending[npending++] = static_cast<std::int32_t>(i);
+          }
         }
         p.fx[i] = Fx, p.fy[i] = Fy, p.fz[i] = Fz;
         p.tx[i] = Tx, p.ty[i] = Ty, p.tz[i] = Tz;
@@ -353,45 +368,37 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     }
     pass_split_.done(t, nt, row[std::min(n, c_end * kChunkRows)] - row[std::min(n, c_begin * kChunkRows)],
                      omp_get_wtime() - t_start);
+    pending_count_[t] = npending;
     // Every row sum, received sum and shared-j buffer is written, and pass_bounds_ is complete (its
     // tail entries hold n): the gather can start without leaving the region.
 #pragma omp barrier
-    gather_range(p, list, t, nt);
+    if (nt > 1) gather_range(p, list, t, nt);  // one thread leaves nothing pending
   }
   pass_split_.learn();
-  gather_split_.learn();
   pass_bounds_.resize(team + 1);
   pass_bounds_[team] = static_cast<std::int32_t>(n);
 }
 
 
-void PairForces::plan_gather(const PairList& list, std::int64_t n, int nthreads) {
-  if (static_cast<int>(received_.size()) < nthreads) received_.resize(nthreads);
+void PairForces::prepare_gather(std::int64_t n, int nthreads) {
+  if (static_cast<int>(received_.size()) < nthreads) received_.resize(nthreads), pending_.resize(nthreads);
   for (auto& r : received_)
     if (r.size() != 6 * static_cast<std::size_t>(n)) r.assign(6 * n, 0.0);
+  for (auto& q : pending_) q.resize(n);
+  pending_count_.assign(nthreads, 0);
   if (pass_bounds_.empty()) pass_bounds_ = {0, static_cast<std::int32_t>(n)};
-  const std::int32_t* trow = list.trow.data();
-  // Ranges by received pairs plus rows: the half list gives the last rows the most pairs.
-  gather_split_.plan(nthreads, (n + kChunkRows - 1) / kChunkRows,
-                     [&](std::int64_t c) { return trow[std::min(n, c * kChunkRows)] + std::min(n, c * kChunkRows); });
 }
 
 void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt) {
-  const auto n = static_cast<std::int64_t>(p.size());
-  const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
   const std::int32_t* trow = list.trow.data();
   const std::int32_t* tpair = list.tpair.data();
   const std::int32_t* giver_lo = list.giver_lo.data();
   const std::int32_t* giver_hi = list.giver_hi.data();
   const std::uint32_t* given_at = list.given_at.data();
-  const auto before = [&](std::int64_t c) { return trow[std::min(n, c * kChunkRows)] + std::min(n, c * kChunkRows); };
-  const double t_start = omp_get_wtime();
-  const auto [c_begin, c_end] = gather_split_.range(t, nt, nchunks);
-  for (std::int64_t j = c_begin * kChunkRows; j < std::min(n, c_end * kChunkRows); ++j) {
+  const auto add = [&](std::int32_t j) {
     // The thread whose rows hold j's first giver summed its pairs into received; pairs from later
     // threads' rows (higher pair indices) are added from their buffers, still in ascending order.
     const std::int32_t lo = giver_lo[j], hi = giver_hi[j];
-    if (lo > hi) continue;  // j is no pair's second particle
     std::size_t owner = 0;
     while (lo >= pass_bounds_[owner + 1]) ++owner;
     const std::int32_t later = pass_bounds_[owner + 1];  // first row after the owner's
@@ -399,8 +406,8 @@ void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt)
     double Fx = r[0], Fy = r[1], Fz = r[2], Tx = r[3], Ty = r[4], Tz = r[5];
     r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
     if (hi >= later) {
-      for (std::int32_t k = trow[j]; k < trow[j + 1]; ++k) {
-        const std::int32_t q = tpair[k];
+      for (std::int32_t e = trow[j]; e < trow[j + 1]; ++e) {
+        const std::int32_t q = tpair[e];
         if (given_at[q] != list.passes) continue;  // in received, or outside the cutoff
         Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
         Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
@@ -408,18 +415,23 @@ void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt)
     }
     p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
     p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;
-  }
-  gather_split_.done(t, nt, before(c_end) - before(c_begin), omp_get_wtime() - t_start);
+  };
+  // Thread t's even share [first, last) of all threads' pending particles, listed in thread order.
+  std::int64_t total = 0;
+  for (std::int64_t c : pending_count_) total += c;
+  const std::int64_t first = total * t / nt, last = total * (t + 1) / nt;
+  std::int64_t base = 0;
+  for (std::size_t u = 0; u < pending_count_.size(); base += pending_count_[u], ++u)
+    for (std::int64_t k = std::max(first, base); k < std::min(last, base + pending_count_[u]); ++k)
+      add(pending_[u][k - base]);
 }
 
 void PairForces::gather(Particles& p, const PairList& list) {
   const auto n = static_cast<std::int64_t>(p.size());
   const bool parallel = n >= kParallelMinParticles;
   const int nthreads = parallel ? omp_get_max_threads() : 1;
-  plan_gather(list, n, nthreads);
 #pragma omp parallel num_threads(nthreads) if (parallel)
   gather_range(p, list, omp_get_thread_num(), omp_get_num_threads());
-  gather_split_.learn();
 }
 
 PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list, std::uint64_t step,

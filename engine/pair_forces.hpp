@@ -34,10 +34,12 @@ class PairForces {
   PairForceResult compute(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt,
                           bool want_stress, bool noise = true);
 
-  // Adds to each particle what it received as the second member of its pairs, summed in ascending
-  // pair order: the fixed-order half of the force pass. The thread whose rows held a particle's
-  // first giver in the last pass summed its pairs into received_; pairs from later threads' rows
-  // are added here from their buffers (list.fj*, list.tj*). The same sum for any thread count.
+  // Adds to each particle the last pass left pending what it received as the second member of its
+  // pairs, summed in ascending pair order: the fixed-order half of the force pass. A particle is
+  // pending when one of its givers is an earlier thread's row (none is with one thread): that
+  // thread summed its pairs into received_, and pairs from later threads' rows are added here from
+  // their buffers (list.fj*, list.tj*). The same sum for any thread count. (The pass runs this
+  // itself; on its own it serves the benchmark.)
   void gather(Particles& p, const PairList& list);
 
  private:
@@ -99,8 +101,8 @@ class PairForces {
     }
   };
 
-  // The gather's ranges (before its region) and thread t's share of it (inside the region).
-  void plan_gather(const PairList& list, std::int64_t n, int nthreads);
+  // The gather's arrays (before its region) and thread t's share of it (inside the region).
+  void prepare_gather(std::int64_t n, int nthreads);
   void gather_range(Particles& p, const PairList& list, int t, int nt);
 
   template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
@@ -110,11 +112,13 @@ class PairForces {
   ThermalNoise noise_;
   std::vector<ChunkPartial> chunks_;
   std::vector<Scratch> scratch_;  // one per OpenMP thread
-  LoopSplit pass_split_, gather_split_;  // which chunks each thread runs in the pass and the gather
+  LoopSplit pass_split_;  // which chunks each thread runs in the pass
   std::vector<std::int32_t> pass_bounds_;  // first row of each thread in the last pass, then n
   // Per thread, 6 x n partial sums into the particles whose first giver is one of its rows; zero
   // between passes. One array each, so that the threads never write the same cache line.
   std::vector<std::vector<double>> received_;
+  std::vector<std::vector<std::int32_t>> pending_;  // per thread, its rows left for the gather
+  std::vector<std::int64_t> pending_count_;
 };
 
 }  // namespace thicken

@@ -339,25 +339,38 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
       if (fewest_missing == 0) part.finite = false;  // a sum had all exponent bits set: Inf or NaN
       if constexpr (Stress && Lub) {
-        // Lubrication and Brownian virials in kLanes fixed lanes (pair m in lane m % kLanes), so that
-        // the loop vectorises; the lanes are then summed in order: the same sum for any thread count.
-        double acc[12][kLanes] = {};  // [term * 6 + component][lane]
-        const auto add_pair = [&](std::int32_t m, int l) __attribute__((always_inline)) {
-          const double dx = b.cdx[m], dy = b.cdy[m], dz = b.cdz[m];
-          const auto sym = [&](double* a, double fx, double fy, double fz) __attribute__((always_inline)) {
-            a[XX * kLanes] += dx * fx, a[YY * kLanes] += dy * fy, a[ZZ * kLanes] += dz * fz;
-            a[XY * kLanes] += 0.5 * (dx * fy + dy * fx);
-            a[XZ * kLanes] += 0.5 * (dx * fz + dz * fx);
-            a[YZ * kLanes] += 0.5 * (dy * fz + dz * fy);
-          };
-          sym(&acc[0][l], b.lfx[m], b.lfy[m], b.lfz[m]);
-          if constexpr (Noise) sym(&acc[6][l], b.bx[m], b.by[m], b.bz[m]);
+        // Lubrication and Brownian virials in kLanes fixed lanes (pair m in lane m % kLanes), the
+        // lanes then summed in order: the same sum for any thread count. GNU vector types, because
+        // GCC leaves the lane loop written with scalars scalar; each lane does the same IEEE
+        // operations as a scalar loop, so every instruction set gives the same bits.
+        typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
+        Lanes acc[12] = {};  // [term * 6 + component]
+        const auto sym = [](Lanes* s, Lanes dx, Lanes dy, Lanes dz, Lanes fx, Lanes fy, Lanes fz)
+            __attribute__((always_inline)) {
+          s[XX] += dx * fx, s[YY] += dy * fy, s[ZZ] += dz * fz;
+          s[XY] += 0.5 * (dx * fy + dy * fx);
+          s[XZ] += 0.5 * (dx * fz + dz * fx);
+          s[YZ] += 0.5 * (dy * fz + dz * fy);
+        };
+        const auto load = [](const double* v) __attribute__((always_inline)) {
+          Lanes x;
+          std::memcpy(&x, v, sizeof(x));
+          return x;
         };
         const std::int32_t nfull = nm - nm % kLanes;
-        for (std::int32_t m0 = 0; m0 < nfull; m0 += kLanes)
-#pragma GCC unroll 8
-          for (int l = 0; l < kLanes; ++l) add_pair(m0 + l, l);
-        for (std::int32_t m = nfull; m < nm; ++m) add_pair(m, m - nfull);
+        for (std::int32_t m0 = 0; m0 < nfull; m0 += kLanes) {
+          const Lanes dx = load(b.cdx + m0), dy = load(b.cdy + m0), dz = load(b.cdz + m0);
+          sym(acc, dx, dy, dz, load(b.lfx + m0), load(b.lfy + m0), load(b.lfz + m0));
+          if constexpr (Noise) sym(acc + 6, dx, dy, dz, load(b.bx + m0), load(b.by + m0), load(b.bz + m0));
+        }
+        if (nfull < nm) {  // the last pairs in lanes 0 .. nm - nfull - 1, the others adding 0
+          Lanes d[9] = {};
+          const double* src[9] = {b.cdx, b.cdy, b.cdz, b.lfx, b.lfy, b.lfz, b.bx, b.by, b.bz};
+          for (int a = 0; a < (Noise ? 9 : 6); ++a)
+            for (std::int32_t m = nfull; m < nm; ++m) d[a][m - nfull] = src[a][m];
+          sym(acc, d[0], d[1], d[2], d[3], d[4], d[5]);
+          if constexpr (Noise) sym(acc + 6, d[0], d[1], d[2], d[6], d[7], d[8]);
+        }
         for (int l = 0; l < kLanes; ++l)
           for (int comp = 0; comp < 6; ++comp) {
             part.virial.term[LUBRICATION][comp] += acc[comp][l];

@@ -56,8 +56,8 @@ class WorkSplit {
 };
 
 // One parallel loop's chunk ranges, sized by its own measured thread speeds: loops differ in which
-// rows are costly (the half list puts more pairs in the first rows, and more received pairs in the
-// last ones), so each loop keeps its own split. plan() before the region, range() and done() inside
+// rows are costly (the half list puts more pairs in the first rows; the integrator's cost is per
+// particle), so each loop keeps its own split. plan() before the region, range() and done() inside
 // it, learn() after it.
 class LoopSplit {
  public:

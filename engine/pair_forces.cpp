@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "engine/fast_log.hpp"
 #include "engine/pair_compact.hpp"
@@ -71,6 +72,10 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   prepare_gather(n, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
+  if (list.passes == std::numeric_limits<std::uint32_t>::max()) {  // a stamp must never come round again
+    std::fill(list.given_at.begin(), list.given_at.end(), 0u);
+    list.passes = 0;
+  }
   std::uint32_t* __restrict given_at = list.given_at.data();
   const std::uint32_t pass_no = ++list.passes;
 

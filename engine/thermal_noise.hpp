@@ -59,6 +59,8 @@ class ThermalNoise {
   // AVX-512 the counters go 16 at a time (two independent chains) through vpmuludq, which multiplies
   // the low halves of the lanes directly (GCC's own vectorisation of the loop below masks and uses
   // vpmullq, 1.3x slower); the loop does the rest and other targets.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12's own _mm512_undefined_epi32 (a false positive)
   void words128_batch(std::uint64_t step, const std::uint64_t* __restrict ctr1, std::int32_t count,
                       std::uint64_t* __restrict w0, std::uint64_t* __restrict w1) const {
     constexpr std::uint64_t kLow = 0xffffffffULL;
@@ -112,6 +114,7 @@ class ThermalNoise {
       w0[m] = (x1 << 32) | (x0 & kLow), w1[m] = (x3 << 32) | (x2 & kLow);
     }
   }
+#pragma GCC diagnostic pop
 
   // 16-bit field k (0 to 3, low first) of w as a unit-variance number in (-sqrt 3, sqrt 3): the
   // non-Gaussian mode, eight of them from one Philox call. (u 2^-16 + 2^-17 - 1/2) sqrt(12) for the

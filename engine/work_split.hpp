@@ -28,7 +28,8 @@ class WorkSplit {
   // kMix; its speed is their ratio. (A mean of the ratios would overrate the thread whose times
   // scatter more, since E[w/T] > w/E[T]: it would get more work and finish last on average.)
   void record(int nthreads, const std::vector<std::int64_t>& work, const std::vector<double>& seconds) {
-    if (static_cast<int>(speed_.size()) != nthreads) speed_.assign(nthreads, 0.0), work_.assign(nthreads, 0.0), time_.assign(nthreads, 0.0);
+    if (static_cast<int>(speed_.size()) != nthreads)
+      speed_.assign(nthreads, 0.0), work_.assign(nthreads, 0.0), time_.assign(nthreads, 0.0);
     for (int t = 0; t < nthreads; ++t) {
       if (work[t] <= 0 || seconds[t] <= 0) continue;  // nothing measured: keep the estimate
       const bool fresh = time_[t] <= 0;

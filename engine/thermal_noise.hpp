@@ -39,13 +39,16 @@ class ThermalNoise {
   // The 256 random bits for (step, a, b): four 64-bit words, each two 32-bit uniforms (low half
   // first). Call 0 gives w[0] = out1:out0 and w[1] = out3:out2 (high:low), call 1 likewise w[2], w[3].
   void words(std::uint64_t step, std::uint32_t a, std::uint32_t b, std::uint64_t w[4]) const {
+    for (std::uint32_t call = 0; call < 2; ++call) words_of_call(step, a, b, call, w + 2 * call);
+  }
+
+  // Call `call` (0 or 1) of words() alone: its two 64-bit words.
+  void words_of_call(std::uint64_t step, std::uint32_t a, std::uint32_t b, std::uint32_t call, std::uint64_t w[2]) const {
     const auto s0 = static_cast<std::uint32_t>(step), s1 = static_cast<std::uint32_t>(step >> 32) << 1;
-    for (std::uint32_t call = 0; call < 2; ++call) {
-      const r123::Philox4x32::ctr_type c = {{a, b, s0, s1 | call}};
-      const auto r = rng_(c, key_);
-      w[2 * call] = (std::uint64_t(r[1]) << 32) | r[0];
-      w[2 * call + 1] = (std::uint64_t(r[3]) << 32) | r[2];
-    }
+    const r123::Philox4x32::ctr_type c = {{a, b, s0, s1 | call}};
+    const auto r = rng_(c, key_);
+    w[0] = (std::uint64_t(r[1]) << 32) | r[0];
+    w[1] = (std::uint64_t(r[3]) << 32) | r[2];
   }
 
   // Call 0 of words() alone (w[0], w[1]: 128 bits) for (step, a, b) = (step, ctr1[m] >> 32, low 32
@@ -129,11 +132,12 @@ class ThermalNoise {
   // Eight unit-variance numbers for (step, a, b): uniform ones are those of words128_batch.
   void unit8(std::uint64_t step, std::uint32_t a, std::uint32_t b, double g[8]) const {
     std::uint64_t w[4];
-    words(step, a, b, w);
-    if (!gaussian_) {  // uniform in (-sqrt 3, sqrt 3): variance 1 (call 0's bits)
+    if (!gaussian_) {  // uniform in (-sqrt 3, sqrt 3): variance 1, from call 0 alone
+      words_of_call(step, a, b, 0, w);
       for (int k = 0; k < 8; ++k) g[k] = uniform16(w[k / 4], k % 4);
       return;
     }
+    words(step, a, b, w);
     std::uint32_t u[8];
     for (int k = 0; k < 4; ++k) {
       u[2 * k] = static_cast<std::uint32_t>(w[k]);

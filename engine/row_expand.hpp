@@ -12,6 +12,10 @@
 
 namespace thicken {
 
+// GCC 12 warns inside its own AVX-512 headers (_mm512_undefined_pd) where these are inlined: a false positive.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 // For each of the `arrays` sources src[a] (each of n values): dst[a][m] = src[a][row[m]], m < count.
 // dst arrays must have room for count rounded up to a multiple of 8 (whole vectors are stored).
 template <int Arrays>
@@ -40,5 +44,7 @@ inline void expand_rows(const double* const (&src)[Arrays], const std::int32_t* 
     for (std::int32_t m = 0; m < count; ++m) dst[a][m] = src[a][row[m]];
 #endif
 }
+
+#pragma GCC diagnostic pop
 
 }  // namespace thicken

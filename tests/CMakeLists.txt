@@ -20,3 +20,6 @@ endforeach()
 if(TARGET test_apps)
   add_dependencies(test_apps thicken)
 endif()
+# Eigen's AVX-512 reductions, inlined here, trip GCC 12's false maybe-uninitialized warning inside
+# GCC's own intrinsics headers (_mm512_undefined_*).
+set_source_files_properties(engine/test_dissipative.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

@@ -47,7 +47,9 @@ std::set<std::pair<int, int>> listed_pairs(const Particles& p, const PairList& l
     for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
       const std::int32_t j = list.col[q];
       EXPECT_GT(j, static_cast<std::int32_t>(i)) << "half list: the second particle comes later";
-      if (q > list.row[i]) EXPECT_GT(j, list.col[q - 1]) << "rows are sorted and hold each pair once";
+      if (q > list.row[i]) {
+        EXPECT_GT(j, list.col[q - 1]) << "rows are sorted and hold each pair once";
+      }
       out.insert({std::min(p.tag[i], p.tag[j]), std::max(p.tag[i], p.tag[j])});
     }
   }

@@ -9,13 +9,6 @@ namespace thicken {
 
 namespace {
 
-// Key of an unordered pair of tags; history is stored oriented from the lower tag to the higher.
-inline std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (lo << 32) | hi;
-}
-
 inline int cell_index(double v, double width, int n) {
   int c = static_cast<int>(v / width);
   return c < 0 ? 0 : (c >= n ? n - 1 : c);
@@ -64,7 +57,6 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
       list.hx[q] = sgn * h.hx, list.hy[q] = sgn * h.hy, list.hz[q] = sgn * h.hz;
     }
   }
-  set_noise_keys(p, list);
   set_spring_flags(list);
   set_row_maps(p.size(), list);
   list.given_at.assign(np, 0);
@@ -72,17 +64,6 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;
   list.built_strain = strain;
   ++list.builds;
-}
-
-void set_noise_keys(const Particles& p, PairList& list) {
-  const auto n = static_cast<std::int64_t>(p.size());
-  list.noise_key.resize(list.col.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
-  for (std::int64_t i = 0; i < n; ++i)
-    for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
-      const std::int32_t ti = p.tag[i], tj = p.tag[list.col[q]];
-      list.noise_key[q] = pair_key(ti, tj) | (ti > tj ? std::uint64_t(1) << 63 : 0);
-    }
 }
 
 void set_row_maps(std::size_t n, PairList& list) {

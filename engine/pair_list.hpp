@@ -22,9 +22,6 @@ struct PairList {
   std::vector<std::int32_t> giver_lo, giver_hi;
   std::vector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
   std::vector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force and torque the pair puts on j
-  // Per pair: lower tag << 32 | higher tag (the pair noise's Philox counter word), with bit 63 set
-  // when i holds the higher tag (the sign of the noise seen from i). Derived: set_noise_keys.
-  std::vector<std::uint64_t> noise_key;
   // Per pair: 1 if its spring may be non-zero (it was a contact at the last pass), so that the pass
   // clears the springs of opened contacts without reading every pair's spring. Derived: set_spring_flags.
   std::vector<std::uint8_t> spring;
@@ -39,8 +36,6 @@ struct PairList {
   std::size_t pairs() const { return col.size(); }
 };
 
-// Fills list.noise_key from the particles' tags (after a build, or a restore of row/col).
-void set_noise_keys(const Particles& p, PairList& list);
 // Fills list.pair_row, list.giver_lo, list.giver_hi from the rows (after a build, or a restore of row/col).
 void set_row_maps(std::size_t n, PairList& list);
 // Fills list.spring from the springs (after a build, or when hx, hy, hz were set from elsewhere).

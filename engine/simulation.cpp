@@ -162,7 +162,6 @@ void Simulation::restore_state(const SimulationState& st) {
     throw InputError(fmt::format("checkpoint holds {} particles, the scene {}", st.particles.size(), p_.size()));
   p_ = st.particles;
   list_ = st.pairs;
-  set_noise_keys(p_, list_);
   set_spring_flags(list_);
   set_row_maps(p_.size(), list_);
   const std::size_t np = list_.pairs();

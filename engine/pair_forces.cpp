@@ -132,24 +132,22 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       // need the sign, kept in sgn with the amplitude.
       const bool gaussian = noise_.gaussian();
       if constexpr (Noise) {
-        // The counter word of a pair: lower tag << 32 | higher tag, from the two particles' tags
-        // (cheaper than streaming a stored key per pair at large N).
+        // The counter word of a pair, lower tag << 32 | higher tag, from the two particles' tags
+        // (cheaper than streaming a stored key per pair at large N), and the sign seen from i.
+        std::uint64_t* __restrict ctr = b.ctr;
+#pragma GCC ivdep
+        for (std::int32_t m = 0; m < nm; ++m) {
+          const std::int32_t ti = tag[b.cpi[m]], tj = tag[b.ccj[m]];
+          ctr[m] = std::uint64_t(static_cast<std::uint32_t>(std::min(ti, tj))) << 32 | static_cast<std::uint32_t>(std::max(ti, tj));
+          b.sgn[m] = ti > tj ? -noise_scale : noise_scale;
+        }
         if (gaussian) {
           for (std::int32_t m = 0; m < nm; ++m) {
-            const std::int32_t ti = tag[b.cpi[m]], tj = tag[b.ccj[m]];
             double g[8];
-            noise_.unit8(step, static_cast<std::uint32_t>(std::min(ti, tj)), static_cast<std::uint32_t>(std::max(ti, tj)), g);
-            b.sgn[m] = ti > tj ? -noise_scale : noise_scale;
+            noise_.unit8(step, static_cast<std::uint32_t>(ctr[m] >> 32), static_cast<std::uint32_t>(ctr[m]), g);
             b.g0[m] = g[0], b.g1[m] = g[1], b.g2[m] = g[2], b.g3[m] = g[3], b.g4[m] = g[4], b.g5[m] = g[5], b.g6[m] = g[6];
           }
         } else {
-          std::uint64_t* __restrict ctr = b.ctr;
-#pragma GCC ivdep
-          for (std::int32_t m = 0; m < nm; ++m) {
-            const std::int32_t ti = tag[b.cpi[m]], tj = tag[b.ccj[m]];
-            ctr[m] = std::uint64_t(static_cast<std::uint32_t>(std::min(ti, tj))) << 32 | static_cast<std::uint32_t>(std::max(ti, tj));
-            b.sgn[m] = ti > tj ? -noise_scale : noise_scale;
-          }
           noise_.words128_batch(step, ctr, nm, b.w0, b.w1);
         }
       }

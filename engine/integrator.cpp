@@ -1,8 +1,6 @@
 #include "engine/integrator.hpp"
 #include "engine/parallel.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -21,7 +19,28 @@ VerletIntegrator::VerletIntegrator(const Physics& phys, std::uint64_t seed)
   sigma_rot_ = ph_.thermal ? std::sqrt((1 - c_rot_ * c_rot_) * ph_.kT / ph_.inertia) : 0.0;
 }
 
-double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t step, bool first, Stress* kinetic) {
+void VerletIntegrator::prepare(std::int64_t n, bool kinetic, int max_threads) {
+  if (kinetic) partial_.assign((n + kChunk - 1) / kChunk, Stress{});
+  thread_results_.assign(max_threads, ChunkResult{});  // no allocation after the first step
+}
+
+VerletIntegrator::ChunkResult VerletIntegrator::combined() const {
+  ChunkResult out;
+  for (const auto& r : thread_results_) out.max_d2 = std::max(out.max_d2, r.max_d2), out.finite = out.finite && r.finite;
+  return out;
+}
+
+double VerletIntegrator::finish(Stress* kinetic) {
+  const ChunkResult r = combined();
+  finite_ = r.finite;
+  if (kinetic)
+    for (const auto& k : partial_)
+      for (int c2 = 0; c2 < 6; ++c2) (*kinetic)[c2] += k[c2];
+  return std::sqrt(r.max_d2);
+}
+
+void VerletIntegrator::advance_chunks(int t, Particles& p, const Box& box, std::uint64_t step, bool first, bool kinetic,
+                                      std::int64_t ch_begin, std::int64_t ch_end) {
   const auto n = static_cast<std::int64_t>(p.size());
   const double hdt = 0.5 * ph_.dt;
   const double kick = first ? 0.0 : hdt / ph_.mass, kick_rot = first ? 0.0 : hdt / ph_.inertia;
@@ -30,22 +49,10 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
   const double c = c_, cr = c_rot_, sg = sigma_, sgr = sigma_rot_;
   const bool thermal = ph_.thermal, gaussian = noise_.gaussian();
   const double z_top = std::nextafter(box.L[2], 0.0);
-  const std::int64_t nchunks = (n + kChunk - 1) / kChunk;
-  if (kinetic) partial_.assign(nchunks, Stress{});
   Stress* partial = partial_.data();
   double max_d2 = 0.0;
   bool finite = true;
-
-  const bool parallel = n >= kParallelMinParticles;
-  const int nthreads = parallel ? omp_get_max_threads() : 1;
-  split_.plan(nthreads, nchunks, [n](std::int64_t c) { return std::min(n, c * kChunk); });
-#pragma omp parallel num_threads(nthreads) if (parallel) reduction(max : max_d2) reduction(&& : finite) \
-    firstprivate(hdt, kick, kick_rot, hkick, hkick_rot, rate, wflow, m, c, cr, sg, sgr, thermal, gaussian, z_top, n, partial)
-  {
-  const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-  const double t_start = omp_get_wtime();
   const Box bx = box;  // a local copy: the vectoriser must see its fields as loop-invariant
-  const auto [ch_begin, ch_end] = split_.range(t, nt, nchunks);
   for (std::int64_t ch = ch_begin; ch < ch_end; ++ch) {
     const std::int64_t begin = ch * kChunk, end = std::min(n, (ch + 1) * kChunk);
     const std::int32_t len = static_cast<std::int32_t>(end - begin);
@@ -119,15 +126,7 @@ double VerletIntegrator::advance(Particles& p, const Box& box, std::uint64_t ste
       }
     }
   }
-  split_.done(t, nt, std::min(n, ch_end * kChunk) - std::min(n, ch_begin * kChunk), omp_get_wtime() - t_start);
-  }
-  split_.learn();
-  finite_ = finite;
-  if (kinetic) {
-    for (const auto& k : partial_)
-      for (int c2 = 0; c2 < 6; ++c2) (*kinetic)[c2] += k[c2];
-  }
-  return std::sqrt(max_d2);
+  thread_results_[t] = {max_d2, finite};
 }
 
 void VerletIntegrator::kinetic_sum(const Particles& p, double rate, double mass, Stress& k) {

@@ -20,7 +20,8 @@ constexpr int kLanes = 8;                // partial virial sums per chunk: one A
 }  // namespace
 
 template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
-void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint64_t step, double spring_dt) {
+void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint64_t step, double spring_dt,
+                      PassPrologue* prologue) {
   constexpr bool Noise = Lub && LubNoise;
   const auto n = static_cast<std::int64_t>(p.size());
   const std::int64_t nchunks = (n + kChunkRows - 1) / kChunkRows;
@@ -90,6 +91,17 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     sc.reserve(cap);
     const Scratch::View b = sc.view();
     const auto [c_begin, c_end] = pass_split_.range(t, nt, nchunks);
+    double prologue_s = 0.0;  // this thread's prologue time, without the wait at the barrier
+    bool go = true;
+    if (prologue) {
+      const double t0 = omp_get_wtime();
+      prologue->run(t, c_begin, c_end);
+      prologue_s = omp_get_wtime() - t0;
+#pragma omp barrier
+      go = prologue->go();
+      if (t == 0) passed_ = go;
+    }
+    const std::int64_t c_stop = go ? c_end : c_begin;  // the same on every thread
     // This thread's rows start at row_lo: a particle whose first giver is one of them is summed here.
     const auto row_lo = static_cast<std::int32_t>(std::min(n, c_begin * kChunkRows));
     double* __restrict received = received_[t].data();
@@ -98,7 +110,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     pass_bounds_[t] = row_lo;
     if (t == 0) team = nt;
     const double t_start = omp_get_wtime();
-    for (std::int64_t c = c_begin; c < c_end; ++c) {
+    for (std::int64_t c = c_begin; c < c_stop; ++c) {
       ChunkPartial part{};
       part.worst_i = part.worst_j = -1;
       part.finite = true;
@@ -382,15 +394,16 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
       chunks_[c] = part;
     }
-    pass_split_.done(t, nt, row[std::min(n, c_end * kChunkRows)] - row[std::min(n, c_begin * kChunkRows)],
-                     omp_get_wtime() - t_start);
+    if (go)  // the prologue's time too: the split balances the two together
+      pass_split_.done(t, nt, row[std::min(n, c_end * kChunkRows)] - row[std::min(n, c_begin * kChunkRows)],
+                       omp_get_wtime() - t_start + prologue_s);
     pending_count_[t] = npending;
     // Every row sum, received sum and shared-j buffer is written, and pass_bounds_ is complete (its
     // tail entries hold n): the gather can start without leaving the region.
 #pragma omp barrier
-    if (nt > 1) gather_range(p, list, t, nt);  // one thread leaves nothing pending
+    if (nt > 1) gather_own(p, list, t);  // one thread leaves nothing pending
   }
-  pass_split_.learn();
+  if (passed_) pass_split_.learn();
   pass_bounds_.resize(team + 1);
   pass_bounds_[team] = static_cast<std::int32_t>(n);
 }
@@ -405,7 +418,7 @@ void PairForces::prepare_gather(std::int64_t n, int nthreads) {
   if (pass_bounds_.empty()) pass_bounds_ = {0, static_cast<std::int32_t>(n)};
 }
 
-void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt) {
+void PairForces::gather_own(Particles& p, const PairList& list, int t) {
   const std::int32_t* trow = list.trow.data();
   const std::int32_t* tpair = list.tpair.data();
   const std::int32_t* giver_lo = list.giver_lo.data();
@@ -432,14 +445,8 @@ void PairForces::gather_range(Particles& p, const PairList& list, int t, int nt)
     p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
     p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;
   };
-  // Thread t's even share [first, last) of all threads' pending particles, listed in thread order.
-  std::int64_t total = 0;
-  for (std::int64_t c : pending_count_) total += c;
-  const std::int64_t first = total * t / nt, last = total * (t + 1) / nt;
-  std::int64_t base = 0;
-  for (std::size_t u = 0; u < pending_count_.size(); base += pending_count_[u], ++u)
-    for (std::int64_t k = std::max(first, base); k < std::min(last, base + pending_count_[u]); ++k)
-      add(pending_[u][k - base]);
+  if (t < static_cast<int>(pending_count_.size()))
+    for (std::int64_t k = 0; k < pending_count_[t]; ++k) add(pending_[t][k]);
 }
 
 void PairForces::gather(Particles& p, const PairList& list) {
@@ -447,11 +454,12 @@ void PairForces::gather(Particles& p, const PairList& list) {
   const bool parallel = n >= kParallelMinParticles;
   const int nthreads = parallel ? omp_get_max_threads() : 1;
 #pragma omp parallel num_threads(nthreads) if (parallel)
-  gather_range(p, list, omp_get_thread_num(), omp_get_num_threads());
+  gather_own(p, list, omp_get_thread_num());
 }
 
 PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list, std::uint64_t step,
-                                    double spring_dt, bool want_stress, bool noise) {
+                                    double spring_dt, bool want_stress, bool noise, PassPrologue* prologue) {
+  passed_ = true;
   const bool c = phys_.contact, f = phys_.friction, l = phys_.lubrication, ln = phys_.lubrication_noise && noise;
   // Five flags -> 32 instantiations, selected by a switch on the bit pattern.
   const int code = (c ? 16 : 0) | (f ? 8 : 0) | (l ? 4 : 0) | (ln ? 2 : 0) | (want_stress ? 1 : 0);
@@ -459,7 +467,7 @@ PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list
 #define THICKEN_CASE(k)                                                                                \
   case k:                                                                                              \
     pass<bool((k) & 16), bool((k) & 8), bool((k) & 4), bool((k) & 2), bool((k) & 1)>(p, box, list, step, \
-                                                                                      spring_dt);      \
+                                                                                      spring_dt, prologue); \
     break;
     THICKEN_CASE(0) THICKEN_CASE(1) THICKEN_CASE(2) THICKEN_CASE(3) THICKEN_CASE(4) THICKEN_CASE(5)
     THICKEN_CASE(6) THICKEN_CASE(7) THICKEN_CASE(8) THICKEN_CASE(9) THICKEN_CASE(10) THICKEN_CASE(11)
@@ -470,6 +478,10 @@ PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list
 #undef THICKEN_CASE
   }
   PairForceResult out;
+  if (!passed_) {
+    out.computed = false;
+    return out;
+  }
   for (const auto& ch : chunks_) {  // fixed chunk order: the same sum with any thread count
     out.virial.add(ch.virial);
     out.contacts += ch.contacts;

@@ -21,6 +21,19 @@ struct PairForceResult {
   double max_overlap = 0.0;     // max (d - r) over contacts
   std::int32_t worst_i = -1, worst_j = -1;  // tags of the most overlapping pair
   bool finite = true;           // false if any force came out NaN or Inf
+  bool computed = true;         // false when the prologue stopped the pass (p.f untouched)
+};
+
+// Work that the pass's parallel region runs on each thread before the pass, on the chunks that
+// thread then computes, so that the lines it writes stay in that core's cache and the step needs
+// one fork instead of two: the integrator's step, in Simulation's fused Verlet step. After every
+// thread has run it, go() decides whether the pass follows (the same answer on every thread: it
+// must read only what all threads' run() wrote, in a fixed order).
+class PassPrologue {
+ public:
+  virtual ~PassPrologue() = default;
+  virtual void run(int t, std::int64_t c_begin, std::int64_t c_end) = 0;  // thread t, its chunks
+  virtual bool go() const = 0;
 };
 
 class PairForces {
@@ -32,7 +45,7 @@ class PairForces {
   // the virial is accumulated per term; otherwise that work is compiled out. noise = false leaves the
   // pairwise Brownian forces out even when the scene has them (the overdamped midpoint corrector).
   PairForceResult compute(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt,
-                          bool want_stress, bool noise = true);
+                          bool want_stress, bool noise = true, PassPrologue* prologue = nullptr);
 
   // Adds to each particle the last pass left pending what it received as the second member of its
   // pairs, summed in ascending pair order: the fixed-order half of the force pass. A particle is
@@ -101,12 +114,13 @@ class PairForces {
     }
   };
 
-  // The gather's arrays (before its region) and thread t's share of it (inside the region).
+  // The gather's arrays (before its region) and thread t's part of it, its own pending rows (inside
+  // the region: their forces stay in the core that summed their rows and will advance them).
   void prepare_gather(std::int64_t n, int nthreads);
-  void gather_range(Particles& p, const PairList& list, int t, int nt);
+  void gather_own(Particles& p, const PairList& list, int t);
 
   template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
-  void pass(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt);
+  void pass(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt, PassPrologue* prologue);
 
   Physics phys_;
   ThermalNoise noise_;
@@ -119,6 +133,7 @@ class PairForces {
   std::vector<std::vector<double>> received_;
   std::vector<std::vector<std::int32_t>> pending_;  // per thread, its rows left for the gather
   std::vector<std::int64_t> pending_count_;
+  bool passed_ = true;  // whether the last pass ran (its prologue can stop it)
 };
 
 }  // namespace thicken

@@ -4,7 +4,10 @@
 
 #include <cmath>
 
+#include <omp.h>
+
 #include "engine/errors.hpp"
+#include "engine/fused_step.hpp"
 
 namespace thicken {
 
@@ -48,8 +51,9 @@ Simulation::Simulation(const Scene& scene, const InitialState& init)
   refresh();
 }
 
-void Simulation::compute_forces(double spring_dt, bool want_stress, bool noise) {
-  last_ = forces_.compute(p_, box_, list_, step_, spring_dt, want_stress, noise);
+void Simulation::compute_forces(double spring_dt, bool want_stress, bool noise, PassPrologue* prologue) {
+  last_ = forces_.compute(p_, box_, list_, step_, spring_dt, want_stress, noise, prologue);
+  if (!last_.computed) return;  // the prologue stopped the pass
   if (!external_.empty())
     for (std::size_t i = 0; i < p_.size(); ++i)
       if (auto it = external_.find(p_.tag[i]); it != external_.end())
@@ -81,11 +85,16 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
   ++step_;
   time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
   box_.set_strain(strain());
-  const double max_d =
-      integrator_.advance(p_, box_, step_, first_, want_stress ? &kinetic : nullptr);
+  // The integrator's step inside the force pass's region (fused_step.hpp): one fork per step, and
+  // each core advances the particles it then computes. The same numbers as the two run in turn.
+  integrator_.prepare(static_cast<std::int64_t>(p_.size()), want_stress, omp_get_max_threads());
+  AdvanceThenPass advance(integrator_, p_, box_, {step_, first_, want_stress},
+                          {strain() - list_.built_strain, r_list_, phys_.skin});
+  compute_forces(phys_.dt, want_stress, true, &advance);
+  const double max_d = integrator_.finish(want_stress ? &kinetic : nullptr);
   first_ = false;
   check_velocities(integrator_.finite());
-  finish_step(max_d, want_stress, stress, kinetic);
+  finish_step(max_d, want_stress, stress, kinetic, last_.computed);
 }
 
 void Simulation::step_dissipative(bool want_stress, StressByTerm* stress) {
@@ -111,10 +120,13 @@ void Simulation::step_dissipative(bool want_stress, StressByTerm* stress) {
   finish_step(max_d, want_stress, stress, kinetic);
 }
 
-void Simulation::finish_step(double max_d, bool want_stress, StressByTerm* stress, const Stress& kinetic) {
-  if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
-    builder_.rebuild(p_, box_, r_list_, strain(), list_);
-  compute_forces(phys_.dt, want_stress);
+void Simulation::finish_step(double max_d, bool want_stress, StressByTerm* stress, const Stress& kinetic,
+                             bool forces_done) {
+  if (!forces_done) {
+    if (PairListBuilder::needs_rebuild(max_d, strain() - list_.built_strain, r_list_, phys_.skin))
+      builder_.rebuild(p_, box_, r_list_, strain(), list_);
+    compute_forces(phys_.dt, want_stress);
+  }
   check(last_);
   if (want_stress && stress) {
     add_pair_stress(last_, *stress);

@@ -81,10 +81,12 @@ class Simulation {
 
  private:
   void step_dissipative(bool want_stress, StressByTerm* stress);
-  // After the move: list rebuild if needed, forces at the new state, checks, the step's stress.
-  void finish_step(double max_d, bool want_stress, StressByTerm* stress, const Stress& kinetic);
+  // After the move: list rebuild if needed and forces at the new state (unless forces_done), checks,
+  // the step's stress.
+  void finish_step(double max_d, bool want_stress, StressByTerm* stress, const Stress& kinetic,
+                   bool forces_done = false);
   double midpoint_move();
-  void compute_forces(double spring_dt, bool want_stress, bool noise = true);
+  void compute_forces(double spring_dt, bool want_stress, bool noise = true, PassPrologue* prologue = nullptr);
   void check(const PairForceResult& r) const;
   void check_velocities(bool finite) const;
   void add_pair_stress(const PairForceResult& r, StressByTerm& s) const;

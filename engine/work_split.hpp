@@ -56,10 +56,9 @@ class WorkSplit {
   std::vector<double> work_, time_;  // per thread: mean work units and mean seconds of a call
 };
 
-// One parallel loop's chunk ranges, sized by its own measured thread speeds: loops differ in which
-// rows are costly (the half list puts more pairs in the first rows; the integrator's cost is per
-// particle), so each loop keeps its own split. plan() before the region, range() and done() inside
-// it, learn() after it.
+// One parallel loop's chunk ranges, sized by its own measured thread speeds (a loop's cost per row
+// is its own: the half list puts more pairs in the first rows). plan() before the region, range()
+// and done() inside it, learn() after it.
 class LoopSplit {
  public:
   // before(c): the loop's work in chunks [0, c), non-decreasing in c.

@@ -2,6 +2,7 @@
 // pair kernels, the gather, the neighbour build, the sort, and a whole step. Items = particles.
 //   build/bench/bench_engine --benchmark_filter=1688
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <map>
 #include <memory>
@@ -115,6 +116,29 @@ void BM_Sort(benchmark::State& state) {
 
 }  // namespace
 
+// What the OpenMP runtime's synchronisation costs on this machine: one fused step has a fork and
+// join and two barriers (fused_step.hpp), so these bound what a small system gains from threads.
+void BM_OmpForkJoin(benchmark::State& state) {
+  int sink = 0;
+  for (auto _ : state) {
+#pragma omp parallel
+    {
+      if (omp_get_thread_num() == 0) sink += omp_get_num_threads();
+    }
+  }
+  benchmark::DoNotOptimize(sink);
+}
+
+void BM_OmpBarrier(benchmark::State& state) {  // 1000 barriers per iteration, in one region
+  for (auto _ : state) {
+#pragma omp parallel
+    for (int k = 0; k < 1000; ++k) {
+#pragma omp barrier
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * 1000);
+}
+
 BENCHMARK(BM_Step)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepWithStress)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PairForces)->Args({1688, 0})->Args({1688, 1})->Args({13500, 0})->Unit(benchmark::kMillisecond);
@@ -125,4 +149,6 @@ BENCHMARK(BM_PairTerms)
 BENCHMARK(BM_Gather)->Arg(1688)->Arg(13500)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairListBuild)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Sort)->Arg(1688)->Arg(13500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OmpForkJoin)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_OmpBarrier)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -114,8 +114,6 @@ void BM_Sort(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-}  // namespace
-
 // What the OpenMP runtime's synchronisation costs on this machine: one fused step has a fork and
 // join and two barriers (fused_step.hpp), so these bound what a small system gains from threads.
 void BM_OmpForkJoin(benchmark::State& state) {
@@ -138,6 +136,8 @@ void BM_OmpBarrier(benchmark::State& state) {  // 1000 barriers per iteration, i
   }
   state.SetItemsProcessed(state.iterations() * 1000);
 }
+
+}  // namespace
 
 BENCHMARK(BM_Step)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepWithStress)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);

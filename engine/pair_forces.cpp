@@ -119,26 +119,22 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       const std::int32_t* __restrict ci = pair_row + q0;
       const std::int32_t* __restrict cj = col + q0;
 
-      // Phase 1 (vectorised): geometry of every listed pair, then the in-cutoff ones compacted.
+      // Phase 1 (vectorised): geometry of every listed pair. Phase 2 runs over all of them: with a
+      // skin of a few per cent, picking out the pairs inside the cutoff cost more than it saved.
 #pragma GCC ivdep
-      for (std::int32_t k = 0; k < np; ++k) {
-        const std::int32_t i = ci[k], j = cj[k];
+      for (std::int32_t m = 0; m < np; ++m) {
+        const std::int32_t i = ci[m], j = cj[m];
         double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
         const double s = box.minimum_image_select(dx, dy, dz);
-        b.dx[k] = dx, b.dy[k] = dy, b.dz[k] = dz, b.s[k] = s;
-        b.r2[k] = dx * dx + dy * dy + dz * dz;
+        b.dx[m] = dx, b.dy[m] = dy, b.dz[m] = dz, b.s[m] = s;
+        b.r2[m] = dx * dx + dy * dy + dz * dz;
       }
-      // The in-cutoff pairs compacted in ascending order with their geometry and particles; row i's
-      // are [mrow[i - i0], mrow[i - i0 + 1]).
-      const std::int32_t nm = compact_in_cutoff<5, 2>(b.r2, cut2, np, {b.dx, b.dy, b.dz, b.s, b.r2},
-                                                      {b.cdx, b.cdy, b.cdz, b.cs, b.cr2}, {ci, cj}, {b.cpi, b.ccj},
-                                                      b.ck, b.kept_before, b.kept_mask);
-      std::int32_t mrow[kChunkRows + 1];
-      for (std::int64_t i = i0; i <= i1; ++i) mrow[i - i0] = kept_before(b.kept_before, b.kept_mask, row[i] - q0);
-      expand_rows<6>({vx, vy, vz, wx, wy, wz}, b.cpi, nm, n, {b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz});
+      std::int32_t mrow[kChunkRows + 1];  // row i's pairs are [mrow[i - i0], mrow[i - i0 + 1])
+      for (std::int64_t i = i0; i <= i1; ++i) mrow[i - i0] = row[i] - q0;
+      expand_rows<6>({vx, vy, vz, wx, wy, wz}, ci, np, n, {b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz});
 
       // The pair noise's random numbers (§1.5), before phase 2 which projects them: one Philox4x32
-      // call per compacted pair, batched and vectorised, for the uniform numbers; the Gaussian ones
+      // call per pair, batched and vectorised, for the uniform numbers; the Gaussian ones
       // (two calls) drawn per pair into g0 .. g6. The same physical noise whichever particle is i:
       // the normal term flips with n by itself, the tangential and pump vectors (built from g, not n)
       // need the sign, kept in sgn with the amplitude.
@@ -148,35 +144,35 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         // (cheaper than streaming a stored key per pair at large N), and the sign seen from i.
         std::uint64_t* __restrict ctr = b.ctr;
 #pragma GCC ivdep
-        for (std::int32_t m = 0; m < nm; ++m) {
-          const std::int32_t ti = tag[b.cpi[m]], tj = tag[b.ccj[m]];
+        for (std::int32_t m = 0; m < np; ++m) {
+          const std::int32_t ti = tag[ci[m]], tj = tag[cj[m]];
           ctr[m] = std::uint64_t(static_cast<std::uint32_t>(std::min(ti, tj))) << 32 | static_cast<std::uint32_t>(std::max(ti, tj));
           b.sgn[m] = ti > tj ? -noise_scale : noise_scale;
         }
         if (gaussian) {
-          for (std::int32_t m = 0; m < nm; ++m) {
+          for (std::int32_t m = 0; m < np; ++m) {
             double g[8];
             noise_.unit8(step, static_cast<std::uint32_t>(ctr[m] >> 32), static_cast<std::uint32_t>(ctr[m]), g);
             b.g0[m] = g[0], b.g1[m] = g[1], b.g2[m] = g[2], b.g3[m] = g[3], b.g4[m] = g[4], b.g5[m] = g[5], b.g6[m] = g[6];
           }
         } else {
-          noise_.words128_batch(step, ctr, nm, b.w0, b.w1);
+          noise_.words128_batch(step, ctr, np, b.w0, b.w1);
         }
       }
 
       // Phase 2 (vectorised): normal, relative surface velocity, the lubrication terms and their noise
-      // for the compacted pairs; per pair the force on i and the torques on i and j. Instantiated once
+      // for every pair; per pair the force on i and the torques on i and j. Instantiated once
       // per source of the noise's unit-variance numbers g0 .. g6 (get_g), so that each loop vectorises.
       const auto phase2 = [&](auto get_g) __attribute__((always_inline)) {
 #pragma GCC ivdep  // the scratch arrays never overlap
-      for (std::int32_t m = 0; m < nm; ++m) {
-        const std::int32_t j = b.ccj[m];
-        const double dx = b.cdx[m], dy = b.cdy[m], dz = b.cdz[m];
-        const double r = std::sqrt(b.cr2[m]), inv_r = 1.0 / r;
+      for (std::int32_t m = 0; m < np; ++m) {
+        const std::int32_t j = cj[m];
+        const double dx = b.dx[m], dy = b.dy[m], dz = b.dz[m];
+        const double r = std::sqrt(b.r2[m]), inv_r = 1.0 / r;
         const double vix = b.vix[m], viy = b.viy[m], viz = b.viz[m], wix = b.wix[m], wiy = b.wiy[m], wiz = b.wiz[m];
         const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
         // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
-        const double dvx = vx[j] - vix + b.cs[m] * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
+        const double dvx = vx[j] - vix + b.s[m] * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
         const double sx = wix + wx[j], sy = wiy + wy[j], sz = wiz + wz[j];
         const double vn = dvx * nx + dvy * ny + dvz * nz;
         // du = dv - a (w_i + w_j) x n; its tangential part
@@ -190,9 +186,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         if constexpr (Lub) {
           // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1).
           const double xi = std::max(-overlap * inv_a, 0.0) + delta;
-          const double X = 1.0 / xi;
+          // Listed pairs beyond the cutoff (the skin) give exactly zero: every coefficient times 0.
+          const double live = b.r2[m] < cut2 ? 1.0 : 0.0;
+          const double X = live / xi;
           // log(1/xi) for xi < 1, else 0 (log of 1 is exactly 0): no branch, so the loop vectorises
-          const double Lg = 0.0 - log_branch_free(std::min(xi, 1.0));
+          const double Lg = live * (0.0 - log_branch_free(std::min(xi, 1.0)));
           const double a_sq = c_squeeze * X + c_squeeze_log * Lg;
           const double a_sh = c_shear * Lg;
           const double a_pu = c_pump * Lg;
@@ -248,26 +246,26 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         });
       }
 
-      // Contacts (overlap > 0, a few per cent of the pairs): compacted again, then a scalar loop.
+      // Contacts (overlap > 0, a few per cent of the pairs): picked out, then a scalar loop.
       if constexpr (Contact) {
-        const std::int32_t nc = indices_of_positive(b.overlap, nm, b.cm);
+        const std::int32_t nc = indices_of_positive(b.overlap, np, b.cm);
         part.contacts = nc;
         if constexpr (Friction)
           for (std::int32_t k = 0; k < np; ++k) b.touch[k] = 0;
         for (std::int32_t t = 0; t < nc; ++t) {
-          const std::int32_t m = b.cm[t], k = b.ck[m], q = q0 + k;
+          const std::int32_t m = b.cm[t], q = q0 + m;
           const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m], overlap = b.overlap[m];
           const double fn = ph.kn * overlap;  // Hookean repulsion (§1.2)
           const double cx = -fn * nx, cy = -fn * ny, cz = -fn * nz;
           double fx = cx, fy = cy, fz = cz;
           if (overlap > part.max_overlap) {
             part.max_overlap = overlap;
-            part.worst_i = tag[b.cpi[m]];
-            part.worst_j = tag[b.ccj[m]];
+            part.worst_i = tag[ci[m]];
+            part.worst_j = tag[cj[m]];
           }
-          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.cdx[m], b.cdy[m], b.cdz[m], cx, cy, cz);
+          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.dx[m], b.dy[m], b.dz[m], cx, cy, cz);
           if constexpr (Friction) {
-            b.touch[k] = 1;
+            b.touch[m] = 1;
             // Cundall-Strack spring: increment, project onto the tangent plane, cap (§1.3).
             double hx = hxs[q] + b.utx[m] * spring_dt;
             double hy = hys[q] + b.uty[m] * spring_dt;
@@ -287,7 +285,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
             const double tx = a * (ny * ftz - nz * fty), ty = a * (nz * ftx - nx * ftz), tz = a * (nx * fty - ny * ftx);
             b.tix[m] = tx + b.tix[m], b.tiy[m] = ty + b.tiy[m], b.tiz[m] = tz + b.tiz[m];
             b.tjx[m] = tx + b.tjx[m], b.tjy[m] = ty + b.tjy[m], b.tjz[m] = tz + b.tjz[m];
-            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.cdx[m], b.cdy[m], b.cdz[m], ftx, fty, ftz);
+            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.dx[m], b.dy[m], b.dz[m], ftx, fty, ftz);
           }
           b.fx[m] = fx + b.fx[m], b.fy[m] = fy + b.fy[m], b.fz[m] = fz + b.fz[m];
         }
@@ -313,14 +311,14 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       // Sums in ascending pair order: per row for i; for j straight into received when j's first
       // giver is one of this thread's rows (then this thread's pairs are the first of j's sum), else
       // into the pair's buffer, stamped with this pass, which the gather adds after them.
-      for (std::int32_t m = 0; m < nm; ++m) {
-        const std::int32_t j = b.ccj[m];
+      for (std::int32_t m = 0; m < np; ++m) {
+        const std::int32_t j = cj[m];
         if (giver_lo[j] >= row_lo) {  // and giver_lo[j] <= i: j's first giver is one of this thread's rows
           double* r = received + 6 * std::size_t(j);
           r[0] -= b.fx[m], r[1] -= b.fy[m], r[2] -= b.fz[m];
           r[3] += b.tjx[m], r[4] += b.tjy[m], r[5] += b.tjz[m];
         } else {
-          const std::int32_t q = q0 + b.ck[m];
+          const std::int32_t q = q0 + m;
           fjx[q] = -b.fx[m], fjy[q] = -b.fy[m], fjz[q] = -b.fz[m];
           tjxs[q] = b.tjx[m], tjys[q] = b.tjy[m], tjzs[q] = b.tjz[m];
           given_at[q] = pass_no;
@@ -372,17 +370,17 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           std::memcpy(&x, v, sizeof(x));
           return x;
         };
-        const std::int32_t nfull = nm - nm % kLanes;
+        const std::int32_t nfull = np - np % kLanes;
         for (std::int32_t m0 = 0; m0 < nfull; m0 += kLanes) {
-          const Lanes dx = load(b.cdx + m0), dy = load(b.cdy + m0), dz = load(b.cdz + m0);
+          const Lanes dx = load(b.dx + m0), dy = load(b.dy + m0), dz = load(b.dz + m0);
           sym(acc, dx, dy, dz, load(b.lfx + m0), load(b.lfy + m0), load(b.lfz + m0));
           if constexpr (Noise) sym(acc + 6, dx, dy, dz, load(b.bx + m0), load(b.by + m0), load(b.bz + m0));
         }
-        if (nfull < nm) {  // the last pairs in lanes 0 .. nm - nfull - 1, the others adding 0
+        if (nfull < np) {  // the last pairs in lanes 0 .. np - nfull - 1, the others adding 0
           Lanes d[9] = {};
-          const double* src[9] = {b.cdx, b.cdy, b.cdz, b.lfx, b.lfy, b.lfz, b.bx, b.by, b.bz};
+          const double* src[9] = {b.dx, b.dy, b.dz, b.lfx, b.lfy, b.lfz, b.bx, b.by, b.bz};
           for (int a = 0; a < (Noise ? 9 : 6); ++a)
-            for (std::int32_t m = nfull; m < nm; ++m) d[a][m - nfull] = src[a][m];
+            for (std::int32_t m = nfull; m < np; ++m) d[a][m - nfull] = src[a][m];
           sym(acc, d[0], d[1], d[2], d[3], d[4], d[5]);
           if constexpr (Noise) sym(acc + 6, d[0], d[1], d[2], d[6], d[7], d[8]);
         }

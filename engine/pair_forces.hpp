@@ -63,22 +63,18 @@ class PairForces {
     std::int32_t worst_i, worst_j;
     bool finite;
   };
-  // Per-thread buffers of the two-phase pass over one chunk: arrays indexed by the chunk's pair k
-  // (geometry of every listed pair) or by the compacted in-cutoff pair m.
+  // Per-thread buffers of the two-phase pass over one chunk, indexed by the chunk's listed pair m
+  // (every pair in cutoff plus skin: those beyond the cutoff get zero coefficients).
   struct Scratch {
-    static constexpr int kDoubles = 46;
+    static constexpr int kDoubles = 41;
     struct View {
-      std::int32_t *ck, *cm;       // k of compacted pair m; m of contact t
-      std::int32_t *cpi, *ccj;     // the two particles of compacted pair m
-      std::int32_t* kept_before;   // compacted pairs before block b of 8 pairs k (pair_compact.hpp)
-      std::uint8_t* kept_mask;     // which of block b's pairs were kept
-      std::uint8_t* touch;         // pair k is in contact (its spring survives)
-      double *dx, *dy, *dz, *s, *r2;
+      std::int32_t* cm;            // pair m of contact t
+      std::uint8_t* touch;         // pair m is in contact (its spring survives)
+      double *dx, *dy, *dz, *s, *r2;  // geometry: minimum image, its image shift, squared distance
       double *nx, *ny, *nz, *overlap, *utx, *uty, *utz;
       double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;  // force on i, torques on i and j
       double *lfx, *lfy, *lfz, *bx, *by, *bz;                     // lubrication and noise forces (stress)
-      double *cdx, *cdy, *cdz, *cs, *cr2;         // geometry of compacted pair m
-      double *vix, *viy, *viz, *wix, *wiy, *wiz;  // velocity and spin of compacted pair m's first particle
+      double *vix, *viy, *viz, *wix, *wiy, *wiz;  // velocity and spin of pair m's first particle
       double *sgn, *g0, *g1, *g2, *g3, *g4, *g5, *g6;
       std::uint64_t *ctr, *w0, *w1;  // Philox counter word and the raw words of pair m
     };
@@ -88,25 +84,23 @@ class PairForces {
     std::vector<std::uint64_t> words;
     std::size_t cap = 0;
     void reserve(std::size_t c) {
-      if (c <= cap && !d.empty()) return;  // allocated even for no pairs: compaction writes block counts
+      if (c <= cap && !d.empty()) return;  // allocated even for no pairs: the contact pick stores vectors
       cap = c + 64;
       d.assign(kDoubles * cap, 0.0);
-      idx.assign(5 * cap, 0);
-      flags.assign(2 * cap, 0);
+      idx.assign(cap, 0);
+      flags.assign(cap, 0);
       words.assign(3 * cap, 0);
     }
     View view() {
       View v;
-      v.ck = idx.data(), v.cm = v.ck + cap, v.cpi = v.cm + cap, v.ccj = v.cpi + cap;
-      v.kept_before = v.ccj + cap;
-      v.kept_mask = flags.data() + cap;
+      v.cm = idx.data();
       v.touch = flags.data();
       v.ctr = words.data(), v.w0 = v.ctr + cap, v.w1 = v.w0 + cap;
       double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.s,   &v.r2,  &v.nx,     &v.ny,   &v.nz,  &v.overlap, &v.utx,
                           &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix,    &v.tiy,  &v.tiz, &v.tjx,     &v.tjy,
                           &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sgn,
                           &v.g0,  &v.g1,  &v.g2,  &v.g3,  &v.g4,  &v.g5,     &v.g6,   &v.vix, &v.viy,     &v.viz,
-                          &v.wix, &v.wiy, &v.wiz, &v.cdx, &v.cdy, &v.cdz, &v.cs,  &v.cr2};
+                          &v.wix, &v.wiy, &v.wiz};
       static_assert(sizeof(slots) / sizeof(slots[0]) == kDoubles);
       double* base = d.data();
       for (double** s : slots) *s = base, base += cap;

@@ -2,6 +2,7 @@
 // random chunks: tails shorter than a vector, empty and full blocks, rows with gaps of >= 8.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -53,35 +54,23 @@ TEST(RowExpand, ReadsNothingPastTheLastParticle) {
   EXPECT_EQ(out[4], 5.0);
 }
 
-TEST(PairCompact, KeepsExactlyThePairsInsideTheCutoffInOrder) {
+TEST(PairCompact, PicksExactlyThePositiveValuesInOrder) {
+  // The contact pick: overlaps > 0. Zero (the contact's edge), -0.0 and NaN are not contacts.
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(0, 2);
-  const double cut2 = 1.0;
-  for (int count : {0, 1, 5, 8, 16, 17, 64, 333}) {
-    std::vector<double> r2(count + 8), v(count + 8);
-    std::vector<std::int32_t> id(count + 8);
-    for (int k = 0; k < count; ++k) {
-      r2[k] = u(rng), v[k] = u(rng), id[k] = static_cast<std::int32_t>(rng() % 1000);
-      if (k % 13 == 0) r2[k] = cut2;  // on the cutoff: outside (r2 < cut2 is strict)
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int count : {0, 1, 5, 7, 8, 9, 16, 17, 64, 333}) {
+    std::vector<double> v(count + 8, 1.0);  // past count: positive, must not be picked
+    for (int m = 0; m < count; ++m) {
+      v[m] = u(rng);
+      if (m % 11 == 3) v[m] = 0.0;
+      if (m % 17 == 5) v[m] = -0.0;
+      if (m % 23 == 7) v[m] = std::numeric_limits<double>::quiet_NaN();
     }
-    std::vector<double> cr2(count + 8), cv(count + 8);
-    std::vector<std::int32_t> cid(count + 8), ck(count + 8), before(count / 8 + 2);
-    std::vector<std::uint8_t> mask(count / 8 + 2);
-    const std::int32_t kept = compact_in_cutoff<2, 1>(r2.data(), cut2, count, {r2.data(), v.data()},
-                                                      {cr2.data(), cv.data()}, {id.data()}, {cid.data()},
-                                                      ck.data(), before.data(), mask.data());
-    std::int32_t m = 0;
-    for (int k = 0; k <= count; ++k) {
-      ASSERT_EQ(kept_before(before.data(), mask.data(), k), m) << "count " << count << " k " << k;
-      if (k == count) break;
-      if (r2[k] < cut2) {
-        ASSERT_EQ(ck[m], k);
-        ASSERT_EQ(cr2[m], r2[k]);
-        ASSERT_EQ(cv[m], v[k]);
-        ASSERT_EQ(cid[m], id[k]);
-        ++m;
-      }
-    }
-    EXPECT_EQ(kept, m);
+    std::vector<std::int32_t> out(count + 8, -1), expected;
+    for (int m = 0; m < count; ++m)
+      if (v[m] > 0) expected.push_back(m);
+    const std::int32_t picked = indices_of_positive(v.data(), count, out.data());
+    ASSERT_EQ(picked, static_cast<std::int32_t>(expected.size())) << "count " << count;
+    for (std::int32_t t = 0; t < picked; ++t) ASSERT_EQ(out[t], expected[t]) << "count " << count << " t " << t;
   }
 }

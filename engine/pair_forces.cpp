@@ -435,7 +435,7 @@ void PairForces::gather_own(Particles& p, const PairList& list, int t) {
     if (hi >= later) {
       for (std::int32_t e = trow[j]; e < trow[j + 1]; ++e) {
         const std::int32_t q = tpair[e];
-        if (given_at[q] != list.passes) continue;  // in received, or outside the cutoff
+        if (given_at[q] != list.passes) continue;  // summed into received instead
         Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
         Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
       }

@@ -119,19 +119,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       const std::int32_t* __restrict ci = pair_row + q0;
       const std::int32_t* __restrict cj = col + q0;
 
-      // Phase 1 (vectorised): geometry of every listed pair. Phase 2 runs over all of them: with a
-      // skin of a few per cent, picking out the pairs inside the cutoff cost more than it saved.
-#pragma GCC ivdep
-      for (std::int32_t m = 0; m < np; ++m) {
-        const std::int32_t i = ci[m], j = cj[m];
-        double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-        const double s = box.minimum_image_select(dx, dy, dz);
-        b.dx[m] = dx, b.dy[m] = dy, b.dz[m] = dz, b.s[m] = s;
-        b.r2[m] = dx * dx + dy * dy + dz * dz;
-      }
+      // Phase 2 below runs over every listed pair: with a skin of a few per cent, picking out the
+      // pairs inside the cutoff cost more than it saved. First each pair's i values, from its row.
       std::int32_t mrow[kChunkRows + 1];  // row i's pairs are [mrow[i - i0], mrow[i - i0 + 1])
       for (std::int64_t i = i0; i <= i1; ++i) mrow[i - i0] = row[i] - q0;
-      expand_rows<6>({vx, vy, vz, wx, wy, wz}, ci, np, n, {b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz});
+      expand_rows<9>({x, y, z, vx, vy, vz, wx, wy, wz}, ci, np, n,
+                     {b.xi, b.yi, b.zi, b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz});
 
       // The pair noise's random numbers (§1.5), before phase 2 which projects them: one Philox4x32
       // call per pair, batched and vectorised, for the uniform numbers; the Gaussian ones
@@ -160,19 +153,22 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         }
       }
 
-      // Phase 2 (vectorised): normal, relative surface velocity, the lubrication terms and their noise
+      // Phase 2 (vectorised): geometry (minimum image, its shift s), normal, relative surface velocity, the lubrication terms and their noise
       // for every pair; per pair the force on i and the torques on i and j. Instantiated once
       // per source of the noise's unit-variance numbers g0 .. g6 (get_g), so that each loop vectorises.
       const auto phase2 = [&](auto get_g) __attribute__((always_inline)) {
 #pragma GCC ivdep  // the scratch arrays never overlap
       for (std::int32_t m = 0; m < np; ++m) {
         const std::int32_t j = cj[m];
-        const double dx = b.dx[m], dy = b.dy[m], dz = b.dz[m];
-        const double r = std::sqrt(b.r2[m]), inv_r = 1.0 / r;
+        double dx = x[j] - b.xi[m], dy = y[j] - b.yi[m], dz = z[j] - b.zi[m];
+        const double s = box.minimum_image_select(dx, dy, dz);
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if constexpr (Stress) b.dx[m] = dx, b.dy[m] = dy, b.dz[m] = dz;  // for the virials
+        const double r = std::sqrt(r2), inv_r = 1.0 / r;
         const double vix = b.vix[m], viy = b.viy[m], viz = b.viz[m], wix = b.wix[m], wiy = b.wiy[m], wiz = b.wiz[m];
         const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
         // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
-        const double dvx = vx[j] - vix + b.s[m] * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
+        const double dvx = vx[j] - vix + s * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
         const double sx = wix + wx[j], sy = wiy + wy[j], sz = wiz + wz[j];
         const double vn = dvx * nx + dvy * ny + dvz * nz;
         // du = dv - a (w_i + w_j) x n; its tangential part
@@ -187,7 +183,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1).
           const double xi = std::max(-overlap * inv_a, 0.0) + delta;
           // Listed pairs beyond the cutoff (the skin) give exactly zero: every coefficient times 0.
-          const double live = b.r2[m] < cut2 ? 1.0 : 0.0;
+          const double live = r2 < cut2 ? 1.0 : 0.0;
           const double X = live / xi;
           // log(1/xi) for xi < 1, else 0 (log of 1 is exactly 0): no branch, so the loop vectorises
           const double Lg = live * (0.0 - log_branch_free(std::min(xi, 1.0)));

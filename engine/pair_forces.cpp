@@ -119,14 +119,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       const std::int32_t* __restrict ci = pair_row + q0;
       const std::int32_t* __restrict cj = col + q0;
 
-      // Phase 2 below runs over every listed pair: with a skin of a few per cent, picking out the
-      // pairs inside the cutoff cost more than it saved. First each pair's i values, from its row.
-      std::int32_t mrow[kChunkRows + 1];  // row i's pairs are [mrow[i - i0], mrow[i - i0 + 1])
-      for (std::int64_t i = i0; i <= i1; ++i) mrow[i - i0] = row[i] - q0;
+      // The pair loop below runs over every listed pair: with a skin of a few per cent, picking out
+      // the pairs inside the cutoff cost more than it saved. First each pair's i values, from its row.
       expand_rows<9>({x, y, z, vx, vy, vz, wx, wy, wz}, ci, np, n,
                      {b.xi, b.yi, b.zi, b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz});
 
-      // The pair noise's random numbers (§1.5), before phase 2 which projects them: one Philox4x32
+      // The pair noise's random numbers (§1.5), before the pair loop which projects them: one Philox4x32
       // call per pair, batched and vectorised, for the uniform numbers; the Gaussian ones
       // (two calls) drawn per pair into g0 .. g6. The same physical noise whichever particle is i:
       // the normal term flips with n by itself, the tangential and pump vectors (built from g, not n)
@@ -153,10 +151,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         }
       }
 
-      // Phase 2 (vectorised): geometry (minimum image, its shift s), normal, relative surface velocity, the lubrication terms and their noise
-      // for every pair; per pair the force on i and the torques on i and j. Instantiated once
-      // per source of the noise's unit-variance numbers g0 .. g6 (get_g), so that each loop vectorises.
-      const auto phase2 = [&](auto get_g) __attribute__((always_inline)) {
+      // The pair loop (vectorised): geometry (minimum image, its shift s), normal, relative surface
+      // velocity, the lubrication terms and their noise for every pair; per pair the force on i and
+      // the torques on i and j. Instantiated once per source of the noise's unit-variance numbers
+      // g0 .. g6 (get_g), so that each loop vectorises.
+      const auto pair_loop = [&](auto get_g) __attribute__((always_inline)) {
 #pragma GCC ivdep  // the scratch arrays never overlap
       for (std::int32_t m = 0; m < np; ++m) {
         const std::int32_t j = cj[m];
@@ -229,13 +228,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       }
       };
       if constexpr (!Noise) {
-        phase2([](std::int32_t, double*) {});
+        pair_loop([](std::int32_t, double*) {});
       } else if (gaussian) {
-        phase2([&](std::int32_t m, double* g) __attribute__((always_inline)) {
+        pair_loop([&](std::int32_t m, double* g) __attribute__((always_inline)) {
           g[0] = b.g0[m], g[1] = b.g1[m], g[2] = b.g2[m], g[3] = b.g3[m], g[4] = b.g4[m], g[5] = b.g5[m], g[6] = b.g6[m];
         });
       } else {
-        phase2([&](std::int32_t m, double* g) __attribute__((always_inline)) {
+        pair_loop([&](std::int32_t m, double* g) __attribute__((always_inline)) {
           const std::uint64_t w0 = b.w0[m], w1 = b.w1[m];
           for (int k = 0; k < 4; ++k) g[k] = ThermalNoise::uniform16(w0, k);
           for (int k = 0; k < 3; ++k) g[4 + k] = ThermalNoise::uniform16(w1, k);
@@ -327,7 +326,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       std::uint64_t fewest_missing = kExponent;  // exponent bits a row's sum lacks; 0 for Inf or NaN
       for (std::int64_t i = i0; i < i1; ++i) {
         double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-        for (std::int32_t m = mrow[i - i0]; m < mrow[i - i0 + 1]; ++m) {
+        for (std::int32_t m = row[i] - q0; m < row[i + 1] - q0; ++m) {
           Fx += b.fx[m], Fy += b.fy[m], Fz += b.fz[m];
           Tx += b.tix[m], Ty += b.tiy[m], Tz += b.tiz[m];
         }

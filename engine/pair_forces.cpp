@@ -17,12 +17,6 @@ namespace thicken {
 
 namespace {
 constexpr int kLanes = 8;                // partial virial sums per chunk: one AVX-512 register of doubles
-
-struct PairKinematics {
-  double dx, dy, dz, r2, r;  // minimum image, its square and length
-  double nx, ny, nz;         // unit normal from i to j
-  double vn, utx, uty, utz;  // normal relative velocity, tangential relative surface velocity
-};
 }  // namespace
 
 template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
@@ -157,29 +151,6 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         }
       }
 
-      // Pair m's geometry (minimum image and its shift s, distance, normal) and the tangential part
-      // of its relative surface velocity: written once for the pair loop, which needs them for every
-      // pair, and the contact loop, which recomputes them for its few pairs rather than have the
-      // pair loop store them for all. The same operations in both, so the same bits.
-      const auto kinematics = [&](std::int32_t m, std::int32_t j) __attribute__((always_inline)) {
-        PairKinematics k;
-        k.dx = x[j] - b.xi[m], k.dy = y[j] - b.yi[m], k.dz = z[j] - b.zi[m];
-        const double s = box.minimum_image_select(k.dx, k.dy, k.dz);
-        k.r2 = k.dx * k.dx + k.dy * k.dy + k.dz * k.dz;
-        k.r = std::sqrt(k.r2);
-        const double inv_r = 1.0 / k.r;
-        k.nx = k.dx * inv_r, k.ny = k.dy * inv_r, k.nz = k.dz * inv_r;
-        // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
-        const double dvx = vx[j] - b.vix[m] + s * jump, dvy = vy[j] - b.viy[m], dvz = vz[j] - b.viz[m];
-        const double sx = b.wix[m] + wx[j], sy = b.wiy[m] + wy[j], sz = b.wiz[m] + wz[j];
-        k.vn = dvx * k.nx + dvy * k.ny + dvz * k.nz;
-        // du = dv - a (w_i + w_j) x n; its tangential part
-        k.utx = dvx - a * (sy * k.nz - sz * k.ny) - k.vn * k.nx;
-        k.uty = dvy - a * (sz * k.nx - sx * k.nz) - k.vn * k.ny;
-        k.utz = dvz - a * (sx * k.ny - sy * k.nx) - k.vn * k.nz;
-        return k;
-      };
-
       // The pair loop (vectorised): geometry (minimum image, its shift s), normal, relative surface
       // velocity, the lubrication terms and their noise for every pair; per pair the force on i and
       // the torques on i and j. Instantiated once per source of the noise's unit-variance numbers
@@ -188,18 +159,30 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 #pragma GCC ivdep  // the scratch arrays never overlap
       for (std::int32_t m = 0; m < np; ++m) {
         const std::int32_t j = cj[m];
-        const PairKinematics k = kinematics(m, j);
-        const double nx = k.nx, ny = k.ny, nz = k.nz, vn = k.vn, utx = k.utx, uty = k.uty, utz = k.utz;
-        const double wix = b.wix[m], wiy = b.wiy[m], wiz = b.wiz[m];
-        if constexpr (Stress) b.dx[m] = k.dx, b.dy[m] = k.dy, b.dz[m] = k.dz;  // for the virials
-        const double overlap = 2 * a - k.r;
-        b.overlap[m] = overlap;
+        double dx = x[j] - b.xi[m], dy = y[j] - b.yi[m], dz = z[j] - b.zi[m];
+        const double s = box.minimum_image_select(dx, dy, dz);
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if constexpr (Stress) b.dx[m] = dx, b.dy[m] = dy, b.dz[m] = dz;  // for the virials
+        const double r = std::sqrt(r2), inv_r = 1.0 / r;
+        const double vix = b.vix[m], viy = b.viy[m], viz = b.viz[m], wix = b.wix[m], wiy = b.wiy[m], wiz = b.wiz[m];
+        const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
+        // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
+        const double dvx = vx[j] - vix + s * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
+        const double sx = wix + wx[j], sy = wiy + wy[j], sz = wiz + wz[j];
+        const double vn = dvx * nx + dvy * ny + dvz * nz;
+        // du = dv - a (w_i + w_j) x n; its tangential part
+        const double utx = dvx - a * (sy * nz - sz * ny) - vn * nx;
+        const double uty = dvy - a * (sz * nx - sx * nz) - vn * ny;
+        const double utz = dvz - a * (sx * ny - sy * nx) - vn * nz;
+        const double overlap = 2 * a - r;
+        b.nx[m] = nx, b.ny[m] = ny, b.nz[m] = nz, b.overlap[m] = overlap;
+        if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
         double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
         if constexpr (Lub) {
           // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1).
           const double xi = std::max(-overlap * inv_a, 0.0) + delta;
           // Listed pairs beyond the cutoff (the skin) give exactly zero: every coefficient times 0.
-          const double live = k.r2 < cut2 ? 1.0 : 0.0;
+          const double live = r2 < cut2 ? 1.0 : 0.0;
           const double X = live / xi;
           // log(1/xi) for xi < 1, else 0 (log of 1 is exactly 0): no branch, so the loop vectorises
           const double Lg = live * (0.0 - log_branch_free(std::min(xi, 1.0)));
@@ -266,8 +249,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           for (std::int32_t k = 0; k < np; ++k) b.touch[k] = 0;
         for (std::int32_t t = 0; t < nc; ++t) {
           const std::int32_t m = b.cm[t], q = q0 + m;
-          const PairKinematics k = kinematics(m, cj[m]);
-          const double nx = k.nx, ny = k.ny, nz = k.nz, overlap = b.overlap[m];
+          const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m], overlap = b.overlap[m];
           const double fn = ph.kn * overlap;  // Hookean repulsion (§1.2)
           const double cx = -fn * nx, cy = -fn * ny, cz = -fn * nz;
           double fx = cx, fy = cy, fz = cz;
@@ -280,9 +262,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           if constexpr (Friction) {
             b.touch[m] = 1;
             // Cundall-Strack spring: increment, project onto the tangent plane, cap (§1.3).
-            double hx = hxs[q] + k.utx * spring_dt;
-            double hy = hys[q] + k.uty * spring_dt;
-            double hz = hzs[q] + k.utz * spring_dt;
+            double hx = hxs[q] + b.utx[m] * spring_dt;
+            double hy = hys[q] + b.uty[m] * spring_dt;
+            double hz = hzs[q] + b.utz[m] * spring_dt;
             const double hn = hx * nx + hy * ny + hz * nz;
             hx -= hn * nx, hy -= hn * ny, hz -= hn * nz;
             double ftx = ph.kt * hx, fty = ph.kt * hy, ftz = ph.kt * hz;

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <map>
+#include <utility>
 #include <memory>
 
 #include "engine/packing.hpp"
@@ -27,19 +28,32 @@ Scene peer_scene() {
   return s;
 }
 
-// One sheared state per N, made once: a packing sheared for 3000 steps so contacts have formed.
-Simulation& sheared(std::int64_t n) {
-  static std::map<std::int64_t, std::unique_ptr<Simulation>> cache;
-  auto& slot = cache[n];
+// One sheared state per N and shear, made once: by default a packing sheared for 3000 steps, so
+// that contacts have begun to form (about 0.2 per particle at 1688).
+Simulation& sheared(std::int64_t n, int steps = 3000) {
+  static std::map<std::pair<std::int64_t, int>, std::unique_ptr<Simulation>> cache;
+  auto& slot = cache[{n, steps}];
   if (!slot) {
     const Packing pk = make_packing(n, packing_box_length(n, 0.56), 4242);
     InitialState st;
     st.L[0] = st.L[1] = st.L[2] = pk.L;
     st.x = pk.x, st.y = pk.y, st.z = pk.z;
     slot = std::make_unique<Simulation>(peer_scene(), st);
-    for (int k = 0; k < 3000; ++k) slot->step(false);
+    for (int k = 0; k < steps; ++k) slot->step(false);
   }
   return *slot;
+}
+
+// Near the steady state: 1.5 strain units (60,000 steps; about 10 s to prepare at 1688), with 1.2
+// contacts per particle (1.6 after 5 strain units) against 0.2 in the first few thousand steps from
+// a packing, which is all the peer benchmark runs. The contact loop weighs far more here, so an
+// engine change must hold up on both: one in session 9 gained 1.3 % on the peer benchmark and
+// lost 6 % here (0.937, BM_Step 1.000).
+void BM_StepSteady(benchmark::State& state) {
+  Simulation& sim = sheared(state.range(0), 60000);
+  for (auto _ : state) sim.step(false);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["contacts_per_particle"] = 2.0 * static_cast<double>(sim.last_forces().contacts) / state.range(0);
 }
 
 void BM_Step(benchmark::State& state) {
@@ -141,6 +155,7 @@ void BM_OmpBarrier(benchmark::State& state) {  // 1000 barriers per iteration, i
 
 BENCHMARK(BM_Step)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepWithStress)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepSteady)->Arg(1688)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PairForces)->Args({1688, 0})->Args({1688, 1})->Args({13500, 0})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PairTerms)
     ->ArgsProduct({{1688}, {0, 1, 3, 7, 15}})

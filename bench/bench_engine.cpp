@@ -5,8 +5,8 @@
 #include <omp.h>
 
 #include <map>
-#include <utility>
 #include <memory>
+#include <utility>
 
 #include "engine/packing.hpp"
 #include "engine/pair_forces.hpp"

@@ -72,6 +72,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   int team = 1;  // threads the region really ran with
   prepare_gather(n, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
+  const std::uint64_t* __restrict noise_key = list.noise_key.data();
+  const std::uint8_t* __restrict noise_flip = list.noise_flip.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
   if (list.passes == std::numeric_limits<std::uint32_t>::max()) {  // a stamp must never come round again
     std::fill(list.given_at.begin(), list.given_at.end(), 0u);
@@ -82,7 +84,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
-                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, giver_lo, given_at, pass_no, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, noise_key, noise_flip, giver_lo, given_at, pass_no, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -131,15 +133,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       // need the sign, kept in sgn with the amplitude.
       const bool gaussian = noise_.gaussian();
       if constexpr (Noise) {
-        // The counter word of a pair, lower tag << 32 | higher tag, from the two particles' tags
-        // (cheaper than streaming a stored key per pair at large N), and the sign seen from i.
-        std::uint64_t* __restrict ctr = b.ctr;
-#pragma GCC ivdep
-        for (std::int32_t m = 0; m < np; ++m) {
-          const std::int32_t ti = tag[ci[m]], tj = tag[cj[m]];
-          ctr[m] = std::uint64_t(static_cast<std::uint32_t>(std::min(ti, tj))) << 32 | static_cast<std::uint32_t>(std::max(ti, tj));
-          b.sgn[m] = ti > tj ? -noise_scale : noise_scale;
-        }
+        // The counter word of a pair (lower tag << 32 | higher tag) and the sign seen from i, both
+        // kept in the list since its build.
+        const std::uint64_t* __restrict ctr = noise_key + q0;
+        const std::uint8_t* __restrict flip = noise_flip + q0;
+        for (std::int32_t m = 0; m < np; ++m) b.sgn[m] = flip[m] ? -noise_scale : noise_scale;
         if (gaussian) {
           for (std::int32_t m = 0; m < np; ++m) {
             double g[8];

@@ -77,7 +77,7 @@ class PairForces {
       double *lfx, *lfy, *lfz, *bx, *by, *bz;                     // lubrication and noise forces (stress)
       double *vix, *viy, *viz, *wix, *wiy, *wiz;  // velocity and spin of pair m's first particle
       double *sgn, *g0, *g1, *g2, *g3, *g4, *g5, *g6;
-      std::uint64_t *ctr, *w0, *w1;  // Philox counter word and the raw words of pair m
+      std::uint64_t *w0, *w1;  // the raw Philox words of pair m
     };
     std::vector<double> d;
     std::vector<std::int32_t> idx;
@@ -90,13 +90,13 @@ class PairForces {
       d.assign(kDoubles * cap, 0.0);
       idx.assign(cap, 0);
       flags.assign(cap, 0);
-      words.assign(3 * cap, 0);
+      words.assign(2 * cap, 0);
     }
     View view() {
       View v;
       v.cm = idx.data();
       v.touch = flags.data();
-      v.ctr = words.data(), v.w0 = v.ctr + cap, v.w1 = v.w0 + cap;
+      v.w0 = words.data(), v.w1 = v.w0 + cap;
       double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.xi,  &v.yi,  &v.zi,  &v.nx,     &v.ny,   &v.nz,  &v.overlap, &v.utx,
                           &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix,    &v.tiy,  &v.tiz, &v.tjx,     &v.tjy,
                           &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sgn,

@@ -59,6 +59,7 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   }
   set_spring_flags(list);
   set_row_maps(p.size(), list);
+  set_noise_keys(p.tag, list);
   list.given_at.assign(np, 0);
   list.passes = 0;
   for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;
@@ -76,6 +77,18 @@ void set_row_maps(std::size_t n, PairList& list) {
       list.pair_row[q] = static_cast<std::int32_t>(i);
       list.giver_lo[j] = std::min(list.giver_lo[j], static_cast<std::int32_t>(i));
       list.giver_hi[j] = std::max(list.giver_hi[j], static_cast<std::int32_t>(i));
+    }
+}
+
+void set_noise_keys(const std::vector<std::int32_t>& tag, PairList& list) {
+  list.noise_key.resize(list.col.size());
+  list.noise_flip.resize(list.col.size());
+  for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
+    for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
+      const std::int32_t ti = tag[i], tj = tag[list.col[q]];
+      list.noise_key[q] = std::uint64_t(static_cast<std::uint32_t>(std::min(ti, tj))) << 32 |
+                          static_cast<std::uint32_t>(std::max(ti, tj));
+      list.noise_flip[q] = ti > tj;
     }
 }
 

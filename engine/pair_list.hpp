@@ -25,6 +25,11 @@ struct PairList {
   // Per pair: 1 if its spring may be non-zero (it was a contact at the last pass), so that the pass
   // clears the springs of opened contacts without reading every pair's spring. Derived: set_spring_flags.
   std::vector<std::uint8_t> spring;
+  // Per pair: the pair noise's Philox counter word, lower tag << 32 | higher tag, and 1 if i holds
+  // the higher tag (the noise's sign seen from i). Derived: set_noise_keys (streamed by the pass
+  // instead of gathering both tags every step).
+  std::vector<std::uint64_t> noise_key;
+  std::vector<std::uint8_t> noise_flip;
   // Per pair: the number of the pass that last wrote fj*, tj* (a pair inside the cutoff whose j is
   // summed by another thread); 0 if none since the build. Stamps, not flags: nothing is cleared.
   std::vector<std::uint32_t> given_at;
@@ -38,6 +43,8 @@ struct PairList {
 
 // Fills list.pair_row, list.giver_lo, list.giver_hi from the rows (after a build, or a restore of row/col).
 void set_row_maps(std::size_t n, PairList& list);
+// Fills list.noise_key, list.noise_flip from the rows and the particles' tags (likewise).
+void set_noise_keys(const std::vector<std::int32_t>& tag, PairList& list);
 // Fills list.spring from the springs (after a build, or when hx, hy, hz were set from elsewhere).
 void set_spring_flags(PairList& list);
 

@@ -176,6 +176,7 @@ void Simulation::restore_state(const SimulationState& st) {
   list_ = st.pairs;
   set_spring_flags(list_);
   set_row_maps(p_.size(), list_);
+  set_noise_keys(p_.tag, list_);
   const std::size_t np = list_.pairs();
   for (auto* v : {&list_.fjx, &list_.fjy, &list_.fjz, &list_.tjx, &list_.tjy, &list_.tjz}) v->resize(np);
   list_.given_at.assign(np, 0);

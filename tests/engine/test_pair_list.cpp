@@ -72,6 +72,33 @@ TEST(PairList, CellListEqualsBruteForceForAnyLeesEdwardsOffset) {
   }
 }
 
+TEST(PairList, NoiseKeysNameEachPairByItsTagsAfterEveryRebuild) {
+  // The pair noise must not depend on the storage order: each pair's key is its two tags, lower
+  // first, and the flip says whether i holds the higher one; both must follow a reordering rebuild.
+  Box box;
+  box.set_lengths(8.0, 8.0, 8.0);
+  const double r_list = 1.4;
+  Particles p = random_particles(500, box, 17);
+  PairListBuilder builder;
+  PairList list;
+  for (double strain : {0.0, 0.4}) {
+    box.set_strain(strain);
+    builder.rebuild(p, box, r_list, strain, list);
+    ASSERT_EQ(list.noise_key.size(), list.pairs());
+    ASSERT_EQ(list.noise_flip.size(), list.pairs());
+    std::size_t flipped = 0;
+    for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
+      for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
+        const std::uint64_t ti = static_cast<std::uint64_t>(p.tag[i]), tj = static_cast<std::uint64_t>(p.tag[list.col[q]]);
+        ASSERT_EQ(list.noise_key[q], std::min(ti, tj) << 32 | std::max(ti, tj)) << "pair " << q;
+        ASSERT_EQ(list.noise_flip[q], ti > tj ? 1 : 0) << "pair " << q;
+        flipped += list.noise_flip[q];
+      }
+    EXPECT_GT(flipped, list.pairs() / 4) << "the cell order mixes the tags";  // both orientations occur
+    EXPECT_LT(flipped, 3 * list.pairs() / 4);
+  }
+}
+
 TEST(PairList, SpringsFollowTheirPairsThroughAReorderingRebuild) {
   Box box;
   box.set_lengths(8.0, 8.0, 8.0);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include "engine/fast_log.hpp"
 #include "engine/pair_compact.hpp"
@@ -72,6 +73,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   int team = 1;  // threads the region really ran with
   prepare_gather(n, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
+  if (Noise && list.noise_key.size() != list.pairs())
+    throw std::logic_error("pair noise on a pair list built without its noise keys (PairListBuilder(true))");
   const std::uint64_t* __restrict noise_key = list.noise_key.data();
   const std::uint8_t* __restrict noise_flip = list.noise_flip.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();

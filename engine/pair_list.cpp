@@ -59,7 +59,11 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   }
   set_spring_flags(list);
   set_row_maps(p.size(), list);
-  set_noise_keys(p.tag, list);
+  if (noise_keys_) {
+    set_noise_keys(p.tag, list);
+  } else {
+    list.noise_key = {}, list.noise_flip = {};
+  }
   list.given_at.assign(np, 0);
   list.passes = 0;
   for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;

@@ -50,6 +50,10 @@ void set_spring_flags(PairList& list);
 
 class PairListBuilder {
  public:
+  // noise_keys: whether builds fill list.noise_key and list.noise_flip (9 bytes per pair), which
+  // only the pair noise reads.
+  explicit PairListBuilder(bool noise_keys = true) : noise_keys_(noise_keys) {}
+
   // Sorts the particles into cell order (so pair loops stream through memory), rebuilds the list for
   // r < r_list under the current LE offset, and carries every contact's spring history over by tag.
   void rebuild(Particles& p, const Box& box, double r_list, double strain, PairList& list);
@@ -68,6 +72,7 @@ class PairListBuilder {
   void find_pairs_brute(const Particles& p, const Box& box, PairList& list) const;
   void build_transpose(std::size_t n, PairList& list) const;
 
+  bool noise_keys_;
   int nc_[3] = {0, 0, 0};
   double cell_[3] = {0, 0, 0};
   std::vector<std::int32_t> cell_start_;  // particles of cell c are [cell_start_[c], cell_start_[c+1])

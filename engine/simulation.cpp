@@ -19,6 +19,7 @@ constexpr double kOverlapLimit = 0.25;
 Simulation::Simulation(const Scene& scene, const InitialState& init)
     : scene_(scene),
       phys_(make_physics(scene)),
+      builder_(phys_.lubrication && phys_.lubrication_noise),
       forces_(phys_, scene.system.seed),
       integrator_(phys_, scene.system.seed) {
   box_.set_lengths(init.L[0], init.L[1], init.L[2]);
@@ -176,7 +177,7 @@ void Simulation::restore_state(const SimulationState& st) {
   list_ = st.pairs;
   set_spring_flags(list_);
   set_row_maps(p_.size(), list_);
-  set_noise_keys(p_.tag, list_);
+  if (phys_.lubrication && phys_.lubrication_noise) set_noise_keys(p_.tag, list_);
   const std::size_t np = list_.pairs();
   for (auto* v : {&list_.fjx, &list_.fjy, &list_.fjz, &list_.tjx, &list_.tjy, &list_.tjz}) v->resize(np);
   list_.given_at.assign(np, 0);

@@ -96,7 +96,7 @@ class Simulation {
   Box box_;
   Particles p_;
   PairList list_;
-  PairListBuilder builder_;
+  PairListBuilder builder_;  // with the pair noise's keys only if the scene has that noise
   PairForces forces_;
   VerletIntegrator integrator_;
   std::optional<DissipativeIntegrator> dissipative_;  // set for "implicit" and "overdamped"

@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/pair_forces.hpp"
@@ -114,4 +115,14 @@ TEST(FusedStep, PassAfterAProloguePassingOnGivesTheSameBitsAsAPassAlone) {
     EXPECT_TRUE(same_bits(a.list.hx, b.list.hx) && same_bits(a.list.hz, b.list.hz)) << threads;
   }
   omp_set_num_threads(omp_get_num_procs());
+}
+
+TEST(FusedStep, PairNoiseOnAListWithoutNoiseKeysIsALogicError) {
+  // A list built without the noise keys (a scene without pair noise) must not feed a noisy pass.
+  ShearedState u = sheared_state();
+  PairListBuilder(false).rebuild(u.p, u.box, u.ph.cutoff + u.ph.skin, 0.31, u.list);
+  EXPECT_TRUE(u.list.noise_key.empty());
+  PairForces forces(u.ph, 1);
+  EXPECT_THROW(forces.compute(u.p, u.box, u.list, 3, 1e-4, false), std::logic_error);
+  EXPECT_NO_THROW(forces.compute(u.p, u.box, u.list, 3, 1e-4, false, /*noise=*/false));
 }

@@ -12,6 +12,16 @@ endif()
 # thread counts, and the same whatever instruction set the build targets.
 set(THICKEN_ARCH "native" CACHE STRING "-march= value (native: the building machine, which runs it)")
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${THICKEN_ARCH} -ffp-contract=off -DNDEBUG")
+# GCC vectorises the pair loop's reads of its j particles with gather instructions. On this
+# project's machines (Zen 5) one 8-lane gather costs about as much as 8 scalar loads and inserts
+# twice over, and Intel's microcode mitigation (GDS) slowed them there too: without them whole
+# runs are 1.07-1.08x faster (bench/RESULTS.md, session 10). Tuning only: the same bits.
+option(THICKEN_GATHERS "Let GCC vectorise indexed reads with gather instructions" OFF)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mtune-ctrl=^use_gather,^use_gather_2parts,^use_gather_4parts" THICKEN_CAN_AVOID_GATHERS)
+if(NOT THICKEN_GATHERS AND THICKEN_CAN_AVOID_GATHERS)
+  string(APPEND CMAKE_CXX_FLAGS_RELEASE " -mtune-ctrl=^use_gather,^use_gather_2parts,^use_gather_4parts")
+endif()
 add_compile_options(-Wall -Wextra)
 
 option(THICKEN_BUILD_TESTS "Build the GoogleTest suite" ON)

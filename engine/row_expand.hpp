@@ -33,9 +33,14 @@ inline void expand_rows(const double* const (&src)[Arrays], const std::int32_t* 
       const __mmask8 inside = avail >= 8 ? 0xFF : static_cast<__mmask8>((1u << avail) - 1);
       for (int a = 0; a < Arrays; ++a)
         _mm512_storeu_pd(dst[a] + m0, _mm512_permutexvar_pd(lane, _mm512_maskz_loadu_pd(inside, src[a] + r0)));
-    } else {  // rows without pairs in between: gather
-      for (int a = 0; a < Arrays; ++a)
-        _mm512_storeu_pd(dst[a] + m0, _mm512_mask_i32gather_pd(_mm512_setzero_pd(), live, rows, src[a], 8));
+    } else {  // rows without pairs in between: eight loads into one vector (a gather costs twice as
+              // much on Zen 5; eight scalar stores would stall the pair loop's vector loads)
+      alignas(32) std::int32_t r[8];
+      _mm256_store_si256(reinterpret_cast<__m256i*>(r), rows);  // row 0 in the lanes past count
+      for (int a = 0; a < Arrays; ++a) {
+        const double* v = src[a];
+        _mm512_storeu_pd(dst[a] + m0, _mm512_set_pd(v[r[7]], v[r[6]], v[r[5]], v[r[4]], v[r[3]], v[r[2]], v[r[1]], v[r[0]]));
+      }
     }
   }
 #else

@@ -13,8 +13,8 @@ endif()
 set(THICKEN_ARCH "native" CACHE STRING "-march= value (native: the building machine, which runs it)")
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${THICKEN_ARCH} -ffp-contract=off -DNDEBUG")
 # GCC vectorises the pair loop's reads of its j particles with gather instructions. On this
-# project's machines (Zen 5) one 8-lane gather costs about as much as 8 scalar loads and inserts
-# twice over, and Intel's microcode mitigation (GDS) slowed them there too: without them whole
+# project's machines (Zen 5) an 8-lane gather costs about twice as much as loading the 8 values one
+# by one (Intel CPUs with the GDS microcode mitigation are slow at them too). Without them whole
 # runs are 1.07-1.08x faster (bench/RESULTS.md, session 10). Tuning only: the same bits.
 option(THICKEN_GATHERS "Let GCC vectorise indexed reads with gather instructions" OFF)
 include(CheckCXXCompilerFlag)

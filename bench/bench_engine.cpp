@@ -4,6 +4,10 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include <map>
 #include <memory>
 #include <utility>
@@ -128,6 +132,38 @@ void BM_Sort(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+#if defined(__AVX512F__)
+// The pair loop's reads of its j particles (9 arrays indexed by the list's columns), 8 pairs at a
+// time: arg 0 with 8-lane gathers, arg 1 loaded one by one into a vector. The build keeps GCC from
+// emitting gathers (CMakeLists.txt, THICKEN_GATHERS) because on this project's Zen 5 the second is
+// about twice as fast (session 10: 10.96 against 4.52 cycles per pair); this checks it on another
+// machine.
+void BM_ReadJ(benchmark::State& state) {
+  Simulation& sim = sheared(1688);
+  const Particles& p = sim.particles();
+  const std::int32_t* col = sim.pairs().col.data();
+  const auto np = static_cast<std::int64_t>(sim.pairs().pairs()) / 8 * 8;
+  const double* src[9] = {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(),
+                          p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data()};
+  const bool gather = state.range(0) == 0;
+  __m512d sum = _mm512_setzero_pd();
+  for (auto _ : state) {
+    for (std::int64_t m = 0; m < np; m += 8) {
+      if (gather) {
+        const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(col + m));
+        for (const double* a : src) sum = _mm512_add_pd(sum, _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, j, a, 8));
+      } else {
+        const std::int32_t* j = col + m;
+        for (const double* a : src)
+          sum = _mm512_add_pd(sum, _mm512_set_pd(a[j[7]], a[j[6]], a[j[5]], a[j[4]], a[j[3]], a[j[2]], a[j[1]], a[j[0]]));
+      }
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * np);
+}
+#endif
+
 // What the OpenMP runtime's synchronisation costs on this machine: one fused step has a fork and
 // join and two barriers (fused_step.hpp), so these bound what a small system gains from threads.
 void BM_OmpForkJoin(benchmark::State& state) {
@@ -164,6 +200,9 @@ BENCHMARK(BM_PairTerms)
 BENCHMARK(BM_Gather)->Arg(1688)->Arg(13500)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairListBuild)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Sort)->Arg(1688)->Arg(13500)->Unit(benchmark::kMicrosecond);
+#if defined(__AVX512F__)
+BENCHMARK(BM_ReadJ)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+#endif
 BENCHMARK(BM_OmpForkJoin)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_OmpBarrier)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -34,7 +34,7 @@ inline void expand_rows(const double* const (&src)[Arrays], const std::int32_t* 
       for (int a = 0; a < Arrays; ++a)
         _mm512_storeu_pd(dst[a] + m0, _mm512_permutexvar_pd(lane, _mm512_maskz_loadu_pd(inside, src[a] + r0)));
     } else {  // rows without pairs in between: eight loads into one vector (a gather costs twice as
-              // much on Zen 5; eight scalar stores would stall the pair loop's vector loads)
+              // much on Zen 5, and a plain scalar copy measured slower still)
       alignas(32) std::int32_t r[8];
       _mm256_store_si256(reinterpret_cast<__m256i*>(r), rows);  // row 0 in the lanes past count
       for (int a = 0; a < Arrays; ++a) {

@@ -40,7 +40,6 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
 
   const std::size_t np = list.pairs();
   for (auto* v : {&list.hx, &list.hy, &list.hz}) v->assign(np, 0.0);
-  for (auto* v : {&list.fjx, &list.fjy, &list.fjz, &list.tjx, &list.tjy, &list.tjz}) v->resize(np);  // read only when stamped
   // Each contact's spring back onto its pair in the new list: a few per cent of the pairs, each
   // found by a short scan of its first particle's row (tags are 0 .. n-1, see Particles).
   if (!history_.empty()) {
@@ -57,18 +56,24 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
       list.hx[q] = sgn * h.hx, list.hy[q] = sgn * h.hy, list.hz[q] = sgn * h.hz;
     }
   }
-  set_spring_flags(list);
-  set_row_maps(p.size(), list);
-  if (noise_keys_) {
-    set_noise_keys(p.tag, list);
-  } else {
-    list.noise_key = {}, list.noise_flip = {};
-  }
-  list.given_at.assign(np, 0);
-  list.passes = 0;
+  derive(p.tag, list);
   for (std::size_t i = 0; i < p.size(); ++i) p.dx[i] = p.dy[i] = p.dz[i] = 0.0;
   list.built_strain = strain;
   ++list.builds;
+}
+
+void PairListBuilder::derive(const std::vector<std::int32_t>& tag, PairList& list) const {
+  set_spring_flags(list);
+  set_row_maps(tag.size(), list);
+  if (noise_keys_) {
+    set_noise_keys(tag, list);
+  } else {
+    list.noise_key = {}, list.noise_flip = {};
+  }
+  const std::size_t np = list.pairs();
+  for (auto* v : {&list.fjx, &list.fjy, &list.fjz, &list.tjx, &list.tjy, &list.tjz}) v->resize(np);  // read only when stamped
+  list.given_at.assign(np, 0);
+  list.passes = 0;
 }
 
 void set_row_maps(std::size_t n, PairList& list) {

@@ -57,6 +57,9 @@ class PairListBuilder {
   // Sorts the particles into cell order (so pair loops stream through memory), rebuilds the list for
   // r < r_list under the current LE offset, and carries every contact's spring history over by tag.
   void rebuild(Particles& p, const Box& box, double r_list, double strain, PairList& list);
+  // Everything a list derives from its rows, columns and springs (spring flags, row maps, noise
+  // keys, the per-pair j buffers and their stamps): after a build, or a restore of those.
+  void derive(const std::vector<std::int32_t>& tag, PairList& list) const;
 
   // Rebuild test (model.md §4): 2 max|d_i| + strain_since_build * r_list > skin, with d_i the
   // non-affine displacement: a pair separated by up to r_list in z shears apart by that much.

@@ -175,13 +175,7 @@ void Simulation::restore_state(const SimulationState& st) {
     throw InputError(fmt::format("checkpoint holds {} particles, the scene {}", st.particles.size(), p_.size()));
   p_ = st.particles;
   list_ = st.pairs;
-  set_spring_flags(list_);
-  set_row_maps(p_.size(), list_);
-  if (phys_.lubrication && phys_.lubrication_noise) set_noise_keys(p_.tag, list_);
-  const std::size_t np = list_.pairs();
-  for (auto* v : {&list_.fjx, &list_.fjy, &list_.fjz, &list_.tjx, &list_.tjy, &list_.tjz}) v->resize(np);
-  list_.given_at.assign(np, 0);
-  list_.passes = 0;
+  builder_.derive(p_.tag, list_);
   step_ = st.step, step0_ = st.step0, time_ = st.time, time0_ = st.time0, strain0_ = st.strain0, first_ = st.first;
   box_.set_strain(strain());
 }

@@ -16,6 +16,7 @@
 #include "engine/pair_forces.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/simulation.hpp"
+#include "engine/spin_barrier.hpp"
 
 using namespace thicken;
 
@@ -187,6 +188,15 @@ void BM_OmpBarrier(benchmark::State& state) {  // 1000 barriers per iteration, i
   state.SetItemsProcessed(state.iterations() * 1000);
 }
 
+void BM_SpinBarrier(benchmark::State& state) {  // the pass's own barrier (spin_barrier.hpp), the same way
+  SpinBarrier barrier;
+  for (auto _ : state) {
+#pragma omp parallel
+    for (int k = 0; k < 1000; ++k) barrier.arrive_and_wait(omp_get_num_threads());
+  }
+  state.SetItemsProcessed(state.iterations() * 1000);
+}
+
 }  // namespace
 
 BENCHMARK(BM_Step)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
@@ -205,4 +215,5 @@ BENCHMARK(BM_ReadJ)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 #endif
 BENCHMARK(BM_OmpForkJoin)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_OmpBarrier)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_SpinBarrier)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -102,7 +102,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       const double t0 = omp_get_wtime();
       prologue->run(t, c_begin, c_end);
       prologue_s = omp_get_wtime() - t0;
-#pragma omp barrier
+      barrier_.arrive_and_wait(nt);
       go = prologue->go();
       if (t == 0) passed_ = go;
     }
@@ -394,7 +394,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     pending_count_[t] = npending;
     // Every row sum, received sum and shared-j buffer is written, and pass_bounds_ is complete (its
     // tail entries hold n): the gather can start without leaving the region.
-#pragma omp barrier
+    barrier_.arrive_and_wait(nt);
     if (nt > 1) gather_own(p, list, t);  // one thread leaves nothing pending
   }
   if (passed_) pass_split_.learn();

@@ -9,6 +9,7 @@
 #include "engine/parallel.hpp"
 #include "engine/particles.hpp"
 #include "engine/physics.hpp"
+#include "engine/spin_barrier.hpp"
 #include "engine/stress.hpp"
 #include "engine/thermal_noise.hpp"
 #include "engine/work_split.hpp"
@@ -128,6 +129,7 @@ class PairForces {
   std::vector<std::vector<double>> received_;
   std::vector<std::vector<std::int32_t>> pending_;  // per thread, its rows left for the gather
   std::vector<std::int64_t> pending_count_;
+  SpinBarrier barrier_;  // the pass region's two meeting points (after the prologue, before the gather)
   bool passed_ = true;  // whether the last pass ran (its prologue can stop it)
 };
 

@@ -55,6 +55,11 @@ void VerletIntegrator::advance_chunks(int t, Particles& p, const Box& box, std::
   const Box bx = box;  // a local copy: the vectoriser must see its fields as loop-invariant
   for (std::int64_t ch = ch_begin; ch < ch_end; ++ch) {
     const std::int64_t begin = ch * kChunk, end = std::min(n, (ch + 1) * kChunk);
+    if (ch + 1 < ch_end) {  // the next chunk's lines, for writing: other threads' passes read them last step
+      const std::int64_t next_end = std::min(n, (ch + 2) * kChunk);
+      for (double* a : {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data()})
+        for (std::int64_t k = end; k < next_end; k += 8) __builtin_prefetch(a + k, 1, 3);
+    }
     const std::int32_t len = static_cast<std::int32_t>(end - begin);
     // The chunk's noise numbers first: one Philox call per particle, vectorised (uniform noise), or unit8
     // per particle (Gaussian), so that the update loop below has no branch and vectorises.

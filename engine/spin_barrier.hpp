@@ -1,10 +1,11 @@
 #pragma once
 // A barrier for the threads of one parallel region that spins before it sleeps. GOMP's barrier
 // makes a futex call every time, even when nobody sleeps (and even for a team of one); on the
-// project's VMs a system call costs about 1.1 us, a spinning barrier between two cores 0.3 us
-// (`bench_engine --benchmark_filter=Barrier`). The force pass meets twice per step, so this is a few per cent of a
-// 2-thread step at N = 1688. After kSpins rounds a waiter sleeps (std::atomic::wait), so a team with
-// more threads than cores still makes progress; the last arrival wakes sleepers only if there are any.
+// project's VMs a system call costs about 1.1 us, a round of this barrier between two cores 0.3 us
+// (`bench_engine --benchmark_filter=Barrier`). The force pass meets twice per step: about 2 us of
+// a 2-thread step of some 120 us at N = 1688. After kSpins rounds a waiter sleeps
+// (std::atomic::wait), so a team with more threads than cores still makes progress; the last
+// arrival wakes sleepers only if there are any.
 #include <atomic>
 #include <cstdint>
 

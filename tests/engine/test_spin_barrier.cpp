@@ -2,6 +2,7 @@
 // many threads as cores, with more (the waiters then sleep), and when one thread comes late.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>

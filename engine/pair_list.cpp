@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <omp.h>
+
 namespace thicken {
 
 namespace {
@@ -181,33 +183,36 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
     }
   };
 
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
-  for (std::int64_t i = 0; i < n; ++i) {
-    std::int32_t count = 0;
-    visit(i, [&](std::int32_t, bool in) { count += in; });
-    list.row[i + 1] = count;
-  }
-  std::partial_sum(list.row.begin(), list.row.end(), list.row.begin());
-  list.col.resize(list.row[n]);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
-  for (std::int64_t i = 0; i < n; ++i) {
-    // Every candidate is stored at the next free slot, which only advances for a kept one: the
-    // stack buffer has room for the row plus the one rejected candidate that may follow its last.
-    constexpr std::int32_t kBuffer = 256;
-    const std::int32_t len = list.row[i + 1] - list.row[i];
-    std::int32_t* row_out = list.col.data() + list.row[i];
-    if (len < kBuffer) {
-      std::int32_t buffer[kBuffer], at = 0;
-      visit(i, [&](std::int32_t j, bool in) { buffer[at] = j, at += in; });
-      std::copy(buffer, buffer + len, row_out);
-    } else {  // rows this long only come with a skin of a diameter or more
-      std::int32_t at = 0;
-      visit(i, [&](std::int32_t j, bool in) { if (in) row_out[at++] = j; });
+  // One visit per particle: each thread keeps its rows (a contiguous range of i) in its own buffer,
+  // then copies them to their place in col once every row's length is known.
+  const int nthreads = n >= kParallelMinParticles ? omp_get_max_threads() : 1;
+  if (static_cast<int>(rows_of_thread_.size()) < nthreads) rows_of_thread_.resize(nthreads);
+#pragma omp parallel num_threads(nthreads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::int64_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+    std::vector<std::int32_t>& buf = rows_of_thread_[t];
+    std::size_t at = 0;  // buf[0, at): this thread's rows so far
+    for (std::int64_t i = i0; i < i1; ++i) {
+      const std::size_t row_start = at;
+      // Every candidate is stored at the next free slot, which only advances for a kept one: one
+      // slot beyond the kept ones is always there for the rejected candidate that may follow.
+      visit(i, [&](std::int32_t j, bool in) {
+        if (at + 1 >= buf.size()) buf.resize(2 * buf.size() + 1024);
+        buf[at] = j, at += in;
+      });
+      std::sort(buf.begin() + static_cast<std::ptrdiff_t>(row_start), buf.begin() + static_cast<std::ptrdiff_t>(at));
+      list.row[i + 1] = static_cast<std::int32_t>(at - row_start);
     }
-    std::sort(list.col.begin() + list.row[i], list.col.begin() + list.row[i + 1]);
+#pragma omp barrier
+#pragma omp single
+    {
+      std::partial_sum(list.row.begin(), list.row.end(), list.row.begin());
+      list.col.resize(list.row[n]);
+    }  // implicit barrier: row and col are ready
+    std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(at), list.col.begin() + list.row[i0]);
   }
 }
-
 void PairListBuilder::find_pairs_brute(const Particles& p, const Box& box, PairList& list) const {
   const std::size_t n = p.size();
   const double r2max = list.r_list * list.r_list;

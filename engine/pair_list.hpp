@@ -87,6 +87,8 @@ class PairListBuilder {
   };
   std::vector<History> history_;
   std::vector<std::int32_t> position_;  // index of each tag after the sort
+  // find_pairs' per-thread rows before they are copied into the list (kept: no allocation per build)
+  mutable std::vector<std::vector<std::int32_t>> rows_of_thread_;
 };
 
 }  // namespace thicken

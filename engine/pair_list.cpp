@@ -187,18 +187,26 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
   // then copies them to their place in col once every row's length is known.
   const int nthreads = n >= kParallelMinParticles ? omp_get_max_threads() : 1;
   if (static_cast<int>(rows_of_thread_.size()) < nthreads) rows_of_thread_.resize(nthreads);
+  // Each buffer sized from the list this build replaces (much the same pairs), or for a first build
+  // from 1.2 x the pairs of an ideal gas at this density, so that at 1e6 the buffers hold some 1.1 x
+  // 4 bytes per pair rather than what growing by steps would leave.
+  const double ideal = 0.5 * static_cast<double>(n) * static_cast<double>(n) / (box.L[0] * box.L[1] * box.L[2]) *
+                       (4.0 / 3.0) * 3.141592653589793 * rl * rl * rl;
+  const std::size_t expected = list.col.empty() ? static_cast<std::size_t>(1.2 * ideal) : list.col.size();
+  const std::size_t guess = expected / static_cast<std::size_t>(nthreads) * 11 / 10 + 1024;
 #pragma omp parallel num_threads(nthreads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::int64_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
     std::vector<std::int32_t>& buf = rows_of_thread_[t];
+    if (buf.size() < guess) buf.resize(guess);
     std::size_t at = 0;  // buf[0, at): this thread's rows so far
     for (std::int64_t i = i0; i < i1; ++i) {
       const std::size_t row_start = at;
       // Every candidate is stored at the next free slot, which only advances for a kept one: one
       // slot beyond the kept ones is always there for the rejected candidate that may follow.
       visit(i, [&](std::int32_t j, bool in) {
-        if (at + 1 >= buf.size()) buf.resize(2 * buf.size() + 1024);
+        if (at + 1 >= buf.size()) buf.resize(buf.size() + buf.size() / 4 + 1024);
         buf[at] = j, at += in;
       });
       std::sort(buf.begin() + static_cast<std::ptrdiff_t>(row_start), buf.begin() + static_cast<std::ptrdiff_t>(at));

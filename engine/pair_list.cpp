@@ -221,6 +221,7 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
     std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(at), list.col.begin() + list.row[i0]);
   }
 }
+
 void PairListBuilder::find_pairs_brute(const Particles& p, const Box& box, PairList& list) const {
   const std::size_t n = p.size();
   const double r2max = list.r_list * list.r_list;

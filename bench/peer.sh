@@ -51,6 +51,8 @@ data_of() {  # the packing both engines start from; the LAMMPS packer makes and 
   echo "$f"
 }
 
+peer_vars=(-var rate 5 -var k0 1e7 -var dt 5e-6)  # in.peer's scene, as run-lammps.sh passes it
+
 sheared_of() {  # the peer's state after shear_steps of shear from the packing; LAMMPS makes and caches it
   local n=$1 f=$PEER_CACHE/sheared-$1-$shear_steps.data
   if [[ ! -s $f ]]; then
@@ -59,7 +61,7 @@ sheared_of() {  # the peer's state after shear_steps of shear from the packing; 
     need_lammps
     echo "peer.sh: shearing the N=$n packing for $shear_steps steps in LAMMPS (cached in $f)" >&2
     mpirun --allow-run-as-root --oversubscribe -np 2 lmp -in "$root/bench/peer-shear.lmp" -var peerdir "$peer" \
-      -var data "$packing" -var rate 5 -var k0 1e7 -var dt 5e-6 -var nsteps "$shear_steps" -var out "$f.tmp" \
+      -var data "$packing" "${peer_vars[@]}" -var nsteps "$shear_steps" -var out "$f.tmp" \
       -log none -screen none
     # thicken starts from orthogonal boxes: the tilt must be back at 0 (a whole number of strain units)
     awk -v n="$n" '/xy xz yz/ { for (k = 1; k <= 3; k++) if ($k + 0 != 0) { print "peer.sh: the sheared N=" n \
@@ -88,8 +90,8 @@ lammps_rate() {  # N ranks -> one run's particle-steps per second
   if ((sheared)); then  # the peer's own script on another data file: in.peer as run-lammps.sh runs it
     local data log=$PEER_CACHE/peer-sheared-$1-$2.log
     data=$(sheared_of "$1")
-    mpirun --allow-run-as-root --oversubscribe -np "$2" lmp -in "$peer/in.peer" -var data "$data" -var rate 5 \
-      -var k0 1e7 -var dt 5e-6 -var nsteps "$steps" -log "$log" -screen none
+    mpirun --allow-run-as-root --oversubscribe -np "$2" lmp -in "$peer/in.peer" -var data "$data" \
+      "${peer_vars[@]}" -var nsteps "$steps" -log "$log" -screen none
     awk -v n="$1" -v s="$steps" '/^Loop time/ {printf "%.4g\n", n * s / $4}' "$log"
     return
   fi

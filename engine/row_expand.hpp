@@ -2,8 +2,9 @@
 // Copies per-particle values to per-pair arrays when the pairs' first particles are sorted:
 // out_a[m] = a[row[m]] for non-decreasing row[]. The pair pass reads its i-particles this way.
 // Eight consecutive pairs of a chunk nearly always belong to fewer than eight consecutive rows, so
-// one contiguous load of those rows and a lane permute replace a gather, whose cost on Zen 4 grows
-// with its elements. Pure data movement: the same values on every path.
+// one contiguous load of those rows and a lane permute replace eight indexed loads (a gather costs
+// twice as much on this project's Zen 5: bench_engine's BM_ReadJ). Pure data movement: the same
+// values on every path.
 #include <cstdint>
 
 #if defined(__AVX512F__)

@@ -3,7 +3,8 @@
 # same packing, N, phi, rate 5, k0 1e7, dt 5e-6 and active terms (friction with history,
 # lubrication, Stokes drag, Brownian noise on the lubrication modes).
 # Prints one line per engine and configuration in the conventions.md format (medians of REPEAT runs,
-# the two engines alternating run by run), then the ratios.
+# the two engines alternating run by run), then the ratio of the medians with the median, lowest and
+# highest of the rounds' own ratios.
 #   bench/peer.sh                 N = 1688 and 13500, 1 and 2 threads/ranks, both engines
 #   bench/peer.sh --thicken-only N   thicken alone at 2 threads on the peer scene of size N
 #   bench/peer.sh --sheared [...]   the same, both engines starting from the peer's sheared state
@@ -125,6 +126,11 @@ for n in ${SIZES:-1688 13500}; do
     a=$(printf '%s\n' "${th[@]}" | median) b=$(printf '%s\n' "${lm[@]}" | median)
     line_of thicken "$n" "$t" "$a"
     line_of lammps "$n" "$t" "$b"
-    awk -v a="$a" -v b="$b" -v n="$n" -v t="$t" 'BEGIN{printf "ratio N=%d threads=%d thicken/lammps=%.2f\n", n, t, a/b}'
+    # Each round's own ratio too (the two runs seconds apart): their median and range say how far
+    # the machine's drift moves the ratio of the medians.
+    paired=$(for ((r = 0; r < repeat; r++)); do awk -v a="${th[r]}" -v b="${lm[r]}" 'BEGIN{print a / b}'; done | sort -g)
+    awk -v a="$a" -v b="$b" -v n="$n" -v t="$t" -v p="$(echo $paired)" 'BEGIN{k = split(p, r, " ")
+      printf "ratio N=%d threads=%d thicken/lammps=%.2f rounds=%d paired_median=%.2f paired_min=%.2f paired_max=%.2f\n",
+        n, t, a / b, k, r[int((k + 1) / 2)], r[1], r[k]}'
   done
 done

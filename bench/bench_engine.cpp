@@ -197,6 +197,30 @@ void BM_SpinBarrier(benchmark::State& state) {  // the pass's own barrier (spin_
   state.SetItemsProcessed(state.iterations() * 1000);
 }
 
+// How fast each core computes while the other one does too: a multiply-add loop in registers (no
+// memory, no sharing), the same work per thread with 1 and then 2 threads. The 2-thread time over
+// the 1-thread time is each core's slowdown from its neighbour's load (on a VM, the host's power
+// and scheduling): it caps what any code gains from the second core.
+void BM_CoresBusy(benchmark::State& state) {
+  typedef double Lanes __attribute__((vector_size(64)));
+  constexpr int kChains = 12, kRounds = 200000;  // enough independent chains to fill the pipes
+  const int threads = static_cast<int>(state.range(0));
+  double sink = 0;
+  for (auto _ : state) {
+#pragma omp parallel num_threads(threads) reduction(+ : sink)
+    {
+      Lanes a[kChains];
+      for (int k = 0; k < kChains; ++k) a[k] = Lanes{} + (1.0 + 1e-3 * k + omp_get_thread_num());
+      const Lanes m = Lanes{} + 0.9999999, c = Lanes{} + 1e-9;
+      for (int r = 0; r < kRounds; ++r)
+        for (int k = 0; k < kChains; ++k) a[k] = a[k] * m + c;
+      for (int k = 0; k < kChains; ++k) sink += a[k][0];
+    }
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations() * kRounds * kChains * 8);  // multiply-adds per thread
+}
+
 }  // namespace
 
 BENCHMARK(BM_Step)->Arg(1688)->Arg(13500)->Unit(benchmark::kMillisecond);
@@ -216,4 +240,5 @@ BENCHMARK(BM_ReadJ)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OmpForkJoin)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_OmpBarrier)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_SpinBarrier)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_CoresBusy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -8,6 +8,7 @@
 #include <immintrin.h>
 #endif
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <utility>
@@ -197,6 +198,34 @@ void BM_SpinBarrier(benchmark::State& state) {  // the pass's own barrier (spin_
   state.SetItemsProcessed(state.iterations() * 1000);
 }
 
+// One cache line passed back and forth between two threads, a counter each one bumps in turn: what
+// it costs one core to read what the other has just written (one round trip per item, two transfers).
+// A vCPU that the host deschedules for a while shows up in the mean.
+void BM_LineRoundTrip(benchmark::State& state) {
+  constexpr int kTrips = 100000;
+  if (omp_get_max_threads() < 2) {
+    state.SkipWithError("needs 2 threads");
+    return;
+  }
+  alignas(64) std::atomic<int> ball{0};
+  for (auto _ : state) {
+    ball.store(0);
+#pragma omp parallel num_threads(2)
+    if (omp_get_num_threads() == 2) {
+      const int t = omp_get_thread_num();
+      for (int k = 0; k < kTrips; ++k) {  // thread 0 moves on even counts, thread 1 on odd ones
+        while (ball.load(std::memory_order_acquire) != 2 * k + t) {
+#if defined(__x86_64__) || defined(__i386__)
+          __builtin_ia32_pause();
+#endif
+        }
+        ball.store(2 * k + t + 1, std::memory_order_release);
+      }
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kTrips);
+}
+
 // How fast each core computes while the other one does too: a multiply-add loop in registers (no
 // memory, no sharing), the same work per thread with 1 and then 2 threads. The 2-thread time over
 // the 1-thread time is each core's slowdown from its neighbour's load (on a VM, the host's power
@@ -240,5 +269,6 @@ BENCHMARK(BM_ReadJ)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OmpForkJoin)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_OmpBarrier)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_SpinBarrier)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_LineRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CoresBusy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -4,7 +4,8 @@
 # lubrication, Stokes drag, Brownian noise on the lubrication modes).
 # Prints one line per engine and configuration in the conventions.md format (medians of REPEAT runs,
 # the two engines alternating run by run), then the ratio of the medians with the median, lowest and
-# highest of the rounds' own ratios.
+# highest of the rounds' own ratios; a '#' line per round gives its rates and, at 2 threads, the
+# round trip of a cache line between the two cores just before it (bench_engine's BM_LineRoundTrip).
 #   bench/peer.sh                 N = 1688 and 13500, 1 and 2 threads/ranks, both engines
 #   bench/peer.sh --thicken-only N   thicken alone at 2 threads on the peer scene of size N
 #   bench/peer.sh --sheared [...]   the same, both engines starting from the peer's sheared state
@@ -100,6 +101,13 @@ lammps_rate() {  # N ranks -> one run's particle-steps per second
   bash "$peer/run-lammps.sh" "$1" "$(box_of "$1")" "$2" "$steps" | sed 's/.*particle_steps_per_s=//'
 }
 
+roundtrip_ns() {  # how long a cache line takes from one core to the other and back, now (or nan)
+  local b=$build/bench/bench_engine
+  [[ -x $b ]] || { echo nan; return; }
+  "$b" --benchmark_filter=BM_LineRoundTrip --benchmark_min_time=0.2 --benchmark_format=csv 2>/dev/null |
+    awk -F, '/BM_LineRoundTrip/ {printf "%.0f\n", 1e9 / $7}'
+}
+
 line_of() {  # engine N threads rate -> the conventions.md line
   awk -v e="$1" -v n="$2" -v t="$3" -v s="$steps" -v x="$4" \
     'BEGIN{printf "%s N=%d threads=%d steps=%d wall_s=%.3f particle_steps_per_s=%.4g\n", e, n, t, s, n*s/x, x}'
@@ -120,8 +128,13 @@ for n in ${SIZES:-1688 13500}; do
   for t in 1 2; do
     th=() lm=()
     for ((r = 0; r < repeat; r++)); do
+      rt=$( ((t > 1)) && roundtrip_ns || echo -)
       th+=("$(thicken_rate "$n" "$t")")
       lm+=("$(lammps_rate "$n" "$t")")
+      # The VM's two vCPUs move between host cores that share a cache and cores that do not (a
+      # round trip of 50 or 450 ns): which one a round ran on matters to both engines at 2 threads.
+      awk -v r="$r" -v a="${th[r]}" -v b="${lm[r]}" -v rt="$rt" -v n="$n" -v t="$t" \
+        'BEGIN{printf "# N=%d threads=%d round %d: thicken %.4g lammps %.4g ratio %.2f roundtrip_ns %s\n", n, t, r, a, b, a / b, rt}'
     done
     a=$(printf '%s\n' "${th[@]}" | median) b=$(printf '%s\n' "${lm[@]}" | median)
     line_of thicken "$n" "$t" "$a"

@@ -10,4 +10,16 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dissipative_integrator.c
 # The pair pass's loops vectorise only if sqrt needs no errno branch; -fno-math-errno changes no
 # result (IEEE sqrt either way), it only drops the errno write for negative arguments. GCC 12 also
 # reports a false maybe-uninitialized inside its own AVX-512 intrinsics (row_expand.hpp).
-set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-maybe-uninitialized")
+set(PAIR_FORCES_OPTIONS -fno-math-errno -Wno-maybe-uninitialized)
+# GCC's report of the loops it vectorised in the sources whose hot loops must be, written by the
+# normal compile into build/vectoriser/: tests/engine/test_vectorised.cpp checks the loops marked
+# "// vectorised" against it (a loop that stops vectorising runs several times slower, and nothing
+# else would fail).
+set(INTEGRATOR_OPTIONS "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/vectoriser)
+  list(APPEND PAIR_FORCES_OPTIONS -fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/vectoriser/pair_forces.txt)
+  list(APPEND INTEGRATOR_OPTIONS -fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/vectoriser/integrator.txt)
+endif()
+set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "${PAIR_FORCES_OPTIONS}")
+set_source_files_properties(integrator.cpp PROPERTIES COMPILE_OPTIONS "${INTEGRATOR_OPTIONS}")

@@ -75,7 +75,7 @@ void VerletIntegrator::advance_chunks(int t, Particles& p, const Box& box, std::
         std::uint64_t ctr[kChunk], w[2][kChunk];
         for (std::int32_t l = 0; l < len; ++l) ctr[l] = std::uint64_t(static_cast<std::uint32_t>(p.tag[begin + l])) << 32;
         noise_.words128_batch(step, ctr, len, w[0], w[1]);
-        for (std::int32_t l = 0; l < len; ++l)
+        for (std::int32_t l = 0; l < len; ++l)  // vectorised
           for (int k = 0; k < 6; ++k) g[k][l] = ThermalNoise::uniform16(w[k / 4][l], k % 4);
       }
     }
@@ -87,7 +87,7 @@ void VerletIntegrator::advance_chunks(int t, Particles& p, const Box& box, std::
     const double* __restrict fx = p.fx.data() + begin, *__restrict fy = p.fy.data() + begin, *__restrict fz = p.fz.data() + begin;
     const double* __restrict tx = p.tx.data() + begin, *__restrict ty = p.ty.data() + begin, *__restrict tz = p.tz.data() + begin;
 #pragma GCC ivdep
-    for (std::int32_t l = 0; l < len; ++l) {
+    for (std::int32_t l = 0; l < len; ++l) {  // vectorised
       // B (closing the previous step)
       double vx = pvx[l] + kick * fx[l], vy = pvy[l] + kick * fy[l], vz = pvz[l] + kick * fz[l];
       double wx = pwx[l] + kick_rot * tx[l], wy = pwy[l] + kick_rot * ty[l], wz = pwz[l] + kick_rot * tz[l];

@@ -140,7 +140,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         // kept in the list since its build.
         const std::uint64_t* __restrict ctr = noise_key + q0;
         const std::uint8_t* __restrict flip = noise_flip + q0;
-        for (std::int32_t m = 0; m < np; ++m) b.sgn[m] = flip[m] ? -noise_scale : noise_scale;
+        for (std::int32_t m = 0; m < np; ++m) b.sgn[m] = flip[m] ? -noise_scale : noise_scale;  // vectorised
         if (gaussian) {
           for (std::int32_t m = 0; m < np; ++m) {
             double g[8];
@@ -158,7 +158,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       // g0 .. g6 (get_g), so that each loop vectorises.
       const auto pair_loop = [&](auto get_g) __attribute__((always_inline)) {
 #pragma GCC ivdep  // the scratch arrays never overlap
-      for (std::int32_t m = 0; m < np; ++m) {
+      for (std::int32_t m = 0; m < np; ++m) {  // vectorised
         const std::int32_t j = cj[m];
         double dx = x[j] - b.xi[m], dy = y[j] - b.yi[m], dz = z[j] - b.zi[m];
         const double s = box.minimum_image_select(dx, dy, dz);

@@ -11,7 +11,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dissipative_integrator.c
 # result (IEEE sqrt either way), it only drops the errno write for negative arguments. GCC 12 also
 # reports a false maybe-uninitialized inside its own AVX-512 intrinsics (row_expand.hpp).
 set(PAIR_FORCES_OPTIONS -fno-math-errno -Wno-maybe-uninitialized)
-# GCC's report of the loops it vectorised in the sources whose hot loops must be, written by the
+# GCC's report of the loops it vectorised in pair_forces.cpp and integrator.cpp, written by the
 # normal compile into build/vectoriser/: tests/engine/test_vectorised.cpp checks the loops marked
 # "// vectorised" against it (a loop that stops vectorising runs several times slower, and nothing
 # else would fail).

@@ -13,8 +13,14 @@ import sys
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    log, rate = sys.argv[1], float(sys.argv[2]) if len(sys.argv) > 2 else 5.0
-    strain_min = float(sys.argv[3]) if len(sys.argv) > 3 else 5.0
+    log = sys.argv[1]
+    try:
+        rate = float(sys.argv[2]) if len(sys.argv) > 2 else 5.0
+        strain_min = float(sys.argv[3]) if len(sys.argv) > 3 else 5.0
+    except ValueError as e:
+        sys.exit(f"peer_eta.py: RATE and STRAIN_MIN must be numbers ({e})")
+    if rate <= 0:
+        sys.exit(f"peer_eta.py: RATE must be positive, not {rate:g}")
     blocks, loop = {}, None
     try:
         lines = open(log).read().splitlines()

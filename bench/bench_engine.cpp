@@ -214,11 +214,7 @@ void BM_LineRoundTrip(benchmark::State& state) {
     if (omp_get_num_threads() == 2) {
       const int t = omp_get_thread_num();
       for (int k = 0; k < kTrips; ++k) {  // thread 0 moves on even counts, thread 1 on odd ones
-        while (ball.load(std::memory_order_acquire) != 2 * k + t) {
-#if defined(__x86_64__) || defined(__i386__)
-          __builtin_ia32_pause();
-#endif
-        }
+        while (ball.load(std::memory_order_acquire) != 2 * k + t) spin_pause();
         ball.store(2 * k + t + 1, std::memory_order_release);
       }
     }

@@ -15,11 +15,10 @@ set(PAIR_FORCES_OPTIONS -fno-math-errno -Wno-maybe-uninitialized)
 # normal compile into build/vectoriser/: tests/engine/test_vectorised.cpp checks the loops marked
 # "// vectorised" against it (a loop that stops vectorising runs several times slower, and nothing
 # else would fail).
-set(INTEGRATOR_OPTIONS "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/vectoriser)
   list(APPEND PAIR_FORCES_OPTIONS -fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/vectoriser/pair_forces.txt)
-  list(APPEND INTEGRATOR_OPTIONS -fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/vectoriser/integrator.txt)
+  set_source_files_properties(integrator.cpp PROPERTIES COMPILE_OPTIONS
+                              -fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/vectoriser/integrator.txt)
 endif()
 set_source_files_properties(pair_forces.cpp PROPERTIES COMPILE_OPTIONS "${PAIR_FORCES_OPTIONS}")
-set_source_files_properties(integrator.cpp PROPERTIES COMPILE_OPTIONS "${INTEGRATOR_OPTIONS}")

@@ -15,6 +15,13 @@
 
 namespace thicken {
 
+// One round of a spin-wait: tells the core that this thread only polls (on x86, `pause`).
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+
 class SpinBarrier {
  public:
   SpinBarrier() = default;
@@ -34,7 +41,7 @@ class SpinBarrier {
     }
     for (int k = 0; k < kSpins; ++k) {
       if (generation_.load(std::memory_order_acquire) != gen) return;
-      pause();
+      spin_pause();
     }
     // Either this thread sees the new generation or the last arrival sees it sleeping (both seq_cst).
     sleepers_.fetch_add(1, std::memory_order_seq_cst);
@@ -44,11 +51,6 @@ class SpinBarrier {
 
  private:
   static constexpr int kSpins = 1 << 14;  // some 0.3 ms of pause instructions, far above a step's imbalance
-  static void pause() {
-#if defined(__x86_64__) || defined(__i386__)
-    _mm_pause();
-#endif
-  }
   alignas(64) std::atomic<std::uint32_t> arrived_{0};
   alignas(64) std::atomic<std::uint32_t> generation_{0};
   alignas(64) std::atomic<std::uint32_t> sleepers_{0};

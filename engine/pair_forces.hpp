@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/huge_page_vector.hpp"
 #include "engine/lees_edwards.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/parallel.hpp"
@@ -126,8 +127,8 @@ class PairForces {
   std::vector<std::int32_t> pass_bounds_;  // first row of each thread in the last pass, then n
   // Per thread, 6 x n partial sums into the particles whose first giver is one of its rows; zero
   // between passes. One array each, so that the threads never write the same cache line.
-  std::vector<std::vector<double>> received_;
-  std::vector<std::vector<std::int32_t>> pending_;  // per thread, its rows left for the gather
+  std::vector<HugePageVector<double>> received_;
+  std::vector<HugePageVector<std::int32_t>> pending_;  // per thread, its rows left for the gather
   std::vector<std::int64_t> pending_count_;
   SpinBarrier barrier_;  // the pass region's two meeting points (after the prologue, before the gather)
   bool passed_ = true;  // whether the last pass ran (its prologue can stop it)

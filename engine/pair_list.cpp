@@ -64,7 +64,7 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   ++list.builds;
 }
 
-void PairListBuilder::derive(const std::vector<std::int32_t>& tag, PairList& list) const {
+void PairListBuilder::derive(std::span<const std::int32_t> tag, PairList& list) const {
   set_spring_flags(list);
   set_row_maps(tag.size(), list);
   if (noise_keys_) {
@@ -91,7 +91,7 @@ void set_row_maps(std::size_t n, PairList& list) {
     }
 }
 
-void set_noise_keys(const std::vector<std::int32_t>& tag, PairList& list) {
+void set_noise_keys(std::span<const std::int32_t> tag, PairList& list) {
   list.noise_key.resize(list.col.size());
   list.noise_flip.resize(list.col.size());
   for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
@@ -198,7 +198,7 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::int64_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
-    std::vector<std::int32_t>& buf = rows_of_thread_[t];
+    HugePageVector<std::int32_t>& buf = rows_of_thread_[t];
     if (buf.size() < guess) buf.resize(guess);
     std::size_t at = 0;  // buf[0, at): this thread's rows so far
     for (std::int64_t i = i0; i < i1; ++i) {

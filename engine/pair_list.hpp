@@ -3,36 +3,38 @@
 // with the per-pair state the force pass needs: tangential spring history and the buffer of what
 // each pair gives to its second particle (gathered afterwards in a fixed order: no atomics).
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "engine/huge_page_vector.hpp"
 #include "engine/lees_edwards.hpp"
 #include "engine/particles.hpp"
 
 namespace thicken {
 
 struct PairList {
-  std::vector<std::int32_t> row;    // pairs of i (as first) are [row[i], row[i+1])
-  std::vector<std::int32_t> col;    // second particle j > i
-  std::vector<std::int32_t> trow;   // pairs of j (as second) are tpair[trow[j] .. trow[j+1])
-  std::vector<std::int32_t> tpair;  // ascending pair indices
+  HugePageVector<std::int32_t> row;    // pairs of i (as first) are [row[i], row[i+1])
+  HugePageVector<std::int32_t> col;    // second particle j > i
+  HugePageVector<std::int32_t> trow;   // pairs of j (as second) are tpair[trow[j] .. trow[j+1])
+  HugePageVector<std::int32_t> tpair;  // ascending pair indices
   // Per pair: its row i (the force pass reads it instead of expanding row). Per particle j: the
   // lowest and highest row i among the pairs that give to j (n and -1 if none), so that the force
   // pass knows which thread's pairs come first in j's sum. Derived: set_row_maps.
-  std::vector<std::int32_t> pair_row;
-  std::vector<std::int32_t> giver_lo, giver_hi;
-  std::vector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
-  std::vector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force and torque the pair puts on j
+  HugePageVector<std::int32_t> pair_row;
+  HugePageVector<std::int32_t> giver_lo, giver_hi;
+  HugePageVector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
+  HugePageVector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force and torque the pair puts on j
   // Per pair: 1 if its spring may be non-zero (it was a contact at the last pass), so that the pass
   // clears the springs of opened contacts without reading every pair's spring. Derived: set_spring_flags.
-  std::vector<std::uint8_t> spring;
+  HugePageVector<std::uint8_t> spring;
   // Per pair: the pair noise's Philox counter word, lower tag << 32 | higher tag, and 1 if i holds
   // the higher tag (the noise's sign seen from i). Derived: set_noise_keys (streamed by the pass
   // instead of gathering both tags every step).
-  std::vector<std::uint64_t> noise_key;
-  std::vector<std::uint8_t> noise_flip;
+  HugePageVector<std::uint64_t> noise_key;
+  HugePageVector<std::uint8_t> noise_flip;
   // Per pair: the number of the pass that last wrote fj*, tj* (a pair inside the cutoff whose j is
   // summed by another thread); 0 if none since the build. Stamps, not flags: nothing is cleared.
-  std::vector<std::uint32_t> given_at;
+  HugePageVector<std::uint32_t> given_at;
   std::uint32_t passes = 0;         // force passes since the build
   double r_list = 0.0;              // pairs with r < r_list at build time
   double built_strain = 0.0;        // strain at the last build (for the LE-aware criterion)
@@ -44,7 +46,7 @@ struct PairList {
 // Fills list.pair_row, list.giver_lo, list.giver_hi from the rows (after a build, or a restore of row/col).
 void set_row_maps(std::size_t n, PairList& list);
 // Fills list.noise_key, list.noise_flip from the rows and the particles' tags (likewise).
-void set_noise_keys(const std::vector<std::int32_t>& tag, PairList& list);
+void set_noise_keys(std::span<const std::int32_t> tag, PairList& list);
 // Fills list.spring from the springs (after a build, or when hx, hy, hz were set from elsewhere).
 void set_spring_flags(PairList& list);
 
@@ -59,7 +61,7 @@ class PairListBuilder {
   void rebuild(Particles& p, const Box& box, double r_list, double strain, PairList& list);
   // Everything a list derives from its rows, columns and springs (spring flags, row maps, noise
   // keys, the per-pair j buffers and their stamps): after a build, or a restore of those.
-  void derive(const std::vector<std::int32_t>& tag, PairList& list) const;
+  void derive(std::span<const std::int32_t> tag, PairList& list) const;
 
   // Rebuild test (model.md §4): 2 max|d_i| + strain_since_build * r_list > skin, with d_i the
   // non-affine displacement: a pair separated by up to r_list in z shears apart by that much.
@@ -78,17 +80,17 @@ class PairListBuilder {
   bool noise_keys_;
   int nc_[3] = {0, 0, 0};
   double cell_[3] = {0, 0, 0};
-  std::vector<std::int32_t> cell_start_;  // particles of cell c are [cell_start_[c], cell_start_[c+1])
-  std::vector<std::int32_t> order_;
-  std::vector<std::int32_t> cell_of_;
+  HugePageVector<std::int32_t> cell_start_;  // particles of cell c are [cell_start_[c], cell_start_[c+1])
+  HugePageVector<std::int32_t> order_;
+  HugePageVector<std::int32_t> cell_of_;
   struct History {
     std::int32_t lo, hi;  // the pair's tags, lower first
     double hx, hy, hz;    // spring oriented from lo to hi
   };
-  std::vector<History> history_;
-  std::vector<std::int32_t> position_;  // index of each tag after the sort
+  HugePageVector<History> history_;
+  HugePageVector<std::int32_t> position_;  // index of each tag after the sort
   // find_pairs' per-thread rows before they are copied into the list (kept: no allocation per build)
-  mutable std::vector<std::vector<std::int32_t>> rows_of_thread_;
+  mutable std::vector<HugePageVector<std::int32_t>> rows_of_thread_;
 };
 
 }  // namespace thicken

@@ -3,8 +3,8 @@
 namespace thicken {
 
 namespace {
-template <class T>
-void permute_one(std::vector<T>& v, const std::vector<std::int32_t>& order, std::vector<T>& scratch) {
+template <class Vector>
+void permute_one(Vector& v, std::span<const std::int32_t> order, Vector& scratch) {
   scratch.resize(v.size());
   for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
   v.swap(scratch);
@@ -18,11 +18,11 @@ void Particles::resize(std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) tag[i] = static_cast<std::int32_t>(i);
 }
 
-void Particles::permute(const std::vector<std::int32_t>& order) {
-  std::vector<double> scratch;
+void Particles::permute(std::span<const std::int32_t> order) {
+  HugePageVector<double> scratch;
   for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &dx, &dy, &dz})
     permute_one(*v, order, scratch);
-  std::vector<std::int32_t> iscratch;
+  HugePageVector<std::int32_t> iscratch;
   permute_one(tag, order, iscratch);
 }
 

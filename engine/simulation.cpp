@@ -139,7 +139,7 @@ double Simulation::midpoint_move() {
   // LF-DEM's midpoint scheme: U0 at x_n, a trial move to x~ = x_n + dt U0, U1 at x~ with the same
   // Brownian forces, then x_{n+1} = x_n + dt (U0 + U1)/2. p_.f holds F(x_n) with this step's noise.
   const Particles start = p_;
-  const std::vector<double> hx = list_.hx, hy = list_.hy, hz = list_.hz;
+  const HugePageVector<double> hx = list_.hx, hy = list_.hy, hz = list_.hz;
   const Eigen::VectorXd dv0 = dissipative_->solve(p_, box_, list_, step_);
   // The pairwise Brownian forces at x_n are what remains after the same pass without noise.
   std::vector<double> brownian;
@@ -224,8 +224,8 @@ void Simulation::check(const PairForceResult& r) const {
 void Simulation::state_in_tag_order(std::vector<double>& out, int what) const {
   const std::size_t n = p_.size();
   out.resize(3 * n);
-  const std::vector<double>* src[3][3] = {{&p_.x, &p_.y, &p_.z}, {&p_.vx, &p_.vy, &p_.vz}, {&p_.wx, &p_.wy, &p_.wz}};
-  const std::vector<double>* load[3][3] = {{nullptr, nullptr, nullptr}, {&p_.fx, &p_.fy, &p_.fz}, {&p_.tx, &p_.ty, &p_.tz}};
+  const HugePageVector<double>* src[3][3] = {{&p_.x, &p_.y, &p_.z}, {&p_.vx, &p_.vy, &p_.vz}, {&p_.wx, &p_.wy, &p_.wz}};
+  const HugePageVector<double>* load[3][3] = {{nullptr, nullptr, nullptr}, {&p_.fx, &p_.fy, &p_.fz}, {&p_.tx, &p_.ty, &p_.tz}};
   // Between Verlet steps the stored velocities still lack the closing half kick (BAOAB's last B):
   // add it, so that what is reported is the full-step velocity.
   const double kick = what == 1 ? 0.5 * phys_.dt / phys_.mass : 0.5 * phys_.dt / phys_.inertia;

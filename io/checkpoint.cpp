@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <span>
 
 #include "engine/errors.hpp"
 #include "io/h5.hpp"
@@ -13,14 +14,21 @@ namespace {
 
 constexpr const char* kFormat = "thicken checkpoint 2";  // 2: Philox4x32-10 noise
 
-void put(h5::Group& g, const std::string& name, const std::vector<double>& v) {
-  g.create_dataset<double>(name).append(v);
+template <class A>
+void put(h5::Group& g, const std::string& name, const std::vector<double, A>& v) {
+  g.create_dataset<double>(name).append(std::span<const double>(v));
 }
-void put(h5::Group& g, const std::string& name, const std::vector<std::int32_t>& v) {
+template <class A>
+void put(h5::Group& g, const std::string& name, const std::vector<std::int32_t, A>& v) {
   g.create_dataset<std::int64_t>(name).append(std::vector<std::int64_t>(v.begin(), v.end()));
 }
-void get(const h5::Group& g, const std::string& name, std::vector<double>& v) { v = g.read<double>(name); }
-void get(const h5::Group& g, const std::string& name, std::vector<std::int32_t>& v) {
+template <class A>
+void get(const h5::Group& g, const std::string& name, std::vector<double, A>& v) {
+  const auto w = g.read<double>(name);
+  v.assign(w.begin(), w.end());
+}
+template <class A>
+void get(const h5::Group& g, const std::string& name, std::vector<std::int32_t, A>& v) {
   const auto w = g.read<std::int64_t>(name);
   v.assign(w.begin(), w.end());
 }

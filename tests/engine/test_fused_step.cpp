@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -69,7 +70,7 @@ ShearedState sheared_state() {
 
 std::int64_t chunks_of(const Particles& p) { return (static_cast<std::int64_t>(p.size()) + kChunkRows - 1) / kChunkRows; }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+bool same_bits(std::span<const double> a, std::span<const double> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
@@ -81,7 +82,7 @@ TEST(FusedStep, PrologueCoversEveryChunkOnceAndAStoppedPassLeavesTheForces) {
     ShearedState u = sheared_state();
     PairForces forces(u.ph, 1);
     for (auto* f : {&u.p.fx, &u.p.fy, &u.p.fz, &u.p.tx, &u.p.ty, &u.p.tz}) f->assign(u.p.size(), 7.0);
-    const std::vector<double> spring = u.list.hx;
+    const HugePageVector<double> spring = u.list.hx;
     CountingPrologue stop(chunks_of(u.p), false);
     const PairForceResult r = forces.compute(u.p, u.box, u.list, 3, 1e-4, true, true, &stop);
     EXPECT_FALSE(r.computed);

@@ -52,12 +52,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   double* __restrict hxs = list.hx.data();
   double* __restrict hys = list.hy.data();
   double* __restrict hzs = list.hz.data();
-  double* __restrict fjx = list.fjx.data();
-  double* __restrict fjy = list.fjy.data();
-  double* __restrict fjz = list.fjz.data();
-  double* __restrict tjxs = list.tjx.data();
-  double* __restrict tjys = list.tjy.data();
-  double* __restrict tjzs = list.tjz.data();
+  double* __restrict given = list.given.data();
 
   // The most pairs any chunk holds: the size of every per-thread buffer.
   std::int32_t cap = 0;
@@ -86,8 +81,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const std::uint32_t pass_no = ++list.passes;
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
-#pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, fjx, \
-                                                    fjy, fjz, tjxs, tjys, tjzs, pair_row, noise_key, noise_flip, giver_lo, given_at, pass_no, box, a, inv_a, jump, cut2, noise_scale, \
+#pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
+                                                    pair_row, noise_key, noise_flip, giver_lo, given_at, pass_no, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -315,8 +310,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           r[3] += b.tjx[m], r[4] += b.tjy[m], r[5] += b.tjz[m];
         } else {
           const std::int32_t q = q0 + m;
-          fjx[q] = -b.fx[m], fjy[q] = -b.fy[m], fjz[q] = -b.fz[m];
-          tjxs[q] = b.tjx[m], tjys[q] = b.tjy[m], tjzs[q] = b.tjz[m];
+          double* g = given + 6 * std::size_t(q);
+          g[0] = -b.fx[m], g[1] = -b.fy[m], g[2] = -b.fz[m];
+          g[3] = b.tjx[m], g[4] = b.tjy[m], g[5] = b.tjz[m];
           given_at[q] = pass_no;
         }
       }
@@ -432,8 +428,9 @@ void PairForces::gather_own(Particles& p, const PairList& list, int t) {
       for (std::int32_t e = trow[j]; e < trow[j + 1]; ++e) {
         const std::int32_t q = tpair[e];
         if (given_at[q] != list.passes) continue;  // summed into received instead
-        Fx += list.fjx[q], Fy += list.fjy[q], Fz += list.fjz[q];
-        Tx += list.tjx[q], Ty += list.tjy[q], Tz += list.tjz[q];
+        const double* g = list.given.data() + 6 * std::size_t(q);
+        Fx += g[0], Fy += g[1], Fz += g[2];
+        Tx += g[3], Ty += g[4], Tz += g[5];
       }
     }
     p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;

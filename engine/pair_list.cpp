@@ -73,7 +73,7 @@ void PairListBuilder::derive(std::span<const std::int32_t> tag, PairList& list) 
     list.noise_key = {}, list.noise_flip = {};
   }
   const std::size_t np = list.pairs();
-  for (auto* v : {&list.fjx, &list.fjy, &list.fjz, &list.tjx, &list.tjy, &list.tjz}) v->resize(np);  // read only when stamped
+  list.given.resize(6 * np);  // read only when stamped
   list.given_at.assign(np, 0);
   list.passes = 0;
 }

@@ -23,7 +23,9 @@ struct PairList {
   HugePageVector<std::int32_t> pair_row;
   HugePageVector<std::int32_t> giver_lo, giver_hi;
   HugePageVector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
-  HugePageVector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force and torque the pair puts on j
+  // Per pair, 6 doubles: the force and torque it puts on j, in one line for the gather, which reads
+  // them pair by pair (only for the pairs stamped in given_at).
+  HugePageVector<double> given;
   // Per pair: 1 if its spring may be non-zero (it was a contact at the last pass), so that the pass
   // clears the springs of opened contacts without reading every pair's spring. Derived: set_spring_flags.
   HugePageVector<std::uint8_t> spring;

@@ -53,7 +53,7 @@ class PairForces {
   // pairs, summed in ascending pair order: the fixed-order half of the force pass. A particle is
   // pending when one of its givers is an earlier thread's row (none is with one thread): that
   // thread summed its pairs into received_, and pairs from later threads' rows are added here from
-  // their buffers (list.fj*, list.tj*). The same sum for any thread count. (The pass runs this
+  // their records in list.given. The same sum for any thread count. (The pass runs this
   // itself; on its own it serves the benchmark.)
   void gather(Particles& p, const PairList& list);
 

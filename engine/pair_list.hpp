@@ -34,8 +34,9 @@ struct PairList {
   // instead of gathering both tags every step).
   HugePageVector<std::uint64_t> noise_key;
   HugePageVector<std::uint8_t> noise_flip;
-  // Per pair: the number of the pass that last wrote fj*, tj* (a pair inside the cutoff whose j is
-  // summed by another thread); 0 if none since the build. Stamps, not flags: nothing is cleared.
+  // Per pair: the number of the pass that last wrote its record in given (a pair inside the cutoff
+  // whose j is summed by another thread); 0 if none since the build. Stamps, not flags: nothing is
+  // cleared.
   HugePageVector<std::uint32_t> given_at;
   std::uint32_t passes = 0;         // force passes since the build
   double r_list = 0.0;              // pairs with r < r_list at build time

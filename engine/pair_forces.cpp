@@ -73,16 +73,10 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const std::uint64_t* __restrict noise_key = list.noise_key.data();
   const std::uint8_t* __restrict noise_flip = list.noise_flip.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
-  if (list.passes == std::numeric_limits<std::uint32_t>::max()) {  // a stamp must never come round again
-    std::fill(list.given_at.begin(), list.given_at.end(), 0u);
-    list.passes = 0;
-  }
-  std::uint32_t* __restrict given_at = list.given_at.data();
-  const std::uint32_t pass_no = ++list.passes;
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
-                                                    pair_row, noise_key, noise_flip, giver_lo, given_at, pass_no, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    pair_row, noise_key, noise_flip, giver_lo, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -301,7 +295,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
       // Sums in ascending pair order: per row for i; for j straight into received when j's first
       // giver is one of this thread's rows (then this thread's pairs are the first of j's sum), else
-      // into the pair's buffer, stamped with this pass, which the gather adds after them.
+      // into the pair's record in list.given, which the gather adds after them.
       for (std::int32_t m = 0; m < np; ++m) {
         const std::int32_t j = cj[m];
         if (giver_lo[j] >= row_lo) {  // and giver_lo[j] <= i: j's first giver is one of this thread's rows
@@ -313,7 +307,6 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           double* g = given + 6 * std::size_t(q);
           g[0] = -b.fx[m], g[1] = -b.fy[m], g[2] = -b.fz[m];
           g[3] = b.tjx[m], g[4] = b.tjy[m], g[5] = b.tjz[m];
-          given_at[q] = pass_no;
         }
       }
       // Each row's own sum, then what the row received: all of it is in received when every giver
@@ -413,7 +406,6 @@ void PairForces::gather_own(Particles& p, const PairList& list, int t) {
   const std::int32_t* tpair = list.tpair.data();
   const std::int32_t* giver_lo = list.giver_lo.data();
   const std::int32_t* giver_hi = list.giver_hi.data();
-  const std::uint32_t* given_at = list.given_at.data();
   const auto add = [&](std::int32_t j) {
     // The thread whose rows hold j's first giver summed its pairs into received; pairs from later
     // threads' rows (higher pair indices) are added from their buffers, still in ascending order.
@@ -425,9 +417,12 @@ void PairForces::gather_own(Particles& p, const PairList& list, int t) {
     double Fx = r[0], Fy = r[1], Fz = r[2], Tx = r[3], Ty = r[4], Tz = r[5];
     r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
     if (hi >= later) {
+      // Pairs are numbered in row order: those of the owner's rows, below row[later], went into
+      // received; every later thread's pair to j has its record (j's first giver is not its row).
+      const std::int32_t first_later = list.row[later];
       for (std::int32_t e = trow[j]; e < trow[j + 1]; ++e) {
         const std::int32_t q = tpair[e];
-        if (given_at[q] != list.passes) continue;  // summed into received instead
+        if (q < first_later) continue;  // summed into received instead
         const double* g = list.given.data() + 6 * std::size_t(q);
         Fx += g[0], Fy += g[1], Fz += g[2];
         Tx += g[3], Ty += g[4], Tz += g[5];

@@ -73,9 +73,7 @@ void PairListBuilder::derive(std::span<const std::int32_t> tag, PairList& list) 
     list.noise_key = {}, list.noise_flip = {};
   }
   const std::size_t np = list.pairs();
-  list.given.resize(6 * np);  // read only when stamped
-  list.given_at.assign(np, 0);
-  list.passes = 0;
+  list.given.resize(6 * np);  // read only where the pass wrote it
 }
 
 void set_row_maps(std::size_t n, PairList& list) {

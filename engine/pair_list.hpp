@@ -24,7 +24,8 @@ struct PairList {
   HugePageVector<std::int32_t> giver_lo, giver_hi;
   HugePageVector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
   // Per pair, 6 doubles: the force and torque it puts on j, in one line for the gather, which reads
-  // them pair by pair (only for the pairs stamped in given_at).
+  // them pair by pair. Written by a pass only where j's first giver is another thread's row; the
+  // gather knows those pairs by their numbers (see PairForces::gather), so nothing marks them.
   HugePageVector<double> given;
   // Per pair: 1 if its spring may be non-zero (it was a contact at the last pass), so that the pass
   // clears the springs of opened contacts without reading every pair's spring. Derived: set_spring_flags.
@@ -34,11 +35,6 @@ struct PairList {
   // instead of gathering both tags every step).
   HugePageVector<std::uint64_t> noise_key;
   HugePageVector<std::uint8_t> noise_flip;
-  // Per pair: the number of the pass that last wrote its record in given (a pair inside the cutoff
-  // whose j is summed by another thread); 0 if none since the build. Stamps, not flags: nothing is
-  // cleared.
-  HugePageVector<std::uint32_t> given_at;
-  std::uint32_t passes = 0;         // force passes since the build
   double r_list = 0.0;              // pairs with r < r_list at build time
   double built_strain = 0.0;        // strain at the last build (for the LE-aware criterion)
   std::int64_t builds = 0;
@@ -63,7 +59,7 @@ class PairListBuilder {
   // r < r_list under the current LE offset, and carries every contact's spring history over by tag.
   void rebuild(Particles& p, const Box& box, double r_list, double strain, PairList& list);
   // Everything a list derives from its rows, columns and springs (spring flags, row maps, noise
-  // keys, the per-pair j buffers and their stamps): after a build, or a restore of those.
+  // keys, the per-pair j records): after a build, or a restore of those.
   void derive(std::span<const std::int32_t> tag, PairList& list) const;
 
   // Rebuild test (model.md §4): 2 max|d_i| + strain_since_build * r_list > skin, with d_i the

@@ -2,16 +2,12 @@
 // A std::vector whose large buffers sit on 2 MiB pages (Linux transparent huge pages). The force
 // pass reads its j particles from some twenty arrays at once; beyond a few MB of them (N >= 1e5)
 // 4 KiB pages miss the TLB on nearly every such read. Kernels that grant huge pages only on request
-// (transparent_hugepage = madvise, as Debian's default) need the madvise before the first touch,
-// which only the allocator can give. Buffers below one huge page come from operator new as usual.
+// (transparent_hugepage = madvise, as on this project's machines) need the madvise before the first
+// touch, which only the allocator can give. Buffers below one huge page come from operator new.
 #include <cstddef>
 #include <cstdint>
 #include <new>
 #include <vector>
-
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 namespace thicken {
 

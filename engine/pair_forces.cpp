@@ -408,7 +408,7 @@ void PairForces::gather_own(Particles& p, const PairList& list, int t) {
   const std::int32_t* giver_hi = list.giver_hi.data();
   const auto add = [&](std::int32_t j) {
     // The thread whose rows hold j's first giver summed its pairs into received; pairs from later
-    // threads' rows (higher pair indices) are added from their buffers, still in ascending order.
+    // threads' rows (higher pair indices) are added from their records, still in ascending order.
     const std::int32_t lo = giver_lo[j], hi = giver_hi[j];
     std::size_t owner = 0;
     while (lo >= pass_bounds_[owner + 1]) ++owner;

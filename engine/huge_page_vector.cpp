@@ -22,9 +22,9 @@ void* map_huge_pages(std::size_t bytes) {
   if (raw == MAP_FAILED) throw std::bad_alloc();
   const auto start = reinterpret_cast<std::uintptr_t>(raw);
   const std::uintptr_t aligned = (start + kHugePage - 1) / kHugePage * kHugePage;
+  const std::uintptr_t end = start + size + kHugePage;  // of the mapping; aligned + size <= end
   if (aligned > start) munmap(raw, aligned - start);
-  if (const std::uintptr_t tail = start + size + kHugePage - (aligned + size); tail > 0)
-    munmap(reinterpret_cast<void*>(aligned + size), tail);
+  if (end > aligned + size) munmap(reinterpret_cast<void*>(aligned + size), end - (aligned + size));
   // A hint: where huge pages are off (transparent_hugepage = never) it fails, and 4 KiB pages serve.
   madvise(reinterpret_cast<void*>(aligned), size, MADV_HUGEPAGE);
   return reinterpret_cast<void*>(aligned);

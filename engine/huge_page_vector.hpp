@@ -5,7 +5,6 @@
 // (transparent_hugepage = madvise, as on this project's machines) need the madvise before the first
 // touch, which only the allocator can give. Buffers below one huge page come from operator new.
 #include <cstddef>
-#include <cstdint>
 #include <new>
 #include <vector>
 

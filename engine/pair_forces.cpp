@@ -65,17 +65,19 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   pass_split_.plan(nthreads, nchunks, [&](std::int64_t c) { return std::int64_t(row[std::min(n, c * kChunkRows)]); });
   pass_bounds_.assign(nthreads + 1, static_cast<std::int32_t>(n));
   int team = 1;  // threads the region really ran with
-  prepare_gather(n, nthreads);  // the gather runs in the same region, after a barrier
+  prepare_gather(n, list.after_count, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
   if (Noise && list.noise_key.size() != list.pairs())
     throw std::logic_error("pair noise on a pair list built without its noise keys (PairListBuilder(true))");
   const std::uint64_t* __restrict noise_key = list.noise_key.data();
   const std::uint8_t* __restrict noise_flip = list.noise_flip.data();
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
+  const std::int32_t* __restrict after_lo = list.after_lo.data();
+  const std::int32_t* __restrict after_slot = list.after_slot.data();
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
-                                                    pair_row, noise_key, noise_flip, giver_lo, box, a, inv_a, jump, cut2, noise_scale, \
+                                                    pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
                                                     c_pump, delta, n, ph)
   {
@@ -98,6 +100,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     // This thread's rows start at row_lo: a particle whose first giver is one of them is summed here.
     const auto row_lo = static_cast<std::int32_t>(std::min(n, c_begin * kChunkRows));
     double* __restrict received = received_[t].data();
+    double* __restrict after = after_[t].data();
     std::int32_t* __restrict pending = pending_[t].data();
     std::int32_t npending = 0;
     pass_bounds_[t] = row_lo;
@@ -294,11 +297,17 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
       // Sums in ascending pair order: per row for i; for j straight into received when j's first
       // giver is one of this thread's rows (then this thread's pairs are the first of j's sum), else
-      // into the pair's record in list.given, which the gather adds after them.
+      // into the pair's record in list.given, which the gather adds after them. Pairs across the z
+      // boundary (i > j) form j's second sum, in the after-sums, likewise.
       for (std::int32_t m = 0; m < np; ++m) {
         const std::int32_t j = cj[m];
-        if (giver_lo[j] >= row_lo) {  // and giver_lo[j] <= i: j's first giver is one of this thread's rows
-          double* r = received + 6 * std::size_t(j);
+        double* r = nullptr;
+        if (j > ci[m]) {
+          if (giver_lo[j] >= row_lo) r = received + 6 * std::size_t(j);  // j's first giver is this thread's
+        } else if (after_lo[j] >= row_lo) {
+          r = after + 6 * std::size_t(after_slot[j]);
+        }
+        if (r) {
           r[0] -= b.fx[m], r[1] -= b.fy[m], r[2] -= b.fz[m];
           r[3] += b.tjx[m], r[4] += b.tjy[m], r[5] += b.tjz[m];
         } else {
@@ -308,9 +317,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           g[3] = b.tjx[m], g[4] = b.tjy[m], g[5] = b.tjz[m];
         }
       }
-      // Each row's own sum, then what the row received: all of it is in received when every giver
-      // of i is one of this thread's rows (givers come before i, and the j sums of this chunk are
-      // done), else i waits for the gather.
+      // Each row's own sum, then what the row received from rows before it: all of it is in
+      // received when every such giver is one of this thread's rows (the j sums of this chunk are
+      // done), else i waits for the gather. So does i when rows after it give to it too (the top
+      // layer's rows to the bottom layer's particles, across the z boundary): the gather adds their
+      // sum after the first.
       constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
       std::uint64_t fewest_missing = kExponent;  // exponent bits a row's sum lacks; 0 for Inf or NaN
       for (std::int64_t i = i0; i < i1; ++i) {
@@ -320,15 +331,17 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           Tx += b.tix[m], Ty += b.tiy[m], Tz += b.tiz[m];
         }
         const std::int32_t first_giver = giver_lo[i];  // n if none
-        if (first_giver < i) {
+        bool wait = after_lo[i] < n;
+        if (first_giver < n) {
           if (first_giver >= row_lo) {
             double* r = received + 6 * std::size_t(i);
             Fx += r[0], Fy += r[1], Fz += r[2], Tx += r[3], Ty += r[4], Tz += r[5];
             r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
           } else {
-            pending[npending++] = static_cast<std::int32_t>(i);
+            wait = true;
           }
         }
+        if (wait) pending[npending++] = static_cast<std::int32_t>(i);
         p.fx[i] = Fx, p.fy[i] = Fy, p.fz[i] = Fz;
         p.tx[i] = Tx, p.ty[i] = Ty, p.tz[i] = Tz;
         const std::uint64_t missing = ~std::bit_cast<std::uint64_t>(Fx + Fy + Fz + Tx + Ty + Tz) & kExponent;
@@ -383,7 +396,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     // Every row sum, received sum and shared-j buffer is written, and pass_bounds_ is complete (its
     // tail entries hold n): the gather can start without leaving the region.
     barrier_.arrive_and_wait(nt);
-    if (nt > 1) gather_own(p, list, t);  // one thread leaves nothing pending
+    gather_own(p, list, t);
   }
   if (passed_) pass_split_.learn();
   pass_bounds_.resize(team + 1);
@@ -391,10 +404,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 }
 
 
-void PairForces::prepare_gather(std::int64_t n, int nthreads) {
-  if (static_cast<int>(received_.size()) < nthreads) received_.resize(nthreads), pending_.resize(nthreads);
+void PairForces::prepare_gather(std::int64_t n, std::int32_t after_count, int nthreads) {
+  if (static_cast<int>(received_.size()) < nthreads)
+    received_.resize(nthreads), after_.resize(nthreads), pending_.resize(nthreads);
   for (auto& r : received_)
     if (r.size() != 6 * static_cast<std::size_t>(n)) r.assign(6 * n, 0.0);
+  for (auto& r : after_)  // zero between passes, like received_; slots change at rebuilds only
+    if (r.size() != 6 * static_cast<std::size_t>(after_count)) r.assign(6 * static_cast<std::size_t>(after_count), 0.0);
   for (auto& q : pending_) q.resize(n);
   pending_count_.assign(nthreads, 0);
   if (pass_bounds_.empty()) pass_bounds_ = {0, static_cast<std::int32_t>(n)};
@@ -405,30 +421,50 @@ void PairForces::gather_own(Particles& p, const PairList& list, int t) {
   const std::int32_t* tpair = list.tpair.data();
   const std::int32_t* giver_lo = list.giver_lo.data();
   const std::int32_t* giver_hi = list.giver_hi.data();
-  const auto add = [&](std::int32_t j) {
-    // The thread whose rows hold j's first giver summed its pairs into received; pairs from later
-    // threads' rows (higher pair indices) are added from their records, still in ascending order.
-    const std::int32_t lo = giver_lo[j], hi = giver_hi[j];
+  const std::int32_t* after_lo = list.after_lo.data();
+  const auto n = static_cast<std::int32_t>(p.size());
+  const auto thread_of = [&](std::int32_t row) {
     std::size_t owner = 0;
-    while (lo >= pass_bounds_[owner + 1]) ++owner;
-    const std::int32_t later = pass_bounds_[owner + 1];  // first row after the owner's
-    double* r = received_[owner].data() + 6 * std::size_t(j);
-    double Fx = r[0], Fy = r[1], Fz = r[2], Tx = r[3], Ty = r[4], Tz = r[5];
-    r[0] = r[1] = r[2] = r[3] = r[4] = r[5] = 0.0;
-    if (hi >= later) {
-      // Pairs are numbered in row order: those of the owner's rows, below row[later], went into
-      // received; every later thread's pair to j has its record (j's first giver is not its row).
-      const std::int32_t first_later = list.row[later];
+    while (row >= pass_bounds_[owner + 1]) ++owner;
+    return owner;
+  };
+  // One of j's two sums: the thread whose rows hold its first giver summed its pairs into sum;
+  // pairs from later threads' rows (pair numbers from first_later on, within [q_lo, q_hi)) are
+  // added from their records, still in ascending order.
+  const auto add_sum = [&](std::int32_t j, double* sum, bool records, std::int32_t first_later, std::int32_t q_lo,
+                           std::int32_t q_hi) {
+    double F[6];
+    for (int c = 0; c < 6; ++c) F[c] = sum[c], sum[c] = 0.0;
+    if (records) {
+      const std::int32_t from = std::max(first_later, q_lo);
       for (std::int32_t e = trow[j]; e < trow[j + 1]; ++e) {
         const std::int32_t q = tpair[e];
-        if (q < first_later) continue;  // summed into received instead
+        if (q < from || q >= q_hi) continue;
         const double* g = list.given.data() + 6 * std::size_t(q);
-        Fx += g[0], Fy += g[1], Fz += g[2];
-        Tx += g[3], Ty += g[4], Tz += g[5];
+        for (int c = 0; c < 6; ++c) F[c] += g[c];
       }
     }
-    p.fx[j] += Fx, p.fy[j] += Fy, p.fz[j] += Fz;
-    p.tx[j] += Tx, p.ty[j] += Ty, p.tz[j] += Tz;
+    p.fx[j] += F[0], p.fy[j] += F[1], p.fz[j] += F[2];
+    p.tx[j] += F[3], p.ty[j] += F[4], p.tz[j] += F[5];
+  };
+  const auto add = [&](std::int32_t j) {
+    // The pairs from rows before j, unless the pass added them (all in the rows of j's thread).
+    // Pairs are numbered in row order: those of the owner's rows, below row[later], went into
+    // received; every later thread's pair to j has its record (j's first giver is not its row).
+    const std::int32_t lo = giver_lo[j];
+    if (lo < pass_bounds_[t]) {
+      const std::size_t owner = thread_of(lo);
+      const std::int32_t later = pass_bounds_[owner + 1];  // first row after the owner's
+      add_sum(j, received_[owner].data() + 6 * std::size_t(j), giver_hi[j] >= later, list.row[later], 0, list.row[j]);
+    }
+    // Then the pairs from rows after j (across the z boundary), their sum apart.
+    const std::int32_t after = after_lo[j];
+    if (after < n) {
+      const std::size_t owner = thread_of(after);
+      const std::int32_t later = pass_bounds_[owner + 1];
+      add_sum(j, after_[owner].data() + 6 * std::size_t(list.after_slot[j]), later < n, list.row[later],
+              list.row[j + 1], list.row[n]);
+    }
   };
   if (t < static_cast<int>(pending_count_.size()))
     for (std::int64_t k = 0; k < pending_count_[t]; ++k) add(pending_[t][k]);

@@ -51,10 +51,11 @@ class PairForces {
 
   // Adds to each particle the last pass left pending what it received as the second member of its
   // pairs, summed in ascending pair order: the fixed-order half of the force pass. A particle is
-  // pending when one of its givers is an earlier thread's row (none is with one thread): that
-  // thread summed its pairs into received_, and pairs from later threads' rows are added here from
-  // their records in list.given. The same sum for any thread count. (The pass runs this
-  // itself; on its own it serves the benchmark.)
+  // pending when one of its givers is an earlier thread's row, or a row after its own (the top
+  // layer's pairs across the z boundary, with any thread count): the thread of its first giver
+  // summed its pairs into received_, and pairs from later threads' rows are added here from their
+  // records in list.given. The same sum for any thread count. (The pass runs this itself; on its
+  // own it serves the benchmark.)
   void gather(Particles& p, const PairList& list);
 
  private:
@@ -113,7 +114,7 @@ class PairForces {
 
   // The gather's arrays (before its region) and thread t's part of it, its own pending rows (inside
   // the region: their forces stay in the core that summed their rows and will advance them).
-  void prepare_gather(std::int64_t n, int nthreads);
+  void prepare_gather(std::int64_t n, std::int32_t after_count, int nthreads);
   void gather_own(Particles& p, const PairList& list, int t);
 
   template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
@@ -128,6 +129,9 @@ class PairForces {
   // Per thread, 6 x n partial sums into the particles whose first giver is one of its rows; zero
   // between passes. One array each, so that the threads never write the same cache line.
   std::vector<HugePageVector<double>> received_;
+  // Per thread, 6 x list.after_count partial sums of the pairs from rows after their particle
+  // (across the z boundary) whose first such giver is one of its rows; zero between passes.
+  std::vector<HugePageVector<double>> after_;
   std::vector<HugePageVector<std::int32_t>> pending_;  // per thread, its rows left for the gather
   std::vector<std::int64_t> pending_count_;
   SpinBarrier barrier_;  // the pass region's two meeting points (after the prologue, before the gather)

@@ -49,11 +49,16 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
     for (std::size_t i = 0; i < p.size(); ++i) position_[p.tag[i]] = static_cast<std::int32_t>(i);
     for (const History& h : history_) {
       const std::int32_t a = position_[h.lo], b = position_[h.hi];
-      const std::int32_t i = std::min(a, b), j = std::max(a, b);
-      const auto first = list.col.begin() + list.row[i], last = list.col.begin() + list.row[i + 1];
-      const auto it = std::lower_bound(first, last, j);
-      if (it == last || *it != j) continue;  // the pair moved out of the list range: its contact had opened
-      const auto q = it - list.col.begin();
+      // The pair is in the row of the lower position, or of the higher one across the z boundary.
+      const auto find = [&](std::int32_t i, std::int32_t j) -> std::int64_t {
+        const auto first = list.col.begin() + list.row[i], last = list.col.begin() + list.row[i + 1];
+        const auto it = std::lower_bound(first, last, j);
+        return it == last || *it != j ? -1 : it - list.col.begin();
+      };
+      std::int32_t i = std::min(a, b), j = std::max(a, b);
+      std::int64_t q = find(i, j);
+      if (q < 0) std::swap(i, j), q = find(i, j);
+      if (q < 0) continue;  // the pair moved out of the list range: its contact had opened
       const double sgn = p.tag[i] < p.tag[j] ? 1.0 : -1.0;
       list.hx[q] = sgn * h.hx, list.hy[q] = sgn * h.hy, list.hz[q] = sgn * h.hz;
     }
@@ -80,13 +85,22 @@ void set_row_maps(std::size_t n, PairList& list) {
   list.pair_row.resize(list.col.size());
   list.giver_lo.assign(n, static_cast<std::int32_t>(n));
   list.giver_hi.assign(n, -1);
+  list.after_lo.assign(n, static_cast<std::int32_t>(n));
   for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
     for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
-      const std::int32_t j = list.col[q];
-      list.pair_row[q] = static_cast<std::int32_t>(i);
-      list.giver_lo[j] = std::min(list.giver_lo[j], static_cast<std::int32_t>(i));
-      list.giver_hi[j] = std::max(list.giver_hi[j], static_cast<std::int32_t>(i));
+      const std::int32_t j = list.col[q], row = static_cast<std::int32_t>(i);
+      list.pair_row[q] = row;
+      if (row < j) {
+        list.giver_lo[j] = std::min(list.giver_lo[j], row);
+        list.giver_hi[j] = std::max(list.giver_hi[j], row);
+      } else {
+        list.after_lo[j] = std::min(list.after_lo[j], row);
+      }
     }
+  list.after_slot.assign(n, -1);
+  list.after_count = 0;
+  for (std::size_t j = 0; j < n; ++j)
+    if (list.after_lo[j] < static_cast<std::int32_t>(n)) list.after_slot[j] = list.after_count++;
 }
 
 void set_noise_keys(std::span<const std::int32_t> tag, PairList& list) {
@@ -136,9 +150,14 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
   const int ncx = nc_[0], ncy = nc_[1], ncz = nc_[2];
   list.row.assign(n + 1, 0);
 
-  // Visits the candidate j > i of particle i. Rows that cross the z boundary look at the x range
-  // shifted by the LE offset (model.md §4, "moving neighbours"); x ranges come from i's own x, so
-  // at most 3 cells each, and each cell once.
+  // Visits the candidate j of particle i: j > i, except across the z boundary, where the top
+  // layer of cells lists its pairs with the bottom layer (j < i) and the bottom layer none with the
+  // top. So every layer lists the pairs with one neighbouring layer and half its own, and rows near
+  // both ends of the order hold as many pairs as the others (with j > i throughout the bottom layer
+  // would list both neighbouring layers and the top layer neither: threads splitting the rows by
+  // their pairs would get unequal numbers of particles). Rows that cross the z boundary look at
+  // the x range shifted by the LE offset (model.md §4, "moving neighbours"); x ranges come from
+  // i's own x, so at most 3 cells each, and each cell once.
   // Cell indices wrap by compare and add: the integer divisions of % cost more than the distances.
   const double inv_cell_x = 1.0 / cell_[0];
   auto visit = [&](std::int64_t i, auto&& emit) {
@@ -157,12 +176,13 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
     for (int dz = -1; dz <= 1; ++dz) {
       int czn = cz + dz;
       double shift = 0.0;
+      std::int32_t j_min = j_first;
       if (czn < 0) {
-        czn += ncz;
-        shift = box.offset;  // j's image below sits at x_j - offset
+        continue;  // the top layer lists these pairs
       } else if (czn >= ncz) {
         czn -= ncz;
         shift = -box.offset;  // j's image above sits at x_j + offset
+        j_min = 0;            // the bottom layer's particles, all before i
       }
       const int xlo = static_cast<int>(std::floor((xi + shift - rl) * inv_cell_x));
       const int xhi = static_cast<int>(std::floor((xi + shift + rl) * inv_cell_x));
@@ -175,8 +195,8 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
         int cyn = cy + dy;
         cyn = cyn < 0 ? cyn + ncy : (cyn >= ncy ? cyn - ncy : cyn);
         const std::int32_t* start = cell_start_.data() + (czn * ncy + cyn) * ncx;
-        scan(std::max(start[cx0], j_first), start[cx0 + nx - wrapped]);
-        if (wrapped > 0) scan(std::max(start[0], j_first), start[wrapped]);
+        scan(std::max(start[cx0], j_min), start[cx0 + nx - wrapped]);
+        if (wrapped > 0) scan(std::max(start[0], j_min), start[wrapped]);
       }
     }
   };

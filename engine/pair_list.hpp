@@ -14,14 +14,19 @@ namespace thicken {
 
 struct PairList {
   HugePageVector<std::int32_t> row;    // pairs of i (as first) are [row[i], row[i+1])
-  HugePageVector<std::int32_t> col;    // second particle j > i
+  HugePageVector<std::int32_t> col;    // second particle j: j > i, but j < i across the z boundary (find_pairs)
   HugePageVector<std::int32_t> trow;   // pairs of j (as second) are tpair[trow[j] .. trow[j+1])
   HugePageVector<std::int32_t> tpair;  // ascending pair indices
   // Per pair: its row i (the force pass reads it instead of expanding row). Per particle j: the
-  // lowest and highest row i among the pairs that give to j (n and -1 if none), so that the force
-  // pass knows which thread's pairs come first in j's sum. Derived: set_row_maps.
+  // lowest and highest row i < j among the pairs that give to j (n and -1 if none), so that the
+  // force pass knows which thread's pairs come first in j's sum; and the lowest row i > j (n if
+  // none: only the bottom layer's particles have such givers, across the z boundary), whose pairs
+  // j sums apart, in after_slot[j] of the pass's after-sums (-1 if none; after_count in all).
+  // Derived: set_row_maps.
   HugePageVector<std::int32_t> pair_row;
   HugePageVector<std::int32_t> giver_lo, giver_hi;
+  HugePageVector<std::int32_t> after_lo, after_slot;
+  std::int32_t after_count = 0;
   HugePageVector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
   // Per pair, 6 doubles: the force and torque it puts on j, in one line for the gather, which reads
   // them pair by pair. Written by a pass only where j's first giver is another thread's row; the
@@ -42,7 +47,7 @@ struct PairList {
   std::size_t pairs() const { return col.size(); }
 };
 
-// Fills list.pair_row, list.giver_lo, list.giver_hi from the rows (after a build, or a restore of row/col).
+// Fills list.pair_row, list.giver_lo, list.giver_hi and the after_ maps from the rows (after a build, or a restore of row/col).
 void set_row_maps(std::size_t n, PairList& list);
 // Fills list.noise_key, list.noise_flip from the rows and the particles' tags (likewise).
 void set_noise_keys(std::span<const std::int32_t> tag, PairList& list);

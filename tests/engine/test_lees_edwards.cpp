@@ -125,7 +125,10 @@ TEST(LeesEdwards, TangentialSpringIsContinuousAcrossTheBoundary) {
     crossed = crossed || p.z[index_of(p, 0)] < 1.0;
     const auto& list = sim.pairs();
     ASSERT_EQ(list.pairs(), 1u);
-    const double sign = p.tag[0] == 0 ? 1.0 : -1.0;  // the list orients i -> j by storage order
+    // The spring is j's contact point relative to i's, i the pair's row: the lower position, or the
+    // particle in the top layer of cells when the pair straddles the z boundary.
+    const std::size_t row_of_pair = list.row[1] > list.row[0] ? 0 : 1;
+    const double sign = p.tag[row_of_pair] == 0 ? 1.0 : -1.0;
     const double w = std::sqrt(100.0 * (2.0 + 2 * 0.25 / 0.1)), expect = 0.01 * std::sin(w * sim.time()) / w;
     ASSERT_NEAR(sign * list.hy[0], expect, 1e-3 * expect + 1e-12) << "step " << k;
     ASSERT_NEAR(list.hx[0], 0.0, 1e-7);  // only the tilt of n by the y sliding projects into x, z

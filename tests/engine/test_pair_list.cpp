@@ -7,6 +7,7 @@
 #include <random>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "engine/lees_edwards.hpp"
 #include "engine/pair_list.hpp"
@@ -41,12 +42,18 @@ std::set<std::pair<int, int>> brute_pairs(const Particles& p, const Box& box, do
   return out;
 }
 
-std::set<std::pair<int, int>> listed_pairs(const Particles& p, const PairList& list) {
+// The listed pairs as unordered tag pairs; checks that each row is sorted and that a pair's second
+// particle comes later, except across the z boundary (cell layers of height box.L[2] / nz), where
+// the top layer lists the pairs with the bottom one.
+std::set<std::pair<int, int>> listed_pairs(const Particles& p, const PairList& list, const Box& box, int nz) {
   std::set<std::pair<int, int>> out;
+  const auto layer = [&](std::int32_t k) { return std::min(nz - 1, static_cast<int>(p.z[k] / (box.L[2] / nz))); };
   for (std::size_t i = 0; i + 1 < list.row.size(); ++i) {
     for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
       const std::int32_t j = list.col[q];
-      EXPECT_GT(j, static_cast<std::int32_t>(i)) << "half list: the second particle comes later";
+      const bool across = layer(static_cast<std::int32_t>(i)) == nz - 1 && layer(j) == 0;
+      EXPECT_EQ(j < static_cast<std::int32_t>(i), across)
+          << "half list: the second particle comes later, but across the z boundary the top layer lists";
       if (q > list.row[i]) {
         EXPECT_GT(j, list.col[q - 1]) << "rows are sorted and hold each pair once";
       }
@@ -68,8 +75,27 @@ TEST(PairList, CellListEqualsBruteForceForAnyLeesEdwardsOffset) {
     builder.rebuild(p, box, r_list, strain, list);
     const auto expected = brute_pairs(p, box, r_list);
     ASSERT_GT(expected.size(), 1000u);
-    EXPECT_EQ(listed_pairs(p, list), expected) << "strain " << strain << ", offset " << box.offset;
+    EXPECT_EQ(listed_pairs(p, list, box, 5), expected) << "strain " << strain << ", offset " << box.offset;
   }
+}
+
+TEST(PairList, RowsAtBothEndsOfTheOrderHoldTheirShareOfPairs) {
+  // Threads split the rows by their pairs: if the bottom layer of cells listed its pairs with both
+  // neighbouring layers and the top one with neither (j > i throughout), a split by pairs would
+  // give the threads unequal numbers of particles. Each layer lists half its own pairs and those
+  // with the layer above, so with uniform particles each holds 1/nz of the pairs, within noise.
+  Box box;
+  box.set_lengths(8.0, 8.0, 8.0);
+  const double r_list = 1.6;  // 5 layers of cells
+  Particles p = random_particles(4000, box, 11);
+  PairListBuilder builder;
+  PairList list;
+  builder.rebuild(p, box, r_list, 0.0, list);
+  std::vector<double> per_layer(5, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    per_layer[std::min(4, static_cast<int>(p.z[i] / 1.6))] += list.row[i + 1] - list.row[i];
+  for (int l = 0; l < 5; ++l)
+    EXPECT_NEAR(per_layer[l] / static_cast<double>(list.pairs()), 0.2, 0.02) << "layer " << l;
 }
 
 TEST(PairList, NoiseKeysNameEachPairByItsTagsAfterEveryRebuild) {

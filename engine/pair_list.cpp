@@ -43,7 +43,7 @@ void PairListBuilder::rebuild(Particles& p, const Box& box, double r_list, doubl
   const std::size_t np = list.pairs();
   for (auto* v : {&list.hx, &list.hy, &list.hz}) v->assign(np, 0.0);
   // Each contact's spring back onto its pair in the new list: a few per cent of the pairs, each
-  // found by a short scan of its first particle's row (tags are 0 .. n-1, see Particles).
+  // found by a binary search of its row (tags are 0 .. n-1, see Particles).
   if (!history_.empty()) {
     position_.resize(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) position_[p.tag[i]] = static_cast<std::int32_t>(i);
@@ -151,13 +151,12 @@ void PairListBuilder::find_pairs(const Particles& p, const Box& box, PairList& l
   list.row.assign(n + 1, 0);
 
   // Visits the candidate j of particle i: j > i, except across the z boundary, where the top
-  // layer of cells lists its pairs with the bottom layer (j < i) and the bottom layer none with the
-  // top. So every layer lists the pairs with one neighbouring layer and half its own, and rows near
-  // both ends of the order hold as many pairs as the others (with j > i throughout the bottom layer
-  // would list both neighbouring layers and the top layer neither: threads splitting the rows by
-  // their pairs would get unequal numbers of particles). Rows that cross the z boundary look at
-  // the x range shifted by the LE offset (model.md §4, "moving neighbours"); x ranges come from
-  // i's own x, so at most 3 cells each, and each cell once.
+  // layer of cells lists its pairs with the bottom layer (j < i). So every layer of cells lists
+  // half its own pairs and those with the layer above, and a split of the rows by their pairs
+  // gives the threads equal numbers of particles too. (With j > i throughout, the bottom layer
+  // would list the pairs with both its neighbouring layers and the top layer with neither.)
+  // Rows that cross the z boundary look at the x range shifted by the LE offset (model.md §4,
+  // "moving neighbours"); x ranges come from i's own x, so at most 3 cells each, and each cell once.
   // Cell indices wrap by compare and add: the integer divisions of % cost more than the distances.
   const double inv_cell_x = 1.0 / cell_[0];
   auto visit = [&](std::int64_t i, auto&& emit) {

@@ -29,8 +29,9 @@ struct PairList {
   std::int32_t after_count = 0;
   HugePageVector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
   // Per pair, 6 doubles: the force and torque it puts on j, in one line for the gather, which reads
-  // them pair by pair. Written by a pass only where j's first giver is another thread's row; the
-  // gather knows those pairs by their numbers (see PairForces::gather), so nothing marks them.
+  // them pair by pair. Written by a pass only where another thread's row is j's first giver (of
+  // those before j, or of those after it); the gather knows those pairs by their numbers (see
+  // PairForces::gather), so nothing marks them.
   HugePageVector<double> given;
   // Per pair: 1 if its spring may be non-zero (it was a contact at the last pass), so that the pass
   // clears the springs of opened contacts without reading every pair's spring. Derived: set_spring_flags.

@@ -51,9 +51,10 @@ std::set<std::pair<int, int>> listed_pairs(const Particles& p, const PairList& l
   for (std::size_t i = 0; i + 1 < list.row.size(); ++i) {
     for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
       const std::int32_t j = list.col[q];
-      const bool across = layer(static_cast<std::int32_t>(i)) == nz - 1 && layer(j) == 0;
-      EXPECT_EQ(j < static_cast<std::int32_t>(i), across)
+      const int li = layer(static_cast<std::int32_t>(i)), lj = layer(j);
+      EXPECT_EQ(j < static_cast<std::int32_t>(i), li == nz - 1 && lj == 0)
           << "half list: the second particle comes later, but across the z boundary the top layer lists";
+      EXPECT_FALSE(li == 0 && lj == nz - 1) << "the bottom layer lists no pair with the top one";
       if (q > list.row[i]) {
         EXPECT_GT(j, list.col[q - 1]) << "rows are sorted and hold each pair once";
       }

@@ -11,7 +11,8 @@
 # identical to the last bit. Exits 1 if they are not.
 #   bench/threads.sh            N = 13500
 #   bench/threads.sh N          another size (1688 uses the peer's packing; others bench/peer.sh's)
-# Env: REPEAT (default 7), STEPS (default 2000), STRESS_EVERY (default 1000), BUILD (default build).
+# Env: REPEAT (default 7), STEPS (default 2000), STRESS_EVERY (default 1000), BUILD (default build),
+# PEER_DIR (default ../shared/peer, as bench/peer.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$root/build}
@@ -26,7 +27,7 @@ export PEER_CACHE=${PEER_CACHE:-${TMPDIR:-/tmp}/thicken-peer}
 mkdir -p "$PEER_CACHE"
 
 # The packing: the peer's own at 1688; for other sizes the one bench/peer.sh makes (with LAMMPS).
-data=$root/../shared/peer/packed-1688.data
+data=${PEER_DIR:-$root/../shared/peer}/packed-1688.data
 if [[ $n != 1688 ]]; then
   data=$PEER_CACHE/packed-$n.data
   [[ -s $data ]] || SIZES=$n REPEAT=1 STEPS=10 "$root/bench/peer.sh" --thicken-only "$n" >/dev/null

@@ -30,7 +30,10 @@ mkdir -p "$PEER_CACHE"
 data=${PEER_DIR:-$root/../shared/peer}/packed-1688.data
 if [[ $n != 1688 ]]; then
   data=$PEER_CACHE/packed-$n.data
-  [[ -s $data ]] || SIZES=$n REPEAT=1 STEPS=10 "$root/bench/peer.sh" --thicken-only "$n" >/dev/null
+  if [[ ! -s $data ]]; then
+    SIZES=$n REPEAT=1 STEPS=10 "$root/bench/peer.sh" --thicken-only "$n" >/dev/null ||
+      { echo "threads.sh: bench/peer.sh could not make a packing for N=$n" >&2; exit 2; }
+  fi
 fi
 [[ -s $data ]] || { echo "threads.sh: no packing for N=$n ($data)" >&2; exit 2; }
 

@@ -179,6 +179,7 @@ void print_k(const analysis::KSummary& k) {
 int run_command(const RunOptions& opt) {
   Scene scene = io::load_scene(opt.scene, opt.sets);
   if (!opt.output.empty()) scene.output.file = opt.output;
+  for (const auto& w : io::scene_warnings(scene)) std::fprintf(stderr, "thicken: warning: %s\n", w.c_str());
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   std::optional<SimulationState> saved;
   if (!opt.restart.empty()) {

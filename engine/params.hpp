@@ -43,7 +43,7 @@ struct DragParams {
 
 struct ThermalParams {
   double kT = 1.0;                 // 0 = athermal: no random numbers are drawn
-  bool lubrication_noise = false;  // pairwise noise on the lubrication modes (FDT with lubrication)
+  bool lubrication_noise = true;   // pairwise noise on the lubrication modes: off breaks FDT (scene_warnings)
   std::string noise = "uniform";   // "uniform" (variance-matched, as LAMMPS) or "gaussian"
 };
 

@@ -14,6 +14,9 @@ RunOutput::RunOutput(const std::string& path, const Scene& scene, const std::arr
   auto params = file_.group("parameters");
   for (const auto& [key, value] : scene_flat(scene)) params.set_attr(key, value);
   params.set_attr("scene_toml", scene_to_toml(scene));
+  std::string warnings;
+  for (const auto& w : scene_warnings(scene)) warnings += (warnings.empty() ? "" : "\n") + w;
+  params.set_attr("warnings", warnings.empty() ? std::string("none") : warnings);
   params.set_attr("thicken_version", thicken_version());
   params.set_attr("git_revision", git_revision());
   params.set_attr("threads", threads);

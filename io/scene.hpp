@@ -19,6 +19,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 // gives back the same Scene.
 std::string scene_to_toml(const Scene& scene);
 
+// Physics a scene asks for that runs but breaks the model (model.md), one line each naming the key;
+// the run prints them and records them in /parameters. Empty for the paper's model.
+std::vector<std::string> scene_warnings(const Scene& scene);
+
 // ("table.key", value as text) for every key, in scene_keys() order, for HDF5 attributes.
 std::vector<std::pair<std::string, std::string>> scene_flat(const Scene& scene);
 

@@ -1,0 +1,18 @@
+// Scenes that run but leave the paper's model: said once at start and kept with the output.
+#include "io/scene.hpp"
+
+namespace thicken::io {
+
+std::vector<std::string> scene_warnings(const Scene& s) {
+  std::vector<std::string> w;
+  const bool lubricated = s.lubrication.enabled && s.drag.eta0 > 0;
+  // Lubrication and friction then remove energy that no noise puts back: the suspension cools
+  // (T_kin about 0.1 kT) and stays thickened at every rate (docs/validation.md).
+  if (lubricated && s.thermal.kT > 0 && !s.thermal.lubrication_noise)
+    w.push_back(
+        "thermal.lubrication_noise = false with lubrication and kT > 0 breaks fluctuation-dissipation (FDT): "
+        "the lubrication modes are damped without their noise");
+  return w;
+}
+
+}  // namespace thicken::io

@@ -11,6 +11,7 @@
 
 #include "engine/fast_log.hpp"
 #include "engine/pair_compact.hpp"
+#include "engine/pair_noise.hpp"
 #include "engine/row_expand.hpp"
 
 namespace thicken {
@@ -35,6 +36,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
   const double c_squeeze = ph.c_squeeze, c_squeeze_log = ph.squeeze_log ? ph.c_squeeze * 0.9 : 0.0;
   const double c_shear = ph.c_shear, c_pump = ph.c_pump, delta = ph.lub_delta;
+  const double spin_shift_a = a * ph.lammps_spin_shift;
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -79,7 +81,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
                                                     pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
-                                                    c_pump, delta, n, ph)
+                                                    c_pump, delta, spin_shift_a, n, ph)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -181,10 +183,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           const double a_sq = c_squeeze * X + c_squeeze_log * Lg;
           const double a_sh = c_shear * Lg;
           const double a_pu = c_pump * Lg;
-          fx = a_sq * vn * nx + a_sh * utx;
+          // LAMMPS' rotation reference (validation only, else 0): the pair modes see the spin sum
+          // less rate (Lz - 1) in y, so the tangential velocity gains a (rate (Lz - 1) y) x n.
+          const double lutx = utx + spin_shift_a * nz, lutz = utz - spin_shift_a * nx;
+          fx = a_sq * vn * nx + a_sh * lutx;
           fy = a_sq * vn * ny + a_sh * uty;
-          fz = a_sq * vn * nz + a_sh * utz;
-          const double shx = a_sh * utx, shy = a_sh * uty, shz = a_sh * utz;
+          fz = a_sq * vn * nz + a_sh * lutz;
+          const double shx = a_sh * lutx, shy = a_sh * uty, shz = a_sh * lutz;
           const double tx = a * (ny * shz - nz * shy), ty = a * (nz * shx - nx * shz), tz = a * (nx * shy - ny * shx);
           // pump torque -c_p (I - nn)(w_i - w_j) on i, the opposite on j
           const double ox = wix - wx[j], oy = wiy - wy[j], oz = wiz - wz[j];
@@ -194,24 +199,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           tjx = tx + px, tjy = ty + py, tjz = tz + pz;
           if constexpr (Stress) b.lfx[m] = fx, b.lfy[m] = fy, b.lfz[m] = fz;
           if constexpr (Noise) {
-            // Amplitude sqrt(2 kT A / dt) per mode, FDT mode by mode (§1.5); the tangential vectors
-            // are 3 numbers projected onto the plane normal to n.
             double g[7];
             get_g(m, g);
-            const double sgn = b.sgn[m], sqrt_l = std::sqrt(Lg);
-            const double bn = noise_scale * std::sqrt(a_sq) * g[0];
-            const double bt = sgn * sqrt_c_shear * sqrt_l;
-            const double gn = g[1] * nx + g[2] * ny + g[3] * nz;
-            const double btx = bt * (g[1] - gn * nx), bty = bt * (g[2] - gn * ny), btz = bt * (g[3] - gn * nz);
-            const double bx = bn * nx + btx, by = bn * ny + bty, bz = bn * nz + btz;
-            fx += bx, fy += by, fz += bz;
-            const double nbx = a * (ny * btz - nz * bty), nby = a * (nz * btx - nx * btz), nbz = a * (nx * bty - ny * btx);
-            const double bp = sgn * sqrt_c_pump * sqrt_l;
-            const double gp = g[4] * nx + g[5] * ny + g[6] * nz;
-            const double qx = bp * (g[4] - gp * nx), qy = bp * (g[5] - gp * ny), qz = bp * (g[6] - gp * nz);
-            tix = (tix + nbx) + qx, tiy = (tiy + nby) + qy, tiz = (tiz + nbz) + qz;
-            tjx = (tjx + nbx) - qx, tjy = (tjy + nby) - qy, tjz = (tjz + nbz) - qz;
-            if constexpr (Stress) b.bx[m] = bx, b.by[m] = by, b.bz[m] = bz;
+            const PairNoise k = pair_noise(g, b.sgn[m], noise_scale, a_sq, Lg, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
+            fx += k.bx, fy += k.by, fz += k.bz;
+            tix = (tix + k.nbx) + k.qx, tiy = (tiy + k.nby) + k.qy, tiz = (tiz + k.nbz) + k.qz;
+            tjx = (tjx + k.nbx) - k.qx, tjy = (tjy + k.nby) - k.qy, tjz = (tjz + k.nbz) - k.qz;
+            if constexpr (Stress) b.bx[m] = k.bx, b.by[m] = k.by, b.bz[m] = k.bz;
           }
         }
         b.fx[m] = fx, b.fy[m] = fy, b.fz[m] = fz;
@@ -386,6 +380,22 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
             part.virial.term[LUBRICATION][comp] += acc[comp][l];
             if constexpr (Noise) part.virial.term[BROWNIAN][comp] += acc[6 + comp][l];
           }
+      }
+      if constexpr (Stress) {
+        // LAMMPS reports xz = sum dx F_z (validation.unsymmetrised_xz): the symmetric xz plus half
+        // of dx F_z - dz F_x. Normal forces lie along dr and add nothing, so what is not
+        // lubrication or noise is friction.
+        if (ph.unsymmetrised_xz) {
+          double total = 0, lub = 0, brown = 0;
+          for (std::int32_t m = 0; m < np; ++m) {
+            total += 0.5 * (b.dx[m] * b.fz[m] - b.dz[m] * b.fx[m]);
+            if constexpr (Lub) lub += 0.5 * (b.dx[m] * b.lfz[m] - b.dz[m] * b.lfx[m]);
+            if constexpr (Noise) brown += 0.5 * (b.dx[m] * b.bz[m] - b.dz[m] * b.bx[m]);
+          }
+          part.virial.term[LUBRICATION][XZ] += lub;
+          part.virial.term[BROWNIAN][XZ] += brown;
+          part.virial.term[FRICTION][XZ] += total - lub - brown;
+        }
       }
       chunks_[c] = part;
     }

@@ -86,6 +86,15 @@ struct AnalysisParams {
   int welch_segment = 256;         // samples per Welch segment for the stress spectrum
 };
 
+// Switches that reproduce the LAMMPS peer's artefacts (docs/validation.md), for like-for-like
+// comparison only: each one departs from model.md, and the run says so (io::scene_warnings).
+struct ValidationParams {
+  bool lammps_rotation = false;     // rotation reference 0.5 rate Lz instead of 0.5 rate (pair_lubricate.cpp)
+  bool boundary_noise = false;      // pairs across a periodic face: independent noise on each sphere (pair brownian, newton off)
+  bool one_body_stresslet = false;  // FLD's one-body stresslet RS0 E in the virial: + 2.5 phi in eta_r
+  bool unsymmetrised_xz = false;    // xz = sum dx F_z as LAMMPS' pxz, not the symmetric part
+};
+
 struct Scene {
   SystemParams system;
   FlowParams flow;
@@ -97,6 +106,7 @@ struct Scene {
   RunParams run;
   OutputParams output;
   AnalysisParams analysis;
+  ValidationParams validation;
   std::string source = "<defaults>";  // the file it came from, for error messages
 };
 

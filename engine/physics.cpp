@@ -40,6 +40,16 @@ Physics make_physics(const Scene& s) {
   p.zeta = 6 * M_PI * p.eta0 * a;
   p.zeta_r = 8 * M_PI * p.eta0 * a * a * a;
   p.rotation_towards_flow = s.drag.rotation == "flow";
+  p.drag_spin_y = p.rotation_towards_flow ? 0.5 * p.rate : 0.0;
+  // LAMMPS' pair_lubricate takes 0.5 h_rate[4] = 0.5 rate Lz as the flow's spin, both for the
+  // one-body torque and, through shifted spins, in the pair modes (docs/validation.md).
+  if (s.validation.lammps_rotation) {
+    p.drag_spin_y = 0.5 * p.rate * s.system.L;
+    p.lammps_spin_shift = p.rate * (s.system.L - 1.0);
+  }
+  p.boundary_noise = s.validation.boundary_noise;
+  p.one_body_stresslet = s.validation.one_body_stresslet;
+  p.unsymmetrised_xz = s.validation.unsymmetrised_xz;
 
   p.lubrication = s.lubrication.enabled && p.eta0 > 0;
   p.log_terms = s.lubrication.log_terms;

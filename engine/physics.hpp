@@ -28,10 +28,14 @@ struct Physics {
   // drag (§1.4)
   double eta0 = 1.0, zeta = 0.0, zeta_r = 0.0;
   bool rotation_towards_flow = true;
+  double drag_spin_y = 0.0;  // the spin the rotational drag relaxes towards: rate/2, 0, or LAMMPS' rate Lz/2
   // thermal (§1.5)
   double kT = 0.0;
   bool thermal = false, lubrication_noise = false;
   bool gaussian_noise = false;  // Gaussian or variance-matched uniform random numbers
+  // LAMMPS peer artefacts, for validation only (ValidationParams, docs/validation.md)
+  double lammps_spin_shift = 0.0;  // rate (Lz - 1): taken off the pair's spin sum (y) in the lubrication modes
+  bool boundary_noise = false, one_body_stresslet = false, unsymmetrised_xz = false;
   // integration
   Scheme scheme = Scheme::verlet;
   double dt = 0.0;
@@ -41,7 +45,7 @@ struct Physics {
   // ranges: a pair interacts when r < cutoff; the list keeps pairs with r < cutoff + skin
   double cutoff = 1.0, skin = 0.05;
 
-  double omega_flow_y() const { return rotation_towards_flow ? 0.5 * rate : 0.0; }
+  double omega_flow_y() const { return drag_spin_y; }
   // Strain per step; without shear, strain-valued scene keys are read as times.
   double strain_per_step() const { return rate > 0 ? rate * dt : dt; }
   // eta_r = sigma_xz / (eta0 rate), without the solvent's 1; NaN without shear or solvent.

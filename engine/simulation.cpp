@@ -27,6 +27,7 @@ Simulation::Simulation(const Scene& scene, const InitialState& init)
   strain0_ = init.strain;
   box_.set_strain(strain0_);
   if (phys_.scheme != Scheme::verlet) dissipative_.emplace(phys_, scene.system.seed);
+  if (phys_.boundary_noise && phys_.lubrication_noise) boundary_noise_.emplace(phys_, scene.system.seed);
   r_list_ = phys_.cutoff + phys_.skin;
   if (box_.L[2] <= 2 * r_list_ || box_.L[0] <= 2 * r_list_ || box_.L[1] <= 2 * r_list_)
     throw InputError(fmt::format("{}: system.L: the box ({:.4g} x {:.4g} x {:.4g}) must exceed twice the "
@@ -55,6 +56,7 @@ Simulation::Simulation(const Scene& scene, const InitialState& init)
 void Simulation::compute_forces(double spring_dt, bool want_stress, bool noise, PassPrologue* prologue) {
   last_ = forces_.compute(p_, box_, list_, step_, spring_dt, want_stress, noise, prologue);
   if (!last_.computed) return;  // the prologue stopped the pass
+  if (boundary_noise_ && noise) boundary_noise_->apply(p_, box_, list_, step_);
   if (!external_.empty())
     for (std::size_t i = 0; i < p_.size(); ++i)
       if (auto it = external_.find(p_.tag[i]); it != external_.end())
@@ -191,6 +193,7 @@ void Simulation::set_time_step(double dt) {
   first_ = true;  // the next step opens with the new dt without a closing kick
   phys_.dt = dt;
   forces_ = PairForces(phys_, scene_.system.seed);
+  if (boundary_noise_) boundary_noise_.emplace(phys_, scene_.system.seed);
   integrator_ = VerletIntegrator(phys_, scene_.system.seed);
   if (dissipative_) dissipative_.emplace(phys_, scene_.system.seed);
   time0_ = time_;
@@ -201,6 +204,12 @@ void Simulation::add_pair_stress(const PairForceResult& r, StressByTerm& s) cons
   const double inv_v = 1.0 / box_.volume();
   for (int t = 0; t < KINETIC; ++t)
     for (int c = 0; c < 6; ++c) s.term[t][c] += r.virial.term[t][c] * inv_v;
+  // LAMMPS' FLD one-body stresslet RS0 E per sphere, RS0 = (20/3) pi eta0 a^3 (validation only):
+  // 2.5 phi in eta_r, Einstein's term, tallied with lubrication as pair_lubricate.cpp does.
+  if (phys_.one_body_stresslet && phys_.lubrication) {
+    const double a = phys_.radius, rs0 = 20.0 / 3.0 * M_PI * phys_.eta0 * a * a * a;
+    s.term[LUBRICATION][XZ] += double(p_.size()) * inv_v * rs0 * 0.5 * phys_.rate;
+  }
 }
 
 void Simulation::check_velocities(bool finite) const {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/boundary_noise.hpp"
 #include "engine/dissipative_integrator.hpp"
 #include "engine/integrator.hpp"
 #include "engine/lees_edwards.hpp"
@@ -98,6 +99,7 @@ class Simulation {
   PairList list_;
   PairListBuilder builder_;  // with the pair noise's keys only if the scene has that noise
   PairForces forces_;
+  std::optional<BoundaryNoise> boundary_noise_;  // validation.boundary_noise only
   VerletIntegrator integrator_;
   std::optional<DissipativeIntegrator> dissipative_;  // set for "implicit" and "overdamped"
   std::map<std::int32_t, std::array<double, 3>> external_;

@@ -24,7 +24,8 @@
 
 namespace thicken {
 
-enum class NoiseConsumer : std::uint32_t { particle = 1, pair = 2 };
+// pair_mirror: the second, independent draw of a boundary pair under validation.boundary_noise.
+enum class NoiseConsumer : std::uint32_t { particle = 1, pair = 2, pair_mirror = 3 };
 
 class ThermalNoise {
  public:

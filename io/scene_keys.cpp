@@ -62,6 +62,10 @@ const std::vector<SceneKey>& scene_keys() {
         THICKEN_KEY(analysis, sample_every),
         THICKEN_KEY(analysis, queue),
         THICKEN_KEY(analysis, welch_segment),
+        THICKEN_KEY(validation, lammps_rotation),
+        THICKEN_KEY(validation, boundary_noise),
+        THICKEN_KEY(validation, one_body_stresslet),
+        THICKEN_KEY(validation, unsymmetrised_xz),
     };
     for (auto& key : k)
       if (key.table == "integrator" && key.key == "dt") key.auto_zero = true;

@@ -1,6 +1,8 @@
 // Scenes that run but leave the paper's model: said once at start and kept with the output.
 #include "io/scene.hpp"
 
+#include <utility>
+
 namespace thicken::io {
 
 std::vector<std::string> scene_warnings(const Scene& s) {
@@ -12,6 +14,14 @@ std::vector<std::string> scene_warnings(const Scene& s) {
     w.push_back(
         "thermal.lubrication_noise = false with lubrication and kT > 0 breaks fluctuation-dissipation (FDT): "
         "the lubrication modes are damped without their noise");
+  const ValidationParams& v = s.validation;
+  const std::pair<bool, const char*> artefacts[] = {
+      {v.lammps_rotation, "validation.lammps_rotation"},
+      {v.boundary_noise, "validation.boundary_noise"},
+      {v.one_body_stresslet, "validation.one_body_stresslet"},
+      {v.unsymmetrised_xz, "validation.unsymmetrised_xz"}};
+  for (const auto& [on, key] : artefacts)
+    if (on) w.push_back(std::string(key) + " = true reproduces a LAMMPS artefact for validation, not model.md's physics");
   return w;
 }
 

@@ -123,7 +123,7 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
       "contact.enabled=false", "contact.k0=3e5", "contact.k=12.5", "contact.kt_ratio=0.4", "contact.mu=0.3",
       "lubrication.enabled=false", "lubrication.delta=2e-3", "lubrication.max_gap=0.4",
       "lubrication.log_terms=false", "lubrication.pump=lammps", "lubrication.squeeze_log=true",
-      "drag.eta0=2", "drag.rotation=zero", "thermal.kT=0.1", "thermal.lubrication_noise=true",
+      "drag.eta0=2", "drag.rotation=zero", "thermal.kT=0.1", "thermal.lubrication_noise=false",
       "thermal.noise=gaussian",
       "integrator.type=implicit", "integrator.dt=1.5e-6", "integrator.safety=0.5", "integrator.skin=0.3",
       "integrator.theta=0.5", "integrator.solver=ldlt", "integrator.tolerance=1e-6", "integrator.max_iterations=77",
@@ -131,7 +131,9 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
       "output.file=\"with \\\"quotes\\\" and spaces.h5\"", "output.sample_every=0.02", "output.stress_every=3",
       "output.checkpoint_every=1", "output.trajectory_every=0.5",
       "analysis.enabled=false", "analysis.k=[1,7]", "analysis.slab_width=0.4", "analysis.criterion=wrap",
-      "analysis.kcore=true", "analysis.sample_every=0.1", "analysis.queue=9", "analysis.welch_segment=64"});
+      "analysis.kcore=true", "analysis.sample_every=0.1", "analysis.queue=9", "analysis.welch_segment=64",
+      "validation.lammps_rotation=true", "validation.boundary_noise=true", "validation.one_body_stresslet=true",
+      "validation.unsymmetrised_xz=true"});
   const Scene defaults;
   const Scene b = load_scene(write("resolved.toml", thicken::io::scene_to_toml(a)));
   EXPECT_EQ(flat_text(a), flat_text(b));

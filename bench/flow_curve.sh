@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The flow curve of the peer scene (N = 1688 from ../shared/peer/packed-1688.data), thicken and the
+# LAMMPS peer side by side: rates 0.5 .. 20, STRAIN (10) strain units each, averages over strain >
+# STRAIN_MIN (2), the same dt in both (bench/flow_curve/points.sh). thicken runs twice: as model.md
+# says ("model") and with the [validation] switches that reproduce the peer's artefacts ("peer";
+# docs/validation.md). Prints the table of bench/flow_curve/table.py and writes OUT/flow_curve.png.
+#   bench/flow_curve.sh [OUT]          (default OUT = flow-curve)
+# Env: RATES, STRAIN, STRAIN_MIN, JOBS (2: single-threaded points at a time), BUILD (build),
+#      VARIANTS ("model peer"), PEER (1; 0 = thicken only), NEWTON (off, as in.peer; "on" too:
+#      NEWTON="off on"). Finished points are kept and skipped, so an interrupted call resumes.
+# Cost on 2 cores: thicken about 5 minutes per variant, LAMMPS about an hour.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+out=$(mkdir -p "${1:-flow-curve}" && cd "${1:-flow-curve}" && pwd)
+build=${BUILD:-$root/build}
+export STRAIN=${STRAIN:-10}
+strain_min=${STRAIN_MIN:-2}
+source "$here/flow_curve/points.sh"
+[[ -x $build/thicken ]] || { echo "flow_curve.sh: no $build/thicken: build first (make build)" >&2; exit 2; }
+
+if [[ ${PEER:-1} == 1 ]]; then
+  command -v lmp >/dev/null || { echo "flow_curve.sh: no lmp: apt-get install lammps openmpi-bin" >&2; exit 2; }
+  for newton in ${NEWTON:-off}; do
+    NEWTON=$newton RATES="$RATES_LIST" "$here/flow_curve/peer_points.sh" "$out"
+    for rate in $RATES_LIST; do  # the peer's contact network, by thicken analyze of its dump
+      base=$out/lammps-$newton-r$rate
+      [[ -s $base.h5 || ! -s $base.dump ]] && continue
+      read -r dt _ < <(point_steps "$rate")
+      "$build/thicken" analyze "$base.dump" --rate "$rate" --dt "$dt" --strain-min "$strain_min" -o "$base.h5" >/dev/null
+    done
+  done
+fi
+
+thicken_point() {  # variant rate
+  local variant=$1 rate=$2 dt
+  read -r dt _ < <(point_steps "$rate")
+  local file=$out/thicken-$variant-r$rate.h5 on=false
+  [[ $variant == peer ]] && on=true
+  [[ -s $file.done ]] && return 0
+  "$build/thicken" run "$root/scenes/peer-1688.toml" --quiet --threads 1 -o "$file" \
+    --set flow.rate="$rate" --set integrator.dt="$dt" --set run.strain="$STRAIN" --set run.strain_min="$strain_min" \
+    --set validation.lammps_rotation=$on --set validation.boundary_noise=$on \
+    --set validation.one_body_stresslet=$on --set validation.unsymmetrised_xz=$on > "$file.txt" 2>&1
+  date -u +%FT%TZ > "$file.done"
+}
+export -f thicken_point point_steps; export out build root STRAIN strain_min
+for variant in ${VARIANTS:-model peer}; do
+  printf '%s\n' $RATES_LIST | xargs -P "${JOBS:-2}" -I{} bash -c "thicken_point $variant {}"
+done
+/usr/bin/python3 "$here/flow_curve/table.py" "$out" --strain-min "$strain_min" --png "$out/flow_curve.png"

@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""The flow-curve table and figure of bench/flow_curve.sh, from the runs it left in OUT.
+
+  /usr/bin/python3 bench/flow_curve/table.py OUT [--strain-min 2] [--png OUT/flow_curve.png]
+
+For each rate and engine: eta_r +- error over strain > strain_min, contacts per particle (the
+contact network's 2E/N, thicken analyze on both engines' snapshots) and R_4 +- error (slab
+criterion). thicken: OUT/thicken-<variant>-r<rate>.h5; LAMMPS: OUT/lammps-<newton>-r<rate>.log
+(sxz every 0.01 strain) and OUT/lammps-<newton>-r<rate>.h5 (thicken analyze of its dump). Both
+engines' eta_r errors come from the same estimator, here: the integrated autocorrelation time with
+Sokal's automatic window (c = 6), error = sqrt(2 tau var / n). The last columns compare each
+thicken variant with the peer: the difference over the combined standard error.
+"""
+import argparse
+import glob
+import math
+import os
+import re
+import sys
+
+import h5py
+import numpy as np
+
+
+def tau_int(x, c=6.0):
+    """Integrated autocorrelation time in samples, Sokal's window W >= c tau(W)."""
+    x = np.asarray(x, float) - np.mean(x)
+    n = len(x)
+    if n < 4 or not np.any(x):
+        return 0.5
+    f = np.fft.rfft(x, 2 * n)
+    acf = np.fft.irfft(f * np.conj(f))[:n] / (np.arange(n, 0, -1))
+    rho = acf / acf[0]
+    tau = 0.5
+    for w in range(1, n):
+        tau += rho[w]
+        if w >= c * tau:
+            break
+    return max(tau, 0.5)
+
+
+def estimate(x):
+    x = np.asarray(x, float)
+    if len(x) < 2:
+        return float("nan"), float("nan")
+    t = tau_int(x)
+    return float(np.mean(x)), float(math.sqrt(2 * t * np.var(x, ddof=1) / len(x)))
+
+
+def lammps_eta(log, rate, strain_min):
+    """sxz / rate per thermo line with strain > strain_min (in.peer's eta0 = 1)."""
+    vals, in_run = [], False
+    for line in open(log):
+        f = line.split()
+        if f[:3] == ["Step", "Time", "v_sxz"]:
+            in_run = True
+            continue
+        if in_run and line.startswith("Loop time"):
+            break
+        if in_run and len(f) == 3:
+            try:
+                t, sxz = float(f[1]), float(f[2])
+            except ValueError:
+                continue
+            if rate * t > strain_min:
+                vals.append(sxz / rate)
+    return vals
+
+
+def network(h5, strain_min):
+    """Contacts per particle (mean of 2E/N) and R_4 +- error from an analysis group."""
+    with h5py.File(h5, "r") as f:
+        a = f["analysis"]
+        s = a["strain"][()]
+        deg = a["mean_degree"][()][s > strain_min]
+        k4 = a["k4"].attrs
+        return float(np.mean(deg)) if len(deg) else float("nan"), float(k4["R_mean"]), float(k4["R_error"])
+
+
+def thicken_eta(h5, strain_min):
+    with h5py.File(h5, "r") as f:
+        ts = f["timeseries"]
+        s = ts["strain"][()]
+        return ts["eta_r"][()][s > strain_min]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("out")
+    ap.add_argument("--strain-min", type=float, default=2.0)
+    ap.add_argument("--png", default=None)
+    o = ap.parse_args()
+    if not os.path.isdir(o.out):
+        sys.exit(f"table.py: {o.out}: no such folder")
+    rows = {}  # (engine, variant) -> rate -> (eta, err, contacts, R4, R4err)
+    for path in glob.glob(os.path.join(o.out, "*-r*.h5")):
+        m = re.match(r"(thicken|lammps)-(.+)-r([0-9.]+)\.h5$", os.path.basename(path))
+        if not m:
+            continue
+        engine, variant, rate = m.group(1), m.group(2), float(m.group(3))
+        try:
+            if engine == "thicken":
+                eta, err = estimate(thicken_eta(path, o.strain_min))
+            else:
+                log = path[:-3] + ".log"
+                eta, err = estimate(lammps_eta(log, rate, o.strain_min))
+            c, r4, r4e = network(path, o.strain_min)
+        except (OSError, KeyError) as e:
+            print(f"# skipped {path}: {e}", file=sys.stderr)
+            continue
+        rows.setdefault((engine, variant), {})[rate] = (eta, err, c, r4, r4e)
+    if not rows:
+        sys.exit(f"table.py: {o.out}: no finished points")
+    series = sorted(rows, key=lambda k: (k[0] != "lammps", k[1]))
+    peer = next((k for k in series if k[0] == "lammps"), None)
+    rates = sorted({r for k in series for r in rows[k]})
+    head = ["rate"] + [f"{e} {v}: eta_r | contacts | R_4" for e, v in series]
+    if peer:
+        head += [f"({e} {v} - peer)/sigma" for e, v in series if e == "thicken"]
+    print("| " + " | ".join(head) + " |")
+    print("|" + " --- |" * len(head))
+    for r in rates:
+        cells = [f"{r:g}"]
+        for k in series:
+            if r in rows[k]:
+                eta, err, c, r4, r4e = rows[k][r]
+                cells.append(f"{eta:.1f} +- {err:.1f} | {c:.2f} | {r4:.2f} +- {r4e:.2f}")
+            else:
+                cells.append("-")
+        if peer:
+            for k in series:
+                if k[0] != "thicken":
+                    continue
+                if r in rows[k] and r in rows[peer]:
+                    a, b = rows[k][r], rows[peer][r]
+                    cells.append(f"{(a[0] - b[0]) / math.hypot(a[1], b[1]):+.2f}")
+                else:
+                    cells.append("-")
+        print("| " + " | ".join(cells) + " |")
+    if o.png:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        for k in series:
+            rs = sorted(rows[k])
+            ax.errorbar(rs, [rows[k][r][0] for r in rs], yerr=[rows[k][r][1] for r in rs], marker="o" if k[0] == "lammps" else "s",
+                        capsize=3, label=f"{k[0]} ({k[1]})")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("shear rate (1/tau0)")
+        ax.set_ylabel("eta_r (particle stress, solvent 1 not included)")
+        ax.set_title(f"N = 1688, phi = 0.56, averages over strain > {o.strain_min:g}")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(o.png, dpi=120)
+        print(f"# figure: {o.png}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

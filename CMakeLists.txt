@@ -15,7 +15,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${THICKEN_ARCH} -ffp-contract=off -DNDEB
 # GCC vectorises the pair loop's reads of its j particles with gather instructions. On this
 # project's machines (Zen 5) an 8-lane gather costs about twice as much as loading the 8 values one
 # by one (Intel CPUs with the GDS microcode mitigation are slow at them too). Without them whole
-# runs are 1.07-1.08x faster (bench/RESULTS.md, session 10). Tuning only: the same bits.
+# runs are 1.07-1.08x faster (bench/RESULTS.md, vectorisation). Tuning only: the same bits.
 option(THICKEN_GATHERS "Let GCC vectorise indexed reads with gather instructions" OFF)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mtune-ctrl=^use_gather,^use_gather_2parts,^use_gather_4parts" THICKEN_CAN_AVOID_GATHERS)

@@ -53,8 +53,8 @@ Simulation& sheared(std::int64_t n, int steps = 3000) {
 // Near the steady state: 1.5 strain units (60,000 steps; about 10 s to prepare at 1688), with 1.2
 // contacts per particle (1.6 after 5 strain units) against 0.2 in the first few thousand steps from
 // a packing, which is all the peer benchmark runs. The contact loop weighs far more here, so an
-// engine change must hold up on both: one in session 9 gained 1.3 % on the peer benchmark and
-// lost 6 % here (0.937, BM_Step 1.000).
+// engine change must hold up on both: recomputing the contact kinematics in the contact loop
+// gained 1.3 % on the peer benchmark and lost 6 % here (0.937, BM_Step 1.000; bench/RESULTS.md).
 void BM_StepSteady(benchmark::State& state) {
   Simulation& sim = sheared(state.range(0), 60000);
   for (auto _ : state) sim.step(false);
@@ -138,8 +138,8 @@ void BM_Sort(benchmark::State& state) {
 // The pair loop's reads of its j particles (9 arrays indexed by the list's columns), 8 pairs at a
 // time: arg 0 with 8-lane gathers, arg 1 loaded one by one into a vector. The build keeps GCC from
 // emitting gathers (CMakeLists.txt, THICKEN_GATHERS) because on this project's Zen 5 the second is
-// about twice as fast (session 10: 10.96 against 4.52 cycles per pair); this checks it on another
-// machine.
+// about twice as fast (10.96 against 4.52 cycles per pair, bench/RESULTS.md); this checks it on
+// another machine.
 void BM_ReadJ(benchmark::State& state) {
   Simulation& sim = sheared(1688);
   const Particles& p = sim.particles();

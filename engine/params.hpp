@@ -51,7 +51,7 @@ struct IntegratorParams {
   std::string type = "verlet";  // "verlet" (BAOAB), "implicit" (drag + lubrication implicit) or "overdamped"
   double dt = 0.0;              // 0 = "auto": safety * the type's stiffest time scale (docs/numerics.md)
   double safety = 0.035;        // fraction of that time scale used as dt when dt = auto
-  double skin = 0.05;           // Verlet-list skin in d (bench/RESULTS.md, session 5: the fastest of 0.035-0.15)
+  double skin = 0.05;           // Verlet-list skin in d (bench/RESULTS.md, skin: as fast as any of 0.03-0.15)
   // implicit and overdamped only
   double theta = 1.0;           // implicit: weight of the new velocity in the dissipative forces (1 = backward Euler)
   std::string solver = "cg";    // "cg" (Jacobi-preconditioned, warm-started) or "ldlt" (sparse Cholesky)

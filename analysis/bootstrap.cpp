@@ -1,10 +1,12 @@
 #include "analysis/bootstrap.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "analysis/autocorrelation.hpp"
+#include "analysis/mean_error.hpp"
 
 namespace thicken::analysis {
 
@@ -28,20 +30,24 @@ struct SplitMix64 {
 }  // namespace
 
 std::string BootstrapResult::method() const {
-  std::string m = "circular block bootstrap, " + std::to_string(resamples) + " resamples, block " +
-                  std::to_string(block) + " samples";
-  if (block_capped) m += " (capped at n/5: error likely underestimated)";
+  if (n == 0) return "no samples";
+  std::string m = fmt::format("circular block bootstrap, {} resamples, block {} samples", resamples, block);
+  if (block_capped) m += " (capped at n/5)";
+  if (corrected)
+    m += fmt::format(", corrected for the block length and the sample mean (x{:.3g})", correction);
+  else if (n > 1)
+    m += ", block too short for tau_int: not corrected, error likely underestimated";
+  m += fmt::format(": tau_int {:.3g} samples, n_eff {:.3g}", tau.tau_int, tau.n_eff());
+  if (!note.empty()) m += "; " + note;
   return m;
 }
 
-std::int64_t automatic_block_length(std::span<const double> x, double* tau_out, bool* capped) {
-  const double n = static_cast<double>(x.size());
-  const double tau = integrated_autocorrelation_time(x);
-  double b = std::max(std::ceil(10.0 * tau), std::ceil(std::cbrt(n)));
+std::int64_t automatic_block_length(const AutocorrelationTime& a, bool* capped) {
+  const double n = static_cast<double>(a.n);
+  double b = std::max(std::ceil(kBlockPerTau * a.tau_int), std::ceil(std::cbrt(n)));
   const double cap = std::max(1.0, std::floor(n / 5.0));
   const bool hit = b > cap;
   b = std::min(b, cap);
-  if (tau_out) *tau_out = tau;
   if (capped) *capped = hit;
   return std::max<std::int64_t>(1, static_cast<std::int64_t>(b));
 }
@@ -49,14 +55,15 @@ std::int64_t automatic_block_length(std::span<const double> x, double* tau_out, 
 BootstrapResult block_bootstrap_mean(std::span<const double> x, const BootstrapOptions& o) {
   BootstrapResult r;
   const std::size_t n = x.size();
+  r.n = static_cast<std::int64_t>(n);
   r.resamples = o.resamples;
   if (n == 0) return r;
   double sum = 0;
   for (const double v : x) sum += v;
   r.mean = sum / double(n);
-  r.block = o.block > 0 ? std::min<std::int64_t>(o.block, std::int64_t(n))
-                        : automatic_block_length(x, &r.tau_int, &r.block_capped);
-  if (o.block > 0) r.tau_int = integrated_autocorrelation_time(x);
+  r.tau = autocorrelation_time(x);
+  r.note = convergence_note(r.tau);
+  r.block = o.block > 0 ? std::min<std::int64_t>(o.block, std::int64_t(n)) : automatic_block_length(r.tau, &r.block_capped);
   if (n < 2 || o.resamples < 2) return r;
   // prefix sums of the series taken twice, so that a circular block is one difference
   std::vector<double> pre(2 * n + 1, 0.0);
@@ -80,7 +87,12 @@ BootstrapResult block_bootstrap_mean(std::span<const double> x, const BootstrapO
   }
   const double R = o.resamples;
   const double var = (m2 - m1 * m1 / R) / (R - 1);
-  r.error = var > 0 ? std::sqrt(var) : 0.0;
+  r.raw_error = var > 0 ? std::sqrt(var) : 0.0;
+  // the expected shortfall of the bootstrap variance (bootstrap.hpp)
+  const double kept = 1.0 - double(b) / double(n) - r.tau.tau_int / double(b);
+  r.corrected = kept >= 0.5;
+  r.correction = r.corrected ? 1.0 / std::sqrt(kept) : 1.0;
+  r.error = r.raw_error * r.correction;
   return r;
 }
 

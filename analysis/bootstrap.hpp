@@ -3,20 +3,28 @@
 // as model.md §8 asks: samples along strain are correlated (R_k switches on and off over a few
 // strain units), so resampling single samples would underestimate the error.
 //
-// Block length (in samples). By default b = 10 tau_int, at least n^(1/3) and at most n/5, where
-// tau_int is the integrated autocorrelation time of the series itself (autocorrelation.hpp).
-// Why 10 tau_int: the block bootstrap variance of the mean is the Bartlett-weighted sum of the
-// autocovariances up to lag b, which for an exponentially correlated series falls short of the
-// true variance by about tau_int / b: b = 10 tau_int keeps that bias near 10 % in variance (5 % in
-// the error). n^(1/3) is the classic rate for the optimal block when correlation is short; n/5
-// keeps at least five blocks (if that cap binds, the method string says so and the error is likely
-// low: run longer). A block length can also be imposed (BootstrapOptions::block).
+// Block length (in samples). By default b = 10 tau_int, at least n^(1/3) and at most n/5, with
+// tau_int the estimate of autocorrelation.hpp (the one the time-series errors use, mean_error.hpp).
+// n^(1/3) is the classic rate for the optimal block when correlation is short; n/5 keeps at least
+// five blocks. A block length can also be imposed (BootstrapOptions::block).
+//
+// Bias correction. The bootstrap variance of the mean is the Bartlett-weighted sum of the
+// autocovariances about the sample mean up to lag b: it lacks about tau_int / b of the true
+// variance (exact for an exponential tail; an upper bound for AR(1)) and, through the sample mean,
+// about b / n. The variance of the resampled means is divided by 1 - b/n - tau_int/b, so that on
+// average the bootstrap gives the same error as mean_error.hpp (tests/analysis/
+// test_error_coverage.cpp). A block so short that this factor is below 1/2 is not corrected, and
+// the method string says the error is likely underestimated.
 // Resampling is deterministic: a splitmix64 stream from a fixed seed, so reruns give equal errors.
 #include <cstdint>
 #include <span>
 #include <string>
 
+#include "analysis/autocorrelation.hpp"
+
 namespace thicken::analysis {
+
+inline constexpr double kBlockPerTau = 10.0;  // automatic block length in units of tau_int
 
 struct BootstrapOptions {
   std::int64_t block = 0;       // samples per block; 0 = automatic (above)
@@ -25,17 +33,22 @@ struct BootstrapOptions {
 };
 
 struct BootstrapResult {
-  double mean = 0.0;   // of the original series
-  double error = 0.0;  // standard deviation of the resampled means
+  double mean = 0.0;        // of the original series
+  double error = 0.0;       // standard deviation of the resampled means, bias-corrected
+  double raw_error = 0.0;   // the same without the correction
+  double correction = 1.0;  // error / raw_error
+  std::int64_t n = 0;
   std::int64_t block = 0;
   int resamples = 0;
   bool block_capped = false;  // the automatic block hit n/5
-  double tau_int = 0.5;       // samples, as estimated
+  bool corrected = false;     // false: the block is too short for tau_int (see above)
+  AutocorrelationTime tau;    // of the series
+  std::string note;           // convergence_note(tau): "" or "not converged: run longer (...)"
+  bool converged() const { return note.empty(); }
   std::string method() const;
 };
 
-std::int64_t automatic_block_length(std::span<const double> x, double* tau_int = nullptr,
-                                    bool* capped = nullptr);
+std::int64_t automatic_block_length(const AutocorrelationTime& a, bool* capped = nullptr);
 BootstrapResult block_bootstrap_mean(std::span<const double> x, const BootstrapOptions& o = {});
 
 }  // namespace thicken::analysis

@@ -56,11 +56,12 @@ RunSummary summarize(std::span<const SampleResult> samples, const SummaryOptions
   RunSummary rs;
   rs.strain_min = o.strain_min;
   rs.criterion = o.criterion == Criterion::slab ? "slab" : "wrap";
+  // without shear the window is in time (the scene's strain-valued keys are read as times)
+  auto at = [&](const SampleResult& s) { return o.by_time ? s.time : s.strain; };
   std::vector<const SampleResult*> used;
   for (const SampleResult& s : samples)
-    if (s.strain > o.strain_min) used.push_back(&s);
-  std::stable_sort(used.begin(), used.end(),
-                   [](const SampleResult* a, const SampleResult* b) { return a->strain < b->strain; });
+    if (at(s) > o.strain_min) used.push_back(&s);
+  std::stable_sort(used.begin(), used.end(), [&](const SampleResult* a, const SampleResult* b) { return at(*a) < at(*b); });
   rs.n_samples = static_cast<std::int64_t>(used.size());
   BootstrapOptions bo;
   bo.resamples = o.resamples;
@@ -68,7 +69,7 @@ RunSummary summarize(std::span<const SampleResult> samples, const SummaryOptions
   if (o.block_strain > 0 && used.size() >= 2) {
     std::vector<double> steps;
     for (std::size_t i = 1; i < used.size(); ++i)
-      steps.push_back(used[i]->strain - used[i - 1]->strain);
+      steps.push_back(at(*used[i]) - at(*used[i - 1]));
     std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
     const double step = steps[steps.size() / 2];
     bo.block = step > 0 ? std::max<std::int64_t>(1, std::llround(o.block_strain / step)) : 1;

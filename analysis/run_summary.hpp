@@ -1,7 +1,8 @@
 #pragma once
 // Per-run figures from the per-sample results (model.md §8): R = the fraction of samples with
 // strain > strain_min at which a cluster percolates in all directions, and the means of P, P_k,
-// S, S_max and N_k, each with a block-bootstrap error over strain (bootstrap.hpp).
+// S, S_max and N_k, each with a block-bootstrap error over strain (bootstrap.hpp). With no sample
+// past strain_min the k lists are empty and n_samples is 0.
 #include <span>
 
 #include "analysis/bootstrap.hpp"
@@ -11,8 +12,9 @@ namespace thicken::analysis {
 
 struct SummaryOptions {
   double strain_min = 10.0;  // the paper averages over gamma > 10 (scene: run.strain_min)
+  bool by_time = false;      // strain_min and block_strain are times (runs without shear)
   // Block length in strain units; 0 = automatic per quantity (bootstrap.hpp). Converted to samples
-  // with the median strain step of the samples used.
+  // with the median strain (or time) step of the samples used.
   double block_strain = 0.0;
   int resamples = 1000;
   std::uint64_t seed = 20221001;

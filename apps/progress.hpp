@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace thicken::app {
@@ -17,13 +18,17 @@ class Progress {
   double elapsed() const { return seconds_since(start_); }
 
   // Prints a line if `every` seconds passed since the last; fraction of the run done in [0, 1].
+  // eta_r is the running average, not finite before the first sample past strain_min (or at rate
+  // 0): then "-".
   void update(double strain, double rate, double eta_r, double steps_per_s, double fraction) {
     if (quiet_) return;
     if (seconds_since(last_) < every_) return;
     last_ = std::chrono::steady_clock::now();
     const double eta = fraction > 0 ? elapsed() * (1 - fraction) / fraction : 0.0;
-    std::fprintf(stderr, "%sstrain %.4g  rate %.4g  eta_r %.5g  steps/s %.4g  ETA %.0f s%s", tty_ ? "\r" : "",
-                 strain, rate, eta_r, steps_per_s, eta, tty_ ? "   " : "\n");
+    char avg[32] = "-";
+    if (std::isfinite(eta_r)) std::snprintf(avg, sizeof avg, "%.5g", eta_r);
+    std::fprintf(stderr, "%sstrain %.4g  rate %.4g  eta_r %s  steps/s %.4g  ETA %.0f s%s", tty_ ? "\r" : "", strain,
+                 rate, avg, steps_per_s, eta, tty_ ? "   " : "\n");
     std::fflush(stderr);
   }
   void finish() {

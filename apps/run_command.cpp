@@ -13,7 +13,7 @@
 #include <optional>
 
 #include "analysis/analysis_thread.hpp"
-#include "analysis/blocking.hpp"
+#include "analysis/mean_error.hpp"
 #include "analysis/run_summary.hpp"
 #include "analysis/welch.hpp"
 #include "apps/check_dt.hpp"
@@ -52,27 +52,18 @@ Cadence make_cadence(const Scene& s, const Physics& ph) {
   return c;
 }
 
-using analysis::Estimate;
-
-// Mean and standard error of a correlated series by blocking (analysis/blocking.hpp).
-Estimate estimate(const std::vector<double>& v) {
-  const auto n = static_cast<std::int64_t>(v.size());
-  if (v.size() < 2) return {v.empty() ? NAN : v[0], NAN, n, 0, "too few samples for an error"};
-  const auto b = analysis::blocking_standard_error(v);
-  Estimate e{b.mean, b.error, n, std::int64_t(1) << b.level, ""};
-  e.method = fmt::format("blocking (Flyvbjerg-Petersen, Jonsson's test), block {} samples{}", e.block,
-                         b.converged ? "" : ", not converged: run longer");
-  return e;
-}
+using analysis::MeanEstimate;
 
 struct Series {
-  std::vector<double> strain, eta_r, sxz, n1, n2, overlap, contacts;
+  std::vector<double> strain, time, eta_r, sxz, n1, n2, overlap, contacts;
+  bool by_time = false;  // rate 0: the averaging window run.strain_min is a time
 
-  // The values of v (one per sample) at the samples with strain > strain_min: what averages use.
+  // The values of v (one per sample) past strain_min (in time without shear): what averages use.
   std::vector<double> late(const std::vector<double>& v, double strain_min) const {
+    const std::vector<double>& at = by_time ? time : strain;
     std::vector<double> w;
     for (std::size_t i = 0; i < v.size(); ++i)
-      if (strain[i] > strain_min) w.push_back(v[i]);
+      if (at[i] > strain_min) w.push_back(v[i]);
     return w;
   }
   double max_overlap() const {
@@ -80,34 +71,51 @@ struct Series {
     for (double v : overlap) m = std::max(m, v);
     return m;
   }
+  const char* axis() const { return by_time ? "time" : "strain"; }
 };
 
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? NAN : s / v.size();
+// What the summary says instead of a number when there is none.
+std::string no_average_reason(const Series& ser, double strain_min) {
+  return fmt::format("no sample with {} > run.strain_min = {:g}: no average (run longer than strain_min)",
+                     ser.axis(), strain_min);
+}
+constexpr const char* kEtaRUndefined = "undefined at rate 0: eta_r = sigma_xz / (eta0 rate)";
+
+// The mean and its error (analysis/mean_error.hpp), with the reason in words when there is no value.
+MeanEstimate estimate(const Series& ser, const std::vector<double>& v, double strain_min, bool is_eta_r = false) {
+  if (is_eta_r && ser.by_time) {
+    MeanEstimate e;
+    e.method = kEtaRUndefined;
+    return e;
+  }
+  MeanEstimate e = analysis::estimate_mean(ser.late(v, strain_min));
+  if (e.n == 0) e.method = no_average_reason(ser, strain_min);
+  return e;
 }
 
 void write_summary(io::RunOutput& out, const Series& ser, double strain_min, double wall, double psps,
                    std::uint64_t steps, const std::string& status, const Physics& ph, std::size_t n,
                    const SolverStats& solver, std::int64_t list_builds) {
   auto sum = out.summary();
-  auto put = [&](const std::string& name, const std::vector<double>& v) {
-    const auto w = ser.late(v, strain_min);
-    const Estimate e = estimate(w);
+  auto put = [&](const std::string& name, const std::vector<double>& v, bool is_eta_r = false) {
+    const MeanEstimate e = estimate(ser, v, strain_min, is_eta_r);  // 0 and a reason, never a nan
     sum.set_attr(name + "_mean", e.mean);
     sum.set_attr(name + "_error", e.error);
     sum.set_attr(name + "_samples", e.n);
     sum.set_attr(name + "_block", e.block);
+    sum.set_attr(name + "_tau_int", e.tau_int);
+    sum.set_attr(name + "_n_eff", e.n_eff);
+    sum.set_attr(name + "_converged", static_cast<std::int64_t>(e.converged));
     sum.set_attr(name + "_method", e.method);
   };
-  put("eta_r", ser.eta_r);
+  put("eta_r", ser.eta_r, true);
   put("sigma_xz", ser.sxz);
   put("N1", ser.n1);
   put("N2", ser.n2);
   put("mean_contacts", ser.contacts);
   sum.set_attr("max_overlap", ser.max_overlap());
   sum.set_attr("strain_min", strain_min);
+  sum.set_attr("averages_over", fmt::format("samples with {} > strain_min", ser.axis()));
   sum.set_attr("wall_s", wall);
   sum.set_attr("particle_steps_per_s", psps);
   sum.set_attr("steps", static_cast<std::int64_t>(steps));
@@ -165,8 +173,11 @@ analysis::AnalysisOptions analysis_options(const Scene& s) {
   return o;
 }
 
-void print_estimate(const char* name, const Estimate& e, const char* note = "") {
-  std::printf("  %-17s %.5g +- %.2g%s\n", name, e.mean, e.error, note);
+void print_estimate(const char* name, const MeanEstimate& e, const char* note = "") {
+  if (e.n == 0)  // the summary's first line says why
+    std::printf("  %-17s -\n", name);
+  else
+    std::printf("  %-17s %.5g +- %.2g%s%s\n", name, e.mean, e.error, note, e.converged ? "" : "  (not converged: run longer)");
 }
 
 void print_k(const analysis::KSummary& k) {
@@ -224,6 +235,7 @@ int run_command(const RunOptions& opt) {
                  static_cast<unsigned long long>(cad.total), omp_get_max_threads());
 
   Series ser;
+  ser.by_time = !(ph.rate > 0);
   StressByTerm acc;
   int acc_count = 0;
   double interval_overlap = 0;
@@ -267,13 +279,14 @@ int run_command(const RunOptions& opt) {
         collect();
         out.flush(1.0);
         ser.strain.push_back(s.strain);
+        ser.time.push_back(s.time);
         ser.eta_r.push_back(s.eta_r);
         ser.sxz.push_back(total[XZ]);
         ser.n1.push_back(total[XX] - total[ZZ]);
         ser.n2.push_back(total[ZZ] - total[YY]);
         ser.overlap.push_back(s.max_overlap);
         ser.contacts.push_back(s.mean_contacts);
-        if (s.strain > scene.run.strain_min) eta_sum += s.eta_r, ++eta_count;
+        if (!ser.by_time && s.strain > scene.run.strain_min) eta_sum += s.eta_r, ++eta_count;
         acc = StressByTerm{};
         acc_count = 0;
         interval_overlap = 0;
@@ -296,7 +309,9 @@ int run_command(const RunOptions& opt) {
   }
   write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n, sim.solver_stats(), sim.pairs().builds);
   std::optional<DtCheck> dtc;
-  if (scene.run.check_dt && code == 0) {
+  if (scene.run.check_dt && code == 0 && ser.by_time) {
+    out.summary().set_attr("check_dt_status", std::string("skipped: eta_r is undefined at rate 0"));
+  } else if (scene.run.check_dt && code == 0) {
     if (!opt.quiet) std::fprintf(stderr, "check_dt: rerunning %g strain at dt and dt/2\n", scene.run.check_window);
     try {
       dtc = check_time_step(sim, scene.run.check_window, std::max(1, scene.output.stress_every));
@@ -317,6 +332,7 @@ int run_command(const RunOptions& opt) {
   if (worker) {
     analysis::SummaryOptions so;
     so.strain_min = scene.run.strain_min;
+    so.by_time = ser.by_time;
     so.criterion = aopt.criterion;
     asum = analysis::summarize(analysed, so);
     aout->write_summary(*asum);
@@ -347,16 +363,27 @@ int run_command(const RunOptions& opt) {
                  scene.output.file.c_str(), ser.strain.size());
     return code;
   }
-  const auto late = ser.late(ser.eta_r, scene.run.strain_min);
-  const Estimate e = estimate(late);
-  const double contacts = mean(ser.late(ser.contacts, scene.run.strain_min));
-  std::printf("summary: %s  (averages over %zu samples with strain > %g)\n", scene.output.file.c_str(), late.size(),
-              scene.run.strain_min);
-  print_estimate("eta_r", e, "  (solvent 1 not included)");
-  std::printf("  %-17s %s\n", "error method", e.method.c_str());
+  const double smin = scene.run.strain_min;
+  const std::size_t used = ser.late(ser.strain, smin).size();
+  if (used == 0)
+    std::printf("summary: %s  (no sample with %s > run.strain_min = %g: no averages; run longer than strain_min)\n",
+                scene.output.file.c_str(), ser.axis(), smin);
+  else
+    std::printf("summary: %s  (averages over %zu samples with %s > %g)\n", scene.output.file.c_str(), used, ser.axis(),
+                smin);
+  if (ser.by_time) std::printf("  %-17s %s\n", "eta_r", kEtaRUndefined);
+  // at rate 0 the shear stress itself, averaged over time
+  const MeanEstimate e = ser.by_time ? estimate(ser, ser.sxz, smin) : estimate(ser, ser.eta_r, smin, true);
+  print_estimate(ser.by_time ? "sigma_xz" : "eta_r", e, ser.by_time ? "  (averaged over time)" : "  (solvent 1 not included)");
+  if (e.n > 0) std::printf("  %-17s %s\n", "error method", e.method.c_str());
   std::printf("  %-17s %.4g d\n", "max overlap", ser.max_overlap());
-  std::printf("  %-17s %.4g\n", "contacts/particle", contacts);
+  if (const MeanEstimate c = estimate(ser, ser.contacts, smin); c.n > 0)
+    std::printf("  %-17s %.4g\n", "contacts/particle", c.mean);
+  else
+    std::printf("  %-17s -\n", "contacts/particle");
   if (asum) {
+    if (asum->n_samples == 0)
+      std::printf("  %-17s no analysed snapshot with %s > %g: no cluster averages\n", "clusters", ser.axis(), smin);
     for (const auto& k : asum->kneighbour) print_k(k);
     const auto st = worker->stats();
     std::printf("  %-17s %lld snapshots, %.3g s of analysis, engine waited %lld times (%.3g s)\n", "analysis",

@@ -82,13 +82,32 @@ void put(h5::Group& g, const std::string& name, const analysis::Estimate& e) {
 void put_k(h5::Group& g, const analysis::KSummary& s) {
   s.for_each_estimate([&](const char* name, const analysis::Estimate& e) { put(g, name, e); });
 }
+// A group without samples to average still gets every attribute (readers index them by name):
+// counts of 0, means and errors of 0, and the method saying why.
+void put_no_samples(h5::Group& g) {
+  analysis::KSummary().for_each_estimate([&](const char* name, const analysis::Estimate&) {
+    analysis::Estimate e;
+    e.method = "no samples after strain_min: no average";
+    put(g, name, e);
+  });
+}
 }  // namespace
 
 void AnalysisOutput::write_summary(const analysis::RunSummary& s) {
   root_.set_attr("strain_min", s.strain_min);
   root_.set_attr("summary_samples", s.n_samples);
-  for (std::size_t i = 0; i < kn_.size() && i < s.kneighbour.size(); ++i) put_k(kn_[i].group, s.kneighbour[i]);
-  for (std::size_t i = 0; i < kc_.size() && i < s.kcore.size(); ++i) put_k(kc_[i].group, s.kcore[i]);
+  root_.set_attr("summary_status", s.n_samples > 0 ? std::string("ok")
+                                                   : std::string("no analysed snapshot after strain_min: no averages"));
+  auto write = [&](std::vector<KGroup>& groups, const std::vector<analysis::KSummary>& sums) {
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      if (i < sums.size() && s.n_samples > 0)
+        put_k(groups[i].group, sums[i]);
+      else
+        put_no_samples(groups[i].group);
+    }
+  };
+  write(kn_, s.kneighbour);
+  write(kc_, s.kcore);
 }
 
 void write_spectrum(h5::File& file, const analysis::Spectrum& s, const std::string& series) {

@@ -15,7 +15,8 @@ class AnalysisOutput {
  public:
   AnalysisOutput(h5::File& file, const analysis::AnalysisOptions& options);
   void append(const analysis::SampleResult& r);
-  // Attributes on each k group and /analysis: R, P, P_k, S, S_max with errors and methods.
+  // Attributes on each k group and /analysis: R, P, P_k, S, S_max with errors and methods. Every
+  // group gets them, with counts of 0 when no sample was past strain_min (never a nan).
   void write_summary(const analysis::RunSummary& s);
 
  private:

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <random>
 #include <vector>
@@ -114,6 +115,7 @@ Runs cover(int R, double V, const std::function<std::vector<double>(std::mt19937
 // correction (its own average size <(2W+1)/n>: the correction is what makes the estimate
 // conservative) plus 4 standard errors.
 void expect_variance_right(const Coverage& c, const std::string& what) {
+  std::printf("%s: %s\n", what.c_str(), describe(c).c_str());
   EXPECT_GT(c.ratio(), 1 - 4 * c.ratio_error()) << what << ": " << describe(c);
   EXPECT_LT(c.ratio(), 1 + c.wolff() + 4 * c.ratio_error()) << what << ": " << describe(c);
 }
@@ -124,6 +126,7 @@ void expect_chi2_in_range(const Coverage& c, const std::string& what) {
 }
 // (c): the naive error is rejected by both checks
 void expect_rejected(const Coverage& c, const std::string& what) {
+  std::printf("%s: %s\n", what.c_str(), describe(c).c_str());
   EXPECT_LT(c.ratio(), 1 - 4 * c.ratio_error()) << what << ": " << describe(c);
   EXPECT_GT(c.chi2_per_dof(), c.chi2_high()) << what << ": " << describe(c);
 }
@@ -191,6 +194,7 @@ TEST(ErrorCoverage, TooShortSeriesSayNotConverged) {
     const double rho = 0.98;
     const Runs r = cover(400, variance_of_mean(n, rho, 1 / (1 - rho * rho)),
                          [&](std::mt19937_64& g) { return ar1(n, rho, g); }, false, 25);
+    std::printf("AR(1) 0.98, n %zu: %d of 400 not converged\n", n, r.est.not_converged);
     EXPECT_GT(r.est.not_converged, 0.75 * 400) << "n " << n;
   }
   std::mt19937_64 rng(26);

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "analysis/blocking.hpp"
+#include "analysis/mean_error.hpp"
 
 namespace thicken::app {
 
@@ -22,9 +22,9 @@ void run_window(Simulation sim, double dt, double window, int stress_every, doub
     sim.step(want, &s);
     if (want) eta.push_back(ph.eta_r(s.total()[XZ]));
   }
-  const auto b = analysis::blocking_standard_error(eta);
-  mean = b.mean;
-  error = b.error;
+  const analysis::MeanEstimate e = analysis::estimate_mean(eta);  // the run summary's estimator
+  mean = e.mean;
+  error = e.error;
 }
 
 }  // namespace

@@ -93,9 +93,12 @@ MeanEstimate estimate(const Series& ser, const std::vector<double>& v, double st
   return e;
 }
 
+// 1 + 2.5 phi, or 1 when validation.one_body_stresslet has put 2.5 phi into eta_r already.
+double eta_r_total_offset(const Physics& ph, double phi) { return 1.0 + (ph.one_body_stresslet ? 0.0 : 2.5 * phi); }
+
 void write_summary(io::RunOutput& out, const Series& ser, double strain_min, double wall, double psps,
                    std::uint64_t steps, const std::string& status, const Physics& ph, std::size_t n,
-                   const SolverStats& solver, std::int64_t list_builds) {
+                   const SolverStats& solver, std::int64_t list_builds, double phi) {
   auto sum = out.summary();
   auto put = [&](const std::string& name, const std::vector<double>& v, bool is_eta_r = false) {
     const MeanEstimate e = estimate(ser, v, strain_min, is_eta_r);  // 0 and a reason, never a nan
@@ -109,6 +112,15 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
     sum.set_attr(name + "_method", e.method);
   };
   put("eta_r", ser.eta_r, true);
+  // The whole relative viscosity a rheometer sees: the solvent's 1 and, unless the validation
+  // switch already put it in eta_r, Einstein's one-body 2.5 phi, which model.md's drag lacks.
+  if (const MeanEstimate e = estimate(ser, ser.eta_r, strain_min, true); e.n > 0) {
+    const double offset = eta_r_total_offset(ph, phi);
+    sum.set_attr("eta_r_total_mean", e.mean + offset);
+    sum.set_attr("eta_r_total_error", e.error);
+    sum.set_attr("eta_r_total_definition", fmt::format("eta_r + 1 (solvent) + {:.4g} (Einstein's 2.5 phi{})", offset - 1,
+                                                       ph.one_body_stresslet ? ", already in eta_r" : ""));
+  }
   put("sigma_xz", ser.sxz);
   put("N1", ser.n1);
   put("N2", ser.n2);
@@ -307,7 +319,8 @@ int run_command(const RunOptions& opt) {
     worker->join();
     collect();
   }
-  write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n, sim.solver_stats(), sim.pairs().builds);
+  write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n, sim.solver_stats(), sim.pairs().builds,
+                scene.system.phi);
   std::optional<DtCheck> dtc;
   if (scene.run.check_dt && code == 0 && ser.by_time) {
     out.summary().set_attr("check_dt_status", std::string("skipped: eta_r is undefined at rate 0"));
@@ -375,6 +388,11 @@ int run_command(const RunOptions& opt) {
   // at rate 0 the shear stress itself, averaged over time
   const MeanEstimate e = ser.by_time ? estimate(ser, ser.sxz, smin) : estimate(ser, ser.eta_r, smin, true);
   print_estimate(ser.by_time ? "sigma_xz" : "eta_r", e, ser.by_time ? "  (averaged over time)" : "  (solvent 1 not included)");
+  if (e.n > 0 && !ser.by_time) {
+    const double offset = eta_r_total_offset(ph, scene.system.phi);
+    std::printf("  %-17s %.5g +- %.2g  (with the solvent's 1 and Einstein's 2.5 phi = %.3g: as a rheometer)\n",
+                "eta_r total", e.mean + offset, e.error, offset - 1);
+  }
   if (e.n > 0) std::printf("  %-17s %s\n", "error method", e.method.c_str());
   std::printf("  %-17s %.4g d\n", "max overlap", ser.max_overlap());
   if (const MeanEstimate c = estimate(ser, ser.contacts, smin); c.n > 0)

@@ -8,7 +8,7 @@ contact network's 2E/N, thicken analyze on both engines' snapshots) and R_4 +- e
 criterion). thicken: OUT/thicken-<variant>-r<rate>.h5; LAMMPS: OUT/lammps-<newton>-r<rate>.log
 (sxz every 0.01 strain) and OUT/lammps-<newton>-r<rate>.h5 (thicken analyze of its dump). Both
 engines' eta_r errors come from the same estimator, here: the integrated autocorrelation time with
-Sokal's automatic window (c = 6), error = sqrt(2 tau var / n). The last columns compare each
+Sokal's automatic window (c = 10, as analysis/mean_error.hpp), error = sqrt(2 tau var / n). The last columns compare each
 thicken variant with the peer: the difference over the combined standard error.
 """
 import argparse
@@ -22,7 +22,7 @@ import h5py
 import numpy as np
 
 
-def tau_int(x, c=6.0):
+def tau_int(x, c=10.0):
     """Integrated autocorrelation time in samples, Sokal's window W >= c tau(W)."""
     x = np.asarray(x, float) - np.mean(x)
     n = len(x)

@@ -87,8 +87,11 @@ class PairForces {
     std::vector<std::uint8_t> flags;
     std::vector<std::uint64_t> words;
     std::size_t cap = 0;
+    // The vector loops (expand_rows, the contact pick) store whole vectors of up to 8 doubles past
+    // the last pair: the arrays need room for c rounded up to a multiple of 8, kept with a margin.
+    static constexpr std::size_t kVectorTail = 16;
     void reserve(std::size_t c) {
-      if (c <= cap && !d.empty()) return;  // allocated even for no pairs: the contact pick stores vectors
+      if (c + kVectorTail <= cap && !d.empty()) return;  // allocated even for no pairs: the contact pick stores vectors
       cap = c + 64;
       d.assign(kDoubles * cap, 0.0);
       idx.assign(cap, 0);

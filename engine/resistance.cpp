@@ -88,7 +88,7 @@ void ResistanceMatrix::build_pattern(std::size_t n, const PairList& list) {
 
 void ResistanceMatrix::pair_coefficients(const Particles& p, const Box& box, const PairList& list) {
   const auto n = static_cast<std::int64_t>(p.size());
-  coef_.assign(6 * list.pairs(), 0.0);
+  coef_.assign(kCoef * list.pairs(), 0.0);
   if (!ph_.lubrication) return;
   const double a = ph_.radius, inv_a = 1.0 / a, cut2 = ph_.cutoff * ph_.cutoff;
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
@@ -105,11 +105,12 @@ void ResistanceMatrix::pair_coefficients(const Particles& p, const Box& box, con
       const double xi = std::max(-overlap * inv_a, 0.0) + ph_.lub_delta;
       const double X = 1.0 / xi;
       const double Lg = 0.0 - log_branch_free(std::min(xi, 1.0));
-      double* c = &coef_[6 * q];
+      double* c = &coef_[kCoef * q];
       c[0] = dx * inv_r, c[1] = dy * inv_r, c[2] = dz * inv_r;
       c[3] = ph_.c_squeeze * X + (ph_.squeeze_log ? ph_.c_squeeze * 0.9 * Lg : 0.0);
       c[4] = ph_.c_shear * Lg;
       c[5] = ph_.c_pump * Lg;
+      c[6] = r;
     }
   }
 }
@@ -137,7 +138,7 @@ void ResistanceMatrix::assemble(const Particles& p, const Box& box, const PairLi
       }
       const std::int32_t q = code > 0 ? code - 1 : -code - 1;
       const double sign = code > 0 ? 1.0 : -1.0;
-      const double* c = &coef_[6 * q];
+      const double* c = &coef_[kCoef * q];
       pair_block(c, sign, false, a, blk);
       double self[6][6];
       pair_block(c, sign, true, a, self);
@@ -151,6 +152,33 @@ void ResistanceMatrix::assemble(const Particles& p, const Box& box, const PairLi
         val[36LL * b0 + 6LL * nb * r + 6 * diag_at + k] =
             scale * diag[r][k] + (r == k ? (r < 3 ? diag_t : diag_r) : 0.0);
   }
+}
+
+Stress ResistanceMatrix::lubrication_virial(const PairList& list, const double* u) const {
+  // F_i = A (v_j - v_i) + a a_sh n x (w_i + w_j): the first member's translational rows of the pair's
+  // blocks (pair_block), negated. Serial, in pair order: the same sum for any thread count.
+  Stress s{};
+  const double a = ph_.radius;
+  const std::size_t n = list.row.empty() ? 0 : list.row.size() - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* ui = u + 6 * i;
+    for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
+      const double* c = &coef_[kCoef * std::size_t(q)];
+      const double a_sq = c[3], a_sh = c[4];
+      if (a_sq == 0.0 && a_sh == 0.0) continue;  // beyond the cutoff
+      const double* uj = u + 6 * std::size_t(list.col[q]);
+      const double nx = c[0], ny = c[1], nz = c[2], r = c[6];
+      const double dvx = uj[0] - ui[0], dvy = uj[1] - ui[1], dvz = uj[2] - ui[2];
+      const double sx = ui[3] + uj[3], sy = ui[4] + uj[4], sz = ui[5] + uj[5];
+      const double vn = dvx * nx + dvy * ny + dvz * nz;
+      const double tx = dvx - vn * nx + a * (ny * sz - nz * sy);
+      const double ty = dvy - vn * ny + a * (nz * sx - nx * sz);
+      const double tz = dvz - vn * nz + a * (nx * sy - ny * sx);
+      add_virial(s, r * nx, r * ny, r * nz, a_sq * vn * nx + a_sh * tx, a_sq * vn * ny + a_sh * ty,
+                 a_sq * vn * nz + a_sh * tz);
+    }
+  }
+  return s;
 }
 
 }  // namespace thicken

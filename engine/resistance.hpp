@@ -14,6 +14,7 @@
 #include "engine/pair_list.hpp"
 #include "engine/particles.hpp"
 #include "engine/physics.hpp"
+#include "engine/stress.hpp"
 
 namespace thicken {
 
@@ -31,6 +32,12 @@ class ResistanceMatrix {
 
   const SparseRowMatrix& matrix() const { return a_; }
 
+  // Sum over pairs of sym(dr (x) F_i) for the lubrication forces of the velocity field u (6 per
+  // particle, storage order) alone, F_lub(V + u) - F_lub(V) = -R_lub u, at the positions of the last
+  // assemble: the change of the lubrication virial when the velocities change by u (not divided by
+  // the volume). The same convention as the force pass: dr = x_j - x_i, F_i the force on i.
+  Stress lubrication_virial(const PairList& list, const double* u) const;
+
  private:
   void build_pattern(std::size_t n, const PairList& list);
   void pair_coefficients(const Particles& p, const Box& box, const PairList& list);
@@ -42,9 +49,10 @@ class ResistanceMatrix {
   // Per particle, its blocks in ascending column order: the neighbour's index and which pair it is
   // (pair q, with the particle as first member: +q+1; as second: -(q+1); the diagonal block: 0).
   std::vector<std::int32_t> block_start_, block_col_, block_pair_;
-  // Per pair: unit vector n from first to second, and the squeeze, shear and pump coefficients
-  // (zero beyond the lubrication cutoff).
-  std::vector<double> coef_;  // 6 per pair
+  // Per pair: unit vector n from first to second, the squeeze, shear and pump coefficients (zero
+  // beyond the lubrication cutoff) and the distance r.
+  static constexpr int kCoef = 7;
+  std::vector<double> coef_;  // kCoef per pair
 };
 
 }  // namespace thicken

@@ -36,7 +36,7 @@ DissipativeIntegrator::DissipativeIntegrator(const DissipativeIntegrator& o)
   stats_ = o.stats_;
 }
 
-void DissipativeIntegrator::right_hand_side(const Particles& p, std::uint64_t step) {
+void DissipativeIntegrator::right_hand_side(const Particles& p, std::uint64_t step, const double* brownian) {
   const auto n = static_cast<std::int64_t>(p.size());
   b_.resize(6 * n);
   const double rate = ph_.rate, wflow = ph_.omega_flow_y(), zeta = ph_.zeta, zeta_r = ph_.zeta_r;
@@ -45,12 +45,16 @@ void DissipativeIntegrator::right_hand_side(const Particles& p, std::uint64_t st
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (std::int64_t i = 0; i < n; ++i) {
     double* bi = b + 6 * i;
-    bi[0] = p.fx[i] - zeta * (p.vx[i] - rate * p.z[i]);
-    bi[1] = p.fy[i] - zeta * p.vy[i];
-    bi[2] = p.fz[i] - zeta * p.vz[i];
-    bi[3] = p.tx[i] - zeta_r * p.wx[i];
-    bi[4] = p.ty[i] - zeta_r * (p.wy[i] - wflow);
-    bi[5] = p.tz[i] - zeta_r * p.wz[i];
+    if (brownian) {  // the Brownian forces alone: the pair noise given, the drag noise below
+      for (int k = 0; k < 6; ++k) bi[k] = brownian[6 * i + k];
+    } else {
+      bi[0] = p.fx[i] - zeta * (p.vx[i] - rate * p.z[i]);
+      bi[1] = p.fy[i] - zeta * p.vy[i];
+      bi[2] = p.fz[i] - zeta * p.vz[i];
+      bi[3] = p.tx[i] - zeta_r * p.wx[i];
+      bi[4] = p.ty[i] - zeta_r * (p.wy[i] - wflow);
+      bi[5] = p.tz[i] - zeta_r * p.wz[i];
+    }
     if (thermal) {
       double g[8];
       noise_.unit8(step, static_cast<std::uint32_t>(p.tag[i]), 0, g);
@@ -66,9 +70,8 @@ const Eigen::VectorXd& DissipativeIntegrator::solve(const Particles& p, const Bo
   const double diag_t = (inertial_ ? ph_.mass / ph_.dt : 0.0) + th * ph_.zeta;
   const double diag_r = (inertial_ ? ph_.inertia / ph_.dt : 0.0) + th * ph_.zeta_r;
   resistance_.assemble(p, box, list, diag_t, diag_r, th);
-  right_hand_side(p, step);
+  right_hand_side(p, step, nullptr);
   const SparseRowMatrix& a = resistance_.matrix();
-  ++stats_.solves;
   if (ldlt_) {
     if (ldlt_pattern_ != list.builds) {
       ldlt_->analyzePattern(Eigen::SparseMatrix<double>(a));
@@ -79,31 +82,50 @@ const Eigen::VectorXd& DissipativeIntegrator::solve(const Particles& p, const Bo
       throw NumericalError(fmt::format("step {}: the resistance matrix is not positive definite (LDLT failed); "
                                        "check drag.eta0 > 0",
                                        step));
-    dv_ = ldlt_->solve(b_);
   } else {
-    // Warm start from the last step's dV, matched by tag (the list build reorders particles). With
-    // noise dV is mostly the new draw, so the start is zero.
-    guess_.setZero(6 * n);
-    if (!ph_.thermal && previous_.size() == std::size_t(6 * n))
-      for (std::int64_t i = 0; i < n; ++i)
-        for (int k = 0; k < 6; ++k) guess_[6 * i + k] = previous_[6 * std::size_t(p.tag[i]) + k];
     cg_.compute(a);
-    dv_ = cg_.solveWithGuess(b_, guess_);
-    stats_.iterations += cg_.iterations();
-    stats_.max_iterations = std::max<int>(stats_.max_iterations, int(cg_.iterations()));
-    stats_.max_error = std::max(stats_.max_error, cg_.error());
-    if (cg_.info() != Eigen::Success || !dv_.allFinite())
-      throw NumericalError(fmt::format("step {}: conjugate gradient did not reach integrator.tolerance {:.3g} in "
-                                       "{} iterations (residual {:.3g}); raise integrator.max_iterations or "
-                                       "reduce integrator.dt (now {:.3g})",
-                                       step, ph_.tolerance, cg_.iterations(), cg_.error(), ph_.dt));
-    if (!ph_.thermal) {
-      previous_.resize(6 * n);
-      for (std::int64_t i = 0; i < n; ++i)
-        for (int k = 0; k < 6; ++k) previous_[6 * std::size_t(p.tag[i]) + k] = dv_[6 * i + k];
-    }
+  }
+  // Warm start from the last step's dV, matched by tag (the list build reorders particles). With
+  // noise dV is mostly the new draw, so the start is zero.
+  guess_.setZero(6 * n);
+  const bool warm = !ldlt_ && !ph_.thermal;
+  if (warm && previous_.size() == std::size_t(6 * n))
+    for (std::int64_t i = 0; i < n; ++i)
+      for (int k = 0; k < 6; ++k) guess_[6 * i + k] = previous_[6 * std::size_t(p.tag[i]) + k];
+  run_solver(step, dv_);
+  if (warm) {
+    previous_.resize(6 * n);
+    for (std::int64_t i = 0; i < n; ++i)
+      for (int k = 0; k < 6; ++k) previous_[6 * std::size_t(p.tag[i]) + k] = dv_[6 * i + k];
   }
   return dv_;
+}
+
+const Eigen::VectorXd& DissipativeIntegrator::solve_brownian(const Particles& p, const std::vector<double>& pair_noise,
+                                                             std::uint64_t step) {
+  std::vector<double> none;
+  if (pair_noise.empty()) none.assign(6 * p.size(), 0.0);
+  right_hand_side(p, step, pair_noise.empty() ? none.data() : pair_noise.data());
+  guess_.setZero(6 * static_cast<std::int64_t>(p.size()));
+  run_solver(step, ub_);
+  return ub_;
+}
+
+void DissipativeIntegrator::run_solver(std::uint64_t step, Eigen::VectorXd& x) {
+  ++stats_.solves;
+  if (ldlt_) {
+    x = ldlt_->solve(b_);
+    return;
+  }
+  x = cg_.solveWithGuess(b_, guess_);
+  stats_.iterations += cg_.iterations();
+  stats_.max_iterations = std::max<int>(stats_.max_iterations, int(cg_.iterations()));
+  stats_.max_error = std::max(stats_.max_error, cg_.error());
+  if (cg_.info() != Eigen::Success || !x.allFinite())
+    throw NumericalError(fmt::format("step {}: conjugate gradient did not reach integrator.tolerance {:.3g} in "
+                                     "{} iterations (residual {:.3g}); raise integrator.max_iterations or "
+                                     "reduce integrator.dt (now {:.3g})",
+                                     step, ph_.tolerance, cg_.iterations(), cg_.error(), ph_.dt));
 }
 
 double DissipativeIntegrator::move(Particles& p, const Box& box, const Eigen::VectorXd& dv) {

@@ -21,6 +21,7 @@
 #include "engine/particles.hpp"
 #include "engine/physics.hpp"
 #include "engine/resistance.hpp"
+#include "engine/stress.hpp"
 #include "engine/thermal_noise.hpp"
 
 namespace thicken {
@@ -46,11 +47,26 @@ class DissipativeIntegrator {
   // time's offset). Returns the largest non-affine displacement since the list build.
   double move(Particles& p, const Box& box, const Eigen::VectorXd& dv);
 
+  // The Brownian velocity U_B = R^-1 F_B at the positions of the last solve: F_B is the pair noise
+  // given (6 per particle in storage order; empty = none) plus the drag noise of `step`. Leaves the
+  // last solve's dV as it was.
+  const Eigen::VectorXd& solve_brownian(const Particles& p, const std::vector<double>& pair_noise, std::uint64_t step);
+
+  // The change of the lubrication virial when the velocities change by dv, at the positions of the
+  // last solve (ResistanceMatrix::lubrication_virial; not divided by the volume).
+  Stress lubrication_virial(const PairList& list, const Eigen::VectorXd& dv) const {
+    return resistance_.lubrication_virial(list, dv.data());
+  }
+
   bool finite() const { return finite_; }
   const SolverStats& stats() const { return stats_; }
 
  private:
-  void right_hand_side(const Particles& p, std::uint64_t step);
+  // b_ = F(V) as in the class comment, or with `brownian` the Brownian forces alone: those pair
+  // forces plus the drag noise.
+  void right_hand_side(const Particles& p, std::uint64_t step, const double* brownian);
+  // x = A^-1 b_ with the matrix of the last solve (CG from guess_, or the LDLT factors).
+  void run_solver(std::uint64_t step, Eigen::VectorXd& x);
 
   Physics ph_;
   std::uint64_t seed_;
@@ -61,7 +77,7 @@ class DissipativeIntegrator {
   Eigen::ConjugateGradient<SparseRowMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg_;
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
   std::int64_t ldlt_pattern_ = -1;
-  Eigen::VectorXd b_, dv_, guess_;
+  Eigen::VectorXd b_, dv_, ub_, guess_;  // ub_: the Brownian velocity (solve_brownian)
   std::vector<double> previous_;  // last dV in tag order: the warm start
   bool finite_ = true;
   SolverStats stats_;

@@ -107,15 +107,21 @@ void Simulation::step_dissipative(bool want_stress, StressByTerm* stress) {
   // Brownian overdamped dynamics with a configuration-dependent R needs the midpoint scheme for the
   // drift kT div(R^-1); without noise or without lubrication one solve per step is enough.
   const bool midpoint = phys_.scheme == Scheme::overdamped && phys_.thermal && phys_.lubrication;
-  double max_d;
   if (midpoint) {
-    max_d = midpoint_move();
-  } else {
-    const Eigen::VectorXd& dv = dissipative_->solve(p_, box_, list_, step_);  // at the old positions
-    time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
-    box_.set_strain(strain());
-    max_d = dissipative_->move(p_, box_, dv);
+    // Its stress is that of the state it starts from, with the drift (midpoint_move).
+    StressByTerm own;
+    const bool tally = want_stress && stress;
+    const double max_d = midpoint_move(tally ? &own : nullptr);
+    first_ = false;
+    check_velocities(dissipative_->finite());
+    finish_step(max_d, false, nullptr, kinetic);
+    if (tally) stress->add(own);
+    return;
   }
+  const Eigen::VectorXd& dv = dissipative_->solve(p_, box_, list_, step_);  // at the old positions
+  time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
+  box_.set_strain(strain());
+  const double max_d = dissipative_->move(p_, box_, dv);
   first_ = false;
   check_velocities(dissipative_->finite());
   finish_step(max_d, want_stress, stress, kinetic);
@@ -135,22 +141,34 @@ void Simulation::finish_step(double max_d, bool want_stress, StressByTerm* stres
   }
 }
 
-double Simulation::midpoint_move() {
+double Simulation::midpoint_move(StressByTerm* stress) {
   // LF-DEM's midpoint scheme: U0 at x_n, a trial move to x~ = x_n + dt U0, U1 at x~ with the same
-  // Brownian forces, then x_{n+1} = x_n + dt (U0 + U1)/2. p_.f holds F(x_n) with this step's noise.
+  // Brownian forces F_B, then x_{n+1} = x_n + dt (U0 + U1)/2. p_.f holds F(x_n) with this step's noise.
   const Particles start = p_;
   const HugePageVector<double> hx = list_.hx, hy = list_.hy, hz = list_.hz;
   const Eigen::VectorXd dv0 = dissipative_->solve(p_, box_, list_, step_);
-  // The pairwise Brownian forces at x_n are what remains after the same pass without noise.
+  // The pairwise Brownian forces at x_n are what remains after the same pass without noise; with a
+  // stress wanted, that pass gives the pair virials at x_n too.
   std::vector<double> brownian;
+  if (phys_.lubrication_noise || stress) compute_forces(0.0, stress != nullptr, false);
   if (phys_.lubrication_noise) {
-    compute_forces(0.0, false, false);
     brownian.resize(6 * p_.size());
     for (std::size_t i = 0; i < p_.size(); ++i) {
       double* b = &brownian[6 * i];
       b[0] = start.fx[i] - p_.fx[i], b[1] = start.fy[i] - p_.fy[i], b[2] = start.fz[i] - p_.fz[i];
       b[3] = start.tx[i] - p_.tx[i], b[4] = start.ty[i] - p_.ty[i], b[5] = start.tz[i] - p_.tz[i];
     }
+  }
+  // The stress (docs/numerics.md, "Overdamped Brownian stress"): the virials at x_n with the
+  // lubrication at the non-Brownian velocity U0 - U_B, U_B = R^-1 F_B, and the Brownian stress
+  // (S_B(x~) - S_B(x_n))/2, S_B = the lubrication virial of U_B.
+  const double inv_v = 1.0 / box_.volume();
+  Stress sb0{};
+  if (stress) {
+    add_pair_stress(last_, *stress);  // contact, friction and lubrication at (x_n, V)
+    sb0 = dissipative_->lubrication_virial(list_, dissipative_->solve_brownian(p_, brownian, step_));
+    const Stress to_u0 = dissipative_->lubrication_virial(list_, dv0);
+    for (int c = 0; c < 6; ++c) stress->term[LUBRICATION][c] += (to_u0[c] - sb0[c]) * inv_v;
   }
   time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
   box_.set_strain(strain());
@@ -164,6 +182,10 @@ double Simulation::midpoint_move() {
     }
   // The same drag noise too: the corrector solves with this step's counter again.
   const Eigen::VectorXd dv = dv0 + 0.5 * dissipative_->solve(p_, box_, list_, step_);
+  if (stress) {
+    const Stress sb1 = dissipative_->lubrication_virial(list_, dissipative_->solve_brownian(p_, brownian, step_));
+    for (int c = 0; c < 6; ++c) stress->term[BROWNIAN][c] += 0.5 * (sb1[c] - sb0[c]) * inv_v;
+  }
   p_ = start;
   list_.hx = hx, list_.hy = hy, list_.hz = hz;
   set_spring_flags(list_);

@@ -42,7 +42,9 @@ class Simulation {
   Simulation(const Scene& scene, const InitialState& init);
 
   // Advances one time step. With want_stress, the step's stress is added to *stress: the pair virial
-  // of the new state and the kinetic part of the full-step velocities the step starts from.
+  // of the new state and the kinetic part of the full-step velocities the step starts from (the
+  // overdamped Brownian midpoint step: the stress of the state it starts from, with the drift;
+  // docs/numerics.md).
   void step(bool want_stress, StressByTerm* stress = nullptr);
 
   const Physics& physics() const { return phys_; }
@@ -85,7 +87,8 @@ class Simulation {
   // the step's stress.
   void finish_step(double max_d, bool want_stress, StressByTerm* stress, const Stress& kinetic,
                    bool forces_done = false);
-  double midpoint_move();
+  // The overdamped Brownian step; with stress, adds the stress of the state it starts from.
+  double midpoint_move(StressByTerm* stress);
   void compute_forces(double spring_dt, bool want_stress, bool noise = true, PassPrologue* prologue = nullptr);
   void check(const PairForceResult& r) const;
   void check_velocities(bool finite) const;

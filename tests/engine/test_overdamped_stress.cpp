@@ -148,7 +148,7 @@ TEST(OverdampedStress, BrownianDriftGivesTheViscosityOfInertialDynamics) {
   // sigma = sqrt(e_v^2 + e_o^2), and 3 sigma is the tolerance. Verlet's stress is white noise of
   // the thermal velocities (0.18 / sqrt(strain) in eta_r), the overdamped one's the slower
   // structural fluctuations (0.12 / sqrt(strain)): these strains make sigma ~ 0.04 against a drift
-  // of 0.27 (measured: without the drift term the difference is 7 sigma).
+  // of 0.27 (measured: 1.3 sigma apart with it, 7.8 sigma without; docs/numerics.md).
   const OneThread one;
   const Viscosity v = measure("verlet", 2, 41.0, 1);
   const Viscosity o = measure("overdamped", 1, 16.0, 8);

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test executable per source folder; every tests/<folder>/*.cpp is part of it, linked only to
 # the libraries that folder tests (so a broken file elsewhere does not stop it building).
-set(LIBS_engine thicken_engine thicken_analysis)  # analysis: the blocking error of test_overdamped_stress
+set(LIBS_engine thicken_engine thicken_analysis)  # analysis: the error of a mean (test_overdamped_stress)
 set(LIBS_io thicken_io thicken_engine)
 set(LIBS_analysis thicken_analysis)
 set(LIBS_apps thicken_io thicken_engine thicken_analysis)

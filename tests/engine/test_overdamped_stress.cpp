@@ -11,7 +11,7 @@
 
 #include <random>
 
-#include "analysis/blocking.hpp"
+#include "analysis/mean_error.hpp"
 #include "engine/packing.hpp"
 #include "engine/pair_forces.hpp"
 #include "engine/resistance.hpp"
@@ -68,13 +68,13 @@ struct OneThread {
 };
 
 struct Viscosity {
-  double mean = 0, error = 0;  // eta_r and its blocking error
+  double mean = 0, error = 0;  // eta_r and its error (analysis/mean_error.hpp)
   double brownian = 0;         // the mean of the Brownian term's part of eta_r
 };
 
 // eta_r as `thicken run` samples it: the stress of every `stress_every`-th step and of each sample's
 // last step averaged over each 0.01 of strain, the mean over the samples after strain 1 and its
-// blocking error (analysis/blocking.hpp, the estimator of /summary).
+// error from its autocorrelation time (analysis/mean_error.hpp, the estimator of /summary).
 Viscosity measure(const std::string& type, std::uint64_t seed, double strain, int stress_every) {
   Scene s = brownian_scene(type);
   s.system.seed = seed;
@@ -101,7 +101,7 @@ Viscosity measure(const std::string& type, std::uint64_t seed, double strain, in
       count = 0;
     }
   }
-  const auto b = analysis::blocking_standard_error(eta);
+  const analysis::MeanEstimate b = analysis::estimate_mean(eta);
   return {b.mean, b.error, brownian / double(eta.size())};
 }
 

@@ -1,0 +1,113 @@
+// Fluctuation-dissipation of the pair noise in the default integrator (BAOAB velocity Verlet): a
+// dense lubricated suspension at rest, with drag noise and pair noise, must sit at
+// <m v_a^2> = <I w_a^2> = kT (I = m d^2 / 10). At phi = 0.5 nearly every particle has lubricated
+// neighbours, and the squeeze resistance near contact (up to 2356 eta0) far exceeds the drag (9.4
+// eta0): most of the dissipation, and so of the heating, goes through the pair modes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "engine/packing.hpp"
+#include "helpers.hpp"
+
+using namespace thicken;
+using namespace thicken::testing;
+
+namespace {
+
+struct Temperatures {
+  double tv, tv_err, tw, tw_err, contacts;
+};
+
+// Mean of x and its standard error from `blocks` block means (blocks much longer than the
+// correlation time of x: their means are independent).
+void block_mean(const std::vector<double>& x, int blocks, double& mean, double& err) {
+  const std::size_t len = x.size() / blocks;
+  std::vector<double> b(blocks, 0.0);
+  mean = 0;
+  for (int k = 0; k < blocks; ++k) {
+    for (std::size_t q = 0; q < len; ++q) b[k] += x[k * len + q] / len;
+    mean += b[k] / blocks;
+  }
+  double s2 = 0;
+  for (double v : b) s2 += (v - mean) * (v - mean);
+  err = std::sqrt(s2 / (blocks - 1) / blocks);
+}
+
+// 500 spheres packed at phi = 0.5, at rest (rate 0, so contact.k is given: k0 rate = 0), every
+// dissipative term and both noises on; dt auto (2.1e-5, the squeeze-dashpot cap). Started at
+// v = w = 0, equilibrated for t = 0.3 (2.8 m/zeta; the pair modes relax far faster), then per-particle
+// kinetic temperatures sampled every 0.01 for t = 3.
+Temperatures run_at_rest(double mu) {
+  const int N = 500;
+  const Packing pk = make_packing(N, packing_box_length(N, 0.5), 3);
+  InitialState st;
+  st.L[0] = st.L[1] = st.L[2] = pk.L;
+  st.x = pk.x, st.y = pk.y, st.z = pk.z;
+  Scene s;
+  s.flow.rate = 0.0;
+  s.contact.k = 1e4;
+  s.contact.mu = mu;
+  s.drag.eta0 = 1.0;
+  s.thermal.kT = 1.0;
+  s.thermal.lubrication_noise = true;
+  s.system.seed = 4;
+  Simulation sim(s, st);
+  const double dt = sim.dt();
+  const int every = static_cast<int>(0.01 / dt), samples = 300;
+  for (int k = 0; k < static_cast<int>(0.3 / dt); ++k) sim.step(false);
+  std::vector<double> tv, tw, v, w;
+  double contacts = 0;
+  for (int m = 0; m < samples; ++m) {
+    for (int k = 0; k < every; ++k) sim.step(false);
+    sim.state_in_tag_order(v, 1);  // full-step velocities
+    sim.state_in_tag_order(w, 2);
+    double a = 0, b = 0;
+    for (double x : v) a += x * x;
+    for (double x : w) b += 0.1 * x * x;
+    tv.push_back(a / (3.0 * N));
+    tw.push_back(b / (3.0 * N));
+    contacts += 2.0 * static_cast<double>(sim.last_forces().contacts) / N / samples;
+  }
+  // The sample temperatures (sd 0.037 = sqrt(2 / 1500), as for independent Gaussian velocities)
+  // are correlated over ~0.015 (measured: autocorrelation 0.38 at lag 0.005, 0.18 at 0.01, below
+  // 0.1 from 0.03); 15 blocks of t = 0.2 each are independent, so their spread gives the error.
+  Temperatures t{};
+  block_mean(tv, 15, t.tv, t.tv_err);
+  block_mean(tw, 15, t.tw, t.tw_err);
+  t.contacts = contacts;
+  return t;
+}
+
+}  // namespace
+
+TEST(PairNoise, DenseLubricatedSuspensionAtRestKeepsEquipartition) {
+  // Frictionless (mu = 0), so that every dissipative force has its noise. The band is 3.5 standard
+  // errors (about 0.01); the errors themselves must stay below 0.004, so that a 5 % error in the
+  // pair noise's amplitude (10 % in the temperature of the pair modes, which carry most of the
+  // dissipation) is far outside the band.
+  const Temperatures t = run_at_rest(0.0);
+  std::printf("<m v_a^2> = %.4f +- %.4f, <I w_a^2> = %.4f +- %.4f kT, %.2f contacts per particle\n", t.tv, t.tv_err,
+              t.tw, t.tw_err, t.contacts);
+  EXPECT_GT(t.contacts, 0.5);  // dense: contacts everywhere, lubricated neighbours everywhere
+  EXPECT_LT(t.tv_err, 0.004);
+  EXPECT_LT(t.tw_err, 0.004);
+  EXPECT_NEAR(t.tv, 1.0, 3.5 * t.tv_err) << "<m v_a^2> / kT";
+  EXPECT_NEAR(t.tw, 1.0, 3.5 * t.tw_err) << "<I w_a^2> / kT";
+}
+
+// The same suspension with Coulomb friction (mu = 1) does not keep equipartition: the tangential
+// springs dissipate (slip at the Coulomb cap, and the energy a spring holds when its contact
+// opens) and the model gives them no noise. Measured (dt auto = 2.1e-5 and 1e-5 alike, so not a
+// time-step error): <m v_a^2> = 0.980 +- 0.003 and <I w_a^2> = 0.951 +- 0.003 kT at mu = 1;
+// 0.994 and 0.987 at mu = 10 (little slip: the springs that die), 0.993 and 0.985 at mu = 0.1;
+// 0.986 and 0.960 at k = 1e5. A model finding, not an integrator error: kept disabled until the
+// friction has a fluctuating partner (or the model accepts the deficit).
+TEST(PairNoise, DISABLED_FrictionalSuspensionAtRestKeepsEquipartition) {
+  const Temperatures t = run_at_rest(1.0);
+  std::printf("<m v_a^2> = %.4f +- %.4f, <I w_a^2> = %.4f +- %.4f kT\n", t.tv, t.tv_err, t.tw, t.tw_err);
+  EXPECT_NEAR(t.tv, 1.0, 3.5 * t.tv_err) << "<m v_a^2> / kT";
+  EXPECT_NEAR(t.tw, 1.0, 3.5 * t.tw_err) << "<I w_a^2> / kT";
+}

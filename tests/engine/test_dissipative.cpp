@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "engine/errors.hpp"
 #include "engine/pair_forces.hpp"
@@ -163,8 +165,13 @@ TEST(Implicit, ThermalGasKeepsEquipartitionAtLargeSteps) {
     ++samples;
   }
   const double dof = 3.0 * samples * 216;
-  EXPECT_NEAR(sv / dof, 1.0, 0.02);
-  EXPECT_NEAR(sw / dof, 1.0, 0.02);
+  // 1160 samples 5 steps apart of 648 components. Backward Euler keeps a fraction 1/(1 + zeta dt/m)
+  // = 0.84 of v per step (w: 1/(1 + zeta_r dt/I) = 0.61), so successive samples of v^2 correlate by
+  // rho = 0.84^10 = 0.18 (w^2: 0.0076): 7.5e5 (1 - rho)/(1 + rho) = 5.3e5 (7.4e5) independent draws
+  // of variance at most 2 (kT)^2 (Gaussian; less for uniform noise): sigma = 0.0020 (0.0016). The
+  // bands are 3.5 sigma.
+  EXPECT_NEAR(sv / dof, 1.0, 0.0068);
+  EXPECT_NEAR(sw / dof, 1.0, 0.0058);
 }
 
 TEST(Overdamped, BrownianGasDiffusesWithStokesEinsteinD) {
@@ -183,7 +190,9 @@ TEST(Overdamped, BrownianGasDiffusesWithStokesEinsteinD) {
   for (double d : disp) msd += d * d;
   msd /= st.x.size();
   const double expect = 6 * (1.0 / (3 * M_PI)) * steps * 0.01;
-  EXPECT_NEAR(msd / expect, 1.0, 0.1);  // 3000 Gaussian components: one sigma is 2.6 %
+  // 3000 independent Gaussian components: one sigma of their mean square is sqrt(2/3000) = 2.6 %;
+  // the band is 3.5 sigma.
+  EXPECT_NEAR(msd / expect, 1.0, 3.5 * std::sqrt(2.0 / 3000));
 }
 
 TEST(Squeeze, TwoSpheresCloseAsTheOverdampedLawWithEachIntegrator) {
@@ -273,21 +282,37 @@ TEST(Overdamped, MidpointSchemeSamplesTheBoltzmannPairDistributionNearContact) {
   s.thermal.lubrication_noise = true;
   s.integrator.type = "overdamped";
   s.integrator.dt = 2e-4;
-  Simulation sim(s, cubic_lattice(2, 2.0));
-  double near = 0, far = 0;
-  for (int k = 0; k < 250000; ++k) {
+  Simulation sim(s, cubic_lattice(3, 2.0));  // 27 spheres in a box of 6: 351 pairs
+  // Counts per block of 7250 steps (t = 1.45, long against the ~0.15 a pair takes to cross the
+  // shells), for a jackknife error of the ratio.
+  constexpr int kBlocks = 20, kStart = 5000, kSteps = 150000;
+  std::vector<double> near(kBlocks, 0.0), far(kBlocks, 0.0);
+  for (int k = 0; k < kSteps; ++k) {
     sim.step(false);
-    if (k < 5000 || k % 4) continue;
+    if (k < kStart || k % 4) continue;
+    const int b = (k - kStart) * kBlocks / (kSteps - kStart);
     const Particles& p = sim.particles();
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t j = i + 1; j < p.size(); ++j) {
         double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
         sim.box().minimum_image(dx, dy, dz);
         const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        if (r < 1.05) near += 1;
-        else if (r < 1.25) far += 1;
+        if (r < 1.05) near[b] += 1;
+        else if (r < 1.25) far[b] += 1;
       }
   }
-  ASSERT_GT(far, 1000);
-  EXPECT_NEAR(near / far, 0.245, 0.05) << near << " near, " << far << " far";
+  double n_all = 0, f_all = 0;
+  for (int b = 0; b < kBlocks; ++b) n_all += near[b], f_all += far[b];
+  const double ratio = n_all / f_all;
+  double jack = 0;
+  for (int b = 0; b < kBlocks; ++b) jack += std::pow((n_all - near[b]) / (f_all - far[b]) - ratio, 2);
+  const double err = std::sqrt((kBlocks - 1.0) / kBlocks * jack);
+  ASSERT_GT(f_all, 1000);
+  std::printf("near / far = %.4f +- %.4f\n", ratio, err);
+  // 27 spheres in a box of 6: to first order in the density of the 25 others, (N - 2)/V = 0.116,
+  // the pair distribution is g(r) = 1 + 0.116 V_ov(r), V_ov(r) = (pi/12)(4 + r)(2 - r)^2 the
+  // overlap of the two spheres of exclusion, which raises the ratio from 0.2447 to 0.2522
+  // (quadrature of the shells above; the second order is a few 1e-3). The band is 3.5 jackknife
+  // errors (measured: 0.015, so about +-0.05; the Euler-Maruyama value 1.27 is 70 errors away).
+  EXPECT_NEAR(ratio, 0.2522, 3.5 * err) << n_all << " near, " << f_all << " far, error " << err;
 }

@@ -118,16 +118,22 @@ void check_equipartition_and_diffusion(const char* noise) {
   }
   const double mv2 = v2 / (3.0 * samples * n);       // per component: kT / m = 1
   const double iw2 = 0.1 * w2 / (3.0 * samples * n);  // per component: kT = 1
-  // 200 samples x 3000 components; correlated over ~50 steps, so ~2e4 independent: 3 sigma ~ 0.03.
-  EXPECT_NEAR(mv2, 1.0, 0.03);
-  EXPECT_NEAR(iw2, 1.0, 0.03);
+  // 200 samples 20 steps (t = 0.04) apart of 3000 components each. The exact O step makes v an OU
+  // process: successive samples of v^2 correlate by rho = exp(-2 zeta t/m) = 0.47 (w^2: exp(-2
+  // zeta_r t/I) = 0.081), so the 6e5 draws count as 6e5 (1 - rho)/(1 + rho) = 2.2e5 (5.1e5)
+  // independent ones, each of variance 2 (kT)^2 (Gaussian; the uniform noise's is slightly less):
+  // sigma = 0.0030 (0.0020). The bands are 3.5 sigma.
+  EXPECT_NEAR(mv2, 1.0, 0.0106);
+  EXPECT_NEAR(iw2, 1.0, 0.0070);
   double msd = 0;
   for (std::size_t i = 0; i < n; ++i) msd += ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];
   msd /= n;
   const double t = steps * 2e-3, tau = 1.0 / (3 * M_PI), D = 1.0 / (3 * M_PI);
-  // Langevin MSD = 6 D (t - tau (1 - exp(-t / tau))); relative error of the mean ~ sqrt(2/(3n)) = 2.6 %.
+  // Langevin MSD = 6 D (t - tau (1 - exp(-t / tau))); the 3n displacement components are
+  // independent Gaussians, so the relative error of their mean square is sqrt(2/(3n)) = 2.6 %; the
+  // band is 3.5 of those.
   const double expect = 6 * D * (t - tau * (1 - std::exp(-t / tau)));
-  EXPECT_NEAR(msd / expect, 1.0, 0.1);
+  EXPECT_NEAR(msd / expect, 1.0, 3.5 * std::sqrt(2.0 / (3.0 * n)));
 }
 }  // namespace
 

@@ -6,8 +6,11 @@ Runs a longer version of each case of tests/apps/test_extreme_scenes.cpp from on
 the overrides of the CASES table below, and checks that each case either
 
   * ran stably: exit 0, status "completed", no NaN or Inf in any stored time series, every stored
-    stress finite, max overlap < 0.25 d, kinetic temperature finite; or
-  * stopped cleanly: exit 3 and an output file that h5py opens, with /summary/status present.
+    stress finite, max overlap below the case's bound (the paper's 3 % where the scene keeps the
+    paper's stiff contacts, else the blow-up guard's 0.25 d), kinetic temperature finite; or
+  * stopped cleanly: exit 3 and an output file that h5py opens, with /summary/status present;
+    accepted only for the cases marked may_stop (near random close packing), a failure for the
+    others, which the engine is built to run.
 
 Anything else fails (exit 2 too, except with --integrator implicit/overdamped, where the binary may
 not have the scheme yet: an exit 2 whose message names the integrator is reported as 'not
@@ -43,26 +46,29 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BASE_SCENE = os.path.join(ROOT, "bench", "extreme", "base.toml")
 OVERLAP_FILE = "@OVERLAP_FILE@"  # replaced by the data file written into the work directory
-MAX_OVERLAP = 0.25  # d
+MAX_OVERLAP = 0.25  # d: the blow-up guard (docs/numerics.md)
+PAPER_OVERLAP = 0.03  # d: the paper's "overlaps observed < 3 %" (model.md §0)
 
 # Every case in one place: name, what it tests, its --set overrides (table.key=value, read as TOML by
 # thicken) and its run length (strain; time in tau0 when flow.rate = 0) in the full and the --quick
 # suite. Optional: "samples" (time-series samples per run, default 200) and "snapshots" (analysed
-# snapshots per run, default 10). Sampling intervals and run.strain_min (= length / 4) follow from the
-# length. The short test suite runs N = 400 for strain 0.02 (less for the stiff ones).
+# snapshots per run, default 10), "bound" (the largest overlap in d a completed run may reach; default
+# the paper's 3 %, held where the scene keeps the paper's stiff contacts) and "may_stop" (exit 3 is a
+# pass; default False: the case must run). Sampling intervals and run.strain_min (= length / 4)
+# follow from the length. The short test suite runs N = 400 for strain 0.02 (less for the stiff ones).
 CASES = [
     dict(name="soft_k0_1e5", what="contact.k0 = 1e5 (k = 5e5)",
-         sets=["contact.k0=1e5"], full=4.0, quick=0.2),
+         sets=["contact.k0=1e5"], full=4.0, quick=0.2, bound=MAX_OVERLAP),
     dict(name="stiff_k0_1e9", what="contact.k0 = 1e9 (k = 5e9, dt 10x smaller)",
          sets=["contact.k0=1e9"], full=0.3, quick=0.01),
     dict(name="slow_rate_1e-3", what="flow.rate = 1e-3 (Peclet ~ 1e-2, k = 1e4)",
-         sets=["flow.rate=1e-3"], full=2e-3, quick=5e-5),
+         sets=["flow.rate=1e-3"], full=2e-3, quick=5e-5, bound=MAX_OVERLAP),
     dict(name="fast_rate_1e3", what="flow.rate = 1e3 (k = 1e10)",
-         sets=["flow.rate=1e3"], full=10.0, quick=0.5),
+         sets=["flow.rate=1e3"], full=10.0, quick=0.5, bound=MAX_OVERLAP),
     dict(name="dilute_phi_0.05", what="system.phi = 0.05",
          sets=["system.phi=0.05"], full=4.0, quick=0.1),
     dict(name="dense_phi_0.62", what="system.phi = 0.62 (near random close packing)",
-         sets=["system.phi=0.62"], full=1.5, quick=0.05),
+         sets=["system.phi=0.62"], full=1.5, quick=0.05, bound=MAX_OVERLAP, may_stop=True),
     dict(name="thin_eta0_0.01", what="drag.eta0 = 0.01 (inertia dominated)",
          sets=["drag.eta0=0.01"], full=2.0, quick=0.1),
     dict(name="thick_eta0_100", what="drag.eta0 = 100 (dt capped by the squeeze dashpot)",
@@ -81,7 +87,7 @@ CASES = [
          sets=["system.N=1e5"], full=0.015, quick=0.003, samples=50, snapshots=3),
     dict(name="overlaps_10_percent", what="200 particles in 100 pairs overlapping by 0.1 d (box 10)",
          sets=["system.N=200", "system.phi=0.10471975511965977", 'system.init="' + OVERLAP_FILE + '"'],
-         full=10.0, quick=0.2),
+         full=10.0, quick=0.2, bound=0.1005),  # no more than the start's 0.1 d
 ]
 QUICK_SETS = ["system.N=400"]  # cases that set N themselves override this
 INTEGRATORS = ["verlet", "implicit", "overdamped"]
@@ -221,7 +227,8 @@ def run_case(case, a, overlap_file):
     cpu = (ru1.ru_utime - ru0.ru_utime) + (ru1.ru_stime - ru0.ru_stime)
     with open(os.path.join(a.workdir, case["name"] + ".log"), "w") as f:
         f.write(" ".join(cmd) + "\n--- stdout\n" + stdout + "--- stderr\n" + stderr)
-    r = dict(name=case["name"], what=case["what"], sets=sets, code=code, wall=wall, cpu=cpu, note="")
+    r = dict(name=case["name"], what=case["what"], sets=sets, code=code, wall=wall, cpu=cpu, note="",
+             bound=case.get("bound", PAPER_OVERLAP), may_stop=case.get("may_stop", False))
     diag = next((ln.strip() for ln in stderr.splitlines() if ln.strip()), "")
     info, err = None, ""
     if os.path.exists(out):
@@ -242,7 +249,9 @@ def run_case(case, a, overlap_file):
     elif code == 2 and a.integrator != "verlet" and ("integrator" in diag or a.integrator in diag):
         r["verdict"], r["note"] = "not available", diag  # the binary refuses the scheme (for this scene)
     elif code == 3:
-        if info is None:
+        if not case.get("may_stop", False):
+            r["verdict"], r["note"] = "FAIL", "exit 3, but this case must run; " + diag
+        elif info is None:
             r["verdict"], r["note"] = "FAIL", "exit 3 but " + (err or "no output file") + "; " + diag
         elif not i["has_status"]:
             r["verdict"], r["note"] = "FAIL", "exit 3 but no /summary/status; " + diag
@@ -261,8 +270,9 @@ def run_case(case, a, overlap_file):
                 problems.append("NaN/Inf in the time series")
             if not i["stress_finite"]:
                 problems.append("stress not finite")
-            if ovl is None or not (ovl < MAX_OVERLAP):
-                problems.append("max overlap %s >= %g d" % (fmt(ovl), MAX_OVERLAP))
+            bound = case.get("bound", PAPER_OVERLAP)
+            if ovl is None or not (ovl < bound):
+                problems.append("max overlap %s >= %g d" % (fmt(ovl), bound))
             if "T_kin_finite" not in i:
                 problems.append("no kinetic stress")
             elif not i["T_kin_finite"]:
@@ -365,20 +375,23 @@ def main():
              "lubrication on, dt auto)%s; every case's overrides are in the `CASES` table of "
              "`bench/extreme_suite.py` and listed below. " % (", with N = 400 (--quick)" if a.quick else ""),
              "Pass: exit 0 with status completed, no NaN/Inf in any time series, stresses finite, "
-             "max overlap < %g d and a finite kinetic temperature; or exit 3 with an output that h5py opens "
-             "and a `/summary/status`. T_kin = sum m v'^2 / (3 N) from `/timeseries/stress_kinetic` "
+             "max overlap below the case's bound (the paper's %g d unless the cases table says otherwise; "
+             "the blow-up guard is %g d) and a finite kinetic temperature; or, for the cases that may stop, "
+             "exit 3 with an output that h5py opens and a `/summary/status`. T_kin = sum m v'^2 / (3 N) from `/timeseries/stress_kinetic` "
              "(peculiar velocities), averaged over the last 3/4 of the run; eta_r from `/summary` "
              "(strain > run.strain_min = length / 4, solvent 1 not included). "
-             "Strain reached is the last sample's (time for rate 0)." % MAX_OVERLAP, "",
+             "Strain reached is the last sample's (time for rate 0)." % (PAPER_OVERLAP, MAX_OVERLAP), "",
              "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
     lines += ["| " + " | ".join(row(r)) + " |" for r in results]
     lines += ["", "**%d of %d cases pass%s.** Total wall time %.0f s (%.1f min)."
               % (len(results) - len(failed), len(results),
                  "; failed: " + ", ".join(failed) if failed else "", total, total / 60), "",
-              "## Cases (overrides on top of the base scene)", "", "| case | what | --set |", "|---|---|---|"]
+              "## Cases (overrides on top of the base scene)", "",
+              "| case | what | overlap bound [d] | exit 3 accepted | --set |", "|---|---|---|---|---|"]
     for r in results:
         shown = [s.replace(overlap_file, "<workdir>/overlap10.data") for s in r["sets"]]
-        lines.append("| %s | %s | `%s` |" % (r["name"], r["what"], " ".join(shown)))
+        lines.append("| %s | %s | %g | %s | `%s` |" % (r["name"], r["what"], r["bound"], "yes" if r["may_stop"] else "no",
+                                                        " ".join(shown)))
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")

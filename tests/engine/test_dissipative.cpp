@@ -283,36 +283,30 @@ TEST(Overdamped, MidpointSchemeSamplesTheBoltzmannPairDistributionNearContact) {
   s.integrator.type = "overdamped";
   s.integrator.dt = 2e-4;
   Simulation sim(s, cubic_lattice(3, 2.0));  // 27 spheres in a box of 6: 351 pairs
-  // Counts per block of 7250 steps (t = 1.45, long against the ~0.15 a pair takes to cross the
-  // shells), for a jackknife error of the ratio.
-  constexpr int kBlocks = 20, kStart = 5000, kSteps = 150000;
-  std::vector<double> near(kBlocks, 0.0), far(kBlocks, 0.0);
-  for (int k = 0; k < kSteps; ++k) {
+  double near = 0, far = 0;
+  for (int k = 0; k < 150000; ++k) {
     sim.step(false);
-    if (k < kStart || k % 4) continue;
-    const int b = (k - kStart) * kBlocks / (kSteps - kStart);
+    if (k < 5000 || k % 4) continue;
     const Particles& p = sim.particles();
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t j = i + 1; j < p.size(); ++j) {
         double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
         sim.box().minimum_image(dx, dy, dz);
         const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        if (r < 1.05) near[b] += 1;
-        else if (r < 1.25) far[b] += 1;
+        if (r < 1.05) near += 1;
+        else if (r < 1.25) far += 1;
       }
   }
-  double n_all = 0, f_all = 0;
-  for (int b = 0; b < kBlocks; ++b) n_all += near[b], f_all += far[b];
-  const double ratio = n_all / f_all;
-  double jack = 0;
-  for (int b = 0; b < kBlocks; ++b) jack += std::pow((n_all - near[b]) / (f_all - far[b]) - ratio, 2);
-  const double err = std::sqrt((kBlocks - 1.0) / kBlocks * jack);
-  ASSERT_GT(f_all, 1000);
-  std::printf("near / far = %.4f +- %.4f\n", ratio, err);
+  ASSERT_GT(far, 1000);
+  const double ratio = near / far;
+  std::printf("near / far = %.4f\n", ratio);
   // 27 spheres in a box of 6: to first order in the density of the 25 others, (N - 2)/V = 0.116,
   // the pair distribution is g(r) = 1 + 0.116 V_ov(r), V_ov(r) = (pi/12)(4 + r)(2 - r)^2 the
   // overlap of the two spheres of exclusion, which raises the ratio from 0.2447 to 0.2522
-  // (quadrature of the shells above; the second order is a few 1e-3). The band is 3.5 jackknife
-  // errors (measured: 0.015, so about +-0.05; the Euler-Maruyama value 1.27 is 70 errors away).
-  EXPECT_NEAR(ratio, 0.2522, 3.5 * err) << n_all << " near, " << f_all << " far, error " << err;
+  // (quadrature of the shells above; the second order is a few 1e-3).
+  // Statistical error: the same run 17 times longer gave 0.2489 +- 0.0058 (jackknife over 20 blocks
+  // of t = 25), so this one has sigma = 0.0058 sqrt(17.2) = 0.024; blocks of t = 1.5 within this
+  // run give half of that: the shells' occupancy stays correlated longer. The band is 3.5 sigma =
+  // 0.084; the Euler-Maruyama value 1.27 is 40 sigma away.
+  EXPECT_NEAR(ratio, 0.2522, 3.5 * 0.024) << near << " near, " << far << " far";
 }

@@ -100,11 +100,12 @@ TEST(PairNoise, DenseLubricatedSuspensionAtRestKeepsEquipartition) {
 
 // The same suspension with Coulomb friction (mu = 1) does not keep equipartition: the tangential
 // springs dissipate (slip at the Coulomb cap, and the energy a spring holds when its contact
-// opens) and the model gives them no noise. Measured (dt auto = 2.1e-5 and 1e-5 alike, so not a
-// time-step error): <m v_a^2> = 0.980 +- 0.003 and <I w_a^2> = 0.951 +- 0.003 kT at mu = 1;
-// 0.994 and 0.987 at mu = 10 (little slip: the springs that die), 0.993 and 0.985 at mu = 0.1;
-// 0.986 and 0.960 at k = 1e5. A model finding, not an integrator error: kept disabled until the
-// friction has a fluctuating partner (or the model accepts the deficit).
+// opens) and the model gives them no noise. Measured: <m v_a^2> = 0.9775 +- 0.0029 and <I w_a^2> =
+// 0.9530 +- 0.0028 kT (this test; 8 and 17 errors low). Shorter runs of the same state: the same at
+// dt = 1e-5 (so not a time-step error), 0.994 and 0.987 at mu = 10 (little slip: the springs that
+// die), 0.993 and 0.985 at mu = 0.1, 0.986 and 0.960 at k = 1e5; 1.000 and 1.001 at mu = 0. A
+// model finding, not an integrator error: kept disabled until the friction has a fluctuating
+// partner (or the model accepts the deficit).
 TEST(PairNoise, DISABLED_FrictionalSuspensionAtRestKeepsEquipartition) {
   const Temperatures t = run_at_rest(1.0);
   std::printf("<m v_a^2> = %.4f +- %.4f, <I w_a^2> = %.4f +- %.4f kT\n", t.tv, t.tv_err, t.tw, t.tw_err);

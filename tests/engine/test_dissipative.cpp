@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "engine/errors.hpp"
 #include "engine/pair_forces.hpp"
@@ -163,8 +165,13 @@ TEST(Implicit, ThermalGasKeepsEquipartitionAtLargeSteps) {
     ++samples;
   }
   const double dof = 3.0 * samples * 216;
-  EXPECT_NEAR(sv / dof, 1.0, 0.02);
-  EXPECT_NEAR(sw / dof, 1.0, 0.02);
+  // 1160 samples 5 steps apart of 648 components. Backward Euler keeps a fraction 1/(1 + zeta dt/m)
+  // = 0.84 of v per step (w: 1/(1 + zeta_r dt/I) = 0.61), so successive samples of v^2 correlate by
+  // rho = 0.84^10 = 0.18 (w^2: 0.0076): 7.5e5 (1 - rho)/(1 + rho) = 5.3e5 (7.4e5) independent draws
+  // of variance at most 2 (kT)^2 (Gaussian; less for uniform noise): sigma = 0.0020 (0.0016). The
+  // bands are 3.5 sigma.
+  EXPECT_NEAR(sv / dof, 1.0, 0.0068);
+  EXPECT_NEAR(sw / dof, 1.0, 0.0058);
 }
 
 TEST(Overdamped, BrownianGasDiffusesWithStokesEinsteinD) {
@@ -183,7 +190,9 @@ TEST(Overdamped, BrownianGasDiffusesWithStokesEinsteinD) {
   for (double d : disp) msd += d * d;
   msd /= st.x.size();
   const double expect = 6 * (1.0 / (3 * M_PI)) * steps * 0.01;
-  EXPECT_NEAR(msd / expect, 1.0, 0.1);  // 3000 Gaussian components: one sigma is 2.6 %
+  // 3000 independent Gaussian components: one sigma of their mean square is sqrt(2/3000) = 2.6 %;
+  // the band is 3.5 sigma.
+  EXPECT_NEAR(msd / expect, 1.0, 3.5 * std::sqrt(2.0 / 3000));
 }
 
 TEST(Squeeze, TwoSpheresCloseAsTheOverdampedLawWithEachIntegrator) {
@@ -273,9 +282,9 @@ TEST(Overdamped, MidpointSchemeSamplesTheBoltzmannPairDistributionNearContact) {
   s.thermal.lubrication_noise = true;
   s.integrator.type = "overdamped";
   s.integrator.dt = 2e-4;
-  Simulation sim(s, cubic_lattice(2, 2.0));
+  Simulation sim(s, cubic_lattice(3, 2.0));  // 27 spheres in a box of 6: 351 pairs
   double near = 0, far = 0;
-  for (int k = 0; k < 250000; ++k) {
+  for (int k = 0; k < 150000; ++k) {
     sim.step(false);
     if (k < 5000 || k % 4) continue;
     const Particles& p = sim.particles();
@@ -289,5 +298,15 @@ TEST(Overdamped, MidpointSchemeSamplesTheBoltzmannPairDistributionNearContact) {
       }
   }
   ASSERT_GT(far, 1000);
-  EXPECT_NEAR(near / far, 0.245, 0.05) << near << " near, " << far << " far";
+  const double ratio = near / far;
+  std::printf("near / far = %.4f\n", ratio);
+  // 27 spheres in a box of 6: to first order in the density of the 25 others, (N - 2)/V = 0.116,
+  // the pair distribution is g(r) = 1 + 0.116 V_ov(r), V_ov(r) = (pi/12)(4 + r)(2 - r)^2 the
+  // overlap of the two spheres of exclusion, which raises the ratio from 0.2447 to 0.2522
+  // (quadrature of the shells above; the second order is a few 1e-3).
+  // Statistical error: the same run 17 times longer gave 0.2489 +- 0.0058 (jackknife over 20 blocks
+  // of t = 25), so this one has sigma = 0.0058 sqrt(17.2) = 0.024; blocks of t = 1.5 within this
+  // run give half of that: the shells' occupancy stays correlated longer. The band is 3.5 sigma =
+  // 0.084; the Euler-Maruyama value 1.27 is 40 sigma away.
+  EXPECT_NEAR(ratio, 0.2522, 3.5 * 0.024) << near << " near, " << far << " far";
 }

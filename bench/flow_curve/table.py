@@ -114,7 +114,9 @@ def main():
     series = sorted(rows, key=lambda k: (k[0] != "lammps", k[1]))
     peer = next((k for k in series if k[0] == "lammps"), None)
     rates = sorted({r for k in series for r in rows[k]})
-    head = ["rate"] + [f"{e} {v}: eta_r | contacts | R_4" for e, v in series]
+    head = ["rate"]
+    for e, v in series:
+        head += [f"{e} {v}: eta_r", "contacts", "R_4"]
     if peer:
         head += [f"({e} {v} - peer)/sigma" for e, v in series if e == "thicken"]
     print("| " + " | ".join(head) + " |")
@@ -124,9 +126,9 @@ def main():
         for k in series:
             if r in rows[k]:
                 eta, err, c, r4, r4e = rows[k][r]
-                cells.append(f"{eta:.1f} +- {err:.1f} | {c:.2f} | {r4:.2f} +- {r4e:.2f}")
+                cells += [f"{eta:.1f} +- {err:.1f}", f"{c:.2f}", f"{r4:.2f} +- {r4e:.2f}"]
             else:
-                cells.append("-")
+                cells += ["-", "-", "-"]
         if peer:
             for k in series:
                 if k[0] != "thicken":

@@ -1,15 +1,11 @@
 // A force pass whose busiest chunk gained pairs since the pass object's first call must give the
 // same forces as a fresh pass object (the scratch buffers grow with the pairs per chunk).
 //
-// Engine bug, disabled until fixed: PairForces::Scratch::reserve(c) returns early whenever c <=
-// cap, where cap = c_first + 64 is the size it allocated for the first pass's c_first pairs. Its
-// vector loops (expand_rows, the contact pick) store whole 8-wide vectors, up to c rounded up to
-// a multiple of 8, so a chunk with c in (8 floor(cap / 8), cap] pairs writes up to 7 doubles past
-// each scratch array: into the next array (the i-particle coordinates of the chunk's first pairs:
-// wrong forces) and, for the last one, past the heap block (heap corruption; found as a
-// "malloc(): corrupted top size" abort in a sheared dilute gas with a large skin, and by
-// AddressSanitizer as a 64-byte write 48 bytes past the block in expand_rows<9>). Room for c
-// rounded up to 8 (c + 7 <= cap) in the early return would fix it.
+// Scratch::reserve once returned early whenever c <= cap, the size allocated for the first pass's
+// pairs plus 64; the vector loops (expand_rows, the contact pick) store whole 8-wide vectors, up to
+// c rounded up to 8, so a chunk with c in (8 floor(cap / 8), cap] pairs wrote up to 7 doubles past
+// each array: wrong forces, and heap corruption past the last one (found as a "malloc(): corrupted
+// top size" abort in a sheared dilute gas with a large skin, and by AddressSanitizer).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +19,7 @@
 using namespace thicken;
 using namespace thicken::testing;
 
-TEST(PairScratch, DISABLED_PassAfterTheBusiestChunkGrewEqualsAFreshPass) {
+TEST(PairScratch, PassAfterTheBusiestChunkGrewEqualsAFreshPass) {
   // 64 particles (one chunk of rows) in a dense lubricated cluster; the listed pairs are set by the
   // list range: first 5 pairs (the pass sizes its buffers for 5 + 64), then 67, which the buffers
   // hold but the vector loops round up to 72.

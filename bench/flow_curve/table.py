@@ -84,6 +84,12 @@ def thicken_eta(h5, strain_min):
         return ts["eta_r"][()][s > strain_min]
 
 
+def label(engine, variant):
+    if engine == "lammps":
+        return f"LAMMPS peer (newton {variant})"
+    return {"model": "thicken, model.md", "peer": "thicken, validation switches"}.get(variant, f"thicken ({variant})")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out")
@@ -149,7 +155,7 @@ def main():
         for k in series:
             rs = sorted(rows[k])
             ax.errorbar(rs, [rows[k][r][0] for r in rs], yerr=[rows[k][r][1] for r in rs], marker="o" if k[0] == "lammps" else "s",
-                        capsize=3, label=f"{k[0]} ({k[1]})")
+                        capsize=3, label=label(*k))
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("shear rate (1/tau0)")

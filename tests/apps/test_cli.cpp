@@ -15,31 +15,17 @@
 #include "io/lammps_dump.hpp"
 #include "io/trajectory.hpp"
 
+#include "run_thicken.hpp"
+
 namespace fs = std::filesystem;
 using namespace thicken;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr together
-};
+using thicken::testing::Result;
+using thicken::testing::sh;
 
-Result sh(const std::string& args) {
-  const std::string cmd = std::string(THICKEN_BINARY_DIR) + "/thicken " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path tmp(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "thicken-test-cli";
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path tmp(const std::string& name) { return thicken::testing::scratch_path("thicken-test-cli", name); }
 
 // A small, fast scene: 400 particles at phi 0.5, a short strain, every term on.
 std::string small_scene(const std::string& extra = "") {

@@ -1,0 +1,33 @@
+#pragma once
+// Running the thicken executable from a command-line test, and a scratch folder per test file.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace thicken::testing {
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr together
+};
+
+inline Result sh(const std::string& args) {
+  const std::string cmd = std::string(THICKEN_BINARY_DIR) + "/thicken " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// `name` inside the temporary folder `folder`, which is created.
+inline std::filesystem::path scratch_path(const std::string& folder, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / folder;
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+}  // namespace thicken::testing

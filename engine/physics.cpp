@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "engine/errors.hpp"
 
@@ -43,6 +44,11 @@ Physics make_physics(const Scene& s) {
   p.drag_spin_y = p.rotation_towards_flow ? 0.5 * p.rate : 0.0;
   // LAMMPS' pair_lubricate takes 0.5 h_rate[4] = 0.5 rate Lz as the flow's spin, both for the
   // one-body torque and, through shifted spins, in the pair modes (docs/validation.md).
+  // The two pair-level artefacts are emulated in the explicit force pass only.
+  for (const auto& [on, key] : {std::pair{s.validation.lammps_rotation, "validation.lammps_rotation"},
+                                std::pair{s.validation.boundary_noise, "validation.boundary_noise"}})
+    if (on && p.scheme != Scheme::verlet)
+      throw InputError(fmt::format("{}: {}: emulated with integrator.type = \"verlet\" only", s.source, key));
   if (s.validation.lammps_rotation) {
     p.drag_spin_y = 0.5 * p.rate * s.system.L;
     p.lammps_spin_shift = p.rate * (s.system.L - 1.0);

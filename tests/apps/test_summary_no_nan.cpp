@@ -103,6 +103,15 @@ void expect_k_summary_attributes(const io::h5::File& f, bool some) {
   }
 }
 
+// Neither the printed summary nor any of the file's (many) attributes holds a nan.
+void expect_no_nan(const Result& r, const fs::path& out) {
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  std::size_t checked = 0;
+  const auto bad = non_finite_attributes(out, &checked);
+  EXPECT_TRUE(bad.empty()) << bad.front();
+  EXPECT_GT(checked, 50u);
+}
+
 }  // namespace
 
 TEST(SummaryWithoutNan, NoSamplePastStrainMinSaysSo) {
@@ -111,11 +120,7 @@ TEST(SummaryWithoutNan, NoSamplePastStrainMinSaysSo) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("no sample with strain > run.strain_min = 0.1: no averages"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no analysed snapshot with strain > 0.1"), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
-  std::size_t checked = 0;
-  const auto bad = non_finite_attributes(out, &checked);
-  EXPECT_TRUE(bad.empty()) << bad.front();
-  EXPECT_GT(checked, 50u);
+  expect_no_nan(r, out);
   auto f = io::h5::File::open(out.string());
   const auto sum = f.open_group("summary");
   for (const char* q : {"eta_r", "sigma_xz", "N1", "N2", "mean_contacts"}) {
@@ -140,11 +145,7 @@ TEST(SummaryWithoutNan, RateZeroAveragesOverTimeAndSaysEtaRIsUndefined) {
   EXPECT_NE(r.out.find("samples with time > 0.002"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("eta_r             undefined at rate 0"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("sigma_xz"), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
-  std::size_t checked = 0;
-  const auto bad = non_finite_attributes(out, &checked);
-  EXPECT_TRUE(bad.empty()) << bad.front();
-  EXPECT_GT(checked, 50u);
+  expect_no_nan(r, out);
   auto f = io::h5::File::open(out.string());
   const auto sum = f.open_group("summary");
   EXPECT_EQ(sum.attr_int64("eta_r_samples"), 0);

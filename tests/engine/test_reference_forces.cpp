@@ -22,6 +22,21 @@ struct Ref {
   std::vector<double> f, t;  // by tag, 3 per particle
 };
 
+// The nearest image of j seen from i among the shifted copies, by brute force: its squared
+// distance, the separation r and the copy's z shift.
+double nearest_image(const Particles& p, const Box& box, std::size_t i, std::size_t j, double r[3], int& best_s) {
+  double best = 1e300;
+  for (int sz = -1; sz <= 1; ++sz)
+    for (int sy = -1; sy <= 1; ++sy)
+      for (int sx = -2; sx <= 2; ++sx) {
+        const double d[3] = {p.x[j] + sx * box.L[0] + sz * box.offset - p.x[i], p.y[j] + sy * box.L[1] - p.y[i],
+                             p.z[j] + sz * box.L[2] - p.z[i]};
+        const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if (d2 < best) best = d2, r[0] = d[0], r[1] = d[1], r[2] = d[2], best_s = sz;
+      }
+  return best;
+}
+
 // Straight from the formulas: every pair of particles, LE minimum image by brute force over images.
 Ref reference(const Particles& p, const Box& box, const Physics& ph) {
   const std::size_t n = p.size();
@@ -30,17 +45,9 @@ Ref reference(const Particles& p, const Box& box, const Physics& ph) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
-      // the nearest image of j among all 27 shifted copies
-      double best = 1e300, r[3] = {0, 0, 0};
+      double r[3];
       int best_s = 0;
-      for (int sz = -1; sz <= 1; ++sz)
-        for (int sy = -1; sy <= 1; ++sy)
-          for (int sx = -2; sx <= 2; ++sx) {
-            const double d[3] = {p.x[j] + sx * box.L[0] + sz * box.offset - p.x[i], p.y[j] + sy * box.L[1] - p.y[i],
-                                 p.z[j] + sz * box.L[2] - p.z[i]};
-            const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-            if (d2 < best) best = d2, r[0] = d[0], r[1] = d[1], r[2] = d[2], best_s = sz;
-          }
+      const double best = nearest_image(p, box, i, j, r, best_s);
       const double dist = std::sqrt(best);
       if (dist >= ph.cutoff) continue;
       const double nv[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
@@ -92,16 +99,9 @@ Ref reference_friction(const Particles& p, const Box& box, const Physics& ph, co
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
-      double best = 1e300, r[3] = {0, 0, 0};
+      double r[3];
       int best_s = 0;
-      for (int sz = -1; sz <= 1; ++sz)
-        for (int sy = -1; sy <= 1; ++sy)
-          for (int sx = -2; sx <= 2; ++sx) {
-            const double d[3] = {p.x[j] + sx * box.L[0] + sz * box.offset - p.x[i], p.y[j] + sy * box.L[1] - p.y[i],
-                                 p.z[j] + sz * box.L[2] - p.z[i]};
-            const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-            if (d2 < best) best = d2, r[0] = d[0], r[1] = d[1], r[2] = d[2], best_s = sz;
-          }
+      const double best = nearest_image(p, box, i, j, r, best_s);
       const double dist = std::sqrt(best);
       if (dist >= 1.0) continue;
       const double nv[3] = {r[0] / dist, r[1] / dist, r[2] / dist};

@@ -41,7 +41,7 @@ double AutocorrelationTime::relative_error() const {
   return n > 0 ? std::sqrt((2.0 * double(window) + 1.0) / (2.0 * double(n))) : 0.0;
 }
 
-AutocorrelationTime autocorrelation_time(std::span<const double> x, double c) {
+AutocorrelationTime autocorrelation_time(std::span<const double> x, double c, std::int64_t min_window) {
   AutocorrelationTime r;
   const std::size_t n = x.size();
   r.n = static_cast<std::int64_t>(n);
@@ -64,7 +64,7 @@ AutocorrelationTime autocorrelation_time(std::span<const double> x, double c) {
   for (std::size_t t = 1; t < n / 2; ++t) {
     sum += lag[t] / double(n - t) / g0;
     w = t;
-    if (double(t) >= c * (0.5 + sum)) {
+    if (double(t) >= c * (0.5 + sum) && std::int64_t(t) >= min_window) {
       r.window_closed = true;
       break;
     }

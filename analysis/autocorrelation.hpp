@@ -31,7 +31,13 @@ struct AutocorrelationTime {
   double relative_error() const;
 };
 
-AutocorrelationTime autocorrelation_time(std::span<const double> x, double c = kSokalWindow);
+// min_window: the window does not close before this lag. The cluster figures are functionals of the
+// contact network, so their autocorrelation is summed at least over the network's own window (the
+// Sokal window of the mean degree, run_summary.cpp): a spiky series such as S_4 below the DST jump
+// (rare small clusters) otherwise closes its window on its fast noise and misses the slow switching
+// of the network it derives from (docs/numerics.md, bench/RESULTS.md "seed coverage").
+AutocorrelationTime autocorrelation_time(std::span<const double> x, double c = kSokalWindow,
+                                         std::int64_t min_window = 0);
 
 // autocorrelation_time(x, c).tau_int. A series without variance returns 0.5.
 double integrated_autocorrelation_time(std::span<const double> x, double c = kSokalWindow);

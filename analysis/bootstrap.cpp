@@ -42,9 +42,9 @@ std::string BootstrapResult::method() const {
   return m;
 }
 
-std::int64_t automatic_block_length(const AutocorrelationTime& a, bool* capped) {
+std::int64_t automatic_block_length(const AutocorrelationTime& a, bool* capped, std::int64_t min_block) {
   const double n = static_cast<double>(a.n);
-  double b = std::max(std::ceil(kBlockPerTau * a.tau_int), std::ceil(std::cbrt(n)));
+  double b = std::max({std::ceil(kBlockPerTau * a.tau_int), std::ceil(std::cbrt(n)), double(min_block)});
   const double cap = std::max(1.0, std::floor(n / 5.0));
   const bool hit = b > cap;
   b = std::min(b, cap);
@@ -61,9 +61,14 @@ BootstrapResult block_bootstrap_mean(std::span<const double> x, const BootstrapO
   double sum = 0;
   for (const double v : x) sum += v;
   r.mean = sum / double(n);
-  r.tau = autocorrelation_time(x);
+  r.tau = autocorrelation_time(x, kSokalWindow, o.reference.window);
   r.note = convergence_note(r.tau);
-  r.block = o.block > 0 ? std::min<std::int64_t>(o.block, std::int64_t(n)) : automatic_block_length(r.tau, &r.block_capped);
+  if (r.note.empty() && o.reference.n > 1) {
+    const std::string ref = convergence_note(o.reference);
+    if (!ref.empty()) r.note = ref + " in the contact network (mean degree)";
+  }
+  r.block = o.block > 0 ? std::min<std::int64_t>(o.block, std::int64_t(n))
+                        : automatic_block_length(r.tau, &r.block_capped, o.reference.window);
   if (n < 2 || o.resamples < 2) return r;
   // prefix sums of the series taken twice, so that a circular block is one difference
   std::vector<double> pre(2 * n + 1, 0.0);
@@ -89,7 +94,15 @@ BootstrapResult block_bootstrap_mean(std::span<const double> x, const BootstrapO
   const double var = (m2 - m1 * m1 / R) / (R - 1);
   r.raw_error = var > 0 ? std::sqrt(var) : 0.0;
   // the expected shortfall of the bootstrap variance (bootstrap.hpp)
-  const double kept = 1.0 - double(b) / double(n) - r.tau.tau_int / double(b);
+  // A fraction ~ tau_c / b of each correlated part with time tau_c is missing. With a reference,
+  // the part of tau_int found beyond the series' own window decays with the reference's time.
+  double lacks = r.tau.tau_int / double(b);
+  if (o.reference.n > 1) {
+    const double own = autocorrelation_time(x).tau_int;
+    const double slow = std::max(0.0, r.tau.tau_int - own);
+    lacks = (own * own + slow * std::max(own, o.reference.tau_int)) / (r.tau.tau_int * double(b));
+  }
+  const double kept = 1.0 - double(b) / double(n) - lacks;
   r.corrected = kept >= 0.5;
   r.correction = r.corrected ? 1.0 / std::sqrt(kept) : 1.0;
   r.error = r.raw_error * r.correction;

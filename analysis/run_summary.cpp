@@ -74,6 +74,10 @@ RunSummary summarize(std::span<const SampleResult> samples, const SummaryOptions
     const double step = steps[steps.size() / 2];
     bo.block = step > 0 ? std::max<std::int64_t>(1, std::llround(o.block_strain / step)) : 1;
   }
+  // the cluster figures are functionals of the contact network: its correlation bounds theirs
+  std::vector<double> degree;
+  for (const SampleResult* s : used) degree.push_back(s->mean_degree);
+  bo.reference = autocorrelation_time(degree);
   rs.kneighbour = summarize_set(used, &SampleResult::kneighbour, bo);
   rs.kcore = summarize_set(used, &SampleResult::kcore, bo);
   return rs;

@@ -212,5 +212,55 @@ TEST(ErrorCoverage, TooShortSeriesSayNotConverged) {
   EXPECT_TRUE(flat.converged);
 }
 
+// A spiky functional of a slow network, as S_4 below the DST jump: rare small clusters (a spike
+// of Exp(1) size with probability q = 0.04 + 0.06 z) whose rate follows a slow two-state network
+// z in {0, 1} (flip 0.01 per sample, tau_int ~ 50); the network is observed as the mean degree
+// d = z + noise. The spikes hide the slow part from the series' own Sokal window (rho(1) ~ 0.007),
+// which closes after a few samples and misses 40 % of the variance of the mean; summed over the
+// network's window (BootstrapOptions::reference) the error covers. Exact variance of the mean:
+// Cov(S_t, S_t+u) = 0.06^2 var(z) r^u for u > 0 (r = 1 - 2 flip, var(z) = 1/4), Var S = E q E X^2 - (E q)^2.
+TEST(ErrorCoverage, SpikySeriesOfASlowNetworkNeedsTheNetworksWindow) {
+  const double flip = 0.01, r1 = 1 - 2 * flip, a = 0.04, b = 0.06;
+  const std::size_t n = 50000;
+  const double mean_q = a + b / 2, c = b * b / 4, var_s = mean_q * 2.0 - mean_q * mean_q;
+  const double V = (var_s - c) / double(n) + variance_of_mean(n, r1, c);
+  Coverage own, with_ref;
+  own.V = with_ref.V = V;
+  std::mt19937_64 rng(27);
+  std::uniform_real_distribution<double> u;
+  std::exponential_distribution<double> size(1.0);
+  std::normal_distribution<double> g;
+  for (int rep = 0; rep < 400; ++rep) {
+    std::vector<double> s(n), degree(n);
+    double z = u(rng) < 0.5 ? 0.0 : 1.0;
+    for (std::size_t t = 0; t < n; ++t) {
+      s[t] = u(rng) < a + b * z ? size(rng) : 0.0;
+      degree[t] = z + 0.3 * g(rng);
+      if (u(rng) < flip) z = 1 - z;
+    }
+    const BootstrapResult alone = block_bootstrap_mean(s);
+    BootstrapOptions o;
+    o.reference = autocorrelation_time(degree);
+    const BootstrapResult shared = block_bootstrap_mean(s, o);
+    own.add(alone.mean - mean_q, alone.error, (2.0 * double(alone.tau.window) + 1.0) / double(n));
+    with_ref.add(shared.mean - mean_q, shared.error, (2.0 * double(shared.tau.window) + 1.0) / double(n));
+  }
+  expect_rejected(own, "spiky series, its own window");
+  expect_variance_right(with_ref, "spiky series, the network's window");
+  expect_chi2_in_range(with_ref, "spiky series, the network's window");
+}
+
+// A reference that has not converged makes the derived series say so.
+TEST(ErrorCoverage, DerivedSeriesInheritsTheReferencesConvergence) {
+  std::mt19937_64 rng(28);
+  const std::vector<double> fast = ar1(2000, 0.0, rng);
+  EXPECT_TRUE(block_bootstrap_mean(fast).converged());
+  BootstrapOptions o;
+  o.reference = autocorrelation_time(ar1(2000, 0.999, rng));
+  const BootstrapResult b = block_bootstrap_mean(fast, o);
+  EXPECT_FALSE(b.converged());
+  EXPECT_NE(b.method().find("contact network"), std::string::npos) << b.method();
+}
+
 }  // namespace
 }  // namespace thicken::analysis

@@ -98,17 +98,22 @@ TEST(PairNoise, DenseLubricatedSuspensionAtRestKeepsEquipartition) {
   EXPECT_NEAR(t.tw, 1.0, 3.5 * t.tw_err) << "<I w_a^2> / kT";
 }
 
-// The same suspension with Coulomb friction (mu = 1) does not keep equipartition: the tangential
-// springs dissipate (slip at the Coulomb cap, and the energy a spring holds when its contact
-// opens) and the model gives them no noise. Measured: <m v_a^2> = 0.9775 +- 0.0029 and <I w_a^2> =
-// 0.9530 +- 0.0028 kT (this test; 8 and 17 errors low). Shorter runs of the same state: the same at
-// dt = 1e-5 (so not a time-step error), 0.994 and 0.987 at mu = 10 (little slip: the springs that
-// die), 0.993 and 0.985 at mu = 0.1, 0.986 and 0.960 at k = 1e5; 1.000 and 1.001 at mu = 0. A
-// model finding, not an integrator error: kept disabled until the friction has a fluctuating
-// partner (or the model accepts the deficit).
-TEST(PairNoise, DISABLED_FrictionalSuspensionAtRestKeepsEquipartition) {
+// The same suspension with Coulomb friction (mu = 1), the paper's model, does not keep equipartition:
+// the tangential springs dissipate (slip at the Coulomb cap, and the energy a spring holds when its
+// contact opens) and neither the paper's model nor the LAMMPS peer (gran/hooke/history) gives them a
+// noise. So the suspension at rest runs colder than kT, the spins more than the centres (friction
+// acts on the spins through the contact lever arm). Measured: <m v_a^2> = 0.9775 +- 0.0029 and
+// <I w_a^2> = 0.9530 +- 0.0028 kT; at dt = 1e-5 the same (not a time-step error); 0.994 and 0.987 at
+// mu = 10 (little slip: the springs that die), 0.993 and 0.985 at mu = 0.1; 1.000 and 1.001 at mu = 0
+// (the test above). The test holds that deficit: below kT by more than 3.5 errors, spins colder than
+// centres, and within 4 % and 8 % (a friction or drag sign error, or a lost noise, moves it far more).
+// docs/validation.md "Equipartition with friction" says what it means for the results.
+TEST(PairNoise, FrictionalSuspensionAtRestRunsColderByTheFrictionalLoss) {
   const Temperatures t = run_at_rest(1.0);
   std::printf("<m v_a^2> = %.4f +- %.4f, <I w_a^2> = %.4f +- %.4f kT\n", t.tv, t.tv_err, t.tw, t.tw_err);
-  EXPECT_NEAR(t.tv, 1.0, 3.5 * t.tv_err) << "<m v_a^2> / kT";
-  EXPECT_NEAR(t.tw, 1.0, 3.5 * t.tw_err) << "<I w_a^2> / kT";
+  EXPECT_LT(t.tv, 1.0 - 3.5 * t.tv_err) << "<m v_a^2> / kT: friction dissipates without noise";
+  EXPECT_LT(t.tw, 1.0 - 3.5 * t.tw_err) << "<I w_a^2> / kT";
+  EXPECT_LT(t.tw, t.tv - 3.5 * std::hypot(t.tv_err, t.tw_err)) << "the spins lose more than the centres";
+  EXPECT_GT(t.tv, 0.96) << "<m v_a^2> / kT";
+  EXPECT_GT(t.tw, 0.92) << "<I w_a^2> / kT";
 }

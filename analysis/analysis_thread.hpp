@@ -22,6 +22,7 @@ class AnalysisThread {
   void push(Snapshot snap) { h_.push(std::move(snap)); }
   Snapshot spare();  // empty Snapshot if none is left over
   void join() { h_.join(); }
+  void drain() { h_.drain(); }  // every pushed snapshot analysed (before a checkpoint)
   std::vector<SampleResult> take_results() { return h_.take_results(); }
   HandoffStats stats() const { return h_.stats(); }
 

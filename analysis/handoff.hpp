@@ -90,6 +90,13 @@ class Handoff {
     if (error_) std::rethrow_exception(error_);
   }
 
+  // Waits until every pushed item is processed (a checkpoint needs all results so far on disk);
+  // rethrows the worker's exception, if any.
+  void drain() {
+    std::unique_lock<std::mutex> lock(m_);
+    idle_.wait(lock, [&] { return stats_.processed == stats_.pushed || error_; });
+    if (error_) std::rethrow_exception(error_);
+  }
   // Results so far, in push order; moves them out.
   std::vector<Result> take_results() {
     const std::lock_guard<std::mutex> lock(m_);
@@ -123,11 +130,13 @@ class Handoff {
         ++stats_.processed;
         stats_.work_seconds += dt;
         if (spares_.size() < max_spares_) spares_.push_back(std::move(item));
+        idle_.notify_all();
       } catch (...) {
         const std::lock_guard<std::mutex> lock(m_);
         error_ = std::current_exception();
         queue_.clear();
         not_full_.notify_all();
+        idle_.notify_all();
         return;
       }
     }
@@ -136,7 +145,7 @@ class Handoff {
   const std::size_t capacity_, max_spares_;
   Fn fn_;
   mutable std::mutex m_;
-  std::condition_variable not_empty_, not_full_;
+  std::condition_variable not_empty_, not_full_, idle_;
   std::deque<Item> queue_;
   std::vector<Item> spares_;
   std::vector<Result> results_;

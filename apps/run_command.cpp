@@ -24,6 +24,7 @@
 #include "engine/simulation.hpp"
 #include "io/analysis_output.hpp"
 #include "io/checkpoint.hpp"
+#include "io/resume.hpp"
 #include "io/run_output.hpp"
 #include "io/trajectory.hpp"
 #include "io/scene.hpp"
@@ -205,11 +206,15 @@ int run_command(const RunOptions& opt) {
   for (const auto& w : io::scene_warnings(scene)) std::fprintf(stderr, "thicken: warning: %s\n", w.c_str());
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   std::optional<SimulationState> saved;
+  io::RunProgress progress_at_ckpt;
   if (!opt.restart.empty()) {
     std::string saved_toml;
-    saved = io::read_checkpoint(opt.restart, &saved_toml);
+    saved = io::read_checkpoint(opt.restart, &saved_toml, &progress_at_ckpt);
     check_restart_scene(opt.restart, saved_toml, scene);
   }
+  // A restart continues into its own output when that file is still the run's (io/resume.hpp);
+  // otherwise it starts a new output at the checkpoint.
+  const bool resume = saved && io::output_continues(scene.output.file, progress_at_ckpt);
   const InitialState init = saved ? state_positions(*saved, scene) : make_initial_state(scene);
   Simulation sim(scene, init);
   if (saved) sim.restore_state(*saved);
@@ -219,8 +224,10 @@ int run_command(const RunOptions& opt) {
   const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
   const analysis::AnalysisOptions aopt = analysis_options(scene);
 
-  // Everything is validated: only now is the output file created (or overwritten).
-  io::RunOutput out(scene.output.file, scene, terms, omp_get_max_threads());
+  // Everything is validated: only now is the output file created (or overwritten, or reopened).
+  io::RunOutput out = resume ? io::RunOutput(io::reopen_output(scene.output.file, progress_at_ckpt), scene, terms,
+                                             omp_get_max_threads())
+                             : io::RunOutput(scene.output.file, scene, terms, omp_get_max_threads());
   std::optional<io::AnalysisOutput> aout;
   std::optional<analysis::AnalysisThread> worker;
   if (cad.analysis) {
@@ -231,6 +238,8 @@ int run_command(const RunOptions& opt) {
   analysis::Snapshot traj_snap;
   if (cad.trajectory) traj.emplace(out.file(), sim.particles().size());
   std::vector<analysis::SampleResult> analysed;
+  if (resume && cad.analysis) analysed = io::read_samples(out.file(), aopt);
+  std::int64_t traj_rows = resume ? progress_at_ckpt.trajectory_rows : 0;
   auto collect = [&] {  // results the analysis thread has finished, written on this thread
     if (!worker) return;
     for (auto& r : worker->take_results()) {
@@ -253,6 +262,39 @@ int run_command(const RunOptions& opt) {
   double interval_overlap = 0;
   double eta_sum = 0;
   int eta_count = 0;
+  if (saved && progress_at_ckpt.present) {  // the sample in progress at the checkpoint
+    acc = progress_at_ckpt.acc;
+    acc_count = static_cast<int>(progress_at_ckpt.acc_count);
+    interval_overlap = progress_at_ckpt.interval_overlap;
+  }
+  if (resume) {  // the samples before the checkpoint, for the averages
+    io::SeriesRows r = io::read_series(out.file());
+    ser.strain = std::move(r.strain), ser.time = std::move(r.time), ser.eta_r = std::move(r.eta_r);
+    ser.sxz = std::move(r.sxz), ser.n1 = std::move(r.n1), ser.n2 = std::move(r.n2);
+    ser.overlap = std::move(r.overlap), ser.contacts = std::move(r.contacts);
+    for (std::size_t i = 0; i < ser.strain.size(); ++i)
+      if (!ser.by_time && ser.strain[i] > scene.run.strain_min) eta_sum += ser.eta_r[i], ++eta_count;
+  }
+  const double wall_before = resume ? progress_at_ckpt.wall_s : 0.0;  // the parts of the run before
+  // A checkpoint holds everything written so far: the analysis drained, the output flushed first.
+  auto checkpoint = [&] {
+    if (worker) {
+      worker->drain();
+      collect();
+    }
+    out.flush();
+    io::RunProgress p;
+    p.present = true;
+    p.acc = acc;
+    p.acc_count = acc_count;
+    p.interval_overlap = interval_overlap;
+    p.timeseries_rows = static_cast<std::int64_t>(ser.strain.size());
+    p.analysis_rows = static_cast<std::int64_t>(analysed.size());
+    p.trajectory_rows = traj_rows;
+    p.last_strain = ser.strain.empty() ? 0.0 : ser.strain.back();
+    p.wall_s = wall_before + progress.elapsed();
+    io::write_checkpoint(checkpoint_path, sim.save_state(), io::scene_to_toml(scene), &p);
+  };
   std::string status = "completed";
   int code = 0;
   const std::uint64_t start = sim.steps();  // > 0 after a restart
@@ -270,11 +312,10 @@ int run_command(const RunOptions& opt) {
         fill_snapshot(sim, snap);
         worker->push(std::move(snap));  // waits only if the hand-off is full (counted)
       }
-      if ((cad.checkpoint && k % cad.checkpoint == 0) || (cad.checkpoint && k == cad.total))
-        io::write_checkpoint(checkpoint_path, sim.save_state(), io::scene_to_toml(scene));
       if (cad.trajectory && k % cad.trajectory == 0) {
         fill_snapshot(sim, traj_snap, false);
         traj->append(traj_snap, static_cast<std::int64_t>(k));
+        ++traj_rows;
       }
       if (sample) {
         io::TimeSample s;
@@ -303,6 +344,7 @@ int run_command(const RunOptions& opt) {
         acc_count = 0;
         interval_overlap = 0;
       }
+      if (cad.checkpoint && (k % cad.checkpoint == 0 || k == cad.total)) checkpoint();
       if ((k & 255) == 0)
         progress.update(sim.strain(), ph.rate, eta_count ? eta_sum / eta_count : NAN,
                         (k - start) / std::max(progress.elapsed(), 1e-9),
@@ -313,8 +355,9 @@ int run_command(const RunOptions& opt) {
     code = 3;
   }
   progress.finish();
-  const double wall = progress.elapsed();  // the engine's time: the analysis drain is not counted
-  const double psps = double(done - start) * n / std::max(wall, 1e-9);
+  const double wall_part = progress.elapsed();  // the engine's time: the analysis drain is not counted
+  const double psps = double(done - start) * n / std::max(wall_part, 1e-9);
+  const double wall = wall_before + wall_part;  // all parts of a resumed run
   if (worker) {
     worker->join();
     collect();
@@ -351,7 +394,7 @@ int run_command(const RunOptions& opt) {
     aout->write_summary(*asum);
     const auto st = worker->stats();
     auto sum = out.summary();
-    sum.set_attr("analysis_snapshots", st.processed);
+    sum.set_attr("analysis_snapshots", static_cast<std::int64_t>(analysed.size()));  // all parts of the run
     sum.set_attr("analysis_waits", st.waits);
     sum.set_attr("analysis_wait_s", st.wait_seconds);
     sum.set_attr("analysis_work_s", st.work_seconds);

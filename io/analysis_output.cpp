@@ -10,10 +10,11 @@ AnalysisOutput::AnalysisOutput(h5::File& file, const analysis::AnalysisOptions& 
   root_.set_attr("slab_width", options.slab_width);
   root_.set_attr("definition", "k-neighbour particles: degree >= k in the full contact graph (r_ij < d, LE "
                                "minimum image); clusters: contacts between two k-neighbour particles (model.md 8)");
-  strain_ = root_.create_dataset<double>("strain");
-  time_ = root_.create_dataset<double>("time");
-  contacts_ = root_.create_dataset<std::int64_t>("n_contacts");
-  mean_degree_ = root_.create_dataset<double>("mean_degree");
+  strain_ = root_.dataset<double>("strain");
+  time_ = root_.dataset<double>("time");
+  contacts_ = root_.dataset<std::int64_t>("n_contacts");
+  mean_degree_ = root_.dataset<double>("mean_degree");
+  samples_ = static_cast<std::int64_t>(strain_.rows());  // > 0 when a run resumes into its file
   for (int k : options.k) kn_.push_back(make_group(fmt::format("k{}", k)));
   if (options.kcore)
     for (int k : options.k) kc_.push_back(make_group(fmt::format("kcore{}", k)));
@@ -22,19 +23,19 @@ AnalysisOutput::AnalysisOutput(h5::File& file, const analysis::AnalysisOptions& 
 AnalysisOutput::KGroup AnalysisOutput::make_group(const std::string& name) {
   KGroup g;
   g.group = root_.group(name);
-  g.percolating = g.group.create_dataset<std::uint8_t>("percolating");
-  g.axes = g.group.create_dataset<std::uint8_t>("percolating_axes", 3);
+  g.percolating = g.group.dataset<std::uint8_t>("percolating");
+  g.axes = g.group.dataset<std::uint8_t>("percolating_axes", 3);
   g.axes.set_attr("components", "x y z");
-  g.slab = g.group.create_dataset<std::uint8_t>("percolating_slab");
-  g.wrap = g.group.create_dataset<std::uint8_t>("percolating_wrap");
-  g.n_k = g.group.create_dataset<std::int64_t>("n_kparticles");
-  g.n_clusters = g.group.create_dataset<std::int64_t>("n_clusters");
-  g.P = g.group.create_dataset<double>("P");
-  g.P_k = g.group.create_dataset<double>("P_k");
-  g.S = g.group.create_dataset<double>("S");
-  g.S_max = g.group.create_dataset<double>("S_max");
-  g.largest = g.group.create_dataset<std::int64_t>("largest");
-  g.sizes = g.group.create_dataset<std::int64_t>("cluster_sizes", 3);
+  g.slab = g.group.dataset<std::uint8_t>("percolating_slab");
+  g.wrap = g.group.dataset<std::uint8_t>("percolating_wrap");
+  g.n_k = g.group.dataset<std::int64_t>("n_kparticles");
+  g.n_clusters = g.group.dataset<std::int64_t>("n_clusters");
+  g.P = g.group.dataset<double>("P");
+  g.P_k = g.group.dataset<double>("P_k");
+  g.S = g.group.dataset<double>("S");
+  g.S_max = g.group.dataset<double>("S_max");
+  g.largest = g.group.dataset<std::int64_t>("largest");
+  g.sizes = g.group.dataset<std::int64_t>("cluster_sizes", 3);
   g.sizes.set_attr("components", "sample size count");
   g.sizes.set_attr("layout", "one row per (sample, cluster size) with count > 0; sample indexes the rows of "
                              "the other datasets");

@@ -54,7 +54,8 @@ void each_array(State& st, F&& f) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml) {
+void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml,
+                      const RunProgress* progress) {
   const std::string tmp = path + ".tmp";
   {
     h5::File f = h5::File::create(tmp);
@@ -71,6 +72,19 @@ void write_checkpoint(const std::string& path, const SimulationState& st, const 
     root.set_attr("built_strain", st.pairs.built_strain);
     root.set_attr("builds", st.pairs.builds);
     each_array(st, [&](const std::string& name, const auto& v) { put(root, name, v); });
+    if (progress) {
+      auto g = root.group("run");
+      std::vector<double> acc;
+      for (const auto& t : progress->acc.term) acc.insert(acc.end(), t.begin(), t.end());
+      g.set_attr("acc", acc);
+      g.set_attr("acc_count", progress->acc_count);
+      g.set_attr("interval_overlap", progress->interval_overlap);
+      g.set_attr("timeseries_rows", progress->timeseries_rows);
+      g.set_attr("analysis_rows", progress->analysis_rows);
+      g.set_attr("trajectory_rows", progress->trajectory_rows);
+      g.set_attr("last_strain", progress->last_strain);
+      g.set_attr("wall_s", progress->wall_s);
+    }
     f.close();
   }
   std::error_code ec;
@@ -78,7 +92,7 @@ void write_checkpoint(const std::string& path, const SimulationState& st, const 
   if (ec) throw InputError(fmt::format("{}: cannot write the checkpoint: {}", path, ec.message()));
 }
 
-SimulationState read_checkpoint(const std::string& path, std::string* scene_toml) {
+SimulationState read_checkpoint(const std::string& path, std::string* scene_toml, RunProgress* progress) {
   h5::File f = h5::File::open(path);
   if (!f.exists("checkpoint")) throw InputError(fmt::format("{}: /checkpoint: not a thicken checkpoint", path));
   const auto root = f.open_group("checkpoint");
@@ -102,6 +116,22 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
   const std::size_t n = st.particles.tag.size();
   if (st.particles.x.size() != n || st.pairs.row.size() != n + 1 || st.pairs.hx.size() != st.pairs.col.size())
     throw InputError(fmt::format("{}: /checkpoint: arrays of inconsistent sizes", path));
+  if (progress && root.exists("run")) {
+    const auto g = root.open_group("run");
+    const auto acc = g.attr_doubles("acc");
+    if (acc.size() != std::size_t(6 * NTERMS))
+      throw InputError(fmt::format("{}: /checkpoint/run: acc has {} values, not {}", path, acc.size(), 6 * NTERMS));
+    for (int t = 0; t < NTERMS; ++t)
+      for (int c = 0; c < 6; ++c) progress->acc.term[t][c] = acc[6 * t + c];
+    progress->acc_count = g.attr_int64("acc_count");
+    progress->interval_overlap = g.attr_double("interval_overlap");
+    progress->timeseries_rows = g.attr_int64("timeseries_rows");
+    progress->analysis_rows = g.attr_int64("analysis_rows");
+    progress->trajectory_rows = g.attr_int64("trajectory_rows");
+    progress->last_strain = g.attr_double("last_strain");
+    progress->wall_s = g.attr_double("wall_s");
+    progress->present = true;
+  }
   return st;
 }
 

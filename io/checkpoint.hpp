@@ -8,9 +8,24 @@
 
 namespace thicken::io {
 
-void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml);
+// Where the run loop stood at the checkpoint, beyond the engine: the stress sample in progress and
+// how many rows of each part of the output belonged to the run then. With it a restart continues
+// into the same output file as if the run had never stopped (io/resume.hpp).
+struct RunProgress {
+  bool present = false;  // false: a checkpoint without it (the restart starts a new output)
+  StressByTerm acc;      // the sample in progress: sums over acc_count steps
+  std::int64_t acc_count = 0;
+  double interval_overlap = 0;
+  std::int64_t timeseries_rows = 0, analysis_rows = 0, trajectory_rows = 0;
+  double last_strain = 0;  // /timeseries/strain of the last row (identifies the output)
+  double wall_s = 0;       // the engine's wall time so far, over every part of the run
+};
+
+void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml,
+                      const RunProgress* progress = nullptr);
 // InputError naming the file and dataset if it is not a thicken checkpoint. scene_toml (if given)
-// receives the resolved scene the checkpoint was written with.
-SimulationState read_checkpoint(const std::string& path, std::string* scene_toml = nullptr);
+// receives the resolved scene the checkpoint was written with, progress (if given) the run's.
+SimulationState read_checkpoint(const std::string& path, std::string* scene_toml = nullptr,
+                                RunProgress* progress = nullptr);
 
 }  // namespace thicken::io

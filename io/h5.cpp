@@ -306,6 +306,15 @@ void Dataset::append_raw(Type t, const void* data, std::size_t count) {
     fail_write(fmt::format("cannot write {} rows", add));
 }
 
+void Dataset::truncate(std::size_t rows) const {
+  quiet();
+  auto d = dims();
+  if (rows >= d.at(0)) return;
+  std::vector<hsize_t> extent(d.begin(), d.end());
+  extent[0] = rows;
+  if (H5Dset_extent(id(), extent.data()) < 0) fail_write(fmt::format("cannot cut to {} rows", rows));
+}
+
 void Dataset::read_raw(Type t, void* out) const {
   quiet();
   if (element_count() == 0) return;
@@ -314,6 +323,12 @@ void Dataset::read_raw(Type t, void* out) const {
 }
 
 // ---- Group ----------------------------------------------------------------------------------
+
+void Group::remove(const std::string& name) {
+  quiet();
+  if (!exists(name)) return;
+  if (H5Ldelete(id(), name.c_str(), H5P_DEFAULT) < 0) fail_write(fmt::format("cannot remove {}", name));
+}
 
 bool Group::exists(const std::string& name) const {
   quiet();
@@ -425,7 +440,10 @@ File File::create(const std::string& path) {
   return File(std::move(f), path, "/");
 }
 
-File File::open(const std::string& path) {
+File File::open(const std::string& path) { return open_mode(path, false); }
+File File::open_rw(const std::string& path) { return open_mode(path, true); }
+
+File File::open_mode(const std::string& path, bool write) {
   quiet();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(fmt::format("{}: HDF5 file not found", path));
@@ -436,7 +454,7 @@ File File::open(const std::string& path) {
   // No lock either: a reader must not stop a run from reopening its own file, and vice versa.
   const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), close_plist);
   H5Pset_file_locking(fapl.get(), 0, 1);
-  Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), close_file);
+  Handle f(H5Fopen(path.c_str(), write ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.get()), close_file);
   if (!f) {
     const std::string why = hdf5_reason();
     throw InputError(fmt::format("{}: cannot open HDF5 file{}", path, paren(why)));

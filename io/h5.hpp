@@ -102,6 +102,9 @@ class Dataset : public Object {
   }
   void append(double value) { append_raw(Type::Double, &value, 1); }
 
+  // Keeps the first `rows` rows (a resumed run drops what was written after its checkpoint).
+  void truncate(std::size_t rows) const;
+
   // The whole dataset, row-major, converted to T by HDF5.
   template <class T>
   std::vector<T> read() const {
@@ -137,6 +140,12 @@ class Group : public Object {
     return create_dataset(name, type_of<T>(), cols, chunk_rows);
   }
   Dataset open_dataset(const std::string& name) const;
+  // The existing dataset `name`, or a new one as create_dataset makes it (a resumed run's writers).
+  template <class T>
+  Dataset dataset(const std::string& name, std::size_t cols = 0) {
+    return exists(name) ? open_dataset(name) : create_dataset(name, type_of<T>(), cols, 0);
+  }
+  void remove(const std::string& name);  // unlinks a child, if it exists
   template <class T>
   std::vector<T> read(const std::string& dataset) const {
     return open_dataset(dataset).read<T>();
@@ -154,6 +163,8 @@ class File : public Group {
   static File create(const std::string& path);
   // Opens an existing file read-only.
   static File open(const std::string& path);
+  // Opens an existing file for reading and writing (a run resumed from its checkpoint).
+  static File open_rw(const std::string& path);
 
   // Writes everything buffered to disk: after flush() the file is readable by another process,
   // and stays readable if this one is killed.
@@ -162,6 +173,7 @@ class File : public Group {
 
  private:
   using Group::Group;
+  static File open_mode(const std::string& path, bool write);
 };
 
 // Stress datasets carry their component order (conventions.md): "xx yy zz xy xz yz".

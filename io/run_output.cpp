@@ -10,7 +10,10 @@ namespace thicken::io {
 
 RunOutput::RunOutput(const std::string& path, const Scene& scene, const std::array<bool, NTERMS>& terms,
                      int threads)
-    : file_(h5::File::create(path)), terms_(terms), last_flush_(std::chrono::steady_clock::now()) {
+    : RunOutput(h5::File::create(path), scene, terms, threads) {}
+
+RunOutput::RunOutput(h5::File file, const Scene& scene, const std::array<bool, NTERMS>& terms, int threads)
+    : file_(std::move(file)), terms_(terms), last_flush_(std::chrono::steady_clock::now()) {
   auto params = file_.group("parameters");
   for (const auto& [key, value] : scene_flat(scene)) params.set_attr(key, value);
   params.set_attr("scene_toml", scene_to_toml(scene));
@@ -25,21 +28,21 @@ RunOutput::RunOutput(const std::string& path, const Scene& scene, const std::arr
   params.set_attr("host", std::string(host));
 
   auto ts = file_.group("timeseries");
-  strain_ = ts.create_dataset<double>("strain");
-  time_ = ts.create_dataset<double>("time");
-  dt_ = ts.create_dataset<double>("dt");
-  stress_ = ts.create_dataset<double>("stress", 6);
+  strain_ = ts.dataset<double>("strain");
+  time_ = ts.dataset<double>("time");
+  dt_ = ts.dataset<double>("dt");
+  stress_ = ts.dataset<double>("stress", 6);
   h5::set_stress_components(stress_);
   stress_.set_attr("definition", "virial, symmetrised: (1/V)[sum_pairs sym(r_ij F_i) - sum_i m v' v'] (model.md 3)");
   for (int t = 0; t < NTERMS; ++t) {
     if (!terms_[t]) continue;
-    term_[t] = ts.create_dataset<double>(std::string("stress_") + kTermNames[t], 6);
+    term_[t] = ts.dataset<double>(std::string("stress_") + kTermNames[t], 6);
     h5::set_stress_components(term_[t]);
   }
-  eta_r_ = ts.create_dataset<double>("eta_r");
+  eta_r_ = ts.dataset<double>("eta_r");
   eta_r_.set_attr("definition", kEtaRDefinition);
-  max_overlap_ = ts.create_dataset<double>("max_overlap");
-  mean_contacts_ = ts.create_dataset<double>("mean_contacts");
+  max_overlap_ = ts.dataset<double>("max_overlap");
+  mean_contacts_ = ts.dataset<double>("mean_contacts");
   file_.flush();
 }
 

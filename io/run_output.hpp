@@ -26,6 +26,9 @@ class RunOutput {
   // Creates (truncates) the file. `terms` says which stress terms the scene computes: only those get
   // a stress_<term> dataset. Writes the resolved scene and provenance into /parameters.
   RunOutput(const std::string& path, const Scene& scene, const std::array<bool, NTERMS>& terms, int threads);
+  // The same on a file already open: a run resumed from its checkpoint (io/resume.hpp) keeps its
+  // rows and appends to them.
+  RunOutput(h5::File file, const Scene& scene, const std::array<bool, NTERMS>& terms, int threads);
 
   void append(const TimeSample& s);
   // Flushes when at least `min_interval` seconds passed since the last flush (or always if 0).

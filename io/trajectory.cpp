@@ -8,14 +8,14 @@ namespace thicken::io {
 
 TrajectoryWriter::TrajectoryWriter(h5::File& file, std::size_t n) : n_(n) {
   auto g = file.group("particles/all");
-  position_ = g.create_dataset<double>("position/value", 3 * n);
+  position_ = g.dataset<double>("position/value", 3 * n);
   position_.set_attr("layout", "frames x 3N: x0 y0 z0 x1 y1 z1 ... in tag order, wrapped into [0, L)");
-  step_ = g.create_dataset<std::int64_t>("position/step");
-  time_ = g.create_dataset<double>("position/time");
-  strain_ = g.create_dataset<double>("position/strain");
-  offset_ = g.create_dataset<double>("box/le_offset");
+  step_ = g.dataset<std::int64_t>("position/step");
+  time_ = g.dataset<double>("position/time");
+  strain_ = g.dataset<double>("position/strain");
+  offset_ = g.dataset<double>("box/le_offset");
   offset_.set_attr("definition", "x shift of the image above (z + Lz), in [0, Lx)");
-  edges_ = g.create_dataset<double>("box/edges", 3);
+  edges_ = g.dataset<double>("box/edges", 3);
   row_.resize(3 * n);
 }
 

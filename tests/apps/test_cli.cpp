@@ -184,10 +184,10 @@ TEST(Cli, RestartFromACheckpointContinuesBitForBit) {
   ASSERT_FALSE(pb.empty());
   ASSERT_GE(pa.size(), pb.size());
   for (std::size_t i = 0; i < pb.size(); ++i) ASSERT_EQ(pa[pa.size() - pb.size() + i], pb[i]) << i;
-  // Stress samples after the first (which averages only the steps since the restart) are equal.
+  // Every stress sample is equal, the first too (the checkpoint holds the sample in progress).
   const auto sa = a.read<double>("timeseries/stress"), sb = b.read<double>("timeseries/stress");
   ASSERT_GT(sb.size(), 12u);
-  for (std::size_t i = 6; i < sb.size(); ++i) ASSERT_EQ(sa[sa.size() - sb.size() + i], sb[i]) << i;
+  for (std::size_t i = 0; i < sb.size(); ++i) ASSERT_EQ(sa[sa.size() - sb.size() + i], sb[i]) << i;
 
   // A checkpoint of another format (here: none, as if from before formats) is refused, not continued
   // with different noise.

@@ -1,0 +1,130 @@
+#include "io/resume.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "engine/errors.hpp"
+#include "engine/stress.hpp"
+
+namespace thicken::io {
+
+namespace {
+
+void cut_all(const h5::Group& g, const std::vector<std::string>& names, std::size_t rows) {
+  for (const auto& name : names)
+    if (g.exists(name)) g.open_dataset(name).truncate(rows);
+}
+
+// cluster_sizes holds (sample, size, count) rows: keep those of samples before `samples`.
+void cut_sizes(const h5::Group& g, std::size_t samples) {
+  if (!g.exists("cluster_sizes")) return;
+  h5::Dataset d = g.open_dataset("cluster_sizes");
+  const auto v = d.read<std::int64_t>();
+  std::size_t keep = 0;
+  while (3 * keep < v.size() && v[3 * keep] < static_cast<std::int64_t>(samples)) ++keep;
+  d.truncate(keep);
+}
+
+const std::vector<std::string> kKGroupSets = {"percolating", "percolating_axes", "percolating_slab", "percolating_wrap",
+                                              "n_kparticles", "n_clusters", "P", "P_k", "S", "S_max", "largest"};
+
+}  // namespace
+
+bool output_continues(const std::string& path, const RunProgress& p) {
+  std::error_code ec;
+  if (!p.present || !std::filesystem::exists(path, ec)) return false;
+  try {
+    const h5::File f = h5::File::open(path);
+    if (!f.exists("timeseries/strain")) return false;
+    const auto strain = f.read<double>("timeseries/strain");
+    const auto rows = static_cast<std::size_t>(p.timeseries_rows);
+    if (strain.size() < rows) return false;
+    return rows == 0 || strain[rows - 1] == p.last_strain;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+h5::File reopen_output(const std::string& path, const RunProgress& p) {
+  h5::File f = h5::File::open_rw(path);
+  auto ts = f.open_group("timeseries");
+  cut_all(ts, ts.children(), static_cast<std::size_t>(p.timeseries_rows));
+  if (f.exists("analysis")) {
+    auto an = f.open_group("analysis");
+    const auto rows = static_cast<std::size_t>(p.analysis_rows);
+    cut_all(an, {"strain", "time", "n_contacts", "mean_degree"}, rows);
+    for (const auto& name : an.children()) {
+      if (!name.starts_with("k")) continue;  // k<K> and kcore<K>
+      auto g = an.open_group(name);
+      cut_all(g, kKGroupSets, rows);
+      cut_sizes(g, rows);
+    }
+  }
+  if (f.exists("particles/all")) {
+    auto g = f.open_group("particles/all");
+    cut_all(g, {"position/value", "position/step", "position/time", "position/strain", "box/le_offset", "box/edges"},
+            static_cast<std::size_t>(p.trajectory_rows));
+  }
+  f.remove("summary");  // written at the end of the run, from everything
+  f.remove("spectrum");
+  f.flush();
+  return f;
+}
+
+SeriesRows read_series(const h5::File& f) {
+  const auto ts = f.open_group("timeseries");
+  SeriesRows s;
+  s.strain = ts.read<double>("strain");
+  s.time = ts.read<double>("time");
+  s.eta_r = ts.read<double>("eta_r");
+  s.overlap = ts.read<double>("max_overlap");
+  s.contacts = ts.read<double>("mean_contacts");
+  const auto stress = ts.read<double>("stress");
+  const std::size_t n = s.strain.size();
+  if (stress.size() != 6 * n || s.time.size() != n || s.eta_r.size() != n)
+    throw InputError(fmt::format("{}: /timeseries: datasets disagree on the number of samples", f.file_name()));
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* t = &stress[6 * i];
+    s.sxz.push_back(t[XZ]);
+    s.n1.push_back(t[XX] - t[ZZ]);
+    s.n2.push_back(t[ZZ] - t[YY]);
+  }
+  return s;
+}
+
+std::vector<analysis::SampleResult> read_samples(const h5::File& f, const analysis::AnalysisOptions& options) {
+  std::vector<analysis::SampleResult> out;
+  if (!f.exists("analysis/strain")) return out;
+  const auto an = f.open_group("analysis");
+  const auto strain = an.read<double>("strain"), time = an.read<double>("time");
+  const auto degree = an.read<double>("mean_degree");
+  const auto contacts = an.read<std::int64_t>("n_contacts");
+  out.resize(strain.size());
+  for (std::size_t s = 0; s < out.size(); ++s) {
+    out[s].strain = strain[s], out[s].time = time[s];
+    out[s].mean_degree = degree.at(s), out[s].n_contacts = contacts.at(s);
+  }
+  auto read_set = [&](const std::string& prefix, std::vector<analysis::KResult> analysis::SampleResult::*set) {
+    for (const int k : options.k) {
+      const auto g = an.open_group(fmt::format("{}{}", prefix, k));
+      const auto perc = g.read<std::int64_t>("percolating"), slab = g.read<std::int64_t>("percolating_slab");
+      const auto wrap = g.read<std::int64_t>("percolating_wrap"), nk = g.read<std::int64_t>("n_kparticles");
+      const auto P = g.read<double>("P"), P_k = g.read<double>("P_k"), S = g.read<double>("S");
+      const auto S_max = g.read<double>("S_max");
+      for (std::size_t s = 0; s < out.size(); ++s) {
+        analysis::KResult r;
+        r.k = k;
+        r.percolating = perc.at(s) != 0, r.percolating_slab = slab.at(s) != 0, r.percolating_wrap = wrap.at(s) != 0;
+        r.n_kparticles = nk.at(s), r.P = P.at(s), r.P_k = P_k.at(s), r.S = S.at(s);
+        r.S_max = static_cast<std::int64_t>(S_max.at(s));
+        (out[s].*set).push_back(r);
+      }
+    }
+  };
+  read_set("k", &analysis::SampleResult::kneighbour);
+  if (options.kcore) read_set("kcore", &analysis::SampleResult::kcore);
+  return out;
+}
+
+}  // namespace thicken::io

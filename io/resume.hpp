@@ -1,0 +1,32 @@
+#pragma once
+// Continuing a run into its own output file from a checkpoint (io/checkpoint.hpp RunProgress): the
+// rows written after the checkpoint are cut, /summary and /spectrum (written at the end) removed,
+// and what the run loop needs for its averages is read back, so that the finished file equals
+// that of a run that never stopped (tests/apps/test_resume.cpp).
+#include <string>
+#include <vector>
+
+#include "analysis/analyzer.hpp"
+#include "analysis/results.hpp"
+#include "io/checkpoint.hpp"
+#include "io/h5.hpp"
+
+namespace thicken::io {
+
+// True when `path` is the output the checkpoint's progress describes: it exists, holds at least
+// the checkpoint's rows, and its row timeseries_rows - 1 has the recorded strain.
+bool output_continues(const std::string& path, const RunProgress& p);
+
+// Opens the output read-write cut back to the checkpoint's rows.
+h5::File reopen_output(const std::string& path, const RunProgress& p);
+
+// The time series the run loop averages, as it had them: from /timeseries.
+struct SeriesRows {
+  std::vector<double> strain, time, eta_r, sxz, n1, n2, overlap, contacts;
+};
+SeriesRows read_series(const h5::File& f);
+
+// The per-snapshot figures run_summary.hpp averages, from /analysis (options: which k groups).
+std::vector<analysis::SampleResult> read_samples(const h5::File& f, const analysis::AnalysisOptions& options);
+
+}  // namespace thicken::io

@@ -1,0 +1,92 @@
+// A run killed (SIGKILL) at several moments and restarted from its checkpoint each time ends with
+// the same output as a run that never stopped: every dataset bit for bit (time series, analysis,
+// trajectory, spectrum) and every summary figure but the wall times. Between kills the file must
+// stay readable. io/resume.hpp, io/checkpoint.hpp RunProgress.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/h5.hpp"
+#include "tests/apps/h5_compare.hpp"
+#include "tests/apps/run_thicken.hpp"
+
+namespace thicken {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::sh;
+
+fs::path tmp(const std::string& name) { return testing::scratch_path("thicken-test-resume", name); }
+
+std::string scene() {
+  const fs::path p = tmp("resume.toml");
+  std::ofstream(p) << "[system]\nN = 400\nphi = 0.5\nseed = 5\n[flow]\nrate = 5.0\n[contact]\nk0 = 1e5\n"
+                   << "[thermal]\nlubrication_noise = true\n[run]\nstrain = 0.8\nstrain_min = 0.1\n"
+                   << "[output]\nsample_every = 0.005\ntrajectory_every = 0.1\ncheckpoint_every = 0.04\n"
+                   << "[analysis]\nsample_every = 0.02\n";
+  return p.string();
+}
+
+const std::set<std::string> kTimings = {"wall_s", "particle_steps_per_s", "analysis_work_s", "analysis_wait_s",
+                                        "analysis_waits"};
+
+// `thicken args`, killed with SIGKILL after `seconds` if it is still running: the exit code, 137 if killed.
+int run_killed_after(double seconds, const std::string& args) {
+  const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " " + std::string(THICKEN_BINARY_DIR) +
+                          "/thicken " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Resume, KilledRepeatedlyAndRestartedEqualsAnUninterruptedRun) {
+  const std::string s = scene();
+  const fs::path whole = tmp("whole.h5"), part = tmp("part.h5"), ckpt = tmp("part.h5.ckpt");
+  fs::remove(part), fs::remove(ckpt);
+  ASSERT_EQ(sh("run " + s + " --quiet --threads 1 -o " + whole.string()).code, 0);
+  // Kill after these many seconds: early kills may land before the first checkpoint (the attempt
+  // then starts again from the scene), later ones between checkpoints.
+  int killed = 0, resumed_after_kill = 0, code = -1;
+  for (const double t : {0.5, 0.7, 0.9, 1.2, 1.6, 2.0, 3.0, 5.0, 8.0, 600.0}) {
+    const bool restart = fs::exists(ckpt);
+    code = run_killed_after(t, "run " + s + " --quiet --threads 1 -o " + part.string() +
+                                   (restart ? " --restart " + ckpt.string() : ""));
+    resumed_after_kill += restart && killed > 0;
+    if (code == 0) break;
+    ASSERT_EQ(code, 137) << "attempt after " << t << " s";
+    ++killed;
+    if (fs::exists(part)) {  // what it wrote so far stays readable
+      const auto f = io::h5::File::open(part.string());
+      EXPECT_NO_THROW((void)f.read<double>("timeseries/strain"));
+    }
+  }
+  ASSERT_EQ(code, 0);
+  std::printf("killed %d times, resumed from a checkpoint %d times\n", killed, resumed_after_kill);
+  ASSERT_GE(killed, 2) << "the run was too fast to be killed midway";
+  ASSERT_GE(resumed_after_kill, 2);
+  testing::expect_same_results(whole.string(), part.string(), kTimings);
+}
+
+// A checkpoint of a run whose output is gone starts a new output at the checkpoint; its first
+// sample is exact too (the sample in progress is in the checkpoint).
+TEST(Resume, RestartIntoANewFileContinuesTheSampleInProgress) {
+  const std::string s = scene();
+  const fs::path whole = tmp("whole2.h5"), part = tmp("part2.h5"), rest = tmp("rest2.h5");
+  ASSERT_EQ(sh("run " + s + " --quiet --threads 1 --set run.strain=0.3 -o " + whole.string()).code, 0);
+  // 0.1013 is no multiple of sample_every: the checkpoint at the end falls inside a sample
+  ASSERT_EQ(sh("run " + s + " --quiet --threads 1 --set run.strain=0.1013 --set output.checkpoint_every=0.1013 -o " +
+               part.string()).code, 0);
+  ASSERT_EQ(sh("run " + s + " --quiet --threads 1 --set run.strain=0.3 --restart " + part.string() + ".ckpt -o " +
+               rest.string()).code, 0);
+  const auto a = io::h5::File::open(whole.string()), b = io::h5::File::open(rest.string());
+  const auto sa = a.read<double>("timeseries/stress"), sb = b.read<double>("timeseries/stress");
+  ASSERT_GT(sb.size(), 6u);
+  for (std::size_t i = 0; i < sb.size(); ++i) ASSERT_EQ(sa[sa.size() - sb.size() + i], sb[i]) << i;
+}
+
+}  // namespace
+}  // namespace thicken

@@ -186,6 +186,16 @@ analysis::AnalysisOptions analysis_options(const Scene& s) {
   return o;
 }
 
+// run.target_error: checked every kTargetCheckEvery samples (by sample index, so that a resumed run
+// stops where an uninterrupted one does), from strain_min + strain_window on.
+constexpr std::size_t kTargetCheckEvery = 20;
+bool target_reached(const RunParams& run, const Series& ser) {
+  if (!(run.target_error > 0) || ser.by_time || ser.strain.size() % kTargetCheckEvery != 0) return false;
+  if (ser.strain.back() < run.strain_min + run.strain_window) return false;
+  const MeanEstimate e = analysis::estimate_mean(ser.late(ser.eta_r, run.strain_min));
+  return e.converged && e.mean != 0 && e.error <= run.target_error * std::abs(e.mean);
+}
+
 void print_estimate(const char* name, const MeanEstimate& e, const char* note = "") {
   if (e.n == 0)  // the summary's first line says why
     std::printf("  %-17s -\n", name);
@@ -296,6 +306,7 @@ int run_command(const RunOptions& opt) {
     io::write_checkpoint(checkpoint_path, sim.save_state(), io::scene_to_toml(scene), &p);
   };
   std::string status = "completed";
+  std::string stopped_on = "strain";  // or "target_error" (run.target_error)
   int code = 0;
   const std::uint64_t start = sim.steps();  // > 0 after a restart
   std::uint64_t done = start;
@@ -343,6 +354,11 @@ int run_command(const RunOptions& opt) {
         acc = StressByTerm{};
         acc_count = 0;
         interval_overlap = 0;
+        if (target_reached(scene.run, ser)) {
+          stopped_on = "target_error";
+          if (cad.checkpoint) checkpoint();
+          break;
+        }
       }
       if (cad.checkpoint && (k % cad.checkpoint == 0 || k == cad.total)) checkpoint();
       if ((k & 255) == 0)
@@ -364,6 +380,9 @@ int run_command(const RunOptions& opt) {
   }
   write_summary(out, ser, scene.run.strain_min, wall, psps, done, status, ph, n, sim.solver_stats(), sim.pairs().builds,
                 scene.system.phi);
+  out.summary().set_attr("stopped_on", code == 0 ? stopped_on : std::string("failure"));
+  out.summary().set_attr("strain_simulated", sim.strain());
+  out.summary().set_attr("target_error", scene.run.target_error);
   std::optional<DtCheck> dtc;
   if (scene.run.check_dt && code == 0 && ser.by_time) {
     out.summary().set_attr("check_dt_status", std::string("skipped: eta_r is undefined at rate 0"));
@@ -463,6 +482,9 @@ int run_command(const RunOptions& opt) {
                   static_cast<long long>(sv.solves), double(sv.iterations) / double(sv.solves), sv.max_iterations,
                   sv.max_error);
   }
+  if (stopped_on == "target_error")
+    std::printf("  %-17s relative error of eta_r <= run.target_error = %g at strain %.4g (of %g)\n", "stopped on",
+                scene.run.target_error, sim.strain(), scene.run.strain);
   std::printf("  %-17s %.3f s  (%llu steps, dt %.4g, %lld pair-list builds)\n", "wall time", wall,
               static_cast<unsigned long long>(done), ph.dt, static_cast<long long>(sim.pairs().builds));
   std::printf("  %-17s %.4g particle-steps/s  (%d threads)\n", "throughput", psps, omp_get_max_threads());

@@ -65,6 +65,10 @@ struct RunParams {
   double progress_every = 1.0;  // seconds between progress lines
   bool check_dt = false;        // after the run, rerun a window at dt and dt/2 from the final state
   double check_window = 0.5;    // strain (time without shear) of that window
+  // Stop once the relative standard error of eta_r is at most target_error (0 = never), checked
+  // after strain_min + strain_window, never past strain (docs/numerics.md "Time where the error is").
+  double target_error = 0.0;
+  double strain_window = 2.0;
 };
 
 struct OutputParams {

@@ -49,6 +49,8 @@ const std::vector<SceneKey>& scene_keys() {
         THICKEN_KEY(run, progress_every),
         THICKEN_KEY(run, check_dt),
         THICKEN_KEY(run, check_window),
+        THICKEN_KEY(run, target_error),
+        THICKEN_KEY(run, strain_window),
         THICKEN_KEY(output, file),
         THICKEN_KEY(output, sample_every),
         THICKEN_KEY(output, stress_every),

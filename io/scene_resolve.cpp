@@ -209,6 +209,9 @@ void check_run(const Scene& s, const Checker& c) {
   c.require(s.run.strain > 0, "run.strain", fmt::format("must be > 0, got {}", s.run.strain));
   c.require(s.run.strain_min >= 0, "run.strain_min", fmt::format("must be >= 0, got {}", s.run.strain_min));
   c.require(s.run.check_window > 0, "run.check_window", fmt::format("must be > 0, got {}", s.run.check_window));
+  c.require(s.run.target_error >= 0 && s.run.target_error < 1, "run.target_error",
+            fmt::format("must be in [0, 1) (a relative error; 0 = run the whole strain), got {}", s.run.target_error));
+  c.require(s.run.strain_window > 0, "run.strain_window", fmt::format("must be > 0, got {}", s.run.strain_window));
   c.require(s.run.progress_every >= 0, "run.progress_every",
             fmt::format("must be >= 0 seconds, got {}", s.run.progress_every));
 

@@ -7,6 +7,7 @@
 #include "apps/analyze_command.hpp"
 #include "apps/pack_command.hpp"
 #include "apps/run_command.hpp"
+#include "apps/sweep_command.hpp"
 #include "engine/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -40,6 +41,13 @@ int main(int argc, char** argv) {
   pack_cmd->add_option("--phi", pk.phi, "volume fraction")->capture_default_str();
   pack_cmd->add_option("--seed", pk.seed, "random seed")->capture_default_str();
   pack_cmd->add_option("-o,--output", pk.output, "data file to write")->capture_default_str();
+  thicken::app::SweepOptions sw;
+  auto* sweep_cmd = app.add_subcommand("sweep", "run a grid of state points (docs/sweeps.md), resumably");
+  sweep_cmd->add_option("sweep", sw.file, "sweep file (TOML)")->required();
+  sweep_cmd->add_flag("--dry-run", sw.dry_run, "list the points, their particle-steps and the expected wall time");
+  sweep_cmd->add_flag("--status", sw.status, "what is done, running, interrupted, failed and left");
+  sweep_cmd->add_flag("--retry-failed", sw.retry_failed, "run the points that failed before again");
+  sweep_cmd->add_flag("--quiet", sw.quiet, "no progress lines");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +57,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return thicken::app::run_command(run);
     if (*an_cmd) return thicken::app::analyze_command(an);
     if (*pack_cmd) return thicken::app::pack_command(pk);
+    if (*sweep_cmd) return thicken::app::sweep_command(sw);
   } catch (const thicken::InputError& e) {
     std::fprintf(stderr, "thicken: error: %s\n", e.what());
     return 2;

@@ -145,24 +145,6 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
   }
 }
 
-// A restart must continue the same physics: every key outside run, output and analysis must equal
-// the checkpoint's (those three may change, e.g. to extend the run).
-void check_restart_scene(const std::string& ckpt, const std::string& saved_toml, const Scene& now) {
-  const auto tmp = std::filesystem::temp_directory_path() / fmt::format("thicken-restart-{}.toml", ::getpid());
-  std::ofstream(tmp) << saved_toml;
-  const Scene saved = io::load_scene(tmp.string());
-  std::filesystem::remove(tmp);
-  const auto a = io::scene_flat(saved), b = io::scene_flat(now);
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    const std::string& key = a[i].first;
-    if (key.starts_with("run.") || key.starts_with("output.") || key.starts_with("analysis.")) continue;
-    if (a[i].second != b[i].second)
-      throw InputError(fmt::format("{}: {}: the checkpoint was made with {}, the scene says {}; a restart "
-                                   "continues the same physics",
-                                   ckpt, key, a[i].second, b[i].second));
-  }
-}
-
 // A start for the constructor from a checkpoint's particles (restore_state then sets everything).
 InitialState state_positions(const SimulationState& st, const Scene& s) {
   InitialState init;
@@ -220,7 +202,7 @@ int run_command(const RunOptions& opt) {
   if (!opt.restart.empty()) {
     std::string saved_toml;
     saved = io::read_checkpoint(opt.restart, &saved_toml, &progress_at_ckpt);
-    check_restart_scene(opt.restart, saved_toml, scene);
+    io::check_same_physics(opt.restart, saved_toml, scene);
   }
   // A restart continues into its own output when that file is still the run's (io/resume.hpp);
   // otherwise it starts a new output at the checkpoint.

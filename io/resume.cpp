@@ -2,10 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 
 #include "engine/errors.hpp"
 #include "engine/stress.hpp"
+#include "io/scene.hpp"
 
 namespace thicken::io {
 
@@ -30,6 +34,28 @@ const std::vector<std::string> kKGroupSets = {"percolating", "percolating_axes",
                                               "n_kparticles", "n_clusters", "P", "P_k", "S", "S_max", "largest"};
 
 }  // namespace
+
+void check_same_physics(const std::string& where, const std::string& saved_toml, const Scene& now) {
+  const auto tmp = std::filesystem::temp_directory_path() / fmt::format("thicken-saved-{}.toml", ::getpid());
+  std::ofstream(tmp) << saved_toml;
+  Scene saved;
+  try {
+    saved = load_scene(tmp.string());
+  } catch (...) {
+    std::filesystem::remove(tmp);
+    throw;
+  }
+  std::filesystem::remove(tmp);
+  const auto a = scene_flat(saved), b = scene_flat(now);
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    const std::string& key = a[i].first;
+    if (key.starts_with("run.") || key.starts_with("output.") || key.starts_with("analysis.")) continue;
+    if (a[i].second != b[i].second)
+      throw InputError(fmt::format("{}: {}: it was run with {}, the scene now says {}; a continued run keeps "
+                                   "the same physics",
+                                   where, key, a[i].second, b[i].second));
+  }
+}
 
 bool output_continues(const std::string& path, const RunProgress& p) {
   std::error_code ec;

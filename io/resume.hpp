@@ -8,10 +8,16 @@
 
 #include "analysis/analyzer.hpp"
 #include "analysis/results.hpp"
+#include "engine/params.hpp"
 #include "io/checkpoint.hpp"
 #include "io/h5.hpp"
 
 namespace thicken::io {
+
+// A continued run (a restart, a sweep point run before) must have the same physics: every key
+// outside run, output and analysis of the saved scene (TOML) must equal the scene's, else an
+// InputError names `where` and the key (those three tables may change, e.g. to extend the run).
+void check_same_physics(const std::string& where, const std::string& saved_toml, const Scene& now);
 
 // True when `path` is the output the checkpoint's progress describes: it exists, holds at least
 // the checkpoint's rows, and its row timeseries_rows - 1 has the recorded strain.

@@ -1,0 +1,355 @@
+// `thicken sweep` (docs/sweeps.md). Every point runs as a child process of this executable,
+// `thicken run <scene> --set ... -o <folder>/<point>.h5`, so that the sweep and `thicken run` share
+// one run path, a point that fails or is killed cannot take the others with it, and each point has
+// its own OpenMP thread count (docs/architecture.md says why not in-process). What is done, failed
+// or interrupted is read from the folder's files, so a sweep resumes after any interruption.
+#include "apps/sweep_command.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "engine/errors.hpp"
+#include "engine/physics.hpp"
+#include "io/checkpoint.hpp"
+#include "io/h5.hpp"
+#include "io/resume.hpp"
+#include "io/sweep_file.hpp"
+#include "io/sweep_summary.hpp"
+
+namespace thicken::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using io::SweepPoint;
+
+// The files of one point in the sweep's folder.
+struct PointFiles {
+  std::string h5, ckpt, log, done, failed, running;
+  PointFiles(const std::string& dir, const std::string& name)
+      : h5(dir + "/" + name + ".h5"), ckpt(h5 + ".ckpt"), log(dir + "/" + name + ".log"),
+        done(dir + "/" + name + ".done"), failed(dir + "/" + name + ".failed"),
+        running(dir + "/" + name + ".running") {}
+};
+
+enum class State { ok, failed, interrupted, fresh, running };
+const char* state_name(State s) {
+  switch (s) {
+    case State::ok: return "ok";
+    case State::failed: return "failed";
+    case State::interrupted: return "interrupted";
+    case State::running: return "running";
+    default: return "not run";
+  }
+}
+
+bool alive(pid_t pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
+
+// The pid in a .running marker, if that process still lives.
+pid_t live_holder(const std::string& marker) {
+  std::ifstream in(marker);
+  long pid = 0;
+  if (in >> pid && alive(static_cast<pid_t>(pid))) return static_cast<pid_t>(pid);
+  return 0;
+}
+
+State state_of(const PointFiles& f) {
+  std::error_code ec;
+  if (fs::exists(f.done, ec)) return State::ok;
+  if (fs::exists(f.failed, ec)) return State::failed;
+  if (live_holder(f.running)) return State::running;
+  if (fs::exists(f.ckpt, ec)) return State::interrupted;
+  return State::fresh;
+}
+
+// A point run before must keep its physics: the scene of its checkpoint or its output.
+void check_physics(const SweepPoint& p, const PointFiles& f) {
+  std::error_code ec;
+  std::string saved;
+  if (fs::exists(f.ckpt, ec)) {
+    (void)io::read_checkpoint(f.ckpt, &saved);
+    io::check_same_physics(f.ckpt, saved, p.scene);
+  } else if (fs::exists(f.h5, ec)) {
+    try {
+      const auto file = io::h5::File::open(f.h5);
+      if (!file.exists("parameters")) return;
+      saved = file.open_group("parameters").attr_string("scene_toml");
+    } catch (const InputError&) {
+      return;  // unreadable: killed before its first flush; it starts again
+    }
+    io::check_same_physics(f.h5, saved, p.scene);
+  }
+}
+
+std::uint64_t point_steps(const SweepPoint& p) {
+  const Physics ph = make_physics(p.scene);
+  return static_cast<std::uint64_t>(std::ceil(p.scene.run.strain / ph.strain_per_step() - 1e-9));
+}
+double particle_steps(const SweepPoint& p) { return double(point_steps(p)) * double(p.scene.system.N); }
+
+// The last strain a point's output holds (it may be being written: "?" then).
+std::string strain_so_far(const PointFiles& f) {
+  try {
+    const auto file = io::h5::File::open(f.h5);
+    const auto s = file.read<double>("timeseries/strain");
+    return s.empty() ? "0" : fmt::format("{:.3g}", s.back());
+  } catch (const std::exception&) {
+    return "?";
+  }
+}
+
+std::string self_exe() {
+  std::error_code ec;
+  const auto p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the thicken executable (/proc/self/exe)");
+  return p.string();
+}
+
+struct Settings {
+  int jobs = 1, threads = 1;
+  double checkpoint_every = 1.0;
+  std::string exe;
+};
+
+std::vector<std::string> run_args(const io::SweepSpec& spec, const SweepPoint& p, const PointFiles& f,
+                                  const Settings& s, bool restart) {
+  std::vector<std::string> a = {s.exe, "run", spec.scene};
+  for (const auto& set : p.sets) a.insert(a.end(), {"--set", set});
+  a.insert(a.end(), {"--set", fmt::format("output.checkpoint_every={:.17g}", s.checkpoint_every), "-o", f.h5,
+                     "--threads", std::to_string(s.threads), "--quiet"});
+  if (restart) a.insert(a.end(), {"--restart", f.ckpt});
+  return a;
+}
+
+// Starts `args` with stdout and stderr appended to `log`. The child dies with the sweep
+// (PR_SET_PDEATHSIG), so a killed sweep leaves no point running behind its back.
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(fmt::format("cannot start a point: fork: {}", std::strerror(errno)));
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+std::string last_lines(const std::string& path, int n) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::string out;
+  for (std::size_t i = lines.size() > std::size_t(n) ? lines.size() - n : 0; i < lines.size(); ++i)
+    out += lines[i] + "\n";
+  return out;
+}
+
+void write_table(const io::SweepSpec& spec, const std::vector<SweepPoint>& points) {
+  std::vector<io::SweepRow> rows;
+  for (const auto& p : points) {
+    const PointFiles f(spec.output, p.name);
+    const State st = state_of(f);
+    rows.push_back(st == State::ok ? io::read_point_row(p, f.h5, "ok") : io::read_point_row(p, "", state_name(st)));
+  }
+  io::write_sweep_table(rows, spec.output + "/summary.csv", spec.output + "/summary.h5");
+}
+
+Settings settings(const io::SweepSpec& spec) {
+  Settings s;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Default: one thread per point, as many points as cores (bench/RESULTS.md "Sweep split").
+  s.threads = spec.threads > 0 ? spec.threads : 1;
+  s.jobs = spec.jobs > 0 ? spec.jobs : std::max(1, cores / s.threads);
+  s.checkpoint_every = spec.checkpoint_every;
+  s.exe = self_exe();
+  return s;
+}
+
+int dry_run(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, const Settings& s) {
+  std::printf("sweep %s: %zu points, %d at a time, %d threads each, base scene %s\n", spec.file.c_str(),
+              points.size(), s.jobs, s.threads, spec.scene.c_str());
+  double total = 0, left = 0;
+  for (const auto& p : points) {
+    const PointFiles f(spec.output, p.name);
+    const double ps = particle_steps(p);
+    total += ps;
+    const State st = state_of(f);
+    if (st != State::ok) left += ps;
+    std::printf("  %-32s N %-7lld steps %-10llu particle-steps %-10.3g %s\n", p.name.c_str(),
+                static_cast<long long>(p.scene.system.N), static_cast<unsigned long long>(point_steps(p)), ps,
+                state_name(st));
+  }
+  // Calibration: the first point for 200 steps, as the sweep would run it.
+  const SweepPoint& p = points.front();
+  const std::string dir = (fs::temp_directory_path() / fmt::format("thicken-dry-run-{}", ::getpid())).string();
+  fs::create_directories(dir);
+  const PointFiles f(dir, "calibration");
+  SweepPoint q = p;
+  const double per_step = make_physics(p.scene).strain_per_step();
+  q.sets.push_back(fmt::format("run.strain={:.17g}", 200 * per_step));
+  q.sets.push_back("run.strain_min=0");
+  Settings cs = s;
+  cs.checkpoint_every = 1e9;
+  const pid_t pid = spawn(run_args(spec, q, f, cs, false), f.log);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  double psps = 0;
+  try {
+    psps = io::h5::File::open(f.h5).open_group("summary").attr_double("particle_steps_per_s");
+  } catch (const std::exception&) {
+  }
+  fs::remove_all(dir);
+  std::printf("total %.4g particle-steps, %.4g left\n", total, left);
+  if (psps > 0)
+    std::printf("calibration: %s at %.4g particle-steps/s (%d threads, 200 steps): expected wall time %.3g s "
+                "for what is left (%d points at a time)\n",
+                p.name.c_str(), psps, s.threads, left / psps / s.jobs, s.jobs);
+  else
+    std::printf("calibration run failed (see a single `thicken run` of %s)\n", p.name.c_str());
+  return 0;
+}
+
+int status_view(const io::SweepSpec& spec, const std::vector<SweepPoint>& points) {
+  std::map<State, int> count;
+  for (const auto& p : points) {
+    const PointFiles f(spec.output, p.name);
+    const State st = state_of(f);
+    ++count[st];
+    const bool partial = st == State::running || st == State::interrupted;
+    std::printf("  %-32s %-12s%s\n", p.name.c_str(), state_name(st),
+                partial ? fmt::format(" strain {} of {:g}", strain_so_far(f), p.scene.run.strain).c_str() : "");
+  }
+  std::printf("sweep %s: %d done, %d running, %d interrupted, %d failed, %d not run (of %zu)\n", spec.file.c_str(),
+              count[State::ok], count[State::running], count[State::interrupted], count[State::failed],
+              count[State::fresh], points.size());
+  return 0;
+}
+
+}  // namespace
+
+int sweep_command(const SweepOptions& opt) {
+  const io::SweepSpec spec = io::read_sweep(opt.file);
+  const std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
+  std::error_code ec;
+  fs::create_directories(spec.output, ec);
+  if (ec) throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
+  for (const auto& p : points) check_physics(p, PointFiles(spec.output, p.name));
+  const Settings s = settings(spec);
+  if (opt.status) return status_view(spec, points);
+  if (opt.dry_run) return dry_run(spec, points, s);
+  for (const auto& p : points)
+    if (const pid_t holder = live_holder(PointFiles(spec.output, p.name).running))
+      throw InputError(fmt::format("{}: point {} is being run by process {}: one sweep per folder at a time",
+                                   spec.output, p.name, holder));
+
+  std::vector<std::size_t> todo;
+  int skipped_ok = 0, skipped_failed = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const PointFiles f(spec.output, points[i].name);
+    const State st = state_of(f);
+    if (st == State::ok) {
+      ++skipped_ok;
+      continue;
+    }
+    if (st == State::failed && !opt.retry_failed) {
+      ++skipped_failed;
+      std::fprintf(stderr, "sweep: %s failed before, not retried (--retry-failed): %s", points[i].name.c_str(),
+                   last_lines(f.failed, 1).c_str());
+      continue;
+    }
+    if (st == State::failed) fs::remove(f.failed, ec);
+    todo.push_back(i);
+  }
+  if (!opt.quiet)
+    std::fprintf(stderr, "sweep %s: %zu points: %d done, %d failed before, %zu to run, %d at a time, %d threads each\n",
+                 opt.file.c_str(), points.size(), skipped_ok, skipped_failed, todo.size(), s.jobs, s.threads);
+  double total_ps = 0;
+  for (const auto i : todo) total_ps += particle_steps(points[i]);
+
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0;
+  int failed = skipped_failed, finished = 0;
+  double done_ps = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_report = t0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < s.jobs) {
+      const SweepPoint& p = points[todo[next]];
+      const PointFiles f(spec.output, p.name);
+      const bool restart = fs::exists(f.ckpt, ec);
+      const pid_t pid = spawn(run_args(spec, p, f, s, restart), f.log);
+      std::ofstream(f.running) << pid << "\n";
+      running[pid] = todo[next++];
+      if (!opt.quiet)
+        std::fprintf(stderr, "sweep: %s %s\n", restart ? "resuming" : "starting", p.name.c_str());
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid > 0 && running.count(pid)) {
+      const SweepPoint& p = points[running[pid]];
+      const PointFiles f(spec.output, p.name);
+      running.erase(pid);
+      fs::remove(f.running, ec);
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      if (code == 0) {
+        std::ofstream(f.done) << "ok\n";
+        ++finished;
+        done_ps += particle_steps(p);
+        if (!opt.quiet) std::fprintf(stderr, "sweep: %s done\n", p.name.c_str());
+      } else if (code == 3 || code == 2 || code == 1) {
+        std::ofstream(f.failed) << "exit " << code << ": " << last_lines(f.log, 3);
+        ++failed;
+        std::fprintf(stderr, "sweep: %s failed (exit %d), see %s:\n%s", p.name.c_str(), code, f.log.c_str(),
+                     last_lines(f.log, 3).c_str());
+      } else {
+        std::fprintf(stderr, "sweep: %s stopped by signal (code %d): left to resume from its checkpoint\n",
+                     p.name.c_str(), code);
+      }
+      write_table(spec, points);
+      continue;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (!opt.quiet && std::chrono::duration<double>(now - last_report).count() > 10) {
+      last_report = now;
+      const double elapsed = std::chrono::duration<double>(now - t0).count();
+      std::string run_list;
+      for (const auto& [_, i] : running) {
+        const PointFiles f(spec.output, points[i].name);
+        run_list += fmt::format(" {} (strain {} of {:g})", points[i].name, strain_so_far(f), points[i].scene.run.strain);
+      }
+      const double eta = done_ps > 0 ? (total_ps - done_ps) * elapsed / done_ps : std::nan("");
+      std::fprintf(stderr, "sweep: %d done, %zu running:%s; %zu left, %d failed; ETA %s\n", skipped_ok + finished,
+                   running.size(), run_list.c_str(), todo.size() - next, failed,
+                   std::isnan(eta) ? "-" : fmt::format("{:.0f} s", eta).c_str());
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  write_table(spec, points);
+  if (!opt.quiet)
+    std::fprintf(stderr, "sweep %s: %d done, %d failed; table %s/summary.csv and summary.h5\n", opt.file.c_str(),
+                 skipped_ok + finished, failed, spec.output.c_str());
+  return failed > 0 ? 3 : 0;
+}
+
+}  // namespace thicken::app

@@ -1,0 +1,149 @@
+#include "io/sweep_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <toml++/toml.h>
+
+#include "engine/errors.hpp"
+#include "io/scene.hpp"
+
+namespace thicken::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& why) {
+  throw InputError(fmt::format("{}: {}: {}", file, key, why));
+}
+
+// A scene value as --set text: strings quoted, numbers and booleans as TOML writes them.
+std::string as_set_value(const toml::node& n, const std::string& file, const std::string& key) {
+  if (const auto* s = n.as_string()) return fmt::format("\"{}\"", s->get());
+  if (const auto* i = n.as_integer()) return std::to_string(i->get());
+  if (const auto* d = n.as_floating_point()) return fmt::format("{:.17g}", d->get());
+  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* a = n.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + as_set_value(*a->get(i), file, key);
+    return out + "]";
+  }
+  fail(file, key, "expected a number, string, boolean or array");
+}
+
+// "a.b" for nested tables ([set] flow.rate = 1 is the table flow with key rate).
+template <class F>
+void each_leaf(const toml::table& t, const std::string& prefix, F&& f) {
+  for (const auto& [k, node] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = node.as_table())
+      each_leaf(*sub, key, f);
+    else
+      f(key, node);
+  }
+}
+
+std::string value_text(double v) { return fmt::format("{:g}", v); }
+
+}  // namespace
+
+SweepSpec read_sweep(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(fmt::format("{}: sweep file not found", path));
+  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{}: is a directory, not a sweep file", path));
+  toml::table root;
+  try {
+    std::ifstream in(path, std::ios::binary);
+    root = toml::parse(in, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
+                                 e.source().begin.column, e.description()));
+  }
+  SweepSpec s;
+  s.file = path;
+  const fs::path dir = fs::path(path).parent_path();
+  static const std::set<std::string> known = {"scene", "output", "jobs", "threads", "checkpoint_every", "set", "grid"};
+  for (const auto& [k, node] : root)
+    if (!known.count(std::string(k.str())))
+      fail(path, std::string(k.str()), "unknown key (known: scene, output, jobs, threads, checkpoint_every, [set], [grid])");
+  const auto* scene = root["scene"].as_string();
+  if (!scene) fail(path, "scene", "required: the base scene file (a string)");
+  s.scene = (dir / scene->get()).lexically_normal().string();
+  if (!fs::exists(s.scene, ec)) fail(path, "scene", fmt::format("'{}' not found", s.scene));
+  const auto* out = root["output"].as_string();
+  if (root.contains("output") && !out) fail(path, "output", "expected a folder name (a string)");
+  s.output = (dir / (out ? out->get() : fs::path(path).stem().string() + "-points")).lexically_normal().string();
+  auto count = [&](const char* key, int& into) {
+    if (!root.contains(key)) return;
+    const auto* v = root[key].as_integer();
+    if (!v || v->get() < 1 || v->get() > 4096) fail(path, key, "expected a whole number >= 1");
+    into = static_cast<int>(v->get());
+  };
+  count("jobs", s.jobs);
+  count("threads", s.threads);
+  if (root.contains("checkpoint_every")) {
+    const auto c = root["checkpoint_every"].value<double>();
+    if (!c || !(*c > 0) || !std::isfinite(*c)) fail(path, "checkpoint_every", "expected a strain > 0");
+    s.checkpoint_every = *c;
+  }
+  if (root.contains("set")) {
+    const auto* t = root["set"].as_table();
+    if (!t) fail(path, "set", "expected a table [set] of scene keys");
+    each_leaf(*t, "", [&](const std::string& key, const toml::node& n) {
+      s.sets.push_back(key + "=" + as_set_value(n, path, "set." + key));
+    });
+  }
+  const auto* grid = root["grid"].as_table();
+  if (!grid || grid->empty()) fail(path, "grid", "required: a table [grid] of scene keys, each a list of values");
+  each_leaf(*grid, "", [&](const std::string& key, const toml::node& n) {
+    const auto* a = n.as_array();
+    if (!a || a->empty()) fail(path, "grid." + key, "expected a non-empty list of numbers");
+    std::vector<double> values;
+    for (const auto& e : *a) {
+      const auto v = e.value<double>();
+      if (!v || !std::isfinite(*v) || e.is_boolean()) fail(path, "grid." + key, "every value must be a finite number");
+      values.push_back(*v);
+    }
+    std::set<double> seen(values.begin(), values.end());
+    if (seen.size() != values.size()) fail(path, "grid." + key, "a value is listed twice");
+    s.grid.emplace_back(key, std::move(values));
+  });
+  return s;
+}
+
+std::vector<SweepPoint> expand_sweep(const SweepSpec& spec) {
+  // short names for the point names: the key's last part, unless two keys share it
+  std::map<std::string, int> uses;
+  for (const auto& [key, _] : spec.grid) ++uses[key.substr(key.rfind('.') + 1)];
+  std::vector<SweepPoint> points;
+  std::vector<std::size_t> idx(spec.grid.size(), 0);
+  for (;;) {
+    SweepPoint p;
+    p.sets = spec.sets;
+    for (std::size_t g = 0; g < spec.grid.size(); ++g) {
+      const auto& [key, values] = spec.grid[g];
+      const double v = values[idx[g]];
+      p.values.emplace_back(key, v);
+      p.sets.push_back(fmt::format("{}={:.17g}", key, v));
+      const std::string shorter = key.substr(key.rfind('.') + 1);
+      p.name += (g ? "_" : "") + (uses[shorter] > 1 ? key : shorter) + "-" + value_text(v);
+    }
+    try {
+      p.scene = load_scene(spec.scene, p.sets);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: point {}: {}", spec.file, p.name, e.what()));
+    }
+    points.push_back(std::move(p));
+    std::size_t g = spec.grid.size();  // odometer, last key fastest
+    while (g > 0 && ++idx[g - 1] == spec.grid[g - 1].second.size()) idx[--g] = 0;
+    if (g == 0) break;
+  }
+  return points;
+}
+
+}  // namespace thicken::io

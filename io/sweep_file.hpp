@@ -1,0 +1,47 @@
+#pragma once
+// Sweep files (docs/sweeps.md): a base scene, fixed overrides and a grid over scene keys, expanded
+// into state points, each a scene of its own (the base scene with --set overrides) that `thicken
+// run` runs. Every point's scene is loaded and validated before anything runs.
+//
+//   scene = "../scenes/quick.toml"   # relative to the sweep file
+//   output = "flow-curve"            # folder of the points' files (relative to the sweep file)
+//   jobs = 2                         # points at a time
+//   threads = 1                      # OpenMP threads per point
+//   checkpoint_every = 1.0           # strain between a point's checkpoints (what a resume starts from)
+//   [set]
+//   run.strain = 10
+//   [grid]
+//   flow.rate = [0.5, 1, 2]
+//   system.N = [1688, 13500]
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/params.hpp"
+
+namespace thicken::io {
+
+struct SweepSpec {
+  std::string file;                  // the sweep file
+  std::string scene;                 // base scene, resolved
+  std::string output;                // folder, resolved
+  int jobs = 0, threads = 0;         // 0: the defaults (docs/sweeps.md: jobs = cores, threads = 1)
+  double checkpoint_every = 1.0;     // strain
+  std::vector<std::string> sets;     // "table.key=value", in file order
+  std::vector<std::pair<std::string, std::vector<double>>> grid;  // key, values; keys sorted
+};
+
+struct SweepPoint {
+  std::string name;                                   // "rate-0.5_N-1688": file names in the folder
+  std::vector<std::pair<std::string, double>> values; // the grid keys' values at this point
+  std::vector<std::string> sets;                      // every override, fixed ones first
+  Scene scene;                                        // resolved and validated
+};
+
+// InputError naming the sweep file, the key and the reason for anything malformed.
+SweepSpec read_sweep(const std::string& path);
+// The grid's points, the first key varying slowest. A point whose scene is invalid is an
+// InputError naming the sweep file and the point.
+std::vector<SweepPoint> expand_sweep(const SweepSpec& spec);
+
+}  // namespace thicken::io

@@ -57,7 +57,16 @@ const char* state_name(State s) {
   }
 }
 
-bool alive(pid_t pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
+// A live process: exists and is no zombie (a killed sweep's children may wait unreaped where no
+// init reaps them, e.g. in a container).
+bool alive(pid_t pid) {
+  if (pid <= 0 || (::kill(pid, 0) != 0 && errno != EPERM)) return false;
+  std::ifstream stat(fmt::format("/proc/{}/stat", pid));
+  std::string line;
+  std::getline(stat, line);
+  const auto close = line.rfind(')');  // "pid (comm) S ..."
+  return close == std::string::npos || close + 2 >= line.size() || (line[close + 2] != 'Z' && line[close + 2] != 'X');
+}
 
 // The pid in a .running marker, if that process still lives.
 pid_t live_holder(const std::string& marker) {
@@ -65,6 +74,16 @@ pid_t live_holder(const std::string& marker) {
   long pid = 0;
   if (in >> pid && alive(static_cast<pid_t>(pid))) return static_cast<pid_t>(pid);
   return 0;
+}
+
+// The holder of a point, after up to a second for one that is dying (a sweep killed just now
+// takes its children with it, PR_SET_PDEATHSIG, but not in the same instant).
+pid_t wait_for_holder(const std::string& marker) {
+  for (int i = 0; i < 20; ++i) {
+    if (!live_holder(marker)) return 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return live_holder(marker);
 }
 
 State state_of(const PointFiles& f) {
@@ -259,7 +278,7 @@ int sweep_command(const SweepOptions& opt) {
   if (opt.status) return status_view(spec, points);
   if (opt.dry_run) return dry_run(spec, points, s);
   for (const auto& p : points)
-    if (const pid_t holder = live_holder(PointFiles(spec.output, p.name).running))
+    if (const pid_t holder = wait_for_holder(PointFiles(spec.output, p.name).running))
       throw InputError(fmt::format("{}: point {} is being run by process {}: one sweep per folder at a time",
                                    spec.output, p.name, holder));
 

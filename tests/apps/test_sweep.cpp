@@ -1,0 +1,155 @@
+// thicken sweep (apps/sweep_command.cpp, io/sweep_file.hpp): a 4-point sweep killed at several
+// moments and resumed ends with the same point files, bit for bit, and the same table as one that
+// ran straight through; finished points are skipped, a failed point is reported and not retried
+// unless asked, a physics change is refused naming the key, bad sweep files name file and key.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tests/apps/h5_compare.hpp"
+#include "tests/apps/run_thicken.hpp"
+
+namespace thicken {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::sh;
+
+fs::path tmp(const std::string& name) { return testing::scratch_path("thicken-test-sweep", name); }
+
+// A sweep file writing into `folder`, with `extra` appended (more [set] keys).
+std::string sweep_file(const std::string& name, const std::string& folder, const std::string& grid,
+                       const std::string& extra_set = "", double strain = 0.4) {
+  const fs::path p = tmp(name);
+  std::ofstream(p) << "scene = \"" << THICKEN_SOURCE_DIR << "/scenes/quick.toml\"\noutput = \"" << folder
+                   << "\"\njobs = 2\nthreads = 1\ncheckpoint_every = 0.03\n[set]\nsystem.N = 300\nrun.strain = " << strain << "\n"
+                   << "run.strain_min = 0.1\nanalysis.sample_every = 0.02\n" << extra_set << "[grid]\n" << grid;
+  return p.string();
+}
+
+const char* kGrid = "flow.rate = [1, 5]\nsystem.seed = [1, 2]\n";
+const char* kPoints[] = {"rate-1_seed-1", "rate-1_seed-2", "rate-5_seed-1", "rate-5_seed-2"};
+const std::set<std::string> kTimings = {"wall_s", "particle_steps_per_s", "analysis_work_s", "analysis_wait_s",
+                                        "analysis_waits"};
+
+int run_killed_after(double seconds, const std::string& args) {
+  const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " " + std::string(THICKEN_BINARY_DIR) +
+                          "/thicken " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The table without the columns that measure time.
+std::string table_without_timings(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  std::vector<bool> keep;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) keep.push_back(c != "wall_s" && c != "particle_steps_per_s");
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream ls(line);
+    std::size_t i = 0;
+    for (std::string c; std::getline(ls, c, ','); ++i)
+      if (i < keep.size() && keep[i]) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
+  const fs::path a = tmp("straight"), b = tmp("killed");
+  fs::remove_all(a), fs::remove_all(b);
+  const std::string sa = sweep_file("straight.toml", a.string(), kGrid), sb = sweep_file("killed.toml", b.string(), kGrid);
+  const auto r = sh("sweep " + sa + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.out;
+  int kills = 0, code = -1;
+  for (const double t : {0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 600.0}) {
+    code = run_killed_after(t, "sweep " + sb + " --quiet");
+    if (code == 0) break;
+    ASSERT_EQ(code, 137) << "attempt after " << t << " s";
+    ++kills;
+  }
+  ASSERT_EQ(code, 0);
+  ASSERT_GE(kills, 2) << "the sweep was too fast to be killed midway";
+  for (const char* p : kPoints)
+    testing::expect_same_results((a / (std::string(p) + ".h5")).string(), (b / (std::string(p) + ".h5")).string(),
+                                 kTimings);
+  EXPECT_EQ(table_without_timings(a / "summary.csv"), table_without_timings(b / "summary.csv"));
+
+  // Done is done: a rerun starts nothing and leaves the files as they are.
+  const auto before = fs::last_write_time(a / "rate-5_seed-2.h5");
+  const auto again = sh("sweep " + sa);
+  EXPECT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("4 done, 0 failed before, 0 to run"), std::string::npos) << again.out;
+  EXPECT_EQ(fs::last_write_time(a / "rate-5_seed-2.h5"), before);
+
+  // A changed physics key is refused, naming it; nothing runs.
+  const std::string changed = sweep_file("changed.toml", a.string(), kGrid, "contact.mu = 0.5\n");
+  const auto refused = sh("sweep " + changed);
+  EXPECT_EQ(refused.code, 2) << refused.out;
+  EXPECT_NE(refused.out.find("contact.mu"), std::string::npos) << refused.out;
+
+  const auto status = sh("sweep " + sa + " --status");
+  EXPECT_EQ(status.code, 0);
+  EXPECT_NE(status.out.find("4 done, 0 running, 0 interrupted, 0 failed, 0 not run"), std::string::npos) << status.out;
+}
+
+TEST(Sweep, AFailedPointIsReportedAndNotRetriedUnlessAsked) {
+  const fs::path d = tmp("failing");
+  fs::remove_all(d);
+  // dt = 0.002 blows up at once (exit 3); 1e-5 runs
+  const std::string s = sweep_file("failing.toml", d.string(), "integrator.dt = [1e-5, 0.002]\n", "", 0.05);
+  const auto first = sh("sweep " + s);
+  EXPECT_EQ(first.code, 3) << first.out;
+  EXPECT_NE(first.out.find("dt-0.002 failed (exit 3)"), std::string::npos) << first.out;
+  EXPECT_TRUE(fs::exists(d / "dt-1e-05.done"));
+  const auto second = sh("sweep " + s);
+  EXPECT_EQ(second.code, 3);
+  EXPECT_NE(second.out.find("failed before, not retried"), std::string::npos) << second.out;
+  EXPECT_NE(second.out.find("0 to run"), std::string::npos) << second.out;
+  const auto retried = sh("sweep " + s + " --retry-failed");
+  EXPECT_EQ(retried.code, 3);
+  EXPECT_NE(retried.out.find("1 to run"), std::string::npos) << retried.out;
+  std::ifstream csv(d / "summary.csv");
+  std::string all((std::istreambuf_iterator<char>(csv)), {});
+  EXPECT_NE(all.find("dt-0.002,0.002,failed"), std::string::npos) << all;
+}
+
+TEST(Sweep, BadSweepFilesNameTheFileAndTheKey) {
+  const fs::path d = tmp("bad");
+  const auto unknown = sh("sweep " + sweep_file("bad1.toml", d.string(), "flow.rate = [1]\n", "contact.mu_s = 1\n"));
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("contact.mu_s"), std::string::npos) << unknown.out;
+  EXPECT_NE(unknown.out.find("bad1.toml"), std::string::npos) << unknown.out;
+  const auto words = sh("sweep " + sweep_file("bad2.toml", d.string(), "flow.rate = [\"fast\"]\n"));
+  EXPECT_EQ(words.code, 2);
+  EXPECT_NE(words.out.find("grid.flow.rate"), std::string::npos) << words.out;
+  const auto range = sh("sweep " + sweep_file("bad3.toml", d.string(), "flow.rate = [1, -2]\n"));
+  EXPECT_EQ(range.code, 2);
+  EXPECT_NE(range.out.find("flow.rate"), std::string::npos) << range.out;
+  EXPECT_NE(range.out.find("rate--2"), std::string::npos) << range.out;
+  const auto missing = sh("sweep " + tmp("none.toml").string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("sweep file not found"), std::string::npos) << missing.out;
+  EXPECT_FALSE(fs::exists(d / "summary.csv"));
+}
+
+TEST(Sweep, DryRunListsThePointsAndTheirCost) {
+  const fs::path d = tmp("dry");
+  fs::remove_all(d);
+  const auto r = sh("sweep " + sweep_file("dry.toml", d.string(), kGrid) + " --dry-run");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* p : kPoints) EXPECT_NE(r.out.find(p), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("expected wall time"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "rate-1_seed-1.h5"));  // nothing ran
+}
+
+}  // namespace
+}  // namespace thicken

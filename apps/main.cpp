@@ -8,6 +8,7 @@
 #include "apps/pack_command.hpp"
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
+#include "apps/fss_command.hpp"
 #include "engine/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -48,6 +49,12 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--status", sw.status, "what is done, running, interrupted, failed and left");
   sweep_cmd->add_flag("--retry-failed", sw.retry_failed, "run the points that failed before again");
   sweep_cmd->add_flag("--quiet", sw.quiet, "no progress lines");
+  thicken::app::FssCommandOptions fo;
+  auto* fss_cmd = app.add_subcommand("fss", "finite-size scaling of a sweep's percolation: rate_c, nu, beta, gamma, sigma");
+  fss_cmd->add_option("summary", fo.summary, "a sweep's summary.h5")->required()->check(CLI::ExistingFile);
+  fss_cmd->add_option("--k", fo.k, "k of the k-neighbour clusters")->capture_default_str()->check(CLI::Range(1, 12));
+  fss_cmd->add_option("--rate-key", fo.rate_key, "the grid key of the control parameter")->capture_default_str();
+  fss_cmd->add_option("--bootstrap", fo.bootstrap, "refits for the errors")->capture_default_str()->check(CLI::Range(0, 100000));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -58,6 +65,7 @@ int main(int argc, char** argv) {
     if (*an_cmd) return thicken::app::analyze_command(an);
     if (*pack_cmd) return thicken::app::pack_command(pk);
     if (*sweep_cmd) return thicken::app::sweep_command(sw);
+    if (*fss_cmd) return thicken::app::fss_command(fo);
   } catch (const thicken::InputError& e) {
     std::fprintf(stderr, "thicken: error: %s\n", e.what());
     return 2;

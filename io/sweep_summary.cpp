@@ -71,6 +71,9 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   figure(r, s, "wall_s", "wall_s");
   figure(r, s, "particle_steps_per_s", "particle_steps_per_s");
   figure(r, s, "N", "N");
+  // the box edge, for finite-size scaling (scene_flat stores every key as text)
+  const auto params = f.open_group("parameters");
+  r.figures.emplace_back("L", params.has_attr("system.L") ? std::stod(params.attr_string("system.L")) : std::nan(""));
   figure(r, s, "dt", "dt");
   if (s.has_attr("stopped_on")) r.stopped_on = s.attr_string("stopped_on");
   if (s.has_attr("status") && s.attr_string("status") != "completed") r.status = "failed";

@@ -1,0 +1,134 @@
+#include "apps/fss_command.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "analysis/fss.hpp"
+#include "engine/errors.hpp"
+#include "io/h5.hpp"
+
+namespace thicken::app {
+
+namespace {
+
+using analysis::FssCurve;
+using analysis::FssOptions;
+using analysis::FssParams;
+using analysis::FssResult;
+
+std::vector<std::string> lines(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// One curve per system size (box edge L) of `column` against the rate, ok points only.
+std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary, const std::string& rate_key,
+                             const std::string& column) {
+  for (const auto& c : {rate_key, std::string("L"), column, column + "_error"})
+    if (!g.exists(c))
+      throw InputError(fmt::format("{}: /points/{}: no such column (a sweep summary of k-neighbour runs over {} and "
+                                   "system sizes)",
+                                   summary, c, rate_key));
+  const auto rate = g.read<double>(rate_key), L = g.read<double>("L");
+  const auto A = g.read<double>(column), dA = g.read<double>(column + "_error");
+  const auto status = lines(g.attr_string("status"));
+  std::map<double, FssCurve> by_L;
+  for (std::size_t i = 0; i < rate.size(); ++i) {
+    if (i >= status.size() || status[i] != "ok" || std::isnan(A[i]) || std::isnan(dA[i])) continue;
+    FssCurve& c = by_L[L[i]];
+    c.L = L[i];
+    c.rho.push_back(rate[i]), c.A.push_back(A[i]);
+    c.dA.push_back(std::max(dA[i], 1e-3 * std::abs(A[i]) + 1e-12));  // an error of 0 (R = 0 or 1 throughout)
+  }
+  std::vector<FssCurve> out;
+  for (auto& [_, c] : by_L)
+    if (c.rho.size() >= 3) out.push_back(std::move(c));
+  if (out.size() < 2)
+    throw InputError(fmt::format("{}: /points: {} needs at least 2 system sizes with 3 finished rates each, found {}",
+                                 summary, column, out.size()));
+  return out;
+}
+
+// A start for rate_c: where R of the largest size crosses 1/2.
+double crossing_start(const std::vector<FssCurve>& d) {
+  const FssCurve& c = d.back();
+  for (std::size_t i = 0; i + 1 < c.rho.size(); ++i)
+    if ((c.A[i] - 0.5) * (c.A[i + 1] - 0.5) <= 0) return 0.5 * (c.rho[i] + c.rho[i + 1]);
+  return 0.5 * (c.rho.front() + c.rho.back());
+}
+
+}  // namespace
+
+int fss_command(const FssCommandOptions& opt) {
+  const io::h5::File f = io::h5::File::open(opt.summary);
+  if (!f.exists("points")) throw InputError(fmt::format("{}: /points: not a sweep summary (thicken sweep writes one)", opt.summary));
+  const auto g = f.open_group("points");
+  const std::string k = std::to_string(opt.k);
+  const auto R = curves(g, opt.summary, opt.rate_key, "R_" + k);
+  FssOptions o;
+  o.bootstrap = opt.bootstrap;
+  const double r0 = crossing_start(R), span = R.back().rho.back() - R.back().rho.front();
+  const FssResult fr = analysis::fit_collapse(R, {r0, 1.0, 0.0}, {0.1 * span, 0.3, 0.0}, o);
+  std::printf("fss %s: k = %d, %zu sizes (L %s)\n", opt.summary.c_str(), opt.k, R.size(), [&] {
+    std::string s;
+    for (const auto& c : R) s += fmt::format("{}{:.4g}", s.empty() ? "" : ", ", c.L);
+    return s;
+  }().c_str());
+  std::printf("  R_%d:     rate_c %.5g +- %.2g   nu %.4g +- %.2g   quality %.3g (%lld points)%s\n", opt.k, fr.p.rho_c,
+              fr.error.rho_c, fr.p.nu, fr.error.nu, fr.quality, static_cast<long long>(fr.points),
+              fr.converged ? "" : "  (Nelder-Mead did not converge)");
+  // P L^(beta/nu), S L^(-gamma/nu), S_max L^(-d_f) at rate_c and nu: y = L^(-a) A gives a = -beta/nu,
+  // gamma/nu and d_f = 1/(sigma nu)
+  FssOptions oa = o;
+  oa.fit = {false, false, true};
+  struct Amp { const char* column; const char* name; double sign; FssResult r; };
+  std::vector<Amp> amps = {{"P_", "beta/nu", -1, {}}, {"S_", "gamma/nu", 1, {}}, {"S_max_", "1/(sigma nu)", 1, {}}};
+  for (auto& a : amps) {
+    const auto d = curves(g, opt.summary, opt.rate_key, a.column + k);
+    a.r = analysis::fit_collapse(d, {fr.p.rho_c, fr.p.nu, 0.0}, {0, 0, 0.5}, oa);
+    std::printf("  %-8s %-13s %.4g +- %.2g   quality %.3g (%lld points)\n", (a.column + k).c_str(), a.name,
+                a.sign * a.r.p.a, a.r.error.a, a.r.quality, static_cast<long long>(a.r.points));
+  }
+  auto rel = [](double v, double e) { return v != 0 ? e / std::abs(v) : 0.0; };
+  const double nu = fr.p.nu, dnu = rel(nu, fr.error.nu);
+  const double bn = -amps[0].r.p.a, gn = amps[1].r.p.a, sn = amps[2].r.p.a;
+  const double beta = bn * nu, gamma = gn * nu, sigma = sn != 0 ? 1.0 / (sn * nu) : NAN;
+  std::printf("  exponents: nu %.4g +- %.2g, beta %.4g +- %.2g, gamma %.4g +- %.2g, sigma %.4g +- %.2g\n", nu,
+              fr.error.nu, beta, std::abs(beta) * std::hypot(dnu, rel(bn, amps[0].r.error.a)), gamma,
+              std::abs(gamma) * std::hypot(dnu, rel(gn, amps[1].r.error.a)), sigma,
+              std::abs(sigma) * std::hypot(dnu, rel(sn, amps[2].r.error.a)));
+  std::printf("  (errors: parametric bootstrap, %d refits; exponents' errors combine nu's and the ratio's)\n",
+              opt.bootstrap);
+  // How the R fit moves: a narrower window (the outermost rate on each side dropped), and without
+  // the smallest size.
+  FssOptions q = o;
+  q.bootstrap = 0;
+  std::vector<double> rates;
+  for (const auto& c : R) rates.insert(rates.end(), c.rho.begin(), c.rho.end());
+  std::sort(rates.begin(), rates.end());
+  rates.erase(std::unique(rates.begin(), rates.end()), rates.end());
+  if (rates.size() >= 5) {
+    q.rho_min = rates[1], q.rho_max = rates[rates.size() - 2];
+    const FssResult w = analysis::fit_collapse(R, fr.p, {0.1 * span, 0.3, 0.0}, q);
+    std::printf("  window %.4g..%.4g: rate_c %.5g, nu %.4g, quality %.3g\n", q.rho_min, q.rho_max, w.p.rho_c,
+                w.p.nu, w.quality);
+  }
+  if (R.size() >= 3) {
+    const std::vector<FssCurve> big(R.begin() + 1, R.end());
+    FssOptions b = o;
+    b.bootstrap = 0;
+    const FssResult w = analysis::fit_collapse(big, fr.p, {0.1 * span, 0.3, 0.0}, b);
+    std::printf("  without L = %.4g: rate_c %.5g, nu %.4g, quality %.3g\n", R.front().L, w.p.rho_c, w.p.nu,
+                w.quality);
+  }
+  return 0;
+}
+
+}  // namespace thicken::app

@@ -127,7 +127,7 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
       "thermal.noise=gaussian",
       "integrator.type=implicit", "integrator.dt=1.5e-6", "integrator.safety=0.5", "integrator.skin=0.3",
       "integrator.theta=0.5", "integrator.solver=ldlt", "integrator.tolerance=1e-6", "integrator.max_iterations=77",
-      "run.strain=7", "run.strain_min=3", "run.progress_every=2", "run.check_dt=true", "run.check_window=0.25",
+      "run.strain=7", "run.strain_min=3", "run.progress_every=2", "run.check_dt=true", "run.check_window=0.25", "run.target_error=0.05", "run.strain_window=1.5",
       "output.file=\"with \\\"quotes\\\" and spaces.h5\"", "output.sample_every=0.02", "output.stress_every=3",
       "output.checkpoint_every=1", "output.trajectory_every=0.5",
       "analysis.enabled=false", "analysis.k=[1,7]", "analysis.slab_width=0.4", "analysis.criterion=wrap",

@@ -127,6 +127,15 @@ std::vector<double> nelder_mead(const std::function<double(const std::vector<dou
   return v[best];
 }
 
+std::vector<FssCurve> redraw(const std::vector<FssCurve>& data, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<FssCurve> d = data;
+  for (auto& c : d)
+    for (std::size_t i = 0; i < c.A.size(); ++i) c.A[i] += c.dA[i] * g(rng);
+  return d;
+}
+
 FssResult fit_collapse(const std::vector<FssCurve>& data, const FssParams& start, const FssParams& step,
                        const FssOptions& o) {
   auto unpack = [&](const std::vector<double>& x, FssParams p) {
@@ -152,14 +161,9 @@ FssResult fit_collapse(const std::vector<FssCurve>& data, const FssParams& start
   res.p = fit(data, &res.converged);
   res.quality = collapse_quality(data, res.p, o.rho_min, o.rho_max, &res.points);
   if (o.bootstrap > 1) {
-    std::mt19937_64 rng(o.seed);
-    std::normal_distribution<double> g;
     double s1[3] = {0, 0, 0}, s2[3] = {0, 0, 0};
     for (int b = 0; b < o.bootstrap; ++b) {
-      std::vector<FssCurve> d = data;
-      for (auto& c : d)
-        for (std::size_t i = 0; i < c.A.size(); ++i) c.A[i] += c.dA[i] * g(rng);
-      const FssParams p = fit(d, nullptr);
+      const FssParams p = fit(redraw(data, o.seed + 1000003ull * b), nullptr);
       const double v[3] = {p.rho_c, p.nu, p.a};
       for (int i = 0; i < 3; ++i) s1[i] += v[i], s2[i] += v[i] * v[i];
     }

@@ -42,6 +42,9 @@ struct FssResult {
 double collapse_quality(const std::vector<FssCurve>& data, const FssParams& p, double rho_min, double rho_max,
                         std::int64_t* points = nullptr);
 
+// The data redrawn within their errors (Gaussian), the parametric bootstrap's resample.
+std::vector<FssCurve> redraw(const std::vector<FssCurve>& data, std::uint64_t seed);
+
 // Nelder-Mead from `start` with initial steps `step` over the free parameters.
 FssResult fit_collapse(const std::vector<FssCurve>& data, const FssParams& start, const FssParams& step,
                        const FssOptions& o);

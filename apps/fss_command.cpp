@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -90,9 +92,28 @@ int fss_command(const FssCommandOptions& opt) {
   oa.fit = {false, false, true};
   struct Amp { const char* column; const char* name; double sign; FssResult r; };
   std::vector<Amp> amps = {{"P_", "beta/nu", -1, {}}, {"S_", "gamma/nu", 1, {}}, {"S_max_", "1/(sigma nu)", 1, {}}};
-  for (auto& a : amps) {
-    const auto d = curves(g, opt.summary, opt.rate_key, a.column + k);
+  // Errors of the exponent ratios: each bootstrap replica refits R too, so that they carry the
+  // uncertainty of rate_c and nu they are measured at.
+  oa.bootstrap = 0;
+  FssOptions or0 = o;
+  or0.bootstrap = 0;
+  std::vector<std::vector<FssCurve>> amp_data;
+  for (auto& a : amps) amp_data.push_back(curves(g, opt.summary, opt.rate_key, a.column + k));
+  std::vector<double> s1(amps.size(), 0.0), s2(amps.size(), 0.0);
+  for (int b = 0; b < opt.bootstrap; ++b) {
+    const FssResult rb = analysis::fit_collapse(analysis::redraw(R, 7 + b), fr.p, {0.1 * span, 0.3, 0.0}, or0);
+    for (std::size_t q = 0; q < amps.size(); ++q) {
+      const auto d = analysis::redraw(amp_data[q], 100003ull * (q + 1) + b);
+      const double v = analysis::fit_collapse(d, {rb.p.rho_c, rb.p.nu, 0.0}, {0, 0, 0.5}, oa).p.a;
+      s1[q] += v, s2[q] += v * v;
+    }
+  }
+  for (std::size_t q = 0; q < amps.size(); ++q) {
+    auto& a = amps[q];
+    const auto& d = amp_data[q];
     a.r = analysis::fit_collapse(d, {fr.p.rho_c, fr.p.nu, 0.0}, {0, 0, 0.5}, oa);
+    const double B = opt.bootstrap;
+    if (B > 1) a.r.error.a = std::sqrt(std::max(0.0, (s2[q] - s1[q] * s1[q] / B) / (B - 1)));
     std::printf("  %-8s %-13s %.4g +- %.2g   quality %.3g (%lld points)\n", (a.column + k).c_str(), a.name,
                 a.sign * a.r.p.a, a.r.error.a, a.r.quality, static_cast<long long>(a.r.points));
   }
@@ -106,6 +127,18 @@ int fss_command(const FssCommandOptions& opt) {
               std::abs(sigma) * std::hypot(dnu, rel(sn, amps[2].r.error.a)));
   std::printf("  (errors: parametric bootstrap, %d refits; exponents' errors combine nu's and the ratio's)\n",
               opt.bootstrap);
+  {  // for thicken plot's collapses: next to the summary
+    const std::string json = (std::filesystem::path(opt.summary).parent_path() / fmt::format("fss-k{}.json", opt.k)).string();
+    std::ofstream out(json);
+    out << fmt::format("{{\"k\": {}, \"rate_key\": \"{}\", \"rate_c\": {:.17g}, \"rate_c_error\": {:.17g}, "
+                       "\"nu\": {:.17g}, \"nu_error\": {:.17g}, \"quality_R\": {:.17g}",
+                       opt.k, opt.rate_key, fr.p.rho_c, fr.error.rho_c, nu, fr.error.nu, fr.quality);
+    for (const auto& a : amps)
+      out << fmt::format(", \"a_{}\": {:.17g}, \"a_{}_error\": {:.17g}, \"quality_{}\": {:.17g}", a.column, a.r.p.a,
+                         a.column, a.r.error.a, a.column, a.r.quality);
+    out << "}\n";
+    std::printf("  written: %s\n", json.c_str());
+  }
   // How the R fit moves: a narrower window (the outermost rate on each side dropped), and without
   // the smallest size.
   FssOptions q = o;

@@ -9,6 +9,7 @@
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
 #include "apps/fss_command.hpp"
+#include "apps/plot_command.hpp"
 #include "engine/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -55,6 +56,12 @@ int main(int argc, char** argv) {
   fss_cmd->add_option("--k", fo.k, "k of the k-neighbour clusters")->capture_default_str()->check(CLI::Range(1, 12));
   fss_cmd->add_option("--rate-key", fo.rate_key, "the grid key of the control parameter")->capture_default_str();
   fss_cmd->add_option("--bootstrap", fo.bootstrap, "refits for the errors")->capture_default_str()->check(CLI::Range(0, 100000));
+  std::string plot_folder;
+  std::vector<std::string> plot_args;
+  auto* plot_cmd = app.add_subcommand("plot", "the paper's figures of a sweep folder (PNG; --pdf also PDF)");
+  plot_cmd->add_option("folder", plot_folder, "a sweep's output folder")->required()->check(CLI::ExistingDirectory);
+  plot_cmd->add_option("args", plot_args, "--k K, --point NAME, --pdf, -o OUTDIR (scripts/plot_study.py)");
+  plot_cmd->allow_extras();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,6 +73,10 @@ int main(int argc, char** argv) {
     if (*pack_cmd) return thicken::app::pack_command(pk);
     if (*sweep_cmd) return thicken::app::sweep_command(sw);
     if (*fss_cmd) return thicken::app::fss_command(fo);
+    if (*plot_cmd) {
+      for (const auto& e : plot_cmd->remaining()) plot_args.push_back(e);
+      return thicken::app::plot_command(plot_folder, plot_args);
+    }
   } catch (const thicken::InputError& e) {
     std::fprintf(stderr, "thicken: error: %s\n", e.what());
     return 2;

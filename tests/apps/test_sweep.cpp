@@ -96,6 +96,17 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   EXPECT_EQ(refused.code, 2) << refused.out;
   EXPECT_NE(refused.out.find("contact.mu"), std::string::npos) << refused.out;
 
+  // The figures of the sweep: every PNG written, and a PNG it is.
+  const auto plot = sh("plot " + a.string());
+  ASSERT_EQ(plot.code, 0) << plot.out;
+  for (const char* fig : {"fig1a_flow_curve", "fig1b_stress_strain", "fig2_rk_strain", "fig3_R", "fig4_P_S_Smax",
+                          "spectrum"}) {
+    std::ifstream png(a / "figures" / (std::string(fig) + ".png"), std::ios::binary);
+    char magic[8] = {};
+    png.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << fig;
+  }
+
   const auto status = sh("sweep " + sa + " --status");
   EXPECT_EQ(status.code, 0);
   EXPECT_NE(status.out.find("4 done, 0 running, 0 interrupted, 0 failed, 0 not run"), std::string::npos) << status.out;

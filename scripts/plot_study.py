@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+"""The paper's figures from a sweep (docs/sweeps.md): `thicken plot FOLDER` runs this.
+
+    /usr/bin/python3 scripts/plot_study.py FOLDER [--k 4] [--point NAME] [--pdf] [-o OUTDIR]
+
+FOLDER is a sweep's output folder (summary.h5 and the points' files). Writes into OUTDIR (default
+FOLDER/figures):
+  fig1a_flow_curve      eta_r(rate) with error bars, one curve per size
+  fig1b_stress_strain   sigma_xz / rate against strain, several rates (the largest size)
+  fig2_rk_strain        R_k against strain for every k, over sigma_xz/<sigma_xz> (one point: --point,
+                        default the rate nearest the critical one, else the middle rate)
+  fig3_R                R_k against rate per size, and its collapse (with fss-k<K>.json of `thicken fss`)
+  fig4_P_S_Smax         P, S, S_max against rate per size, and their collapses (same)
+  spectrum              the sigma_xz power spectrum of every rate (the largest size)
+Prints one line per figure written. Exit 2 when FOLDER holds no sweep summary.
+"""
+import argparse
+import json
+import os
+import sys
+
+import h5py
+import numpy as np
+
+
+def load_table(folder):
+    path = os.path.join(folder, "summary.h5")
+    try:
+        f = h5py.File(path, "r")
+        g = f["points"]
+    except (OSError, KeyError) as e:
+        print(f"thicken plot: {path}: not a sweep summary ({e})", file=sys.stderr)
+        sys.exit(2)
+    t = {k: g[k][:] for k in g}
+    t["name"] = np.array(g.attrs["name"].split("\n"))
+    t["status"] = np.array(g.attrs["status"].split("\n"))
+    return t
+
+
+def by_size(t, rate_key):
+    ok = t["status"] == "ok"
+    sizes = sorted(set(t["L"][ok])) if "L" in t else [None]
+    for L in sizes:
+        sel = ok & (t["L"] == L) if L is not None else ok
+        order = np.argsort(t[rate_key][sel])
+        yield L, np.flatnonzero(sel)[order]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("folder")
+    ap.add_argument("--k", type=int, default=4)
+    ap.add_argument("--rate-key", default="flow.rate")
+    ap.add_argument("--point", help="the point of Fig. 2 (its name in the folder)")
+    ap.add_argument("--pdf", action="store_true", help="also PDF")
+    ap.add_argument("-o", "--outdir")
+    a = ap.parse_args()
+    t = load_table(a.folder)
+    if a.rate_key not in t:
+        print(f"thicken plot: {a.folder}/summary.h5: no column {a.rate_key}", file=sys.stderr)
+        sys.exit(2)
+    out = a.outdir or os.path.join(a.folder, "figures")
+    os.makedirs(out, exist_ok=True)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fss = None
+    fpath = os.path.join(a.folder, f"fss-k{a.k}.json")
+    if os.path.exists(fpath):
+        with open(fpath) as fh:
+            fss = json.load(fh)
+    groups = list(by_size(t, a.rate_key))
+    largest = groups[-1][1] if groups else []
+
+    def save(fig, name):
+        for ext in ("png", "pdf") if a.pdf else ("png",):
+            p = os.path.join(out, f"{name}.{ext}")
+            fig.savefig(p, dpi=120)
+            print(p)
+        plt.close(fig)
+
+    def label(L):
+        return f"L = {L:.3g}" if L is not None else "all"
+
+    # Fig. 1a
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for L, idx in groups:
+        ax.errorbar(t[a.rate_key][idx], t["eta_r"][idx], yerr=t["eta_r_error"][idx], marker="o", capsize=3, label=label(L))
+    ax.set_xscale("log"), ax.set_yscale("log")
+    ax.set_xlabel("shear rate"), ax.set_ylabel("eta_r (particle stress)")
+    ax.legend(), ax.set_title("flow curve")
+    fig.tight_layout()
+    save(fig, "fig1a_flow_curve")
+
+    def point_file(i):
+        return os.path.join(a.folder, f"{t['name'][i]}.h5")
+
+    # Fig. 1b
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for i in largest:
+        with h5py.File(point_file(i), "r") as f:
+            ts = f["timeseries"]
+            ax.plot(ts["strain"][:], ts["stress"][:, 4] / t[a.rate_key][i], lw=0.7, label=f"rate {t[a.rate_key][i]:g}")
+    ax.set_yscale("log"), ax.set_xlabel("strain"), ax.set_ylabel("sigma_xz / rate")
+    ax.legend(fontsize=7), fig.tight_layout()
+    save(fig, "fig1b_stress_strain")
+
+    # Fig. 2: one point
+    if len(largest):
+        rates = t[a.rate_key][largest]
+        if a.point:
+            pick = [i for i in largest if t["name"][i] == a.point]
+            if not pick:
+                print(f"thicken plot: --point {a.point}: no finished point of that name", file=sys.stderr)
+                sys.exit(2)
+            i = pick[0]
+        else:
+            target = fss["rate_c"] if fss else np.median(rates)
+            i = largest[int(np.argmin(np.abs(rates - target)))]
+        with h5py.File(point_file(i), "r") as f:
+            ts, an = f["timeseries"], f["analysis"]
+            ks = sorted((g for g in an if g.startswith("k") and g[1:].isdigit()), key=lambda g: int(g[1:]))
+            fig, axs = plt.subplots(len(ks) + 1, 1, figsize=(7, 1.3 * (len(ks) + 1) + 1), sharex=True)
+            sxz = ts["stress"][:, 4]
+            axs[0].plot(ts["strain"][:], sxz / np.mean(sxz), lw=0.7, color="k")
+            axs[0].set_ylabel("sigma/<sigma>")
+            axs[0].set_title(f"{t['name'][i]}")
+            for ax, k in zip(axs[1:], ks):
+                ax.step(an["strain"][:], an[k]["percolating"][:], where="post", lw=0.8)
+                ax.set_ylabel(f"R_{k[1:]}"), ax.set_ylim(-0.1, 1.1)
+            axs[-1].set_xlabel("strain")
+            fig.tight_layout()
+            save(fig, "fig2_rk_strain")
+
+    def collapse_panel(ax, col, a_exp, ylabel):
+        for L, idx in groups:
+            x = (t[a.rate_key][idx] - fss["rate_c"]) * L ** (1 / fss["nu"])
+            y = t[col][idx] * L ** (-a_exp)
+            ax.errorbar(x, y, yerr=t[col + "_error"][idx] * L ** (-a_exp), marker="o", ls="", capsize=2, label=label(L))
+        ax.set_xlabel("(rate - rate_c) L^(1/nu)"), ax.set_ylabel(ylabel)
+
+    # Fig. 3
+    col = f"R_{a.k}"
+    ncol = 2 if fss else 1
+    fig, axs = plt.subplots(1, ncol, figsize=(5.5 * ncol, 4.2), squeeze=False)
+    for L, idx in groups:
+        axs[0, 0].errorbar(t[a.rate_key][idx], t[col][idx], yerr=t[col + "_error"][idx], marker="o", capsize=2, label=label(L))
+    axs[0, 0].set_xlabel("shear rate"), axs[0, 0].set_ylabel(col), axs[0, 0].legend()
+    if fss:
+        collapse_panel(axs[0, 1], col, 0.0, col)
+        axs[0, 1].set_title(f"rate_c {fss['rate_c']:.3g}, nu {fss['nu']:.3g}")
+    fig.tight_layout()
+    save(fig, "fig3_R")
+
+    # Fig. 4
+    quantities = [(f"P_{a.k}", "a_P_"), (f"S_{a.k}", "a_S_"), (f"S_max_{a.k}", "a_S_max_")]
+    fig, axs = plt.subplots(ncol, 3, figsize=(14, 4 * ncol), squeeze=False)
+    for c, (q, key) in enumerate(quantities):
+        if q not in t:
+            continue
+        for L, idx in groups:
+            axs[0, c].errorbar(t[a.rate_key][idx], t[q][idx], yerr=t[q + "_error"][idx], marker="o", capsize=2, label=label(L))
+        axs[0, c].set_xlabel("shear rate"), axs[0, c].set_ylabel(q)
+        if fss:
+            collapse_panel(axs[1, c], q, fss[key], f"{q} L^(-{fss[key]:.3g})")
+    axs[0, 0].legend()
+    fig.tight_layout()
+    save(fig, "fig4_P_S_Smax")
+
+    # sigma_xz spectra
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for i in largest:
+        with h5py.File(point_file(i), "r") as f:
+            if "spectrum" in f:
+                ax.loglog(f["spectrum/frequency"][1:], f["spectrum/psd_sxz"][1:], lw=0.8, label=f"rate {t[a.rate_key][i]:g}")
+    ax.set_xlabel("frequency (per unit strain)"), ax.set_ylabel("PSD of sigma_xz"), ax.legend(fontsize=7)
+    fig.tight_layout()
+    save(fig, "spectrum")
+
+
+if __name__ == "__main__":
+    main()

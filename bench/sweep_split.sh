@@ -34,7 +34,7 @@ for ((r = 0; r < repeats; ++r)); do
     OMP_WAIT_POLICY=passive "$build/thicken" sweep "$work/split-$jobs-$threads.toml" --quiet
     t1=$(date +%s.%N)
     wall=$(echo "$t1 - $t0" | bc -l)
-    steps=$(/usr/bin/python3 -c "import h5py,glob; print(sum(int(h5py.File(f)['summary'].attrs['steps']) for f in glob.glob('$work/points-$jobs-$threads/*.h5')))")
+    steps=$(/usr/bin/python3 -c "import h5py,glob; print(sum(int(h5py.File(f)['summary'].attrs['steps']) for f in glob.glob('$work/points-$jobs-$threads/rate-*.h5')))")
     printf 'thicken N=1688 threads=%s steps=%s wall_s=%.3f particle_steps_per_s=%.4g split=%sx%s\n' \
       "$threads" "$steps" "$wall" "$(echo "$steps * 1688 / $wall" | bc -l)" "$jobs" "$threads"
     walls[$jobs-$threads]+="$wall "

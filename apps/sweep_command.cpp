@@ -219,14 +219,16 @@ int dry_run(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, co
                 static_cast<long long>(p.scene.system.N), static_cast<unsigned long long>(point_steps(p)), ps,
                 state_name(st));
   }
-  // Calibration: the first point for 200 steps, as the sweep would run it.
+  // Calibration: the first point for about 2e7 particle-steps (a few seconds, long enough that
+  // the start-up is a small part of it), as the sweep would run it.
   const SweepPoint& p = points.front();
   const std::string dir = (fs::temp_directory_path() / fmt::format("thicken-dry-run-{}", ::getpid())).string();
   fs::create_directories(dir);
   const PointFiles f(dir, "calibration");
   SweepPoint q = p;
   const double per_step = make_physics(p.scene).strain_per_step();
-  q.sets.push_back(fmt::format("run.strain={:.17g}", 200 * per_step));
+  const double calibration_steps = std::max(200.0, std::ceil(2e7 / double(p.scene.system.N)));
+  q.sets.push_back(fmt::format("run.strain={:.17g}", calibration_steps * per_step));
   q.sets.push_back("run.strain_min=0");
   Settings cs = s;
   cs.checkpoint_every = 1e9;
@@ -241,9 +243,10 @@ int dry_run(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, co
   fs::remove_all(dir);
   std::printf("total %.4g particle-steps, %.4g left\n", total, left);
   if (psps > 0)
-    std::printf("calibration: %s at %.4g particle-steps/s (%d threads, 200 steps): expected wall time %.3g s "
-                "for what is left (%d points at a time)\n",
-                p.name.c_str(), psps, s.threads, left / psps / s.jobs, s.jobs);
+    std::printf("calibration: %s at %.4g particle-steps/s (%d threads, %.0f steps): expected wall time %.3g s "
+                "(%.3g h) for what is left (%d points at a time)\n",
+                p.name.c_str(), psps, s.threads, calibration_steps, left / psps / s.jobs, left / psps / s.jobs / 3600,
+                s.jobs);
   else
     std::printf("calibration run failed (see a single `thicken run` of %s)\n", p.name.c_str());
   return 0;

@@ -40,7 +40,7 @@ struct SweepPoint {
 
 // InputError naming the sweep file, the key and the reason for anything malformed.
 SweepSpec read_sweep(const std::string& path);
-// The grid's points, the first key varying slowest. A point whose scene is invalid is an
+// The grid's points: keys in alphabetical order (toml++ keeps tables sorted), the first slowest. A point whose scene is invalid is an
 // InputError naming the sweep file and the point.
 std::vector<SweepPoint> expand_sweep(const SweepSpec& spec);
 

@@ -12,6 +12,9 @@ FOLDER/figures):
   fig3_R                R_k against rate per size, and its collapse (with fss-k<K>.json of `thicken fss`)
   fig4_P_S_Smax         P, S, S_max against rate per size, and their collapses (same)
   spectrum              the sigma_xz power spectrum of every rate (the largest size)
+Each figure has a caption line: the data's source, N, the rates and the averaging window.
+Not drawn yet: the paper's Fig. 5 (a rendering of one frame's 4-neighbour network) and the
+time-scale collapse over eta0 and k0.
 Prints one line per figure written. Exit 2 when FOLDER holds no sweep summary.
 """
 import argparse
@@ -73,7 +76,19 @@ def main():
     groups = list(by_size(t, a.rate_key))
     largest = groups[-1][1] if groups else []
 
+    ok = t["status"] == "ok"
+    smin = "?"
+    if ok.any():
+        with h5py.File(os.path.join(a.folder, f"{t['name'][np.flatnonzero(ok)[0]]}.h5"), "r") as f0:
+            smin = f"{f0['summary'].attrs.get('strain_min', float('nan')):g}"
+    Ns = sorted({int(n) for n in t["N"][ok]}) if "N" in t else []
+    rates = sorted(set(t[a.rate_key][ok]))
+    caption = (f"data: {os.path.abspath(a.folder)}/summary.h5; N = {', '.join(map(str, Ns))}; rates "
+               f"{', '.join(f'{r:g}' for r in rates)}; averages over strain > {smin}"
+               + (f" (up to {np.nanmax(t['strain_simulated'][ok]):.3g})" if "strain_simulated" in t and ok.any() else ""))
+
     def save(fig, name):
+        fig.text(0.01, 0.003, caption, fontsize=5.5, ha="left", va="bottom", wrap=True)
         for ext in ("png", "pdf") if a.pdf else ("png",):
             p = os.path.join(out, f"{name}.{ext}")
             fig.savefig(p, dpi=120)

@@ -30,6 +30,33 @@ std::vector<std::string> lines(const std::string& s) {
   return out;
 }
 
+// Points of one rate and size (seeds) as one: the weighted mean, with the larger of its propagated
+// error and the seeds' spread sd/sqrt(n), so that runs that each stayed in one state of an
+// intermittent point do not pass for a sharper point than they are (bench/RESULTS.md, seed coverage).
+FssCurve combine_repeats(const FssCurve& c) {
+  std::map<double, std::vector<std::size_t>> at;
+  for (std::size_t i = 0; i < c.rho.size(); ++i) at[c.rho[i]].push_back(i);
+  FssCurve out;
+  out.L = c.L;
+  for (const auto& [rho, idx] : at) {
+    double sw = 0, swx = 0;
+    for (const auto i : idx) {
+      const double w = 1.0 / (c.dA[i] * c.dA[i]);
+      sw += w, swx += w * c.A[i];
+    }
+    const double mean = swx / sw;
+    double err = std::sqrt(1.0 / sw);
+    if (idx.size() > 1) {
+      double s2 = 0, m = 0;
+      for (const auto i : idx) m += c.A[i] / double(idx.size());
+      for (const auto i : idx) s2 += (c.A[i] - m) * (c.A[i] - m);
+      err = std::max(err, std::sqrt(s2 / double(idx.size() - 1) / double(idx.size())));
+    }
+    out.rho.push_back(rho), out.A.push_back(mean), out.dA.push_back(err);
+  }
+  return out;
+}
+
 // One curve per system size (box edge L) of `column` against the rate, ok points only.
 std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary, const std::string& rate_key,
                              const std::string& column) {
@@ -50,8 +77,10 @@ std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary,
     c.dA.push_back(std::max(dA[i], 1e-3 * std::abs(A[i]) + 1e-12));  // an error of 0 (R = 0 or 1 throughout)
   }
   std::vector<FssCurve> out;
-  for (auto& [_, c] : by_L)
+  for (auto& [_, c] : by_L) {
+    c = combine_repeats(c);
     if (c.rho.size() >= 3) out.push_back(std::move(c));
+  }
   if (out.size() < 2)
     throw InputError(fmt::format("{}: /points: {} needs at least 2 system sizes with 3 finished rates each, found {}",
                                  summary, column, out.size()));

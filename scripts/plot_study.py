@@ -5,7 +5,8 @@
 
 FOLDER is a sweep's output folder (summary.h5 and the points' files). Writes into OUTDIR (default
 FOLDER/figures):
-  fig1a_flow_curve      eta_r(rate) with error bars, one curve per size
+  fig1a_flow_curve      eta_r(rate) with error bars, one curve per size (points of one rate and
+                        size, e.g. seeds, combined: weighted mean, error at least their spread)
   fig1b_stress_strain   sigma_xz / rate against strain, several rates (the largest size)
   fig2_rk_strain        R_k against strain for every k, over sigma_xz/<sigma_xz> (one point: --point,
                         default the rate nearest the critical one, else the middle rate)
@@ -38,6 +39,27 @@ def load_table(folder):
     t["name"] = np.array(g.attrs["name"].split("\n"))
     t["status"] = np.array(g.attrs["status"].split("\n"))
     return t
+
+
+def combined(t, idx, rate_key, col):
+    """Rates of the points idx and col averaged over the points that share a rate (seeds): the
+    weighted mean, with the larger of its propagated error and the seeds' spread sd/sqrt(n), so
+    that runs that each saw one state of an intermittent point do not claim too small an error."""
+    rates = t[rate_key][idx]
+    out = []
+    for r in sorted(set(rates)):
+        sel = idx[rates == r]
+        v, e = t[col][sel], t[col + "_error"][sel] if col + "_error" in t else np.zeros(len(sel))
+        if len(sel) == 1:
+            out.append((r, v[0], e[0]))
+            continue
+        spread = np.std(v, ddof=1) / np.sqrt(len(sel))
+        if np.any(e <= 0):  # e.g. R = 0 in every run: a plain mean
+            out.append((r, np.mean(v), spread))
+            continue
+        w = 1 / e**2
+        out.append((r, np.sum(w * v) / np.sum(w), max(np.sqrt(1 / np.sum(w)), spread)))
+    return np.array(out).T if out else np.zeros((3, 0))
 
 
 def by_size(t, rate_key):
@@ -101,7 +123,8 @@ def main():
     # Fig. 1a
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for L, idx in groups:
-        ax.errorbar(t[a.rate_key][idx], t["eta_r"][idx], yerr=t["eta_r_error"][idx], marker="o", capsize=3, label=label(L))
+        r, v, e = combined(t, idx, a.rate_key, "eta_r")
+        ax.errorbar(r, v, yerr=e, marker="o", capsize=3, label=label(L))
     ax.set_xscale("log"), ax.set_yscale("log")
     ax.set_xlabel("shear rate"), ax.set_ylabel("eta_r (particle stress)")
     ax.legend(), ax.set_title("flow curve")
@@ -150,9 +173,9 @@ def main():
 
     def collapse_panel(ax, col, a_exp, ylabel):
         for L, idx in groups:
-            x = (t[a.rate_key][idx] - fss["rate_c"]) * L ** (1 / fss["nu"])
-            y = t[col][idx] * L ** (-a_exp)
-            ax.errorbar(x, y, yerr=t[col + "_error"][idx] * L ** (-a_exp), marker="o", ls="", capsize=2, label=label(L))
+            r, v, e = combined(t, idx, a.rate_key, col)
+            x = (r - fss["rate_c"]) * L ** (1 / fss["nu"])
+            ax.errorbar(x, v * L ** (-a_exp), yerr=e * L ** (-a_exp), marker="o", ls="", capsize=2, label=label(L))
         ax.set_xlabel("(rate - rate_c) L^(1/nu)"), ax.set_ylabel(ylabel)
 
     # Fig. 3
@@ -160,7 +183,8 @@ def main():
     ncol = 2 if fss else 1
     fig, axs = plt.subplots(1, ncol, figsize=(5.5 * ncol, 4.2), squeeze=False)
     for L, idx in groups:
-        axs[0, 0].errorbar(t[a.rate_key][idx], t[col][idx], yerr=t[col + "_error"][idx], marker="o", capsize=2, label=label(L))
+        r, v, e = combined(t, idx, a.rate_key, col)
+        axs[0, 0].errorbar(r, v, yerr=e, marker="o", capsize=2, label=label(L))
     axs[0, 0].set_xlabel("shear rate"), axs[0, 0].set_ylabel(col), axs[0, 0].legend()
     if fss:
         collapse_panel(axs[0, 1], col, 0.0, col)
@@ -175,7 +199,8 @@ def main():
         if q not in t:
             continue
         for L, idx in groups:
-            axs[0, c].errorbar(t[a.rate_key][idx], t[q][idx], yerr=t[q + "_error"][idx], marker="o", capsize=2, label=label(L))
+            r, v, e = combined(t, idx, a.rate_key, q)
+            axs[0, c].errorbar(r, v, yerr=e, marker="o", capsize=2, label=label(L))
         axs[0, c].set_xlabel("shear rate"), axs[0, c].set_ylabel(q)
         if fss:
             collapse_panel(axs[1, c], q, fss[key], f"{q} L^(-{fss[key]:.3g})")

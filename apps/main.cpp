@@ -22,7 +22,18 @@ int main(int argc, char** argv) {
   run_cmd->add_option("-o,--output", run.output, "output file (overrides output.file)");
   run_cmd->add_option("--restart", run.restart, "continue from a checkpoint (output.checkpoint_every)")
       ->check(CLI::ExistingFile);
-  run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores; at most the cores)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            try {
+              std::size_t end = 0;
+              const long n = std::stol(v, &end);
+              if (end == v.size() && n >= 1) return std::string();
+            } catch (const std::exception&) {
+            }
+            return "must be a whole number >= 1, got '" + v + "'";
+          },
+          "N >= 1"));
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   thicken::app::AnalyzeOptions an;
   auto* an_cmd = app.add_subcommand("analyze", "contact network, k-neighbour clusters and percolation of "

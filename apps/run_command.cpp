@@ -24,6 +24,7 @@
 #include "engine/simulation.hpp"
 #include "io/analysis_output.hpp"
 #include "io/checkpoint.hpp"
+#include "io/output_lock.hpp"
 #include "io/resume.hpp"
 #include "io/run_output.hpp"
 #include "io/trajectory.hpp"
@@ -196,7 +197,13 @@ int run_command(const RunOptions& opt) {
   Scene scene = io::load_scene(opt.scene, opt.sets);
   if (!opt.output.empty()) scene.output.file = opt.output;
   for (const auto& w : io::scene_warnings(scene)) std::fprintf(stderr, "thicken: warning: %s\n", w.c_str());
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  // More threads than cores only wait for each other (280x slower at 64 on 2 cores): clamped.
+  const int cores = std::max(1, omp_get_num_procs());
+  const int asked = opt.threads > 0 ? opt.threads : omp_get_max_threads();
+  if (asked > cores)
+    std::fprintf(stderr, "thicken: warning: %d threads asked (%s) on %d cores: running with %d\n", asked,
+                 opt.threads > 0 ? "--threads" : "OMP_NUM_THREADS", cores, cores);
+  omp_set_num_threads(std::min(asked, cores));
   std::optional<SimulationState> saved;
   io::RunProgress progress_at_ckpt;
   if (!opt.restart.empty()) {
@@ -216,6 +223,7 @@ int run_command(const RunOptions& opt) {
   const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
   const analysis::AnalysisOptions aopt = analysis_options(scene);
 
+  const io::OutputLock lock(scene.output.file);  // one writer per output: refused if another run holds it
   // Everything is validated: only now is the output file created (or overwritten, or reopened).
   io::RunOutput out = resume ? io::RunOutput(io::reopen_output(scene.output.file, progress_at_ckpt), scene, terms,
                                              omp_get_max_threads())
@@ -467,6 +475,13 @@ int run_command(const RunOptions& opt) {
   if (stopped_on == "target_error")
     std::printf("  %-17s relative error of eta_r <= run.target_error = %g at strain %.4g (of %g)\n", "stopped on",
                 scene.run.target_error, sim.strain(), scene.run.strain);
+  if (done == start && saved) {  // a restart with nothing left: say so rather than 0 particle-steps/s
+    std::printf("  %-17s nothing to run: the checkpoint is at step %llu, run.strain = %g needs %llu (raise "
+                "run.strain to continue)\n",
+                "wall time", static_cast<unsigned long long>(start), scene.run.strain,
+                static_cast<unsigned long long>(cad.total));
+    return 0;
+  }
   std::printf("  %-17s %.3f s  (%llu steps, dt %.4g, %lld pair-list builds)\n", "wall time", wall,
               static_cast<unsigned long long>(done), ph.dt, static_cast<long long>(sim.pairs().builds));
   std::printf("  %-17s %.4g particle-steps/s  (%d threads)\n", "throughput", psps, omp_get_max_threads());

@@ -225,7 +225,12 @@ void check_run(const Scene& s, const Checker& c) {
             fmt::format("must be >= 0 (0 = none), got {}", o.trajectory_every));
 
   const auto& a = s.analysis;
-  for (const int k : a.k) c.require(k >= 0, "analysis.k", fmt::format("entries must be >= 0, got {}", k));
+  // degree >= k: 12 is the most contacts a sphere among equal spheres can have (the kissing number)
+  for (const int k : a.k)
+    c.require(k >= 1 && k <= 12, "analysis.k", fmt::format("entries must be contact counts from 1 to 12, got {}", k));
+  for (std::size_t i = 0; i < a.k.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      c.require(a.k[i] != a.k[j], "analysis.k", fmt::format("{} is listed twice", a.k[i]));
   c.require(a.slab_width > 0, "analysis.slab_width", fmt::format("must be > 0, got {}", a.slab_width));
   c.one_of(a.criterion, {"slab", "wrap"}, "analysis.criterion");
   c.require(a.sample_every > 0, "analysis.sample_every", fmt::format("must be > 0, got {}", a.sample_every));

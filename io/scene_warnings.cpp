@@ -1,5 +1,8 @@
-// Scenes that run but leave the paper's model: said once at start and kept with the output.
+// Scenes that run but leave the paper's model, or average nothing: said once at start and kept
+// with the output.
 #include "io/scene.hpp"
+
+#include <fmt/format.h>
 
 #include <utility>
 
@@ -14,6 +17,10 @@ std::vector<std::string> scene_warnings(const Scene& s) {
     w.push_back(
         "thermal.lubrication_noise = false with lubrication and kT > 0 breaks fluctuation-dissipation (FDT): "
         "the lubrication modes are damped without their noise");
+  if (s.run.strain <= s.run.strain_min)
+    w.push_back(fmt::format("run.strain = {:g} <= run.strain_min = {:g}: no sample will be averaged (raise run.strain "
+                            "or lower run.strain_min)",
+                            s.run.strain, s.run.strain_min));
   const ValidationParams& v = s.validation;
   const std::pair<bool, const char*> artefacts[] = {
       {v.lammps_rotation, "validation.lammps_rotation"},

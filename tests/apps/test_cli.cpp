@@ -2,7 +2,9 @@
 // run, and `thicken analyze` reproducing the in-situ analysis from the trajectory and from a dump.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -231,4 +233,65 @@ TEST(Cli, PackWritesADataFileThatBothEnginesRead) {
                           "' && lmp -in in.readdata -log none -screen none >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   EXPECT_EQ(io::read_lammps_data((data.parent_path() / "back.data").string()).size(), 500u);
+}
+
+// What a newcomer tripped on (issue 23 item 5), each a clear line and the right exit code.
+TEST(Cli, NewcomerTraps) {
+  const fs::path out = tmp("traps.h5");
+  fs::remove(out);
+  const auto zero = sh("run " + small_scene() + " --threads 0 -o " + out.string());
+  EXPECT_EQ(zero.code, 2);
+  EXPECT_NE(zero.out.find("--threads: must be a whole number >= 1, got '0'"), std::string::npos) << zero.out;
+  const auto ks = sh("run " + small_scene() + " --set 'analysis.k=[0,99]' -o " + out.string());
+  EXPECT_EQ(ks.code, 2);
+  EXPECT_NE(ks.out.find("analysis.k: entries must be contact counts from 1 to 12, got 0"), std::string::npos) << ks.out;
+  const auto twice = sh("run " + small_scene() + " --set 'analysis.k=[4,4]' -o " + out.string());
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_NE(twice.out.find("4 is listed twice"), std::string::npos) << twice.out;
+  EXPECT_FALSE(fs::exists(out));
+  // more threads than cores: clamped, said once
+  const auto many = sh("run " + small_scene() + " --threads 64 --set run.strain=0.02 --quiet -o " + out.string());
+  EXPECT_EQ(many.code, 0) << many.out;
+  EXPECT_NE(many.out.find("64 threads asked (--threads)"), std::string::npos) << many.out;
+  // a run that cannot average anything says so at the start
+  const auto short_run = sh("run " + small_scene() + " --set run.strain=0.04 --quiet -o " + out.string());
+  EXPECT_EQ(short_run.code, 0) << short_run.out;
+  EXPECT_NE(short_run.out.find("run.strain = 0.04 <= run.strain_min = 0.05: no sample will be averaged"),
+            std::string::npos) << short_run.out;
+}
+
+// One output, one writer; a lock left by a killed run is taken over.
+TEST(Cli, ASecondRunOnALiveOutputIsRefused) {
+  const fs::path out = tmp("locked.h5"), lock = tmp("locked.h5.lock");
+  fs::remove(out), fs::remove(lock);
+  const std::string cmd = std::string(THICKEN_BINARY_DIR) + "/thicken run " + small_scene() +
+                          " --set run.strain=5 --quiet -o " + out.string() + " > /dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  long pid = 0;
+  ASSERT_EQ(std::fscanf(p, "%ld", &pid), 1);
+  pclose(p);
+  for (int i = 0; i < 100 && !fs::exists(lock); ++i) usleep(50000);
+  ASSERT_TRUE(fs::exists(lock));
+  const auto second = sh("run " + small_scene() + " --quiet -o " + out.string());
+  EXPECT_EQ(second.code, 2) << second.out;
+  EXPECT_NE(second.out.find("another run (process " + std::to_string(pid) + ") is writing this output"),
+            std::string::npos) << second.out;
+  kill(static_cast<pid_t>(pid), SIGKILL);
+  for (int i = 0; i < 100 && kill(static_cast<pid_t>(pid), 0) == 0; ++i) usleep(50000);
+  ASSERT_TRUE(fs::exists(lock));  // stale now
+  const auto third = sh("run " + small_scene() + " --set run.strain=0.02 --quiet -o " + out.string());
+  EXPECT_EQ(third.code, 0) << third.out;
+  EXPECT_FALSE(fs::exists(lock));
+}
+
+// A restart with nothing left to run says so.
+TEST(Cli, RestartAtTheEndSaysThereIsNothingToRun) {
+  const fs::path out = tmp("done.h5");
+  ASSERT_EQ(sh("run " + small_scene() + " --set run.strain=0.06 --set output.checkpoint_every=0.03 --quiet -o " +
+               out.string()).code, 0);
+  const auto r = sh("run " + small_scene() + " --set run.strain=0.06 --restart " + out.string() + ".ckpt --quiet -o " +
+                    out.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("nothing to run"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("particle-steps/s"), std::string::npos) << r.out;
 }

@@ -1,0 +1,62 @@
+#include "io/output_lock.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/errors.hpp"
+
+namespace thicken::io {
+
+namespace {
+
+// A live process, not a zombie (a killed run's parent may not have reaped it yet).
+bool alive(long pid) {
+  if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM)) return false;
+  std::ifstream stat(fmt::format("/proc/{}/stat", pid));
+  std::string line;
+  std::getline(stat, line);
+  const auto close = line.rfind(')');
+  return close == std::string::npos || close + 2 >= line.size() || (line[close + 2] != 'Z' && line[close + 2] != 'X');
+}
+
+}  // namespace
+
+OutputLock::OutputLock(const std::string& output) : path_(output + ".lock") {
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd >= 0) {
+      const std::string pid = std::to_string(::getpid()) + "\n";
+      const ssize_t n = ::write(fd, pid.data(), pid.size());
+      ::close(fd);
+      if (n != static_cast<ssize_t>(pid.size()))
+        throw InputError(fmt::format("{}: cannot write the output lock", path_));
+      return;
+    }
+    if (errno != EEXIST)
+      throw InputError(fmt::format("{}: cannot create the output lock: {} (is the folder writable?)", output,
+                                   std::strerror(errno)));
+    long holder = 0;
+    std::ifstream(path_) >> holder;
+    if (holder > 0 && holder != ::getpid() && alive(holder))
+      throw InputError(fmt::format("{}: another run (process {}) is writing this output; wait for it, or choose "
+                                   "another -o (lock {})",
+                                   output, holder, path_));
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);  // stale: its run is gone
+  }
+  throw InputError(fmt::format("{}: cannot take the output lock", path_));
+}
+
+OutputLock::~OutputLock() {
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+}
+
+}  // namespace thicken::io

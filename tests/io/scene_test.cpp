@@ -85,7 +85,7 @@ enabled = false
 dt = 1e-5
 type = "overdamped"
 [analysis]
-k = [0, 4, 9]
+k = [1, 4, 9]
 )");
   const Scene s = load_scene(p);
   EXPECT_EQ(s.system.N, 500);
@@ -96,7 +96,7 @@ k = [0, 4, 9]
   EXPECT_FALSE(s.lubrication.enabled);
   EXPECT_DOUBLE_EQ(s.integrator.dt, 1e-5);
   EXPECT_EQ(s.integrator.type, "overdamped");
-  EXPECT_EQ(s.analysis.k, (std::vector<int>{0, 4, 9}));
+  EXPECT_EQ(s.analysis.k, (std::vector<int>{1, 4, 9}));
   EXPECT_EQ(s.source, p);
 }
 
@@ -234,6 +234,9 @@ TEST_F(SceneTest, BadValuesNameTheirKey) {
       {"[run]\nstrain = 0\n", "run.strain"},
       {"[output]\nsample_every = 0\n", "output.sample_every"},
       {"[analysis]\nk = [2, -1]\n", "analysis.k"},
+      {"[analysis]\nk = [0, 99]\n", "analysis.k"},
+      {"[analysis]\nk = [4, 13]\n", "analysis.k"},
+      {"[analysis]\nk = [4, 4]\n", "analysis.k"},
       {"[analysis]\ncriterion = \"span\"\n", "analysis.criterion"},
       // wrong types
       {"[system]\nN = \"many\"\n", "system.N"},

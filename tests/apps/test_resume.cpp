@@ -26,7 +26,7 @@ fs::path tmp(const std::string& name) { return testing::scratch_path("thicken-te
 std::string scene() {
   const fs::path p = tmp("resume.toml");
   std::ofstream(p) << "[system]\nN = 400\nphi = 0.5\nseed = 5\n[flow]\nrate = 5.0\n[contact]\nk0 = 1e5\n"
-                   << "[thermal]\nlubrication_noise = true\n[run]\nstrain = 0.8\nstrain_min = 0.1\n"
+                   << "[thermal]\nlubrication_noise = true\n[run]\nstrain = 1.6\nstrain_min = 0.1\n"
                    << "[output]\nsample_every = 0.005\ntrajectory_every = 0.1\ncheckpoint_every = 0.04\n"
                    << "[analysis]\nsample_every = 0.02\n";
   return p.string();
@@ -51,7 +51,7 @@ TEST(Resume, KilledRepeatedlyAndRestartedEqualsAnUninterruptedRun) {
   // Kill after these many seconds: early kills may land before the first checkpoint (the attempt
   // then starts again from the scene), later ones between checkpoints.
   int killed = 0, resumed_after_kill = 0, code = -1;
-  for (const double t : {0.5, 0.7, 0.9, 1.2, 1.6, 2.0, 3.0, 5.0, 8.0, 600.0}) {
+  for (const double t : {0.4, 0.5, 0.6, 0.7, 0.9, 1.2, 2.0, 4.0, 8.0, 600.0}) {
     const bool restart = fs::exists(ckpt);
     code = run_killed_after(t, "run " + s + " --quiet --threads 1 -o " + part.string() +
                                    (restart ? " --restart " + ckpt.string() : ""));

@@ -24,7 +24,7 @@ fs::path tmp(const std::string& name) { return testing::scratch_path("thicken-te
 
 // A sweep file writing into `folder`, with `extra` appended (more [set] keys).
 std::string sweep_file(const std::string& name, const std::string& folder, const std::string& grid,
-                       const std::string& extra_set = "", double strain = 0.4) {
+                       const std::string& extra_set = "", double strain = 0.6) {
   const fs::path p = tmp(name);
   std::ofstream(p) << "scene = \"" << THICKEN_SOURCE_DIR << "/scenes/quick.toml\"\noutput = \"" << folder
                    << "\"\njobs = 2\nthreads = 1\ncheckpoint_every = 0.03\n[set]\nsystem.N = 300\nrun.strain = " << strain << "\n"

@@ -88,5 +88,23 @@ TEST(Resume, RestartIntoANewFileContinuesTheSampleInProgress) {
   for (std::size_t i = 0; i < sb.size(); ++i) ASSERT_EQ(sa[sa.size() - sb.size() + i], sb[i]) << i;
 }
 
+// A truncated or foreign checkpoint is refused with exit 2 and the reason, and nothing is written.
+TEST(Resume, ACorruptCheckpointIsRefused) {
+  const std::string s = scene();
+  const fs::path part = tmp("corrupt.h5"), cut = tmp("cut.ckpt"), junk = tmp("junk.ckpt"), out = tmp("never.h5");
+  ASSERT_EQ(sh("run " + s + " --quiet --threads 1 --set run.strain=0.05 -o " + part.string()).code, 0);
+  fs::copy_file(part.string() + ".ckpt", cut, fs::copy_options::overwrite_existing);
+  fs::resize_file(cut, fs::file_size(cut) / 2);
+  std::ofstream(junk) << "not a checkpoint at all\n";
+  fs::remove(out);
+  for (const auto& [file, reason] : {std::pair{cut, "truncated file"}, std::pair{junk, "not a readable HDF5 file"}}) {
+    const auto r = sh("run " + s + " --quiet --restart " + file.string() + " -o " + out.string());
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find(file.string()), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(reason), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 }  // namespace
 }  // namespace thicken

@@ -12,10 +12,10 @@ FOLDER/figures):
                         default the rate nearest the critical one, else the middle rate)
   fig3_R                R_k against rate per size, and its collapse (with fss-k<K>.json of `thicken fss`)
   fig4_P_S_Smax         P, S, S_max against rate per size, and their collapses (same)
+  timescale_collapse    eta_r against (sigma_xz / eta0) sqrt(m / k), one series per (eta0, k0)
   spectrum              the sigma_xz power spectrum of every rate (the largest size)
 Each figure has a caption line: the data's source, N, the rates and the averaging window.
-Not drawn yet: the paper's Fig. 5 (a rendering of one frame's 4-neighbour network) and the
-time-scale collapse over eta0 and k0.
+Not drawn yet: the paper's Fig. 5 (a rendering of one frame's 4-neighbour network).
 Prints one line per figure written. Exit 2 when FOLDER holds no sweep summary.
 """
 import argparse
@@ -207,6 +207,26 @@ def main():
     axs[0, 0].legend()
     fig.tight_layout()
     save(fig, "fig4_P_S_Smax")
+
+    # The paper's time-scale collapse: eta_r against (sigma_xz / eta0) sqrt(m / k), k = k0 rate, one
+    # series per (eta0, k0); points that differ only in eta0 and k0 fall on one curve if the contact
+    # time sqrt(m/k) against the viscous time eta0/sigma is what sets the state.
+    series = {}
+    for i in np.flatnonzero(ok):
+        with h5py.File(point_file(i), "r") as f:
+            p = f["parameters"].attrs
+            eta0, k0 = float(p["drag.eta0"]), float(p["contact.k0"])
+        rate = t[a.rate_key][i]
+        x = t["sigma_xz"][i] / eta0 * np.sqrt(1.0 / (k0 * rate))
+        series.setdefault((eta0, k0), []).append((x, t["eta_r"][i], t["eta_r_error"][i]))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for (eta0, k0), pts in sorted(series.items()):
+        pts = np.array(sorted(pts))
+        ax.errorbar(pts[:, 0], pts[:, 1], yerr=pts[:, 2], marker="o", ls="", capsize=2, label=f"eta0 {eta0:g}, k0 {k0:g}")
+    ax.set_xscale("log"), ax.set_yscale("log")
+    ax.set_xlabel("(sigma_xz / eta0) sqrt(m / k)"), ax.set_ylabel("eta_r"), ax.legend(fontsize=7)
+    fig.tight_layout()
+    save(fig, "timescale_collapse")
 
     # sigma_xz spectra
     fig, ax = plt.subplots(figsize=(6, 4.5))

@@ -100,7 +100,7 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   const auto plot = sh("plot " + a.string());
   ASSERT_EQ(plot.code, 0) << plot.out;
   for (const char* fig : {"fig1a_flow_curve", "fig1b_stress_strain", "fig2_rk_strain", "fig3_R", "fig4_P_S_Smax",
-                          "spectrum"}) {
+                          "timescale_collapse", "spectrum"}) {
     std::ifstream png(a / "figures" / (std::string(fig) + ".png"), std::ios::binary);
     char magic[8] = {};
     png.read(magic, 8);

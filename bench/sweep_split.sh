@@ -33,10 +33,10 @@ for ((r = 0; r < repeats; ++r)); do
     t0=$(date +%s.%N)
     OMP_WAIT_POLICY=passive "$build/thicken" sweep "$work/split-$jobs-$threads.toml" --quiet
     t1=$(date +%s.%N)
-    wall=$(echo "$t1 - $t0" | bc -l)
+    wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.3f", b - a}')
     steps=$(/usr/bin/python3 -c "import h5py,glob; print(sum(int(h5py.File(f)['summary'].attrs['steps']) for f in glob.glob('$work/points-$jobs-$threads/rate-*.h5')))")
     printf 'thicken N=1688 threads=%s steps=%s wall_s=%.3f particle_steps_per_s=%.4g split=%sx%s\n' \
-      "$threads" "$steps" "$wall" "$(echo "$steps * 1688 / $wall" | bc -l)" "$jobs" "$threads"
+      "$threads" "$steps" "$wall" "$(awk -v s="$steps" -v w="$wall" 'BEGIN {print s * 1688 / w}')" "$jobs" "$threads"
     walls[$jobs-$threads]+="$wall "
   done
 done

@@ -154,8 +154,9 @@ def main():
         fig, ax = plt.subplots(figsize=(6, 4.2))
         for k in series:
             rs = sorted(rows[k])
+            # a series of a few rates only (newton on): points, no line through the rates between
             ax.errorbar(rs, [rows[k][r][0] for r in rs], yerr=[rows[k][r][1] for r in rs], marker="o" if k[0] == "lammps" else "s",
-                        capsize=3, label=label(*k))
+                        capsize=3, label=label(*k), ls="-" if len(rs) >= 4 else "none")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("shear rate (1/tau0)")

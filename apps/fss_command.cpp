@@ -104,9 +104,33 @@ int fss_command(const FssCommandOptions& opt) {
   const std::string k = std::to_string(opt.k);
   const auto R = curves(g, opt.summary, opt.rate_key, "R_" + k);
   FssOptions o;
-  o.bootstrap = opt.bootstrap;
+  o.bootstrap = 0;  // the errors come from the one bootstrap below
   const double r0 = crossing_start(R), span = R.back().rho.back() - R.back().rho.front();
-  const FssResult fr = analysis::fit_collapse(R, {r0, 1.0, 0.0}, {0.1 * span, 0.3, 0.0}, o);
+  FssResult fr = analysis::fit_collapse(R, {r0, 1.0, 0.0}, {0.1 * span, 0.3, 0.0}, o);
+  // P L^(beta/nu), S L^(-gamma/nu), S_max L^(-d_f) at rate_c and nu: y = L^(-a) A gives a = -beta/nu,
+  // gamma/nu and d_f = 1/(sigma nu)
+  FssOptions oa = o;
+  oa.fit = {false, false, true};
+  struct Amp { const char* column; const char* name; double sign; FssResult r; };
+  std::vector<Amp> amps = {{"P_", "beta/nu", -1, {}}, {"S_", "gamma/nu", 1, {}}, {"S_max_", "1/(sigma nu)", 1, {}}};
+  std::vector<std::vector<FssCurve>> amp_data;
+  for (auto& a : amps) amp_data.push_back(curves(g, opt.summary, opt.rate_key, a.column + k));
+  // One parametric bootstrap for everything: each replica refits R, then every ratio at that
+  // replica's rate_c and nu, so that the ratios' errors carry the uncertainty of rate_c and nu.
+  // Sums of each replica's rate_c, nu and ratios, and of their squares.
+  std::vector<double> s1(amps.size() + 2, 0.0), s2(amps.size() + 2, 0.0);
+  auto add = [&](std::size_t q, double v) { s1[q] += v, s2[q] += v * v; };
+  for (int b = 0; b < opt.bootstrap; ++b) {
+    const FssResult rb = analysis::fit_collapse(analysis::redraw(R, 7 + b), fr.p, {0.1 * span, 0.3, 0.0}, o);
+    add(0, rb.p.rho_c), add(1, rb.p.nu);
+    for (std::size_t q = 0; q < amps.size(); ++q) {
+      const auto d = analysis::redraw(amp_data[q], 100003ull * (q + 1) + b);
+      add(q + 2, analysis::fit_collapse(d, {rb.p.rho_c, rb.p.nu, 0.0}, {0, 0, 0.5}, oa).p.a);
+    }
+  }
+  const double B = opt.bootstrap;
+  auto spread = [&](std::size_t q) { return B > 1 ? std::sqrt(std::max(0.0, (s2[q] - s1[q] * s1[q] / B) / (B - 1))) : 0.0; };
+  fr.error.rho_c = spread(0), fr.error.nu = spread(1);
   std::printf("fss %s: k = %d, %zu sizes (L %s)\n", opt.summary.c_str(), opt.k, R.size(), [&] {
     std::string s;
     for (const auto& c : R) s += fmt::format("{}{:.4g}", s.empty() ? "" : ", ", c.L);
@@ -115,34 +139,10 @@ int fss_command(const FssCommandOptions& opt) {
   std::printf("  R_%d:     rate_c %.5g +- %.2g   nu %.4g +- %.2g   quality %.3g (%lld points)%s\n", opt.k, fr.p.rho_c,
               fr.error.rho_c, fr.p.nu, fr.error.nu, fr.quality, static_cast<long long>(fr.points),
               fr.converged ? "" : "  (Nelder-Mead did not converge)");
-  // P L^(beta/nu), S L^(-gamma/nu), S_max L^(-d_f) at rate_c and nu: y = L^(-a) A gives a = -beta/nu,
-  // gamma/nu and d_f = 1/(sigma nu)
-  FssOptions oa = o;
-  oa.fit = {false, false, true};
-  struct Amp { const char* column; const char* name; double sign; FssResult r; };
-  std::vector<Amp> amps = {{"P_", "beta/nu", -1, {}}, {"S_", "gamma/nu", 1, {}}, {"S_max_", "1/(sigma nu)", 1, {}}};
-  // Errors of the exponent ratios: each bootstrap replica refits R too, so that they carry the
-  // uncertainty of rate_c and nu they are measured at.
-  oa.bootstrap = 0;
-  FssOptions or0 = o;
-  or0.bootstrap = 0;
-  std::vector<std::vector<FssCurve>> amp_data;
-  for (auto& a : amps) amp_data.push_back(curves(g, opt.summary, opt.rate_key, a.column + k));
-  std::vector<double> s1(amps.size(), 0.0), s2(amps.size(), 0.0);
-  for (int b = 0; b < opt.bootstrap; ++b) {
-    const FssResult rb = analysis::fit_collapse(analysis::redraw(R, 7 + b), fr.p, {0.1 * span, 0.3, 0.0}, or0);
-    for (std::size_t q = 0; q < amps.size(); ++q) {
-      const auto d = analysis::redraw(amp_data[q], 100003ull * (q + 1) + b);
-      const double v = analysis::fit_collapse(d, {rb.p.rho_c, rb.p.nu, 0.0}, {0, 0, 0.5}, oa).p.a;
-      s1[q] += v, s2[q] += v * v;
-    }
-  }
   for (std::size_t q = 0; q < amps.size(); ++q) {
     auto& a = amps[q];
-    const auto& d = amp_data[q];
-    a.r = analysis::fit_collapse(d, {fr.p.rho_c, fr.p.nu, 0.0}, {0, 0, 0.5}, oa);
-    const double B = opt.bootstrap;
-    if (B > 1) a.r.error.a = std::sqrt(std::max(0.0, (s2[q] - s1[q] * s1[q] / B) / (B - 1)));
+    a.r = analysis::fit_collapse(amp_data[q], {fr.p.rho_c, fr.p.nu, 0.0}, {0, 0, 0.5}, oa);
+    a.r.error.a = spread(q + 2);
     std::printf("  %-8s %-13s %.4g +- %.2g   quality %.3g (%lld points)\n", (a.column + k).c_str(), a.name,
                 a.sign * a.r.p.a, a.r.error.a, a.r.quality, static_cast<long long>(a.r.points));
   }
@@ -170,8 +170,7 @@ int fss_command(const FssCommandOptions& opt) {
   }
   // How the R fit moves: a narrower window (the outermost rate on each side dropped), and without
   // the smallest size.
-  FssOptions q = o;
-  q.bootstrap = 0;
+  FssOptions q = o;  // o has no bootstrap of its own
   std::vector<double> rates;
   for (const auto& c : R) rates.insert(rates.end(), c.rho.begin(), c.rho.end());
   std::sort(rates.begin(), rates.end());
@@ -184,9 +183,7 @@ int fss_command(const FssCommandOptions& opt) {
   }
   if (R.size() >= 3) {
     const std::vector<FssCurve> big(R.begin() + 1, R.end());
-    FssOptions b = o;
-    b.bootstrap = 0;
-    const FssResult w = analysis::fit_collapse(big, fr.p, {0.1 * span, 0.3, 0.0}, b);
+    const FssResult w = analysis::fit_collapse(big, fr.p, {0.1 * span, 0.3, 0.0}, o);
     std::printf("  without L = %.4g: rate_c %.5g, nu %.4g, quality %.3g\n", R.front().L, w.p.rho_c, w.p.nu,
                 w.quality);
   }

@@ -26,6 +26,7 @@
 #include "engine/physics.hpp"
 #include "io/checkpoint.hpp"
 #include "io/h5.hpp"
+#include "io/output_lock.hpp"
 #include "io/resume.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_summary.hpp"
@@ -57,22 +58,11 @@ const char* state_name(State s) {
   }
 }
 
-// A live process: exists and is no zombie (a killed sweep's children may wait unreaped where no
-// init reaps them, e.g. in a container).
-bool alive(pid_t pid) {
-  if (pid <= 0 || (::kill(pid, 0) != 0 && errno != EPERM)) return false;
-  std::ifstream stat(fmt::format("/proc/{}/stat", pid));
-  std::string line;
-  std::getline(stat, line);
-  const auto close = line.rfind(')');  // "pid (comm) S ..."
-  return close == std::string::npos || close + 2 >= line.size() || (line[close + 2] != 'Z' && line[close + 2] != 'X');
-}
-
 // The pid in a .running marker, if that process still lives.
 pid_t live_holder(const std::string& marker) {
   std::ifstream in(marker);
   long pid = 0;
-  if (in >> pid && alive(static_cast<pid_t>(pid))) return static_cast<pid_t>(pid);
+  if (in >> pid && io::process_alive(pid)) return static_cast<pid_t>(pid);
   return 0;
 }
 

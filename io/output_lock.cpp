@@ -14,10 +14,7 @@
 
 namespace thicken::io {
 
-namespace {
-
-// A live process, not a zombie (a killed run's parent may not have reaped it yet).
-bool alive(long pid) {
+bool process_alive(long pid) {
   if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM)) return false;
   std::ifstream stat(fmt::format("/proc/{}/stat", pid));
   std::string line;
@@ -25,8 +22,6 @@ bool alive(long pid) {
   const auto close = line.rfind(')');
   return close == std::string::npos || close + 2 >= line.size() || (line[close + 2] != 'Z' && line[close + 2] != 'X');
 }
-
-}  // namespace
 
 OutputLock::OutputLock(const std::string& output) : path_(output + ".lock") {
   for (int attempt = 0; attempt < 3; ++attempt) {
@@ -44,7 +39,7 @@ OutputLock::OutputLock(const std::string& output) : path_(output + ".lock") {
                                    std::strerror(errno)));
     long holder = 0;
     std::ifstream(path_) >> holder;
-    if (holder > 0 && holder != ::getpid() && alive(holder))
+    if (holder > 0 && holder != ::getpid() && process_alive(holder))
       throw InputError(fmt::format("{}: another run (process {}) is writing this output; wait for it, or choose "
                                    "another -o (lock {})",
                                    output, holder, path_));

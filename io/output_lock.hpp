@@ -6,6 +6,10 @@
 
 namespace thicken::io {
 
+// A live process: it exists and is no zombie (a killed run or sweep point may wait unreaped where no
+// init reaps it, e.g. in a container). The output lock and the sweep's point markers use it.
+bool process_alive(long pid);
+
 class OutputLock {
  public:
   explicit OutputLock(const std::string& output);

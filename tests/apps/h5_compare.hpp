@@ -11,6 +11,10 @@
 
 namespace thicken::testing {
 
+// /summary attributes that measure time, not results: left out of the comparisons.
+inline const std::set<std::string> kTimingAttributes = {"wall_s", "particle_steps_per_s", "analysis_work_s",
+                                                        "analysis_wait_s", "analysis_waits"};
+
 // Every dataset path under `g` ("timeseries/eta_r", ...), depth first.
 inline void dataset_paths(const io::h5::Group& g, const std::string& prefix, std::vector<std::string>& out) {
   for (const auto& name : g.children()) {

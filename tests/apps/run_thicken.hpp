@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -21,6 +22,15 @@ inline Result sh(const std::string& args) {
   while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// `thicken args`, killed with SIGKILL after `seconds` if it is still running: its exit code, 137
+// when killed (coreutils' timeout). The kill-and-resume tests.
+inline int run_killed_after(double seconds, const std::string& args) {
+  const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " " + std::string(THICKEN_BINARY_DIR) +
+                          "/thicken " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // `name` inside the temporary folder `folder`, which is created.

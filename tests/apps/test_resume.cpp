@@ -32,17 +32,6 @@ std::string scene() {
   return p.string();
 }
 
-const std::set<std::string> kTimings = {"wall_s", "particle_steps_per_s", "analysis_work_s", "analysis_wait_s",
-                                        "analysis_waits"};
-
-// `thicken args`, killed with SIGKILL after `seconds` if it is still running: the exit code, 137 if killed.
-int run_killed_after(double seconds, const std::string& args) {
-  const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " " + std::string(THICKEN_BINARY_DIR) +
-                          "/thicken " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 TEST(Resume, KilledRepeatedlyAndRestartedEqualsAnUninterruptedRun) {
   const std::string s = scene();
   const fs::path whole = tmp("whole.h5"), part = tmp("part.h5"), ckpt = tmp("part.h5.ckpt");
@@ -53,7 +42,7 @@ TEST(Resume, KilledRepeatedlyAndRestartedEqualsAnUninterruptedRun) {
   int killed = 0, resumed_after_kill = 0, code = -1;
   for (const double t : {0.4, 0.5, 0.6, 0.7, 0.9, 1.2, 2.0, 4.0, 8.0, 600.0}) {
     const bool restart = fs::exists(ckpt);
-    code = run_killed_after(t, "run " + s + " --quiet --threads 1 -o " + part.string() +
+    code = testing::run_killed_after(t, "run " + s + " --quiet --threads 1 -o " + part.string() +
                                    (restart ? " --restart " + ckpt.string() : ""));
     resumed_after_kill += restart && killed > 0;
     if (code == 0) break;
@@ -68,7 +57,7 @@ TEST(Resume, KilledRepeatedlyAndRestartedEqualsAnUninterruptedRun) {
   std::printf("killed %d times, resumed from a checkpoint %d times\n", killed, resumed_after_kill);
   ASSERT_GE(killed, 2) << "the run was too fast to be killed midway";
   ASSERT_GE(resumed_after_kill, 2);
-  testing::expect_same_results(whole.string(), part.string(), kTimings);
+  testing::expect_same_results(whole.string(), part.string(), testing::kTimingAttributes);
 }
 
 // A checkpoint of a run whose output is gone starts a new output at the checkpoint; its first

@@ -34,16 +34,6 @@ std::string sweep_file(const std::string& name, const std::string& folder, const
 
 const char* kGrid = "flow.rate = [1, 5]\nsystem.seed = [1, 2]\n";
 const char* kPoints[] = {"rate-1_seed-1", "rate-1_seed-2", "rate-5_seed-1", "rate-5_seed-2"};
-const std::set<std::string> kTimings = {"wall_s", "particle_steps_per_s", "analysis_work_s", "analysis_wait_s",
-                                        "analysis_waits"};
-
-int run_killed_after(double seconds, const std::string& args) {
-  const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " " + std::string(THICKEN_BINARY_DIR) +
-                          "/thicken " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // The table without the columns that measure time.
 std::string table_without_timings(const fs::path& csv) {
   std::ifstream in(csv);
@@ -71,7 +61,7 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   ASSERT_EQ(r.code, 0) << r.out;
   int kills = 0, code = -1;
   for (const double t : {0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 600.0}) {
-    code = run_killed_after(t, "sweep " + sb + " --quiet");
+    code = testing::run_killed_after(t, "sweep " + sb + " --quiet");
     if (code == 0) break;
     ASSERT_EQ(code, 137) << "attempt after " << t << " s";
     ++kills;
@@ -80,7 +70,7 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   ASSERT_GE(kills, 2) << "the sweep was too fast to be killed midway";
   for (const char* p : kPoints)
     testing::expect_same_results((a / (std::string(p) + ".h5")).string(), (b / (std::string(p) + ".h5")).string(),
-                                 kTimings);
+                                 testing::kTimingAttributes);
   EXPECT_EQ(table_without_timings(a / "summary.csv"), table_without_timings(b / "summary.csv"));
 
   // Done is done: a rerun starts nothing and leaves the files as they are.

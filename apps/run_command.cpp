@@ -28,6 +28,7 @@
 #include "io/resume.hpp"
 #include "io/run_output.hpp"
 #include "io/trajectory.hpp"
+#include "io/version.hpp"
 #include "io/scene.hpp"
 
 namespace thicken::app {
@@ -236,7 +237,8 @@ int run_command(const RunOptions& opt) {
   }
   std::optional<io::TrajectoryWriter> traj;
   analysis::Snapshot traj_snap;
-  if (cad.trajectory) traj.emplace(out.file(), sim.particles().size());
+  std::vector<double> traj_velocity, traj_virial;
+  if (cad.trajectory) traj.emplace(out.file(), sim.particles().size(), io::thicken_version());
   std::vector<analysis::SampleResult> analysed;
   if (resume && cad.analysis) analysed = io::read_samples(out.file(), aopt);
   std::int64_t traj_rows = resume ? progress_at_ckpt.trajectory_rows : 0;
@@ -304,7 +306,14 @@ int run_command(const RunOptions& opt) {
     for (std::uint64_t k = sim.steps() + 1; k <= cad.total; ++k) {
       const bool sample = k % cad.sample == 0;
       const bool want = sample || k % cad.stress == 0;
-      sim.step(want, &acc);
+      const bool frame = cad.trajectory && k % cad.trajectory == 0;
+      if (frame) sim.request_particle_virials();  // its stress pass stores each pair's virial
+      if (frame && !want) {  // a stress pass only for the frame: the sample's stress stays as it was
+        StressByTerm unused;
+        sim.step(true, &unused);
+      } else {
+        sim.step(want, &acc);
+      }
       done = k;
       acc_count += want;
       interval_overlap = std::max(interval_overlap, sim.last_forces().max_overlap);
@@ -313,9 +322,11 @@ int run_command(const RunOptions& opt) {
         fill_snapshot(sim, snap);
         worker->push(std::move(snap));  // waits only if the hand-off is full (counted)
       }
-      if (cad.trajectory && k % cad.trajectory == 0) {
+      if (frame) {
         fill_snapshot(sim, traj_snap, false);
-        traj->append(traj_snap, static_cast<std::int64_t>(k));
+        sim.state_in_tag_order(traj_velocity, 1);
+        const bool virials = sim.particle_virials(traj_virial);
+        traj->append(traj_snap, static_cast<std::int64_t>(k), traj_velocity, virials ? &traj_virial : nullptr);
         ++traj_rows;
       }
       if (sample) {

@@ -76,12 +76,17 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const std::int32_t* __restrict giver_lo = list.giver_lo.data();
   const std::int32_t* __restrict after_lo = list.after_lo.data();
   const std::int32_t* __restrict after_slot = list.after_slot.data();
+  double* __restrict pair_virial = nullptr;  // request_pair_virials: each pair's virial, by pair number
+  if (Stress && want_pair_virials_) {
+    pair_virials_.resize(6 * list.pairs());
+    pair_virial = pair_virials_.data();
+  }
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
                                                     pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
-                                                    c_pump, delta, spin_shift_a, n, ph)
+                                                    c_pump, delta, spin_shift_a, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -396,6 +401,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           part.virial.term[BROWNIAN][XZ] += brown;
           part.virial.term[FRICTION][XZ] += total - lub - brown;
         }
+        if (pair_virial)  // a trajectory frame's per-particle stresses: b.f is the pair's whole force on i
+          for (std::int32_t m = 0; m < np; ++m) {
+            thicken::Stress v{};
+            add_virial(v, b.dx[m], b.dy[m], b.dz[m], b.fx[m], b.fy[m], b.fz[m]);
+            for (int comp = 0; comp < 6; ++comp) pair_virial[6 * std::size_t(q0 + m) + comp] = v[comp];
+          }
       }
       chunks_[c] = part;
     }
@@ -409,6 +420,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
     gather_own(p, list, t);
   }
   if (passed_) pass_split_.learn();
+  have_pair_virials_ = passed_ && pair_virial != nullptr;
+  if (have_pair_virials_) want_pair_virials_ = false;
   pass_bounds_.resize(team + 1);
   pass_bounds_[team] = static_cast<std::int32_t>(n);
 }

@@ -58,6 +58,13 @@ class PairForces {
   // own it serves the benchmark.)
   void gather(Particles& p, const PairList& list);
 
+  // Per-pair virials for per-particle stresses (trajectory frames; off the hot path): the next pass
+  // that computes stress also stores, per listed pair q, sym(dr (x) F_i) of all its pair terms in
+  // pair_virials()[6q .. 6q+5] (xx yy zz xy xz yz). Valid until the next pass.
+  void request_pair_virials() { want_pair_virials_ = true; }
+  bool has_pair_virials() const { return have_pair_virials_; }
+  const std::vector<double>& pair_virials() const { return pair_virials_; }
+
  private:
   struct ChunkPartial {
     StressByTerm virial;
@@ -139,6 +146,8 @@ class PairForces {
   std::vector<std::int64_t> pending_count_;
   SpinBarrier barrier_;  // the pass region's two meeting points (after the prologue, before the gather)
   bool passed_ = true;  // whether the last pass ran (its prologue can stop it)
+  bool want_pair_virials_ = false, have_pair_virials_ = false;
+  std::vector<double> pair_virials_;
 };
 
 }  // namespace thicken

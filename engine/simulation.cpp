@@ -252,6 +252,20 @@ void Simulation::check(const PairForceResult& r) const {
                                      step_, strain(), r.worst_i, r.worst_j, r.max_overlap, kOverlapLimit, phys_.dt));
 }
 
+bool Simulation::particle_virials(std::vector<double>& out) const {
+  if (!forces_.has_pair_virials()) return false;
+  const std::vector<double>& w = forces_.pair_virials();
+  out.assign(6 * p_.size(), 0.0);
+  for (std::size_t q = 0; q < list_.pairs(); ++q) {  // in pair order: the same sum for any thread count
+    const std::size_t i = 6 * std::size_t(p_.tag[list_.pair_row[q]]), j = 6 * std::size_t(p_.tag[list_.col[q]]);
+    for (int c = 0; c < 6; ++c) {
+      const double half = 0.5 * w[6 * q + c];
+      out[i + c] += half, out[j + c] += half;
+    }
+  }
+  return true;
+}
+
 void Simulation::state_in_tag_order(std::vector<double>& out, int what) const {
   const std::size_t n = p_.size();
   out.resize(3 * n);

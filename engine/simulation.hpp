@@ -61,6 +61,15 @@ class Simulation {
   // Positions (what = 0), full-step velocities (1) or spins (2) in tag (input) order, 3 per particle.
   void state_in_tag_order(std::vector<double>& out, int what) const;
 
+  // Per-particle stresses of a trajectory frame: request them before a step that computes stress;
+  // after it, particle_virials gives per particle (tag order) half the virial sym(dr (x) F) of each of
+  // its pairs, all pair terms together (xx yy zz xy xz yz), so that their sum over the particles
+  // divided by the volume is the step's pair stress. The kinetic part is left out, and with the
+  // implicit and overdamped integrators the solver's lubrication too. False if the last pass made
+  // none.
+  void request_particle_virials() { forces_.request_pair_virials(); }
+  bool particle_virials(std::vector<double>& out) const;
+
   SimulationState save_state() const { return {p_, list_, step_, step0_, time_, time0_, strain0_, first_}; }
   // Continues from a saved state of a run of the same scene; throws InputError if it does not fit.
   void restore_state(const SimulationState& st);

@@ -157,6 +157,26 @@ void Object::set_attr(const std::string& name, const std::vector<double>& value)
     fail_write(fmt::format("cannot write attribute '{}'", name));
 }
 
+void Object::set_attr(const std::string& name, const std::vector<std::int64_t>& value) {
+  quiet();
+  const hsize_t n = value.size();
+  const Handle space(H5Screate_simple(1, &n, nullptr), close_space);
+  const Handle a = new_attr(id(), name, H5T_NATIVE_INT64, space.get());
+  if (!a || H5Awrite(a.get(), H5T_NATIVE_INT64, value.data()) < 0)
+    fail_write(fmt::format("cannot write attribute '{}'", name));
+}
+
+void Object::set_attr(const std::string& name, const std::vector<std::string>& value) {
+  quiet();
+  const Handle type = string_type();
+  const hsize_t n = value.size();
+  const Handle space(H5Screate_simple(1, &n, nullptr), close_space);
+  const Handle a = new_attr(id(), name, type.get(), space.get());
+  std::vector<const char*> p;
+  for (const auto& v : value) p.push_back(v.c_str());
+  if (!a || H5Awrite(a.get(), type.get(), p.data()) < 0) fail_write(fmt::format("cannot write attribute '{}'", name));
+}
+
 bool Object::has_attr(const std::string& name) const {
   quiet();
   const htri_t e = H5Aexists(id(), name.c_str());
@@ -275,6 +295,13 @@ std::size_t Dataset::cols() const {
   return d.size() < 2 ? 0 : static_cast<std::size_t>(d[1]);
 }
 
+std::size_t Dataset::row_size() const {
+  const auto d = dims();
+  std::size_t w = 1;
+  for (std::size_t k = 1; k < d.size(); ++k) w *= static_cast<std::size_t>(d[k]);
+  return w;
+}
+
 std::size_t Dataset::element_count() const {
   std::size_t n = 1;
   for (const auto d : dims()) n *= static_cast<std::size_t>(d);
@@ -287,21 +314,20 @@ void Dataset::append_raw(Type t, const void* data, std::size_t count) {
     throw InputError(fmt::format("{}: {}: appending {} values to a {} dataset", file_, path_, type_name(t),
                                  type_name(type_)));
   const auto d = dims();
-  if (d.size() > 2) fail("append supports 1-D and n x C datasets only");
-  const std::size_t width = d.size() == 2 ? static_cast<std::size_t>(d[1]) : 1;
-  if (count % width != 0)
+  std::size_t width = 1;
+  for (std::size_t k = 1; k < d.size(); ++k) width *= static_cast<std::size_t>(d[k]);
+  if (width == 0 || count % width != 0)
     throw InputError(fmt::format("{}: {}: {} values are not whole rows of {}", file_, path_, count, width));
   const hsize_t add = count / width;
   if (add == 0) return;
-  hsize_t start[2] = {d[0], 0};
-  hsize_t size[2] = {add, width};
-  hsize_t extent[2] = {d[0] + add, width};
   const int rank = static_cast<int>(d.size());
-  if (H5Dset_extent(id(), extent) < 0) fail_write(fmt::format("cannot extend to {} rows", extent[0]));
+  std::vector<hsize_t> start(d.size(), 0), size(d.begin(), d.end()), extent(d.begin(), d.end());
+  start[0] = d[0], size[0] = add, extent[0] = d[0] + add;
+  if (H5Dset_extent(id(), extent.data()) < 0) fail_write(fmt::format("cannot extend to {} rows", extent[0]));
   const Handle fspace(H5Dget_space(id()), close_space);
-  if (H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, size, nullptr) < 0)
+  if (H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, size.data(), nullptr) < 0)
     fail_write("cannot select the new rows");
-  const Handle mspace(H5Screate_simple(rank, size, nullptr), close_space);
+  const Handle mspace(H5Screate_simple(rank, size.data(), nullptr), close_space);
   if (H5Dwrite(id(), native(t), mspace.get(), fspace.get(), H5P_DEFAULT, data) < 0)
     fail_write(fmt::format("cannot write {} rows", add));
 }
@@ -320,6 +346,21 @@ void Dataset::read_raw(Type t, void* out) const {
   if (element_count() == 0) return;
   if (H5Dread(id(), native(t), H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
     fail(fmt::format("cannot read as {}", type_name(t)));
+}
+
+void Dataset::read_rows_raw(Type t, std::size_t first, std::size_t count, void* out) const {
+  quiet();
+  const auto d = dims();
+  if (first + count > d.at(0))
+    throw InputError(fmt::format("{}: {}: rows {}..{} asked of {}", file_, path_, first, first + count, d.at(0)));
+  if (count == 0 || row_size() == 0) return;
+  std::vector<hsize_t> start(d.size(), 0), size(d.begin(), d.end());
+  start[0] = first, size[0] = count;
+  const Handle fspace(H5Dget_space(id()), close_space);
+  const Handle mspace(H5Screate_simple(static_cast<int>(d.size()), size.data(), nullptr), close_space);
+  if (H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, size.data(), nullptr) < 0 ||
+      H5Dread(id(), native(t), mspace.get(), fspace.get(), H5P_DEFAULT, out) < 0)
+    fail(fmt::format("cannot read rows {}..{} as {}", first, first + count, type_name(t)));
 }
 
 // ---- Group ----------------------------------------------------------------------------------
@@ -390,16 +431,23 @@ std::vector<std::string> Group::children() const {
 }
 
 Dataset Group::create_dataset(const std::string& name, Type type, std::size_t cols, std::size_t chunk_rows) {
+  return create_frames(name, type, cols == 0 ? std::vector<std::size_t>{} : std::vector<std::size_t>{cols},
+                       chunk_rows);
+}
+
+Dataset Group::create_frames(const std::string& name, Type type, const std::vector<std::size_t>& shape,
+                             std::size_t chunk_rows) {
   quiet();
-  const std::size_t width = std::max<std::size_t>(cols, 1);
+  std::size_t width = 1;
+  for (const auto e : shape) width *= e;
+  width = std::max<std::size_t>(width, 1);
   if (chunk_rows == 0) chunk_rows = std::max<std::size_t>(16, 16384 / (width * type_size(type)));
-  const int rank = cols == 0 ? 1 : 2;
-  const hsize_t dims[2] = {0, cols};
-  const hsize_t maxdims[2] = {H5S_UNLIMITED, cols};
-  const hsize_t chunk[2] = {chunk_rows, cols};
-  const Handle space(H5Screate_simple(rank, dims, maxdims), close_space);
+  const int rank = 1 + static_cast<int>(shape.size());
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{chunk_rows};
+  for (const auto e : shape) dims.push_back(e), maxdims.push_back(e), chunk.push_back(e);
+  const Handle space(H5Screate_simple(rank, dims.data(), maxdims.data()), close_space);
   const Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), close_plist);
-  H5Pset_chunk(dcpl.get(), rank, chunk);
+  H5Pset_chunk(dcpl.get(), rank, chunk.data());
   const Handle lcpl(H5Pcreate(H5P_LINK_CREATE), close_plist);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   Handle d(H5Dcreate2(id(), name.c_str(), native(type), space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),

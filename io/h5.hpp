@@ -55,6 +55,8 @@ class Object {
   void set_attr(const std::string& name, int value) { set_attr(name, static_cast<std::int64_t>(value)); }
   void set_attr(const std::string& name, std::uint64_t value) { set_attr(name, static_cast<std::int64_t>(value)); }
   void set_attr(const std::string& name, const std::vector<double>& value);
+  void set_attr(const std::string& name, const std::vector<std::int64_t>& value);
+  void set_attr(const std::string& name, const std::vector<std::string>& value);
 
   bool has_attr(const std::string& name) const;
   std::vector<std::string> attr_names() const;
@@ -84,9 +86,10 @@ class Dataset : public Object {
   std::vector<std::uint64_t> dims() const;  // current extent
   std::size_t rows() const { return static_cast<std::size_t>(dims().at(0)); }
   std::size_t cols() const;                  // 0 for a 1-D dataset
+  std::size_t row_size() const;              // values per row: the product of all extents but the first
   Type type() const { return type_; }
 
-  // Appends rows (row-major, rows * max(cols, 1) values) at the end, growing the dataset. The
+  // Appends rows (row-major, rows * row_size() values) at the end, growing the dataset. The
   // element type must match the dataset's.
   template <class T>
   void append(std::span<const T> values) {
@@ -105,6 +108,14 @@ class Dataset : public Object {
   // Keeps the first `rows` rows (a resumed run drops what was written after its checkpoint).
   void truncate(std::size_t rows) const;
 
+  // Rows [first, first + count), row-major, converted to T by HDF5.
+  template <class T>
+  std::vector<T> read_rows(std::size_t first, std::size_t count) const {
+    std::vector<T> out(count * row_size());
+    read_rows_raw(type_of<T>(), first, count, out.data());
+    return out;
+  }
+
   // The whole dataset, row-major, converted to T by HDF5.
   template <class T>
   std::vector<T> read() const {
@@ -118,6 +129,7 @@ class Dataset : public Object {
   Dataset(Handle h, std::string file, std::string path, Type t);
   void append_raw(Type t, const void* data, std::size_t count);
   void read_raw(Type t, void* out) const;
+  void read_rows_raw(Type t, std::size_t first, std::size_t count, void* out) const;
   std::size_t element_count() const;
   Type type_ = Type::Double;
 };
@@ -139,11 +151,18 @@ class Group : public Object {
   Dataset create_dataset(const std::string& name, std::size_t cols = 0, std::size_t chunk_rows = 0) {
     return create_dataset(name, type_of<T>(), cols, chunk_rows);
   }
+  // The same with rows of any shape: frames x N x 3 for an H5MD trajectory (shape = {N, 3}).
+  Dataset create_frames(const std::string& name, Type type, const std::vector<std::size_t>& shape,
+                        std::size_t chunk_rows = 0);
   Dataset open_dataset(const std::string& name) const;
   // The existing dataset `name`, or a new one as create_dataset makes it (a resumed run's writers).
   template <class T>
   Dataset dataset(const std::string& name, std::size_t cols = 0) {
     return exists(name) ? open_dataset(name) : create_dataset(name, type_of<T>(), cols, 0);
+  }
+  template <class T>
+  Dataset frames(const std::string& name, const std::vector<std::size_t>& shape) {
+    return exists(name) ? open_dataset(name) : create_frames(name, type_of<T>(), shape, 0);
   }
   void remove(const std::string& name);  // unlinks a child, if it exists
   template <class T>

@@ -60,14 +60,24 @@ struct DumpWriteOptions {
   bool time = false;
 };
 
-// Writes frames as `ITEM: ATOMS id type x y z radius`, with a triclinic box whose xz tilt is the
-// Lees-Edwards offset mapped into [-Lx/2, Lx/2) (the range LAMMPS accepts).
+// A per-particle column after `id type x y z radius` (an OVITO property of that name).
+struct DumpColumn {
+  std::string name;
+  const std::vector<double>* values;  // one per particle, in the snapshot's order
+};
+
+// Writes frames as `ITEM: ATOMS id type x y z radius [columns]`, with a triclinic box whose xz tilt
+// is the Lees-Edwards offset mapped into [-Lx/2, Lx/2) (the range LAMMPS accepts).
 class DumpWriter {
  public:
   explicit DumpWriter(const std::string& path, DumpWriteOptions options = {});
   // ids: one per particle (default 1..N); types: default all 1.
   void write(const analysis::Snapshot& s, std::int64_t timestep, const std::vector<std::int64_t>* ids = nullptr,
-             const std::vector<int>* types = nullptr);
+             const std::vector<int>* types = nullptr, const std::vector<DumpColumn>& columns = {});
+  // A `dump local` frame (the contacts as bonds, for OVITO): `ITEM: NUMBER OF ENTRIES`, the same
+  // box, `ITEM: ENTRIES index <names>` and one row per entry (rows.size() = entries x names.size()).
+  void write_local(const analysis::Snapshot& box, std::int64_t timestep, const std::vector<std::string>& names,
+                   const std::vector<double>& rows);
   void flush();
 
  private:

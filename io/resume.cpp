@@ -87,10 +87,13 @@ h5::File reopen_output(const std::string& path, const RunProgress& p) {
       cut_sizes(g, rows);
     }
   }
-  if (f.exists("particles/all")) {
-    auto g = f.open_group("particles/all");
-    cut_all(g, {"position/value", "position/step", "position/time", "position/strain", "box/le_offset", "box/edges"},
-            static_cast<std::size_t>(p.trajectory_rows));
+  // The trajectory's elements (H5MD: value, step and time each).
+  for (const char* element : {"particles/all/position", "particles/all/velocity", "particles/all/image",
+                              "particles/all/virial", "particles/all/box/edges", "observables/strain",
+                              "observables/le_offset"}) {
+    if (!f.exists(element)) continue;
+    auto g = f.open_group(element);
+    cut_all(g, {"value", "step", "time"}, static_cast<std::size_t>(p.trajectory_rows));
   }
   f.remove("summary");  // written at the end of the run, from everything
   f.remove("spectrum");

@@ -2,64 +2,196 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
+
 #include "engine/errors.hpp"
 
 namespace thicken::io {
 
-TrajectoryWriter::TrajectoryWriter(h5::File& file, std::size_t n) : n_(n) {
-  auto g = file.group("particles/all");
-  position_ = g.dataset<double>("position/value", 3 * n);
-  position_.set_attr("layout", "frames x 3N: x0 y0 z0 x1 y1 z1 ... in tag order, wrapped into [0, L)");
-  step_ = g.dataset<std::int64_t>("position/step");
-  time_ = g.dataset<double>("position/time");
-  strain_ = g.dataset<double>("position/strain");
-  offset_ = g.dataset<double>("box/le_offset");
-  offset_.set_attr("definition", "x shift of the image above (z + Lz), in [0, Lx)");
-  edges_ = g.dataset<double>("box/edges", 3);
-  row_.resize(3 * n);
+namespace {
+constexpr const char* kPosition = "particles/all/position/value";
 }
 
-void TrajectoryWriter::append(const analysis::Snapshot& s, std::int64_t step) {
-  for (std::size_t i = 0; i < n_; ++i) row_[3 * i] = s.x[i], row_[3 * i + 1] = s.y[i], row_[3 * i + 2] = s.z[i];
-  position_.append(row_);
-  step_.append<std::int64_t>({step});
-  time_.append(s.time);
-  strain_.append(s.strain);
-  offset_.append(s.le_offset);
-  edges_.append<double>({s.L[0], s.L[1], s.L[2]});
+TrajectoryWriter::Element TrajectoryWriter::element(h5::Group& g, const std::string& name, h5::Type type,
+                                                    const std::vector<std::size_t>& shape) {
+  Element e;
+  auto grp = g.group(name);
+  e.value = grp.exists("value") ? grp.open_dataset("value") : grp.create_frames("value", type, shape);
+  e.step = grp.dataset<std::int64_t>("step");
+  e.time = grp.dataset<double>("time");
+  return e;
 }
 
-std::vector<analysis::Snapshot> read_trajectory(const std::string& path) {
-  h5::File f = h5::File::open(path);
-  if (!f.exists("particles/all/position/value"))
-    throw InputError(fmt::format("{}: /particles/all/position/value: no trajectory in this file (run with "
-                                 "output.trajectory_every > 0)",
-                                 path));
-  const auto g = f.open_group("particles/all");
-  const auto pos_ds = g.open_dataset("position/value");
-  const std::size_t frames = pos_ds.rows(), cols = pos_ds.cols();
-  const auto pos = pos_ds.read<double>();
-  const auto time = g.read<double>("position/time");
-  const auto strain = g.read<double>("position/strain");
-  const auto offset = g.read<double>("box/le_offset");
-  const auto edges = g.read<double>("box/edges");
-  if (cols % 3 != 0 || time.size() != frames || strain.size() != frames || offset.size() != frames ||
-      edges.size() != 3 * frames)
-    throw InputError(fmt::format("{}: /particles/all: datasets disagree on the number of frames ({} positions, "
-                                 "{} times, {} strains, {} offsets, {} boxes)",
-                                 path, frames, time.size(), strain.size(), offset.size(), edges.size() / 3));
-  std::vector<analysis::Snapshot> out(frames);
-  const std::size_t n = cols / 3;
-  for (std::size_t k = 0; k < frames; ++k) {
-    auto& s = out[k];
-    s.strain = strain[k], s.time = time[k], s.le_offset = offset[k];
-    for (int d = 0; d < 3; ++d) s.L[d] = edges[3 * k + d];
-    s.x.resize(n), s.y.resize(n), s.z.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      s.x[i] = pos[k * cols + 3 * i], s.y[i] = pos[k * cols + 3 * i + 1], s.z[i] = pos[k * cols + 3 * i + 2];
+TrajectoryWriter::TrajectoryWriter(h5::File& file, std::size_t n, const std::string& creator_version) : n_(n) {
+  auto h5md = file.group("h5md");
+  h5md.set_attr("version", std::vector<std::int64_t>{1, 1});
+  h5md.group("author").set_attr("name", "thicken");
+  auto creator = h5md.group("creator");
+  creator.set_attr("name", "thicken");
+  creator.set_attr("version", creator_version);
+
+  auto all = file.group("particles/all");
+  auto box = all.group("box");
+  box.set_attr("dimension", std::int64_t{3});
+  box.set_attr("boundary", std::vector<std::string>{"periodic", "periodic", "periodic"});
+  box.set_attr("lees_edwards", "edges/value holds the box vectors a = (Lx,0,0), b = (0,Ly,0), "
+                               "c = (le_offset,0,Lz): the image above (z + Lz) is shifted by le_offset in x");
+  edges_ = element(box, "edges", h5::Type::Double, {3, 3});
+  position_ = element(all, "position", h5::Type::Double, {n, 3});
+  position_.value.set_attr("definition", "wrapped into [0, L) the Lees-Edwards way; tag order");
+  velocity_ = element(all, "velocity", h5::Type::Double, {n, 3});
+  velocity_.value.set_attr("definition", "lab-frame velocities (the imposed flow is rate * z in x)");
+  image_ = element(all, "image", h5::Type::Int64, {n, 3});
+  image_.value.set_attr("definition", "unwrapped = position + image[0] a + image[1] b + image[2] c (box/edges)");
+  virial_ = element(all, "virial", h5::Type::Double, {n, 6});
+  virial_.value.set_attr("components", "xx yy zz xy xz yz");
+  virial_.value.set_attr("definition",
+                         "per particle: half the virial sym(dr (x) F) of each of its pairs, all pair terms "
+                         "(contact, friction, lubrication, pair noise); sum / volume = the pair stress of the "
+                         "frame's step; no kinetic part; NaN when the step made none");
+  auto obs = file.group("observables");
+  strain_ = element(obs, "strain", h5::Type::Double, {});
+  offset_ = element(obs, "le_offset", h5::Type::Double, {});
+  offset_.value.set_attr("definition", "x shift of the image above (z + Lz), in [0, Lx)");
+  row_.resize(6 * n);
+  image_now_.assign(3 * n, 0);
+
+  // A resumed run: the images go on from the last frame kept.
+  const std::size_t rows = position_.value.rows();
+  if (rows > 0) {
+    const auto pos = position_.value.read_rows<double>(rows - 1, 1);
+    image_now_ = image_.value.read_rows<std::int64_t>(rows - 1, 1);
+    last_strain_ = strain_.value.read_rows<double>(rows - 1, 1).at(0);
+    last_offset_ = offset_.value.read_rows<double>(rows - 1, 1).at(0);
+    last_x_.resize(n), last_y_.resize(n), last_z_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) last_x_[i] = pos[3 * i], last_y_[i] = pos[3 * i + 1], last_z_[i] = pos[3 * i + 2];
+    has_last_ = true;
+  }
+}
+
+void TrajectoryWriter::advance_images(const analysis::Snapshot& s) {
+  // Between frames a particle moves much less than half a box apart from the affine flow: a jump of
+  // about a box edge in y or z is a crossing. In x the unwrapped position follows the flow at the
+  // particle's unwrapped height; the image is the whole number of Lx that keeps it closest to that.
+  const double Lx = s.L[0], Ly = s.L[1], Lz = s.L[2];
+  if (has_last_) {
+    const double dstrain = s.strain - last_strain_;
+    for (std::size_t i = 0; i < n_; ++i) {
+      std::int64_t* im = &image_now_[3 * i];
+      const double zu_old = last_z_[i] + double(im[2]) * Lz;
+      const double xu_old = last_x_[i] + double(im[0]) * Lx + double(im[2]) * last_offset_;
+      im[1] -= std::llround((s.y[i] - last_y_[i]) / Ly);
+      im[2] -= std::llround((s.z[i] - last_z_[i]) / Lz);
+      const double zu_new = s.z[i] + double(im[2]) * Lz;
+      const double predicted = xu_old + dstrain * 0.5 * (zu_old + zu_new);
+      im[0] = std::llround((predicted - (s.x[i] + double(im[2]) * s.le_offset)) / Lx);
     }
   }
+  last_x_ = s.x, last_y_ = s.y, last_z_ = s.z;
+  last_strain_ = s.strain, last_offset_ = s.le_offset;
+  has_last_ = true;
+}
+
+void TrajectoryWriter::append_time(Element& e, std::int64_t step, double time) {
+  e.step.append<std::int64_t>({step});
+  e.time.append(time);
+}
+
+void TrajectoryWriter::append(const analysis::Snapshot& s, std::int64_t step, const std::vector<double>& velocity,
+                              const std::vector<double>* virial) {
+  advance_images(s);
+  for (std::size_t i = 0; i < n_; ++i) row_[3 * i] = s.x[i], row_[3 * i + 1] = s.y[i], row_[3 * i + 2] = s.z[i];
+  position_.value.append(std::span<const double>(row_.data(), 3 * n_));
+  velocity_.value.append(velocity);
+  image_.value.append(image_now_);
+  if (virial) {
+    virial_.value.append(*virial);
+  } else {
+    std::fill(row_.begin(), row_.end(), std::numeric_limits<double>::quiet_NaN());
+    virial_.value.append(row_);
+  }
+  edges_.value.append<double>({s.L[0], 0, 0, 0, s.L[1], 0, s.le_offset, 0, s.L[2]});
+  strain_.value.append(s.strain);
+  offset_.value.append(s.le_offset);
+  for (Element* e : {&position_, &velocity_, &image_, &virial_, &edges_, &strain_, &offset_}) append_time(*e, step, s.time);
+}
+
+namespace {
+
+struct Layout {
+  h5::File file;
+  std::size_t frames = 0, n = 0;
+};
+
+Layout open_layout(const std::string& path) {
+  Layout l{h5::File::open(path)};
+  if (!l.file.exists(kPosition))
+    throw InputError(fmt::format("{}: /{}: no trajectory in this file (run with output.trajectory_every > 0)", path,
+                                 kPosition));
+  const auto pos = l.file.open_dataset(kPosition);
+  const auto d = pos.dims();
+  if (d.size() != 3 || d[2] != 3)
+    throw InputError(fmt::format("{}: /{}: expected frames x N x 3 (H5MD), found rank {}", path, kPosition, d.size()));
+  l.frames = d[0], l.n = d[1];
+  for (const char* name : {"observables/strain/value", "observables/le_offset/value", "particles/all/position/time",
+                           "particles/all/box/edges/value"}) {
+    if (!l.file.exists(name))
+      throw InputError(fmt::format("{}: /{}: missing from the trajectory", path, name));
+    if (l.file.open_dataset(name).rows() != l.frames)
+      throw InputError(fmt::format("{}: /{}: {} rows for {} frames of positions", path, name,
+                                   l.file.open_dataset(name).rows(), l.frames));
+  }
+  return l;
+}
+
+void fill(analysis::Snapshot& s, const std::vector<double>& pos, std::size_t n, const std::vector<double>& edges) {
+  s.L[0] = edges[0], s.L[1] = edges[4], s.L[2] = edges[8];
+  s.x.resize(n), s.y.resize(n), s.z.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.x[i] = pos[3 * i], s.y[i] = pos[3 * i + 1], s.z[i] = pos[3 * i + 2];
+}
+
+}  // namespace
+
+std::size_t trajectory_frames(const std::string& path) { return open_layout(path).frames; }
+
+std::vector<analysis::Snapshot> read_trajectory(const std::string& path) {
+  const Layout l = open_layout(path);
+  const auto pos = l.file.open_dataset(kPosition).read<double>();
+  const auto time = l.file.read<double>("particles/all/position/time");
+  const auto strain = l.file.read<double>("observables/strain/value");
+  const auto offset = l.file.read<double>("observables/le_offset/value");
+  const auto edges = l.file.read<double>("particles/all/box/edges/value");
+  std::vector<analysis::Snapshot> out(l.frames);
+  for (std::size_t k = 0; k < l.frames; ++k) {
+    auto& s = out[k];
+    s.strain = strain[k], s.time = time[k], s.le_offset = offset[k];
+    fill(s, std::vector<double>(pos.begin() + 3 * l.n * k, pos.begin() + 3 * l.n * (k + 1)), l.n,
+         std::vector<double>(edges.begin() + 9 * k, edges.begin() + 9 * (k + 1)));
+  }
   return out;
+}
+
+TrajectoryFrame read_trajectory_frame(const std::string& path, std::int64_t frame) {
+  const Layout l = open_layout(path);
+  const auto frames = static_cast<std::int64_t>(l.frames);
+  const std::int64_t k = frame < 0 ? frames + frame : frame;
+  if (k < 0 || k >= frames)
+    throw InputError(fmt::format("{}: --frame {}: the trajectory has {} frames (0 .. {}, or -1 for the last)", path,
+                                 frame, frames, frames - 1));
+  const auto u = static_cast<std::size_t>(k);
+  const auto row = [&](const char* name) { return l.file.open_dataset(name).read_rows<double>(u, 1); };
+  TrajectoryFrame f;
+  fill(f.snap, row(kPosition), l.n, row("particles/all/box/edges/value"));
+  f.snap.strain = row("observables/strain/value").at(0);
+  f.snap.le_offset = row("observables/le_offset/value").at(0);
+  f.snap.time = row("particles/all/position/time").at(0);
+  f.step = l.file.open_dataset("particles/all/position/step").read_rows<std::int64_t>(u, 1).at(0);
+  if (l.file.exists("particles/all/velocity/value")) f.velocity = row("particles/all/velocity/value");
+  if (l.file.exists("particles/all/image/value"))
+    f.image = l.file.open_dataset("particles/all/image/value").read_rows<std::int64_t>(u, 1);
+  if (l.file.exists("particles/all/virial/value")) f.virial = row("particles/all/virial/value");
+  return f;
 }
 
 }  // namespace thicken::io

@@ -1,7 +1,10 @@
 #pragma once
-// The optional trajectory of a run in its HDF5 file, H5MD-like under /particles/all (conventions.md):
-// position (frames x 3N, row = x0 y0 z0 x1 ...; wrapped, tag order), and per frame step, time,
-// strain, le_offset and box edges. `thicken analyze` reads it back as snapshots.
+// The optional trajectory of a run in its HDF5 file, in the H5MD 1.1 layout (docs/outputs.md):
+// /h5md (version, author, creator); /particles/all/{position, velocity, image, virial}, each with
+// value (frames x N x 3, or x 6), step and time; /particles/all/box (periodic, 3-D) whose edges are
+// the three box vectors per frame, the Lees-Edwards offset as the triclinic edge c = (offset, 0, Lz);
+// /observables/{strain, le_offset}. Positions are wrapped; position + image . edges is the unwrapped
+// position. MDAnalysis and `thicken analyze` read it.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,19 +14,48 @@
 
 namespace thicken::io {
 
-class TrajectoryWriter {
- public:
-  TrajectoryWriter(h5::File& file, std::size_t n);
-  void append(const analysis::Snapshot& s, std::int64_t step);
-
- private:
-  std::size_t n_;
-  h5::Dataset position_, step_, time_, strain_, offset_, edges_;
-  std::vector<double> row_;
+// One frame as the run has it: positions and box in the snapshot; velocities (3N) and per-particle
+// pair virials (6N, Simulation::particle_virials), in tag order.
+struct TrajectoryFrame {
+  analysis::Snapshot snap;
+  std::int64_t step = 0;
+  std::vector<double> velocity;
+  std::vector<std::int64_t> image;  // 3N: box vectors to add to the wrapped position
+  std::vector<double> virial;       // 6N (xx yy zz xy xz yz); empty when the file has none
 };
 
-// All frames of a thicken output file's trajectory. InputError naming the file and dataset if it
-// has none or it is malformed.
+class TrajectoryWriter {
+ public:
+  // Opens the trajectory of a resumed run where it stands (its images continue from the last frame).
+  TrajectoryWriter(h5::File& file, std::size_t n, const std::string& creator_version);
+  // velocity: 3N; virial: 6N or nullptr (then the frame's virials are NaN, and says so).
+  void append(const analysis::Snapshot& s, std::int64_t step, const std::vector<double>& velocity,
+              const std::vector<double>* virial);
+
+ private:
+  struct Element {
+    h5::Dataset value, step, time;
+  };
+  Element element(h5::Group& g, const std::string& name, h5::Type type, const std::vector<std::size_t>& shape);
+  void append_time(Element& e, std::int64_t step, double time);
+  void advance_images(const analysis::Snapshot& s);
+
+  std::size_t n_;
+  Element position_, velocity_, image_, virial_, edges_, strain_, offset_;
+  std::vector<double> row_;
+  // The last frame's wrapped positions, strain and offset, and every particle's image: what the next
+  // frame's images follow from.
+  std::vector<double> last_x_, last_y_, last_z_;
+  double last_strain_ = 0, last_offset_ = 0;
+  std::vector<std::int64_t> image_now_;
+  bool has_last_ = false;
+};
+
+// All frames of a thicken output file's trajectory, as snapshots (positions and box). InputError
+// naming the file and dataset if it has none or it is malformed.
 std::vector<analysis::Snapshot> read_trajectory(const std::string& path);
+std::size_t trajectory_frames(const std::string& path);
+// One frame with everything stored for it (frame < 0 counts from the end).
+TrajectoryFrame read_trajectory_frame(const std::string& path, std::int64_t frame);
 
 }  // namespace thicken::io

@@ -1,0 +1,102 @@
+#include "apps/ovito_frame.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "analysis/clusters.hpp"
+#include "analysis/contact_graph.hpp"
+#include "analysis/membership.hpp"
+#include "analysis/slab_percolation.hpp"
+#include "engine/errors.hpp"
+#include "io/lammps_dump.hpp"
+#include "io/trajectory.hpp"
+
+namespace thicken::app {
+
+OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
+  if (o.k < 0 || o.k > 12) throw InputError(fmt::format("--k {}: k must be 0 .. 12 (contacts per particle)", o.k));
+  if (!(o.slab_width > 0)) throw InputError(fmt::format("--slab-width {}: must be > 0", o.slab_width));
+  const auto parent = std::filesystem::path(o.output).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+    throw InputError(fmt::format("{}: -o: the folder {} does not exist", o.output, parent.string()));
+  const io::TrajectoryFrame f = io::read_trajectory_frame(o.file, o.frame);
+  const std::size_t n = f.snap.size();
+
+  // The paper's pipeline for one k (analysis/): contact graph, k-neighbour mask, clusters, slabs.
+  const analysis::ContactGraph g = analysis::build_contact_graph(f.snap);
+  std::vector<std::uint8_t> member;
+  analysis::kneighbour_mask(g, o.k, member);
+  const analysis::ClusterSet cs = analysis::find_clusters(g, member);
+  analysis::SlabIndex slabs;
+  analysis::build_slab_index(g, o.slab_width, slabs);
+  std::vector<std::uint8_t> axes;
+  analysis::SlabWorkspace work;
+  analysis::slab_percolation(cs, slabs, axes, work);
+
+  // Columns: degree, cluster (-1 outside), percolating axes of its cluster (bits x y z), velocity,
+  // image, stress (virial per particle; stress_local = virial / particle volume, the figure's colour).
+  std::vector<double> degree(n), cluster(n), perc(n), v[3], im[3], w[6], local_xz(n);
+  const double volume = M_PI / 6.0;  // d = 1
+  const bool has_v = f.velocity.size() == 3 * n, has_i = f.image.size() == 3 * n, has_w = f.virial.size() == 6 * n;
+  for (int d = 0; d < 3; ++d) v[d].assign(n, 0.0), im[d].assign(n, 0.0);
+  for (int c = 0; c < 6; ++c) w[c].assign(n, NAN);
+  std::size_t members = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    degree[i] = g.degree(i);
+    const std::int32_t c = cs.label[i];
+    cluster[i] = c;
+    perc[i] = c >= 0 ? axes[c] : 0;
+    members += c >= 0;
+    for (int d = 0; d < 3; ++d) {
+      if (has_v) v[d][i] = f.velocity[3 * i + d];
+      if (has_i) im[d][i] = static_cast<double>(f.image[3 * i + d]);
+    }
+    if (has_w)
+      for (int c6 = 0; c6 < 6; ++c6) w[c6][i] = f.virial[6 * i + c6];
+    local_xz[i] = has_w ? f.virial[6 * i + 4] / volume : NAN;
+  }
+  const std::vector<io::DumpColumn> columns = {
+      {"vx", &v[0]},         {"vy", &v[1]},          {"vz", &v[2]},         {"ix", &im[0]},       {"iy", &im[1]},
+      {"iz", &im[2]},        {"degree", &degree},    {"cluster", &cluster}, {"percolating", &perc}, {"c_virial[1]", &w[0]},
+      {"c_virial[2]", &w[1]}, {"c_virial[3]", &w[2]}, {"c_virial[4]", &w[3]}, {"c_virial[5]", &w[4]},
+      {"c_virial[6]", &w[5]}, {"sigma_xz_local", &local_xz}};
+  OvitoFrameWritten out;
+  out.atoms = o.output + ".dump";
+  out.bonds = o.output + ".bonds.dump";
+  std::vector<std::int64_t> ids(n);
+  for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::int64_t>(i + 1);  // tag + 1
+  std::vector<int> types(n);
+  for (std::size_t i = 0; i < n; ++i) types[i] = member[i] ? 2 : 1;  // 2: a k-neighbour particle
+  {
+    io::DumpWriter atoms(out.atoms);
+    atoms.write(f.snap, f.step, &ids, &types, columns);
+  }
+  // Each contact once (i < j): batom1 batom2 (ids), whether both ends are k-neighbour particles of
+  // one cluster (the k-network's bonds), and the image shift of the partner across the boundary.
+  std::vector<double> rows;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::int64_t e = g.offset[i]; e < g.offset[i + 1]; ++e) {
+      const std::int32_t j = g.neighbour[e];
+      if (static_cast<std::size_t>(j) <= i) continue;
+      const bool kbond = member[i] && member[j];
+      rows.insert(rows.end(), {double(i + 1), double(j + 1), kbond ? 1.0 : 0.0});
+    }
+  }
+  {
+    io::DumpWriter bonds(out.bonds);
+    bonds.write_local(f.snap, f.step, {"batom1", "batom2", "k_bond"}, rows);
+  }
+  out.particles = n;
+  out.contacts = g.n_contacts();
+  out.members = members;
+  out.clusters = cs.n_clusters();
+  out.percolating = std::any_of(axes.begin(), axes.end(), [](std::uint8_t a) { return a != 0; });
+  out.strain = f.snap.strain;
+  return out;
+}
+
+}  // namespace thicken::app

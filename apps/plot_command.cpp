@@ -10,13 +10,37 @@
 
 namespace thicken::app {
 
+namespace {
+
+// Where an installed thicken keeps plot_study.py, relative to its bin/ (cmake/thickenInstall.cmake).
+#ifndef THICKEN_DATA_FROM_BIN
+#define THICKEN_DATA_FROM_BIN "../share/thicken"
+#endif
+
+// The script beside this executable when it is installed, else the one of the source tree it was
+// built from: an installed thicken runs the script installed with it.
+std::string plot_script() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path() / THICKEN_DATA_FROM_BIN / "plot_study.py";
+    if (fs::exists(installed, ec)) return installed.lexically_normal().string();
+  }
+  const std::string source = std::string(THICKEN_SOURCE_DIR) + "/scripts/plot_study.py";
+  if (fs::exists(source, ec)) return source;
+  throw InputError(fmt::format("{}: the plotting script is missing (and no {}/plot_study.py beside the executable)",
+                               source, THICKEN_DATA_FROM_BIN));
+}
+
+}  // namespace
+
 int plot_command(const std::string& folder, const std::vector<std::string>& args) {
   const std::string python = "/usr/bin/python3";
-  const std::string script = std::string(THICKEN_SOURCE_DIR) + "/scripts/plot_study.py";
   std::error_code ec;
   if (!std::filesystem::exists(python, ec))
     throw InputError("/usr/bin/python3: not found (apt-get install python3-matplotlib python3-h5py)");
-  if (!std::filesystem::exists(script, ec)) throw InputError(fmt::format("{}: the plotting script is missing", script));
+  const std::string script = plot_script();
   std::vector<std::string> a = {python, script, folder};
   a.insert(a.end(), args.begin(), args.end());
   std::vector<char*> argv;

@@ -23,3 +23,9 @@ endif()
 # Eigen's AVX-512 reductions, inlined here, trip GCC 12's false maybe-uninitialized warning inside
 # GCC's own intrinsics headers (_mm512_undefined_*).
 set_source_files_properties(engine/test_dissipative.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+# The installed package: cmake --install into a temporary prefix, apps/examples configured and built
+# against it (find_package(thicken)) and run, its eta_r checked against the installed thicken run.
+add_test(NAME install_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CXX_COMPILER} "${CMAKE_GENERATOR}" "${CMAKE_CXX_COMPILER_LAUNCHER}")
+set_tests_properties(install_example PROPERTIES TIMEOUT 600)

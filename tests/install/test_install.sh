@@ -1,5 +1,5 @@
 #!/bin/bash
-# cmake --install of this build into a fresh prefix; apps/examples built against that prefix alone
+# cmake --install of this build into a fresh prefix; its thicken plot runs its own script; apps/examples built against that prefix alone
 # (find_package(thicken)); the example's run of a scene built in code checked against the installed
 # `thicken run` of the same scene, and the example's analysis of its final state against the engine.
 #   test_install.sh BUILD_DIR SOURCE_DIR CXX_COMPILER GENERATOR [COMPILER_LAUNCHER]
@@ -15,6 +15,13 @@ for f in bin/thicken share/thicken/plot_study.py include/thicken/engine/simulati
          include/thicken/analysis/analyzer.hpp include/thicken/io/scene.hpp; do
   [ -e "$prefix/$f" ] || fail "$f is not installed"
 done
+# An installed thicken plot runs the script installed beside it, not the source tree's: a stand-in
+# for the installed script says which one ran.
+cp "$prefix/share/thicken/plot_study.py" "$tmp/plot_study.py"
+printf 'import sys\nprint("installed plot_study.py", sys.argv[1])\n' > "$prefix/share/thicken/plot_study.py"
+plotted=$("$prefix/bin/thicken" plot "$tmp") || fail "thicken plot with the installed script"
+[ "$plotted" = "installed plot_study.py $tmp" ] || fail "the installed thicken plot ran another script: $plotted"
+cp "$tmp/plot_study.py" "$prefix/share/thicken/plot_study.py"
 
 args=(-S "$src/apps/examples" -B "$tmp/example" -G "$generator" -DCMAKE_BUILD_TYPE=Release
       -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix")

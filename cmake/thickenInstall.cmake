@@ -14,7 +14,7 @@ foreach(lib engine analysis io)
   set_target_properties(thicken_${lib} PROPERTIES EXPORT_NAME ${lib})
   # Headers are included as "engine/x.hpp": the include root is the folder above engine/.
   target_include_directories(thicken_${lib} INTERFACE $<INSTALL_INTERFACE:${THICKEN_INSTALL_INCLUDEDIR}>)
-  file(GLOB headers ${CMAKE_SOURCE_DIR}/${lib}/*.hpp)
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${lib}/*.hpp)
   install(FILES ${headers} DESTINATION ${THICKEN_INSTALL_INCLUDEDIR}/${lib})
 endforeach()
 

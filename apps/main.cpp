@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "apps/analyze_command.hpp"
+#include "apps/export_command.hpp"
 #include "apps/pack_command.hpp"
 #include "apps/run_command.hpp"
 #include "apps/sweep_command.hpp"
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("folder", plot_folder, "a sweep's output folder")->required()->check(CLI::ExistingDirectory);
   plot_cmd->add_option("args", plot_args, "--k K, --point NAME, --pdf, -o OUTDIR (scripts/plot_study.py)");
   plot_cmd->allow_extras();
+  const auto export_cmds = thicken::app::add_export_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,6 +86,7 @@ int main(int argc, char** argv) {
     if (*pack_cmd) return thicken::app::pack_command(pk);
     if (*sweep_cmd) return thicken::app::sweep_command(sw);
     if (*fss_cmd) return thicken::app::fss_command(fo);
+    if (export_cmds->chosen()) return export_cmds->run();
     if (*plot_cmd) {
       for (const auto& e : plot_cmd->remaining()) plot_args.push_back(e);
       return thicken::app::plot_command(plot_folder, plot_args);

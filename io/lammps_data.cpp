@@ -196,7 +196,8 @@ class DataParser {
 LammpsData read_lammps_data(const std::string& path) { return DataParser(path).run(false); }
 
 void write_lammps_data(const std::string& path, const std::vector<double>& x, const std::vector<double>& y,
-                       const std::vector<double>& z, const double L[3], const std::string& title) {
+                       const std::vector<double>& z, const double L[3], const std::string& title,
+                       const LammpsVelocities* v) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
@@ -205,6 +206,12 @@ void write_lammps_data(const std::string& path, const std::vector<double>& x, co
     out << fmt::format("0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n", L[0], L[1], L[2]);
     for (std::size_t i = 0; i < x.size(); ++i)
       out << fmt::format("{} 1 1 1.909859317102744 {:.17g} {:.17g} {:.17g} 0 0 0\n", i + 1, x[i], y[i], z[i]);
+    if (v) {
+      out << "\nVelocities\n\n";
+      for (std::size_t i = 0; i < x.size(); ++i)
+        out << fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, v->vx[i], v->vy[i], v->vz[i],
+                           v->wx[i], v->wy[i], v->wz[i]);
+    }
     if (!out) throw InputError(fmt::format("{}: writing the data file failed", path));
   }
   std::error_code ec;

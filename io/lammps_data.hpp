@@ -36,8 +36,13 @@ LammpsData read_lammps_data_header(const std::string& path);
 
 // Writes an atom_style sphere data file (orthogonal box, positions to 17 digits, diameter 1, density
 // 6/pi so that m = 1) that both LAMMPS (read_data) and thicken (system.init) start from. Written to a
-// temporary name and renamed. InputError naming the file if it cannot be written.
+// temporary name and renamed. InputError naming the file if it cannot be written. With velocities, a
+// Velocities section (atom_style sphere: vx vy vz wx wy wz) follows the atoms.
+struct LammpsVelocities {
+  std::vector<double> vx, vy, vz, wx, wy, wz;
+};
 void write_lammps_data(const std::string& path, const std::vector<double>& x, const std::vector<double>& y,
-                       const std::vector<double>& z, const double L[3], const std::string& title);
+                       const std::vector<double>& z, const double L[3], const std::string& title,
+                       const LammpsVelocities* velocities = nullptr);
 
 }  // namespace thicken::io

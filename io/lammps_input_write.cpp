@@ -85,10 +85,11 @@ std::vector<LammpsDifference> lammps_differences(const Scene& s, const Physics& 
                  "face or an MPI rank's boundary; thicken's switch acts on the pairs across its box faces only",
                  ""});
   if (ph.lubrication) {
-    d.push_back({fmt::format("Gap regularisation: lubricate and brownian clamp the gap, coefficients at xi = delta = {:g} for "
+    d.push_back({fmt::format("Gap regularisation: lubricate{} clamps the gap, coefficients at xi = delta = {:g} for "
                              "every r < {:.6g} (cut_inner), and stay on in contact; thicken shifts, coefficients at max(xi, 0) "
                              "+ delta: equal at contact, up to a factor 2 apart in the squeeze for 0 < xi < delta",
-                             ph.lub_delta, 2 * a + ph.lub_delta * a),
+                             ph.lubrication_noise ? " (and brownian's pair noise)" : "", ph.lub_delta,
+                             2 * a + ph.lub_delta * a),
                  ""});
     if (shear)
       d.push_back({fmt::format("Flow at the contact points: lubricate evaluates the imposed flow at the points a n from each "

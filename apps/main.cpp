@@ -61,6 +61,20 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--status", sw.status, "what is done, running, interrupted, failed and left");
   sweep_cmd->add_flag("--retry-failed", sw.retry_failed, "run the points that failed before again");
   sweep_cmd->add_flag("--quiet", sw.quiet, "no progress lines");
+  sweep_cmd->add_flag("--summary", sw.summary, "write the table (summary.csv, summary.h5) from the folder; run nothing");
+  auto* point_opt =
+      sweep_cmd->add_option("--point", sw.point, "run only this point (its index in --status, or its name): a Slurm task");
+  auto* slurm_flag = sweep_cmd->add_flag("--slurm", sw.slurm.enabled,
+                                         "submit the points left as one Slurm job array (sbatch); with --dry-run "
+                                         "write the scripts only");
+  point_opt->excludes(slurm_flag);
+  sweep_cmd->add_option("--partition", sw.slurm.partition, "--slurm: the Slurm partition")->needs(slurm_flag);
+  sweep_cmd->add_option("--time", sw.slurm.time, "--slurm: each task's time limit (Slurm's format, e.g. 1-00:00:00)")
+      ->needs(slurm_flag);
+  sweep_cmd->add_option("--account", sw.slurm.account, "--slurm: the Slurm account")->needs(slurm_flag);
+  sweep_cmd->add_option("--sbatch", sw.slurm.sbatch, "--slurm: a further sbatch option, e.g. --sbatch=--qos=long (repeatable)")
+      ->allow_extra_args(false)
+      ->needs(slurm_flag);
   thicken::app::FssCommandOptions fo;
   auto* fss_cmd = app.add_subcommand("fss", "finite-size scaling of a sweep's percolation: rate_c, nu, beta, gamma, sigma");
   fss_cmd->add_option("summary", fo.summary, "a sweep's summary.h5")->required()->check(CLI::ExistingFile);

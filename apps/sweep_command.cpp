@@ -3,6 +3,7 @@
 // one run path, a point that fails or is killed cannot take the others with it, and each point has
 // its own OpenMP thread count (docs/architecture.md says why not in-process). What is done, failed
 // or interrupted is read from the folder's files, so a sweep resumes after any interruption.
+// `--point i` runs one point through the same path (a Slurm array task, apps/sweep_slurm.cpp).
 #include "apps/sweep_command.hpp"
 
 #include <fcntl.h>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +32,7 @@
 #include "io/resume.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_summary.hpp"
+#include "apps/sweep_slurm.hpp"
 
 namespace thicken::app {
 
@@ -58,13 +61,27 @@ const char* state_name(State s) {
   }
 }
 
-// The pid in a .running marker, if that process still lives.
+std::string host_name() {
+  char h[256] = {};
+  ::gethostname(h, sizeof h - 1);
+  return h;
+}
+
+// The pid in a .running marker ("pid host"), if that process still lives. A pid on another host
+// (a Slurm task on another node of a shared folder) cannot be checked here: it counts as live.
 pid_t live_holder(const std::string& marker) {
   std::ifstream in(marker);
   long pid = 0;
-  if (in >> pid && io::process_alive(pid)) return static_cast<pid_t>(pid);
-  return 0;
+  std::string host;
+  if (!(in >> pid)) return 0;
+  if (in >> host && host != host_name()) return static_cast<pid_t>(pid);
+  return io::process_alive(pid) ? static_cast<pid_t>(pid) : 0;
 }
+
+// SIGTERM (Slurm's scancel and time limit, then SIGKILL after KillWait) stops the sweep cleanly:
+// its points stop, their markers go, their checkpoints stay for the resume.
+volatile std::sig_atomic_t g_terminate = 0;
+extern "C" void on_terminate(int) { g_terminate = 1; }
 
 // The holder of a point, after up to a second for one that is dying (a sweep killed just now
 // takes its children with it, PR_SET_PDEATHSIG, but not in the same instant).
@@ -244,18 +261,31 @@ int dry_run(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, co
 
 int status_view(const io::SweepSpec& spec, const std::vector<SweepPoint>& points) {
   std::map<State, int> count;
-  for (const auto& p : points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const SweepPoint& p = points[i];
     const PointFiles f(spec.output, p.name);
     const State st = state_of(f);
     ++count[st];
     const bool partial = st == State::running || st == State::interrupted;
-    std::printf("  %-32s %-12s%s\n", p.name.c_str(), state_name(st),
+    std::printf("  %-4zu %-32s %-12s%s\n", i, p.name.c_str(), state_name(st),
                 partial ? fmt::format(" strain {} of {:g}", strain_so_far(f), p.scene.run.strain).c_str() : "");
   }
   std::printf("sweep %s: %d done, %d running, %d interrupted, %d failed, %d not run (of %zu)\n", spec.file.c_str(),
               count[State::ok], count[State::running], count[State::interrupted], count[State::failed],
               count[State::fresh], points.size());
   return 0;
+}
+
+// --point: the index or the name of one point.
+std::size_t point_index(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, const std::string& which) {
+  if (!which.empty() && which.find_first_not_of("0123456789") == std::string::npos) {
+    const unsigned long long i = std::stoull(which);
+    if (i < points.size()) return static_cast<std::size_t>(i);
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].name == which) return i;
+  throw InputError(fmt::format("{}: --point {}: no such point (an index 0 to {} or a name, see --status)", spec.file,
+                               which, points.size() - 1));
 }
 
 }  // namespace
@@ -266,20 +296,34 @@ int sweep_command(const SweepOptions& opt) {
   std::error_code ec;
   fs::create_directories(spec.output, ec);
   if (ec) throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
-  for (const auto& p : points) check_physics(p, PointFiles(spec.output, p.name));
-  const Settings s = settings(spec);
+  // The points this call runs: all, or the one of --point.
+  std::vector<std::size_t> selected;
+  if (!opt.point.empty())
+    selected.push_back(point_index(spec, points, opt.point));
+  else
+    for (std::size_t i = 0; i < points.size(); ++i) selected.push_back(i);
+  for (const auto i : selected) check_physics(points[i], PointFiles(spec.output, points[i].name));
+  Settings s = settings(spec);
+  if (!opt.point.empty()) s.jobs = 1;
   if (opt.status) return status_view(spec, points);
-  if (opt.dry_run) return dry_run(spec, points, s);
-  for (const auto& p : points)
-    if (const pid_t holder = wait_for_holder(PointFiles(spec.output, p.name).running))
-      throw InputError(fmt::format("{}: point {} is being run by process {}: one sweep per folder at a time",
-                                   spec.output, p.name, holder));
+  if (opt.summary) {
+    write_table(spec, points);
+    std::fprintf(stderr, "sweep %s: table %s/summary.csv and summary.h5\n", opt.file.c_str(), spec.output.c_str());
+    return 0;
+  }
+  if (opt.dry_run && !opt.slurm.enabled) return dry_run(spec, points, s);
+  if (!opt.slurm.enabled)
+    for (const auto i : selected)
+      if (const pid_t holder = wait_for_holder(PointFiles(spec.output, points[i].name).running))
+        throw InputError(fmt::format("{}: point {} is being run by process {}: one sweep per folder at a time",
+                                     spec.output, points[i].name, holder));
 
   std::vector<std::size_t> todo;
   int skipped_ok = 0, skipped_failed = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (const auto i : selected) {
     const PointFiles f(spec.output, points[i].name);
     const State st = state_of(f);
+    if (st == State::running) continue;  // --slurm only (refused above otherwise): a task of an earlier array
     if (st == State::ok) {
       ++skipped_ok;
       continue;
@@ -293,9 +337,10 @@ int sweep_command(const SweepOptions& opt) {
     if (st == State::failed) fs::remove(f.failed, ec);
     todo.push_back(i);
   }
+  if (opt.slurm.enabled) return submit_sweep(spec, points, todo, opt.slurm, s.exe, s.threads, opt.retry_failed, opt.dry_run);
   if (!opt.quiet)
     std::fprintf(stderr, "sweep %s: %zu points: %d done, %d failed before, %zu to run, %d at a time, %d threads each\n",
-                 opt.file.c_str(), points.size(), skipped_ok, skipped_failed, todo.size(), s.jobs, s.threads);
+                 opt.file.c_str(), selected.size(), skipped_ok, skipped_failed, todo.size(), s.jobs, s.threads);
   double total_ps = 0;
   for (const auto i : todo) total_ps += particle_steps(points[i]);
 
@@ -305,13 +350,26 @@ int sweep_command(const SweepOptions& opt) {
   double done_ps = 0;
   const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;
+  std::signal(SIGTERM, on_terminate);
+  const bool table = opt.point.empty();  // tasks of one array leave the table to --summary
   while (next < todo.size() || !running.empty()) {
+    if (g_terminate) {
+      for (const auto& [pid, i] : running) {
+        ::kill(pid, SIGTERM);
+        ::waitpid(pid, nullptr, 0);
+        fs::remove(PointFiles(spec.output, points[i].name).running, ec);
+      }
+      if (table) write_table(spec, points);
+      std::fprintf(stderr, "sweep %s: terminated (SIGTERM): %zu points left to resume from their checkpoints\n",
+                   opt.file.c_str(), running.size());
+      return 128 + SIGTERM;
+    }
     while (next < todo.size() && static_cast<int>(running.size()) < s.jobs) {
       const SweepPoint& p = points[todo[next]];
       const PointFiles f(spec.output, p.name);
       const bool restart = fs::exists(f.ckpt, ec);
       const pid_t pid = spawn(run_args(spec, p, f, s, restart), f.log);
-      std::ofstream(f.running) << pid << "\n";
+      std::ofstream(f.running) << pid << " " << host_name() << "\n";
       running[pid] = todo[next++];
       if (!opt.quiet)
         std::fprintf(stderr, "sweep: %s %s\n", restart ? "resuming" : "starting", p.name.c_str());
@@ -338,7 +396,7 @@ int sweep_command(const SweepOptions& opt) {
         std::fprintf(stderr, "sweep: %s stopped by signal (code %d): left to resume from its checkpoint\n",
                      p.name.c_str(), code);
       }
-      write_table(spec, points);
+      if (table) write_table(spec, points);
       continue;
     }
     const auto now = std::chrono::steady_clock::now();
@@ -357,10 +415,10 @@ int sweep_command(const SweepOptions& opt) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  write_table(spec, points);
+  if (table) write_table(spec, points);
   if (!opt.quiet)
-    std::fprintf(stderr, "sweep %s: %d done, %d failed; table %s/summary.csv and summary.h5\n", opt.file.c_str(),
-                 skipped_ok + finished, failed, spec.output.c_str());
+    std::fprintf(stderr, "sweep %s: %d done, %d failed; %s%s\n", opt.file.c_str(), skipped_ok + finished, failed,
+                 table ? "table " : "table by --summary: ", (spec.output + "/summary.csv and summary.h5").c_str());
   return failed > 0 ? 3 : 0;
 }
 

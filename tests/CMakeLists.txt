@@ -23,3 +23,9 @@ endif()
 # Eigen's AVX-512 reductions, inlined here, trip GCC 12's false maybe-uninitialized warning inside
 # GCC's own intrinsics headers (_mm512_undefined_*).
 set_source_files_properties(engine/test_dissipative.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+# thicken sweep --slurm on a real single-node Slurm cluster (tests/slurm/test_slurm_sweep.sh). It
+# installs slurm-wlm and munge and starts their daemons, so under ctest it runs only when asked
+# (THICKEN_TEST_SLURM=1 ctest -L slurm); otherwise, or without root or Slurm, it is skipped (77).
+add_test(NAME slurm_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_sweep.sh $<TARGET_FILE:thicken>)
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1200
+                                            ENVIRONMENT CTEST_SKIP_UNLESS_ASKED=1)

@@ -54,7 +54,7 @@ jobs = 2
 checkpoint_every = 0.05
 [set]
 system.N = 300
-run.strain = 1.5
+run.strain = 1.0
 run.strain_min = 0.2
 analysis.sample_every = 0.02
 [grid]
@@ -80,6 +80,8 @@ for i in $(seq 300); do
   sleep 0.2
 done
 [ -f "$work/cluster/$victim.h5.ckpt" ] || fail "point $victim wrote no checkpoint within 60 s"
+sleep 2  # past its first checkpoint: the resume starts from one and redoes what followed it
+[ -f "$work/cluster/$victim.done" ] && fail "point $victim finished before it could be cancelled midway"
 scancel "${array}_0"
 echo "cancelled task ${array}_0 ($victim)" >&2
 wait_for_jobs 600
@@ -119,6 +121,7 @@ with h5py.File(local + "/summary.h5") as fa, h5py.File(cluster + "/summary.h5") 
         assert x.tobytes() == y.tobytes(), f"summary.h5 /points/{k}: {x} != {y}"
     for k in ("name", "status", "stopped_on", "grid_keys"):
         assert ga.attrs[k] == gb.attrs[k], k
-print(f"summary equal: {len(a)} points, {len(set(ga) - timing)} columns bit for bit")
+    n = len(set(ga) - timing)
+print(f"summary equal: {len(a)} points, {n} columns of summary.h5 bit for bit")
 PY
 echo "PASS: thicken sweep --slurm (wall time $(($(date +%s) - start)) s)" >&2

@@ -29,3 +29,9 @@ add_test(NAME install_example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CXX_COMPILER} "${CMAKE_GENERATOR}" "${CMAKE_CXX_COMPILER_LAUNCHER}")
 set_tests_properties(install_example PROPERTIES TIMEOUT 600)
+# thicken sweep --slurm on a real single-node Slurm cluster (tests/slurm/test_slurm_sweep.sh). It
+# installs slurm-wlm and munge and starts their daemons, so under ctest it runs only when asked
+# (THICKEN_TEST_SLURM=1 ctest -L slurm); otherwise, or without root or Slurm, it is skipped (77).
+add_test(NAME slurm_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_sweep.sh $<TARGET_FILE:thicken>)
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1200
+                                            ENVIRONMENT CTEST_SKIP_UNLESS_ASKED=1)

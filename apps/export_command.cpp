@@ -49,10 +49,20 @@ int export_lammps_command(const ExportLammpsOptions& opt) {
   return 0;
 }
 
+int export_ovito_command(const OvitoFrameOptions& opt) {
+  const OvitoFrameWritten w = write_ovito_frame(opt);
+  std::printf("export ovito: %s frame %lld (strain %.4g): N %zu, %zu contacts, %zu %d-neighbour particles in %zu "
+              "clusters%s\n  particles: %s\n  contacts:  %s (dump local: batom1 batom2 k_bond)\n",
+              opt.file.c_str(), static_cast<long long>(opt.frame), w.strain, w.particles, w.contacts, w.members, opt.k,
+              w.clusters, w.percolating ? ", one percolating" : "", w.atoms.c_str(), w.bonds.c_str());
+  return 0;
+}
+
 ExportCommands::ExportCommands(CLI::App& app)
     : parent_(app.add_subcommand("export", "write a scene in another program's formats")) {
   parent_->require_subcommand(1);
   add_lammps();
+  add_ovito();
 }
 
 void ExportCommands::add_lammps() {
@@ -61,6 +71,17 @@ void ExportCommands::add_lammps() {
   c->add_option("--set", lammps_.sets, "override a key: table.key=value (repeatable)");
   c->add_option("-o,--output", lammps_.dir, "folder for in.lammps and initial.data")->required();
   formats_.push_back({c, [this] { return export_lammps_command(lammps_); }});
+}
+
+void ExportCommands::add_ovito() {
+  auto* c = parent_->add_subcommand("ovito", "one trajectory frame as LAMMPS dumps for OVITO: particles with "
+                                             "degree, k-cluster and stress, contacts as bonds (docs/export.md)");
+  c->add_option("file", ovito_.file, "thicken HDF5 output with a trajectory")->required();
+  c->add_option("--frame", ovito_.frame, "frame index (negative: from the end)")->capture_default_str();
+  c->add_option("--k", ovito_.k, "clusters of particles with at least k contacts")->capture_default_str();
+  c->add_option("--slab-width", ovito_.slab_width, "slab width of the percolation test (d)")->capture_default_str();
+  c->add_option("-o,--output", ovito_.output, "prefix of PREFIX.dump and PREFIX.bonds.dump")->required();
+  formats_.push_back({c, [this] { return export_ovito_command(ovito_); }});
 }
 
 int ExportCommands::run() const {

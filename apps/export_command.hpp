@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/ovito_frame.hpp"
+
 namespace thicken::app {
 
 struct ExportLammpsOptions {
@@ -19,6 +21,10 @@ struct ExportLammpsOptions {
 // `thicken export lammps SCENE -o DIR`: DIR/in.lammps and DIR/initial.data, the scene in stock LAMMPS
 // styles from thicken's own start (docs/export.md). Returns the exit code.
 int export_lammps_command(const ExportLammpsOptions& opt);
+
+// `thicken export ovito FILE.h5 --frame F -o PREFIX`: PREFIX.dump and PREFIX.bonds.dump, one
+// trajectory frame for OVITO (apps/ovito_frame.hpp). Returns the exit code.
+int export_ovito_command(const OvitoFrameOptions& opt);
 
 // The registered `export` subcommand: after parsing, run() runs the format that was chosen.
 class ExportCommands {
@@ -33,9 +39,11 @@ class ExportCommands {
     std::function<int()> run;
   };
   void add_lammps();
+  void add_ovito();
   CLI::App* parent_;
   std::vector<Format> formats_;
   ExportLammpsOptions lammps_;
+  OvitoFrameOptions ovito_;
 };
 
 // Registers `thicken export` with its formats on app; keep the result alive until after parsing.

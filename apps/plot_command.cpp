@@ -48,6 +48,10 @@ int plot_command(const std::string& folder, const std::vector<std::string>& args
   argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
+    // Fig. 5 exports its frame with this same executable (`thicken export ovito`).
+    std::error_code link_ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", link_ec);
+    if (!link_ec) ::setenv("THICKEN_EXE", self.c_str(), 1);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }

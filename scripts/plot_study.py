@@ -14,8 +14,12 @@ FOLDER/figures):
   fig4_P_S_Smax         P, S, S_max against rate per size, and their collapses (same)
   timescale_collapse    eta_r against (sigma_xz / eta0) sqrt(m / k), one series per (eta0, k0)
   spectrum              the sigma_xz power spectrum of every rate (the largest size)
+  fig5_network          one frame's k-neighbour contact network, coloured by the local |sigma_xz|
+                        (--frame-point NAME, default the highest rate of the largest size whose
+                        file has a trajectory; skipped when none has). The frame is exported with
+                        `thicken export ovito` into fig5_frame.dump and fig5_frame.bonds.dump, which
+                        OVITO opens too.
 Each figure has a caption line: the data's source, N, the rates and the averaging window.
-Not drawn yet: the paper's Fig. 5 (a rendering of one frame's 4-neighbour network).
 Prints one line per figure written. Exit 2 when FOLDER holds no sweep summary.
 """
 import argparse
@@ -77,6 +81,7 @@ def main():
     ap.add_argument("--k", type=int, default=4)
     ap.add_argument("--rate-key", default="flow.rate")
     ap.add_argument("--point", help="the point of Fig. 2 (its name in the folder)")
+    ap.add_argument("--frame-point", help="the point of Fig. 5 (its name in the folder)")
     ap.add_argument("--pdf", action="store_true", help="also PDF")
     ap.add_argument("-o", "--outdir")
     a = ap.parse_args()
@@ -237,6 +242,72 @@ def main():
     ax.set_xlabel("frequency (per unit strain)"), ax.set_ylabel("PSD of sigma_xz"), ax.legend(fontsize=7)
     fig.tight_layout()
     save(fig, "spectrum")
+
+    fig5(a, t, ok, largest, point_file, out, save, plt)
+
+
+def read_dump_items(path, item):
+    """Column names and rows of the `ITEM: <item> ...` section of a one-frame LAMMPS dump."""
+    with open(path) as fh:
+        lines = fh.read().splitlines()
+    for k, line in enumerate(lines):
+        if line.startswith("ITEM: " + item):
+            names = line[len("ITEM: " + item):].split()
+            rows = np.loadtxt(lines[k + 1:], ndmin=2)
+            return {n: rows[:, c] for c, n in enumerate(names)}
+    raise ValueError(f"{path}: no ITEM: {item}")
+
+
+def fig5(a, t, ok, largest, point_file, out, save, plt):
+    """The paper's Fig. 5: the k-neighbour network of one frame, coloured by the local |sigma_xz|."""
+    import subprocess
+
+    def has_trajectory(i):
+        with h5py.File(point_file(i), "r") as f:
+            return "particles/all/position/value" in f
+
+    if a.frame_point:
+        pick = [i for i in np.flatnonzero(ok) if t["name"][i] == a.frame_point]
+    else:
+        pick = sorted((i for i in largest if ok[i] and has_trajectory(i)), key=lambda i: t[a.rate_key][i])[-1:]
+    if not pick or not has_trajectory(pick[0]):
+        print("fig5_network: skipped: no finished point with a trajectory (output.trajectory_every > 0"
+              + (f"; --frame-point {a.frame_point}" if a.frame_point else "") + ")", file=sys.stderr)
+        return
+    i = pick[0]
+    exe = os.environ.get("THICKEN_EXE", "thicken")
+    prefix = os.path.join(out, "fig5_frame")
+    subprocess.run([exe, "export", "ovito", point_file(i), "--frame", "-1", "--k", str(a.k), "-o", prefix],
+                   check=True, stdout=subprocess.DEVNULL)
+    atoms = read_dump_items(prefix + ".dump", "ATOMS")
+    bonds = read_dump_items(prefix + ".bonds.dump", "ENTRIES")
+    member = atoms["type"] == 2
+    pos = np.stack([atoms["x"], atoms["y"], atoms["z"]], axis=1)
+    local = np.abs(atoms["sigma_xz_local"])
+    fig = plt.figure(figsize=(7, 6))
+    ax = fig.add_subplot(projection="3d")
+    ax.scatter(*pos[~member].T, s=1, c="0.8", depthshade=False)
+    from matplotlib.colors import LogNorm
+    vals = local[member]
+    positive = vals[vals > 0]
+    norm = LogNorm(vmin=max(positive.min(), positive.max() * 1e-3), vmax=positive.max()) if positive.size else None
+    sc = ax.scatter(*pos[member].T, s=14, c=np.maximum(vals, norm.vmin if norm else 0), cmap="inferno", norm=norm,
+                    depthshade=False)
+    # The k-network's bonds inside the box (those across a periodic face are left out of the drawing).
+    kb = bonds["k_bond"] == 1
+    i1, i2 = bonds["batom1"][kb].astype(int) - 1, bonds["batom2"][kb].astype(int) - 1
+    close = np.linalg.norm(pos[i1] - pos[i2], axis=1) < 1.01
+    for p, q in zip(pos[i1[close]], pos[i2[close]]):
+        ax.plot(*np.stack([p, q]).T, color="0.3", lw=0.4)
+    fig.colorbar(sc, ax=ax, shrink=0.6, label="|sigma_xz| per particle volume")
+    ax.set_xlabel("x (flow)"), ax.set_ylabel("y (vorticity)"), ax.set_zlabel("z (gradient)")
+    perc = "percolating" if atoms["percolating"][member].max(initial=0) > 0 else "not percolating"
+    with h5py.File(point_file(i), "r") as f:
+        strain = f["observables/strain/value"][-1]
+    ax.set_title(f"{t['name'][i]}: {a.k}-neighbour network at strain {strain:.3g} "
+                 f"({member.sum()} of {len(member)} particles, {perc})", fontsize=8)
+    fig.tight_layout()
+    save(fig, "fig5_network")
 
 
 if __name__ == "__main__":

@@ -56,7 +56,10 @@ std::string table_without_timings(const fs::path& csv) {
 TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   const fs::path a = tmp("straight"), b = tmp("killed");
   fs::remove_all(a), fs::remove_all(b);
-  const std::string sa = sweep_file("straight.toml", a.string(), kGrid), sb = sweep_file("killed.toml", b.string(), kGrid);
+  // With trajectories: their frames continue across the kills too, and Fig. 5 draws one.
+  const char* traj = "output.trajectory_every = 0.2\n";
+  const std::string sa = sweep_file("straight.toml", a.string(), kGrid, traj),
+                    sb = sweep_file("killed.toml", b.string(), kGrid, traj);
   const auto r = sh("sweep " + sa + " --quiet");
   ASSERT_EQ(r.code, 0) << r.out;
   int kills = 0, code = -1;
@@ -81,7 +84,7 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   EXPECT_EQ(fs::last_write_time(a / "rate-5_seed-2.h5"), before);
 
   // A changed physics key is refused, naming it; nothing runs.
-  const std::string changed = sweep_file("changed.toml", a.string(), kGrid, "contact.mu = 0.5\n");
+  const std::string changed = sweep_file("changed.toml", a.string(), kGrid, std::string(traj) + "contact.mu = 0.5\n");
   const auto refused = sh("sweep " + changed);
   EXPECT_EQ(refused.code, 2) << refused.out;
   EXPECT_NE(refused.out.find("contact.mu"), std::string::npos) << refused.out;
@@ -90,12 +93,13 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   const auto plot = sh("plot " + a.string());
   ASSERT_EQ(plot.code, 0) << plot.out;
   for (const char* fig : {"fig1a_flow_curve", "fig1b_stress_strain", "fig2_rk_strain", "fig3_R", "fig4_P_S_Smax",
-                          "timescale_collapse", "spectrum"}) {
+                          "timescale_collapse", "spectrum", "fig5_network"}) {
     std::ifstream png(a / "figures" / (std::string(fig) + ".png"), std::ios::binary);
     char magic[8] = {};
     png.read(magic, 8);
     EXPECT_EQ(std::string(magic + 1, 3), "PNG") << fig;
   }
+  EXPECT_TRUE(fs::exists(a / "figures" / "fig5_frame.bonds.dump"));  // Fig. 5's frame, for OVITO too
 
   const auto status = sh("sweep " + sa + " --status");
   EXPECT_EQ(status.code, 0);

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -14,6 +16,7 @@
 #include "io/analysis_output.hpp"
 #include "io/h5.hpp"
 #include "io/lammps_dump.hpp"
+#include "io/output_path.hpp"
 #include "io/trajectory.hpp"
 
 namespace thicken::app {
@@ -45,6 +48,17 @@ int analyze_command(const AnalyzeOptions& opt) {
       if (auto at = m.find(from); at != std::string::npos) m.replace(at, std::string(from).size(), to);
     throw InputError(fmt::format("thicken analyze: {}", m));
   }
+  // The contact counts as the scene's analysis.k takes them (kissing number 12), each once.
+  for (std::size_t i = 0; i < opt.k.size(); ++i) {
+    if (opt.k[i] < 1 || opt.k[i] > 12)
+      throw InputError(fmt::format("thicken analyze: --k: entries must be contact counts from 1 to 12, got {}", opt.k[i]));
+    for (std::size_t j = 0; j < i; ++j)
+      if (opt.k[i] == opt.k[j]) throw InputError(fmt::format("thicken analyze: --k: {} is listed twice", opt.k[i]));
+  }
+  if (!std::isfinite(opt.strain_min))
+    throw InputError(fmt::format("thicken analyze: --strain-min: must be a finite number, got {}", opt.strain_min));
+  io::check_output_path(opt.output, "-o");
+  io::check_not_an_input(opt.output, "-o", opt.files);
   // Read every input before creating the output: a bad file must not clobber anything.
   std::vector<analysis::Snapshot> frames;
   std::vector<std::string> origin;  // "file, frame k" of each frame, for messages
@@ -74,6 +88,16 @@ int analyze_command(const AnalyzeOptions& opt) {
   }
   analysis::SummaryOptions so;
   so.strain_min = opt.strain_min;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& f : frames) lo = std::min(lo, f.strain), hi = std::max(hi, f.strain);
+  if (!opt.strain_min_given) so.strain_min = std::nextafter(lo, -INFINITY);  // every frame
+  if (opt.strain_min_given && !(hi > opt.strain_min))
+    throw InputError(fmt::format("thicken analyze: --strain-min {:g} keeps no frame: the {} frames have strain {:g} to "
+                                 "{:g}{}; lower --strain-min",
+                                 opt.strain_min, frames.size(), lo, hi,
+                                 opt.rate > 0 && opt.dt > 0 ? ""
+                                                            : " (a LAMMPS dump's strain is its box tilt unless "
+                                                              "--rate and --dt are given)"));
   so.criterion = ao.criterion;
   const analysis::RunSummary summary = analysis::summarize(results, so);
 
@@ -88,8 +112,12 @@ int analyze_command(const AnalyzeOptions& opt) {
     analysis::write_analysis_json(std::cout, opt.files, ao, results, summary);
     return 0;
   }
-  std::printf("analyze: %zu frames -> %s  (averages over %lld frames with strain > %g)\n", frames.size(),
-              opt.output.c_str(), static_cast<long long>(summary.n_samples), opt.strain_min);
+  if (opt.strain_min_given)
+    std::printf("analyze: %zu frames -> %s  (averages over %lld frames with strain > %g)\n", frames.size(),
+                opt.output.c_str(), static_cast<long long>(summary.n_samples), opt.strain_min);
+  else
+    std::printf("analyze: %zu frames -> %s  (averages over all frames; --strain-min to drop the early ones)\n",
+                frames.size(), opt.output.c_str());
   std::printf("  %3s %16s %18s %18s %18s\n", "k", "R", "P", "S", "S_max");
   for (const auto& k : summary.kneighbour)
     std::printf("  %3d %8.3g +- %-5.2g %9.4g +- %-6.2g %9.4g +- %-6.2g %9.4g +- %-6.2g\n", k.k, k.R.mean, k.R.error,

@@ -7,13 +7,20 @@
 #include "engine/errors.hpp"
 #include "engine/packing.hpp"
 #include "io/lammps_data.hpp"
+#include "io/output_path.hpp"
 
 namespace thicken::app {
 
 int pack_command(const PackOptions& opt) {
-  if (opt.N < 1) throw InputError(fmt::format("thicken pack: --N: must be >= 1, got {}", opt.N));
+  if (opt.N < 1 || opt.N >= (std::int64_t(1) << 31))
+    throw InputError(fmt::format("thicken pack: --N: must be in [1, 2^31), got {}", opt.N));
   if (!(opt.phi > 0 && opt.phi <= kRandomClosePacking))
     throw InputError(fmt::format("thicken pack: --phi: must be in (0, {}], got {}", kRandomClosePacking, opt.phi));
+  // positions, cells and the written text: well under 1 KB per sphere, as the scene check assumes
+  if (const double avail = io::mem_available(); avail > 0 && 1024.0 * double(opt.N) > avail)
+    throw InputError(fmt::format("thicken pack: --N: {} spheres need about {:.3g} GB, but only {:.3g} GB is available",
+                                 opt.N, 1024.0 * double(opt.N) / 1e9, avail / 1e9));
+  io::check_output_path(opt.output, "-o");
   const double L = packing_box_length(opt.N, opt.phi);
   const Packing p = make_packing(opt.N, L, opt.seed);
   const double box[3] = {p.L, p.L, p.L};

@@ -25,6 +25,7 @@
 #include "io/analysis_output.hpp"
 #include "io/checkpoint.hpp"
 #include "io/output_lock.hpp"
+#include "io/output_path.hpp"
 #include "io/resume.hpp"
 #include "io/run_output.hpp"
 #include "io/trajectory.hpp"
@@ -196,6 +197,12 @@ void print_k(const analysis::KSummary& k) {
 int run_command(const RunOptions& opt) {
   Scene scene = io::load_scene(opt.scene, opt.sets);
   if (!opt.output.empty()) scene.output.file = opt.output;
+  {  // the output's folder, before anything runs; never one of the inputs
+    const std::string option = opt.output.empty() ? "output.file" : "-o";
+    io::check_output_path(scene.output.file, option);
+    io::check_not_an_input(scene.output.file, option,
+                           {opt.scene, scene.system.init == "pack" ? "" : scene.system.init, opt.restart});
+  }
   for (const auto& w : io::scene_warnings(scene)) std::fprintf(stderr, "thicken: warning: %s\n", w.c_str());
   // More threads than cores only wait for each other (280x slower at 64 on 2 cores): clamped.
   const int cores = std::max(1, omp_get_num_procs());
@@ -359,6 +366,16 @@ int run_command(const RunOptions& opt) {
   } catch (const NumericalError& e) {
     status = std::string("numerical failure: ") + e.what();
     code = 3;
+  } catch (const IoError& e) {
+    // The output's disk is full or gone: nothing more can be written, and what was flushed (about
+    // once a second and at each checkpoint) stays. Exit 1: the input was fine.
+    if (worker) worker->join();
+    std::fprintf(stderr, "thicken: error: %s\n", e.what());
+    std::fprintf(stderr, "thicken: the output %s holds what was flushed before the failure (up to %zu samples, "
+                 "strain %.4g)%s\n", scene.output.file.c_str(), ser.strain.size(),
+                 ser.strain.empty() ? 0.0 : ser.strain.back(),
+                 cad.checkpoint ? "; its last checkpoint is whole: free space and run again with --restart" : "");
+    return 1;
   }
   progress.finish();
   const double wall_part = progress.elapsed();  // the engine's time: the analysis drain is not counted

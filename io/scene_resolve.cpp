@@ -12,6 +12,7 @@
 #include "engine/errors.hpp"
 #include "engine/packing.hpp"
 #include "io/lammps_data.hpp"
+#include "io/output_path.hpp"
 
 namespace thicken::io::detail {
 namespace {
@@ -48,18 +49,6 @@ class Checker {
   const Origins& given_;
   std::string path_;
 };
-
-// MemAvailable in bytes, or 0 when unknown (then the memory check is skipped).
-double mem_available() {
-  std::ifstream in("/proc/meminfo");
-  std::string name, unit;
-  double kb = 0;
-  while (in >> name >> kb) {
-    std::getline(in, unit);
-    if (name == "MemAvailable:") return kb * 1024.0;
-  }
-  return 0.0;
-}
 
 std::string gb(double bytes) { return fmt::format("{:.3g} GB", bytes / 1e9); }
 
@@ -149,9 +138,10 @@ void check_system(const Scene& s, const Checker& c) {
                           "packing)", sys.phi, kRandomClosePacking));
   if (const double avail = mem_available(); avail > 0) {
     const double need = static_cast<double>(sys.N) * kBytesPerParticle;
-    c.require(need <= avail, c.given("system.N") ? "system.N" : size_key,
-              fmt::format("N = {} needs about {} (~1 KB per particle) but only {} is available", sys.N,
-                          gb(need), gb(avail)));
+    const bool from_init = sys.init != "pack";  // the count came from the data file's header
+    c.require(need <= avail, from_init ? "system.init" : c.given("system.N") ? "system.N" : size_key,
+              fmt::format("N = {}{} needs about {} (~1 KB per particle) but only {} is available", sys.N,
+                          from_init ? fmt::format(" (the atom count of '{}')", sys.init) : "", gb(need), gb(avail)));
   }
   // The minimum image must see each pair once: the box spans at least two interaction ranges.
   const double reach = s.lubrication.enabled ? 1.0 + s.lubrication.max_gap / 2.0 : 1.0;

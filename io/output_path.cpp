@@ -1,0 +1,56 @@
+#include "io/output_path.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/errors.hpp"
+
+namespace thicken::io {
+
+namespace fs = std::filesystem;
+
+void check_output_path(const std::string& path, const std::string& option) {
+  const std::string where = fmt::format("{} {}", option, path);
+  if (path.empty()) throw InputError(fmt::format("{}: empty output path", option));
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw InputError(fmt::format("{}: is a folder; give a file name inside it", where));
+  fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  if (!fs::exists(folder, ec))
+    throw InputError(fmt::format("{}: the folder '{}' does not exist (create it first)", where, folder.string()));
+  if (!fs::is_directory(folder, ec))
+    throw InputError(fmt::format("{}: '{}' is not a folder", where, folder.string()));
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw InputError(fmt::format("{}: the folder '{}' is not writable ({})", where, folder.string(),
+                                 std::strerror(errno)));
+  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0)
+    throw InputError(fmt::format("{}: the file exists and is not writable ({})", where, std::strerror(errno)));
+}
+
+void check_not_an_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  if (!fs::exists(output, ec)) return;
+  for (const auto& in : inputs)
+    if (!in.empty() && fs::equivalent(output, in, ec))
+      throw InputError(fmt::format("{} {}: is also an input ({}); writing it would destroy that input, choose "
+                                   "another output", option, output, in));
+}
+
+double mem_available() {
+  std::ifstream in("/proc/meminfo");
+  std::string name, unit;
+  double kb = 0;
+  while (in >> name >> kb) {
+    std::getline(in, unit);
+    if (name == "MemAvailable:") return kb * 1024.0;
+  }
+  return 0.0;
+}
+
+}  // namespace thicken::io

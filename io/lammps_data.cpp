@@ -154,6 +154,14 @@ class DataParser {
     d_.x.push_back(in_.to_double(tok_[4], "x"));
     d_.y.push_back(in_.to_double(tok_[5], "y"));
     d_.z.push_back(in_.to_double(tok_[6], "z"));
+    // LAMMPS refuses atoms outside the box too; within one box length is kept for round-off and
+    // writers that do not wrap.
+    for (int a = 0; a < 3; ++a) {
+      const double v = (a == 0 ? d_.x : a == 1 ? d_.y : d_.z).back(), L = d_.hi[a] - d_.lo[a];
+      if (v < d_.lo[a] - L || v > d_.hi[a] + L)
+        in_.fail(fmt::format("atom id {}: {} = {} lies outside the box [{}, {}] (by more than a box length)", id,
+                             char('x' + a), v, d_.lo[a], d_.hi[a]));
+    }
     const bool img = tok_.size() == 10;
     d_.ix.push_back(img ? static_cast<int>(in_.to_int(tok_[7], "ix")) : 0);
     d_.iy.push_back(img ? static_cast<int>(in_.to_int(tok_[8], "iy")) : 0);

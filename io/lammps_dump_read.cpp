@@ -160,9 +160,17 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
   const int c_diameter = c_radius < 0 ? find_col(cols, {"diameter"}) : -1;
 
   const auto n = static_cast<std::size_t>(natoms);
-  std::vector<std::int64_t> id(n);
-  std::vector<int> type(c_type >= 0 ? n : 0);
-  std::vector<double> x(n), y(n), z(n), r(c_radius >= 0 || c_diameter >= 0 ? n : 0);
+  // The arrays grow with the lines actually read: a count of 1e15 in a short file is refused as
+  // truncated rather than allocated.
+  const std::size_t reserve = std::min<std::size_t>(n, std::size_t(1) << 20);
+  std::vector<std::int64_t> id;
+  std::vector<int> type;
+  std::vector<double> x, y, z, r;
+  const bool has_r = c_radius >= 0 || c_diameter >= 0;
+  for (auto* v : {&x, &y, &z}) v->reserve(reserve);
+  id.reserve(reserve);
+  if (c_type >= 0) type.reserve(reserve);
+  if (has_r) r.reserve(reserve);
   const double* L = f.snap.L;
   const double xy = f.tilt[0], xz = f.tilt[1], yz = f.tilt[2];
   for (std::size_t i = 0; i < n; ++i) {
@@ -176,8 +184,8 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
                              "found {}", f.timestep, header_line, n, i));
       in_.fail(fmt::format("expected {} columns ({}), got {}", cols.size(), fmt::join(cols, " "), tok_.size()));
     }
-    id[i] = in_.to_int(tok_[c_id], "id");
-    if (c_type >= 0) type[i] = static_cast<int>(in_.to_int(tok_[c_type], "type"));
+    id.push_back(in_.to_int(tok_[c_id], "id"));
+    if (c_type >= 0) type.push_back(static_cast<int>(in_.to_int(tok_[c_type], "type")));
     const double p0 = in_.to_double(tok_[c[0]], cols[c[0]]);
     const double p1 = in_.to_double(tok_[c[1]], cols[c[1]]);
     const double p2 = in_.to_double(tok_[c[2]], cols[c[2]]);
@@ -190,9 +198,9 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
       rx = p0 - f.lo[0], ry = p1 - f.lo[1], rz = p2 - f.lo[2];
     }
     wrap_lees_edwards(L, f.snap.le_offset, rx, ry, rz);
-    x[i] = rx, y[i] = ry, z[i] = rz;
-    if (c_radius >= 0) r[i] = in_.to_double(tok_[c_radius], "radius");
-    if (c_diameter >= 0) r[i] = 0.5 * in_.to_double(tok_[c_diameter], "diameter");
+    x.push_back(rx), y.push_back(ry), z.push_back(rz);
+    if (c_radius >= 0) r.push_back(in_.to_double(tok_[c_radius], "radius"));
+    if (c_diameter >= 0) r.push_back(0.5 * in_.to_double(tok_[c_diameter], "diameter"));
   }
   // LAMMPS writes atoms in processor order unless `dump_modify sort id`: sort for stable frames.
   std::vector<std::size_t> p(n);

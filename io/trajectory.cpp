@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "engine/errors.hpp"
+#include "io/output_path.hpp"
 
 namespace thicken::io {
 
@@ -38,6 +39,13 @@ std::vector<analysis::Snapshot> read_trajectory(const std::string& path) {
   const auto g = f.open_group("particles/all");
   const auto pos_ds = g.open_dataset("position/value");
   const std::size_t frames = pos_ds.rows(), cols = pos_ds.cols();
+  // The dataset's shape is only a header: refuse one that cannot fit (read, then copied into frames)
+  // before allocating it.
+  const double need = 2.0 * 8.0 * double(frames) * double(cols);
+  if (const double avail = mem_available(); avail > 0 && need > avail)
+    throw InputError(fmt::format("{}: /particles/all/position/value: {} frames x {} values need about {:.3g} GB, "
+                                 "but only {:.3g} GB is available",
+                                 path, frames, cols, need / 1e9, avail / 1e9));
   const auto pos = pos_ds.read<double>();
   const auto time = g.read<double>("position/time");
   const auto strain = g.read<double>("position/strain");

@@ -68,9 +68,18 @@ std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary,
   const auto rate = g.read<double>(rate_key), L = g.read<double>("L");
   const auto A = g.read<double>(column), dA = g.read<double>(column + "_error");
   const auto status = lines(g.attr_string("status"));
+  // A summary written by hand or damaged: every column one value per point, finite rates and sizes.
+  for (const auto& [name, v] : {std::pair{std::string("L"), &L}, std::pair{column, &A}, std::pair{column + "_error", &dA}})
+    if (v->size() != rate.size())
+      throw InputError(fmt::format("{}: /points/{}: {} values, but /points/{} has {} (one per point)", summary, name,
+                                   v->size(), rate_key, rate.size()));
+  for (std::size_t i = 0; i < rate.size(); ++i)
+    if (!std::isfinite(rate[i]) || !std::isfinite(L[i]) || !(L[i] > 0))
+      throw InputError(fmt::format("{}: /points/{} or /points/L: point {} has rate {} and L {} (finite, L > 0 needed)",
+                                   summary, rate_key, i, rate[i], L[i]));
   std::map<double, FssCurve> by_L;
   for (std::size_t i = 0; i < rate.size(); ++i) {
-    if (i >= status.size() || status[i] != "ok" || std::isnan(A[i]) || std::isnan(dA[i])) continue;
+    if (i >= status.size() || status[i] != "ok" || !std::isfinite(A[i]) || !std::isfinite(dA[i])) continue;
     FssCurve& c = by_L[L[i]];
     c.L = L[i];
     c.rho.push_back(rate[i]), c.A.push_back(A[i]);

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <set>
+#include <string>
 
 #include "apps/analyze_command.hpp"
 #include "apps/pack_command.hpp"
@@ -44,7 +46,8 @@ int main(int argc, char** argv) {
   an_cmd->add_option("--slab-width", an.slab_width, "slab width of the percolation test (d)")->capture_default_str();
   an_cmd->add_option("--criterion", an.criterion, "slab or wrap")->check(CLI::IsMember({"slab", "wrap"}));
   an_cmd->add_flag("--kcore", an.kcore, "also k-cores (Sedes et al. 2022)");
-  an_cmd->add_option("--strain-min", an.strain_min, "average frames with strain above this")->capture_default_str();
+  auto* an_strain_min = an_cmd->add_option("--strain-min", an.strain_min, "average frames with strain above this "
+                                                                           "(default: every frame)");
   an_cmd->add_option("--dt", an.dt, "LAMMPS dumps: time step, so that strain = rate * timestep * dt");
   an_cmd->add_option("--rate", an.rate, "LAMMPS dumps: shear rate");
   an_cmd->add_flag("--json", an.json, "print per-frame and per-run figures as JSON on stdout");
@@ -73,6 +76,14 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("folder", plot_folder, "a sweep's output folder")->required()->check(CLI::ExistingDirectory);
   plot_cmd->add_option("args", plot_args, "--k K, --point NAME, --pdf, -o OUTDIR (scripts/plot_study.py)");
   plot_cmd->allow_extras();
+  // CLI11 says only "A subcommand is required" for a misspelt one: name it.
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (!first.empty() && first[0] != '-' &&
+      !std::set<std::string>{"run", "analyze", "pack", "sweep", "fss", "plot"}.count(first)) {
+    std::fprintf(stderr, "thicken: error: unknown command '%s' (commands: run, analyze, pack, sweep, fss, plot; "
+                         "thicken --help)\n", argv[1]);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -80,7 +91,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return thicken::app::run_command(run);
-    if (*an_cmd) return thicken::app::analyze_command(an);
+    if (*an_cmd) {
+      an.strain_min_given = an_strain_min->count() > 0;
+      return thicken::app::analyze_command(an);
+    }
     if (*pack_cmd) return thicken::app::pack_command(pk);
     if (*sweep_cmd) return thicken::app::sweep_command(sw);
     if (*fss_cmd) return thicken::app::fss_command(fo);

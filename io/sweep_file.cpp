@@ -111,8 +111,18 @@ SweepSpec read_sweep(const std::string& path) {
     }
     std::set<double> seen(values.begin(), values.end());
     if (seen.size() != values.size()) fail(path, "grid." + key, "a value is listed twice");
+    for (const auto& set : s.sets)
+      if (set.compare(0, key.size() + 1, key + "=") == 0)
+        fail(path, "grid." + key, fmt::format("is also in [set] ({}); give it in one place", set));
     s.grid.emplace_back(key, std::move(values));
   });
+  // Every point is a scene validated before the sweep starts: refuse a grid too large to list
+  // (a typo such as 1000 values per key) quickly rather than expanding it for minutes.
+  double points = 1;
+  for (const auto& [key, values] : s.grid) points *= double(values.size());
+  if (points > kMaxSweepPoints)
+    fail(path, "grid", fmt::format("{:.0f} points is more than {} in one sweep; split it into several sweep files",
+                                   points, kMaxSweepPoints));
   return s;
 }
 

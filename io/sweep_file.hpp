@@ -21,6 +21,9 @@
 
 namespace thicken::io {
 
+// The most points one sweep file may expand to (read_sweep refuses more).
+constexpr int kMaxSweepPoints = 10000;
+
 struct SweepSpec {
   std::string file;                  // the sweep file
   std::string scene;                 // base scene, resolved

@@ -29,6 +29,9 @@ import numpy as np
 
 def load_table(folder):
     path = os.path.join(folder, "summary.h5")
+    if not os.path.isfile(path):
+        print(f"thicken plot: {path}: not found: not a sweep folder (thicken sweep writes summary.h5)", file=sys.stderr)
+        sys.exit(2)
     try:
         f = h5py.File(path, "r")
         g = f["points"]

@@ -57,7 +57,7 @@ void each_array(State& st, F&& f) {
 void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml,
                       const RunProgress* progress) {
   const std::string tmp = path + ".tmp";
-  {
+  try {
     h5::File f = h5::File::create(tmp);
     auto root = f.group("checkpoint");
     root.set_attr("format", kFormat);
@@ -86,10 +86,14 @@ void write_checkpoint(const std::string& path, const SimulationState& st, const 
       g.set_attr("wall_s", progress->wall_s);
     }
     f.close();
+  } catch (const IoError&) {  // a full disk: the previous checkpoint stays, the torn temporary goes
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot write the checkpoint: {}", path, ec.message()));
+  if (ec) throw IoError(fmt::format("{}: cannot write the checkpoint: {}", path, ec.message()));
 }
 
 SimulationState read_checkpoint(const std::string& path, std::string* scene_toml, RunProgress* progress) {

@@ -21,6 +21,13 @@ namespace {
 // thread in the thread-safe library Debian ships, hence thread_local.
 void quiet() {
   thread_local bool done = false;
+  // HDF5's exit handler closes what is still open, and crashes (HDF5 1.10) on a file whose close
+  // failed, such as one on a full disk. Every file here is closed by its RAII handle before exit.
+  static const bool no_atexit = [] {
+    H5dont_atexit();
+    return true;
+  }();
+  (void)no_atexit;
   if (!done) {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     done = true;
@@ -39,6 +46,14 @@ std::string hdf5_reason() {
   std::string msg;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost, &msg);
   H5Eclear2(H5E_DEFAULT);
+  // The system's failures come as "file write failed: time = ..., filename = ..., errno = 28, error
+  // message = 'No space left on device', buf = ...": keep the head and the system's words, one line.
+  if (const auto em = msg.find("error message = '"); em != std::string::npos) {
+    const auto from = em + 17, to = msg.find('\'', from);
+    msg = msg.substr(0, msg.find(':')) + ": " + msg.substr(from, to == std::string::npos ? std::string::npos : to - from);
+  }
+  for (char& c : msg)
+    if (c == '\n') c = ' ';
   return msg;
 }
 

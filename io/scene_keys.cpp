@@ -125,6 +125,17 @@ std::string nearest_scene_key(std::string_view full_name) {
   // `contact.phi` (right key, wrong table) still find `system.N` / `system.phi`.
   const auto dot = full_name.rfind('.');
   const std::string_view bare = dot == std::string_view::npos ? full_name : full_name.substr(dot + 1);
+  // A misspelt table (`anaylsis.k`): the key within the nearest table first, rather than the
+  // nearest full name in any table (`contact.k`).
+  if (dot != std::string_view::npos && !is_scene_table(full_name.substr(0, dot))) {
+    const std::string table = nearest_scene_table(full_name.substr(0, dot));
+    std::size_t best = SIZE_MAX;
+    std::string best_name;
+    for (const auto& k : scene_keys())
+      if (k.table == table)
+        if (const std::size_t d = edit_distance(bare, k.key); d < best) best = d, best_name = k.name();
+    if (!table.empty() && close_enough(best, bare, 2)) return best_name;
+  }
   std::size_t best = SIZE_MAX;
   std::string best_name;
   for (const auto& k : scene_keys()) {

@@ -1,0 +1,526 @@
+// The bad-input matrix (issue 23): malformed inputs across every file thicken reads (scene, --set,
+// LAMMPS data and dump files, checkpoints, HDF5 trajectories, sweep files, sweep summaries) and every
+// command and option. Each case runs the built executable and expects exit 2, one message naming the
+// file or option, the key and the reason (substrings), and its folder exactly as before: no output
+// created, nothing overwritten. Every case is refused before a simulation starts, so each is quick.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/h5.hpp"
+#include "run_thicken.hpp"
+
+namespace fs = std::filesystem;
+using thicken::testing::sh;
+
+namespace {
+
+// Shared, valid inputs made once: a scene, a run output with a trajectory, its checkpoint.
+const fs::path& shared() {
+  static const fs::path dir = [] {
+    const fs::path d = thicken::testing::scratch_path("thicken-test-bad-input", "shared");
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+const std::vector<std::pair<std::string, std::string>>& base_keys() {
+  static const std::vector<std::pair<std::string, std::string>> keys = {
+      {"system.N", "400"},          {"system.phi", "0.5"},      {"system.seed", "3"},
+      {"flow.rate", "5.0"},         {"contact.k0", "1e5"},      {"run.strain", "0.02"},
+      {"run.strain_min", "0.01"},   {"output.sample_every", "0.005"}};
+  return keys;
+}
+
+// The base scene with some values replaced ("" removes a key) and raw TOML appended.
+std::string scene_text(const std::map<std::string, std::string>& repl = {}, const std::string& extra = "") {
+  std::string out, table;
+  for (const auto& [key, value] : base_keys()) {
+    const std::string t = key.substr(0, key.find('.')), k = key.substr(key.find('.') + 1);
+    const auto it = repl.find(key);
+    const std::string v = it == repl.end() ? value : it->second;
+    if (t != table) out += "[" + t + "]\n", table = t;
+    if (!v.empty()) out += k + " = " + v + "\n";
+  }
+  return out + extra;
+}
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_bytes(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+// A valid run output with a trajectory (good.h5), its checkpoint and one without a trajectory.
+void make_shared_runs() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  const fs::path d = shared();
+  write_bytes(d / "scene.toml", scene_text());
+  const auto r = sh("run " + (d / "scene.toml").string() +
+                    " --set output.checkpoint_every=0.01 --set output.trajectory_every=0.01 --quiet -o " +
+                    (d / "good.h5").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto n = sh("run " + (d / "scene.toml").string() + " --set run.strain=0.005 --quiet -o " +
+                    (d / "notraj.h5").string());
+  ASSERT_EQ(n.code, 0) << n.out;
+}
+
+fs::path good_h5() { return shared() / "good.h5"; }
+fs::path good_ckpt() { return shared() / "good.h5.ckpt"; }
+
+// A binary blob: the HDF5 signature optional, NULs and bytes that are not UTF-8.
+std::string garbage(bool hdf5_signature) {
+  std::string g = hdf5_signature ? std::string("\x89HDF\r\n\x1a\n", 8) : std::string();
+  for (int i = 0; i < 4096; ++i) g.push_back(static_cast<char>((i * 7919 + 13) % 256));
+  return g;
+}
+
+std::string dump_text(const std::string& box = "pp pp pp\n0 5\n0 5\n0 5", const std::string& cols = "id x y z",
+                      const std::string& atoms = "1 0.5 0.5 0.5\n2 2 2 2", const std::string& count = "2") {
+  return "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n" + count + "\nITEM: BOX BOUNDS " + box + "\nITEM: ATOMS " + cols +
+         "\n" + atoms + "\n";
+}
+
+std::string data_text(const std::string& atoms = "1 1 1 1.9 0.5 0.5 0.5\n2 1 1 1.9 2 2 2", const std::string& count = "2",
+                      const std::string& box = "0 5 xlo xhi\n0 5 ylo yhi\n0 5 zlo zhi", const std::string& style = "sphere") {
+  return "title\n\n" + count + " atoms\n1 atom types\n\n" + box + "\n\nAtoms # " + style + "\n\n" + atoms + "\n";
+}
+
+// A scene that starts from data.data in its own folder (the box of 5 is large enough without lubrication reach).
+std::string init_scene(const std::string& extra = "") {
+  return "[system]\ninit = \"data.data\"\n[flow]\nrate = 5.0\n[lubrication]\nmax_gap = 0.1\n[integrator]\nskin = 0.1\n"
+         "[run]\nstrain = 0.01\nstrain_min = 0.005\n" + extra;
+}
+
+// A sweep summary /points (thicken fss reads the rate from column flow.rate by default) with the given columns (one value per point) and statuses.
+void write_summary(const fs::path& p, const std::map<std::string, std::vector<double>>& cols, int rows) {
+  auto f = thicken::io::h5::File::create(p.string());
+  auto g = f.group("points");
+  std::string status;
+  for (int i = 0; i < rows; ++i) status += i ? "\nok" : "ok";
+  g.set_attr("status", status);
+  for (const auto& [name, v] : cols) g.create_dataset<double>(name).append(v);
+  f.close();
+}
+
+// rate and L of 2 sizes x 3 rates, and R_4 with its error.
+std::map<std::string, std::vector<double>> fss_columns() {
+  return {{"flow.rate", {1, 2, 3, 1, 2, 3}},         {"L", {8, 8, 8, 10, 10, 10}},
+          {"R_4", {0.1, 0.5, 0.9, 0.05, 0.5, 0.95}}, {"R_4_error", {0.05, 0.05, 0.05, 0.05, 0.05, 0.05}}};
+}
+
+// Raw HDF5 edits the h5 layer does not offer (on purpose): deleting links, attributes.
+void h5_unlink(const fs::path& p, const char* link) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  ASSERT_GE(H5Ldelete(f, link, H5P_DEFAULT), 0);
+  H5Fclose(f);
+}
+void h5_delete_attr(const fs::path& p, const char* group, const char* attr) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t g = H5Gopen2(f, group, H5P_DEFAULT);
+  ASSERT_GE(H5Adelete(g, attr), 0);
+  H5Gclose(g), H5Fclose(f);
+}
+// A trajectory whose position dataset claims 1 frame of 3e11 values (2.4 TB) but holds no data: its
+// chunks are never written, so the file is tiny. A reader must not allocate it.
+void write_huge_shape(const fs::path& p) {
+  const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t g = H5Gcreate2(f, "particles/all/position", [] {
+    const hid_t l = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(l, 1);
+    return l;
+  }(), H5P_DEFAULT, H5P_DEFAULT);
+  const hsize_t dims[2] = {1, 300000000000ull}, maxd[2] = {H5S_UNLIMITED, 300000000000ull}, chunk[2] = {1, 1 << 16};
+  const hid_t sp = H5Screate_simple(2, dims, maxd);
+  const hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(pl, 2, chunk);
+  const hid_t ds = H5Dcreate2(g, "value", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl, H5P_DEFAULT);
+  H5Dclose(ds), H5Pclose(pl), H5Sclose(sp), H5Gclose(g), H5Fclose(f);
+}
+
+struct Case {
+  std::string name;
+  std::function<void(const fs::path&)> make;  // writes the case's inputs into its folder
+  std::string args;                           // "{d}": the case's folder, "{s}": the shared one
+  std::vector<std::string> expect;            // substrings of the output
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+std::string expand(std::string s, const fs::path& d) {
+  for (const auto& [from, to] : {std::pair{std::string("{d}"), d.string()}, std::pair{std::string("{s}"), shared().string()}})
+    for (std::size_t at; (at = s.find(from)) != std::string::npos;) s.replace(at, from.size(), to);
+  return s;
+}
+
+auto file(const std::string& name, const std::string& content) {
+  return [=](const fs::path& d) { write_bytes(d / name, content); };
+}
+auto files(std::vector<std::pair<std::string, std::string>> list) {
+  return [=](const fs::path& d) {
+    for (const auto& [n, c] : list) write_bytes(d / n, c);
+  };
+}
+auto scene(const std::map<std::string, std::string>& repl, const std::string& extra = "") {
+  return file("scene.toml", scene_text(repl, extra));
+}
+auto with_data(const std::string& data, const std::string& extra = "") {
+  return files({{"scene.toml", init_scene(extra)}, {"data.data", data}});
+}
+auto nothing() {
+  return [](const fs::path&) {};
+}
+auto shared_runs() {
+  return [](const fs::path&) { make_shared_runs(); };
+}
+// A copy of a shared file, then an edit of it.
+auto copy_of(const fs::path& from, const std::string& name, std::function<void(const fs::path&)> edit = {}) {
+  return [=](const fs::path& d) {
+    make_shared_runs();
+    fs::copy_file(from, d / name, fs::copy_options::overwrite_existing);
+    if (edit) edit(d / name);
+  };
+}
+auto truncated(std::size_t keep) {
+  return [=](const fs::path& p) { fs::resize_file(p, keep); };
+}
+
+const std::string RUN = "run {d}/scene.toml -o {d}/out.h5 ";
+const std::string RESTART = "run {s}/scene.toml -o {d}/out.h5 --restart ";
+const std::string ANALYZE_TO = " -o {d}/out.h5";
+
+std::vector<Case> cases() {
+  const std::string sweep_head = "scene = \"scene.toml\"\n";
+  auto sweep = [&](const std::string& text) { return files({{"scene.toml", scene_text()}, {"sweep.toml", text}}); };
+  const std::string SWEEP = "sweep {d}/sweep.toml --dry-run";
+  return {
+      // ---- scene file
+      {"SceneMissing", nothing(), RUN, {"scene.toml", "scene file not found"}},
+      {"SceneIsAFolder", nothing(), "run {d} -o {d}/out.h5", {"is a directory, not a scene file"}},
+      {"SceneBinary", file("scene.toml", garbage(false)), RUN, {"scene.toml:", "TOML syntax error"}},
+      {"SceneTruncated", file("scene.toml", "[system]\nN = 400\nphi = 0.5\n[flo"), RUN,
+       {"scene.toml:4:", "TOML syntax error"}},
+      {"SceneDuplicateKey", file("scene.toml", scene_text({}, "[drag]\neta0 = 1\neta0 = 2\n")), RUN,
+       {"scene.toml:", "cannot redefine", "eta0"}},
+      {"SceneDuplicateTable", file("scene.toml", scene_text({}, "[run]\nstrain = 1\n")), RUN,
+       {"scene.toml:", "cannot redefine existing table 'run'"}},
+      {"SceneUnknownKey", scene({}, "[drag]\neta = 1\n"), RUN, {"scene.toml:", "drag.eta", "unknown key", "did you mean"}},
+      {"SceneUnknownTable", scene({}, "[contcat]\nmu = 1\n"), RUN, {"scene.toml:", "contcat", "did you mean 'contact'"}},
+      {"SceneTableIsAValue", file("scene.toml", "drag = 5\n" + scene_text()), RUN,
+       {"scene.toml:", "drag", "expected a table [drag]"}},
+      {"ScenePhiIsAString", scene({{"system.phi", "\"0.5\""}}), RUN,
+       {"scene.toml:", "system.phi", "expected a number, got the string \"0.5\""}},
+      {"SceneNIsFractional", scene({{"system.N", "400.5"}}), RUN, {"scene.toml:", "system.N", "expected an integer"}},
+      {"SceneBoolIsAnInteger", scene({}, "[lubrication]\nenabled = 1\n"), RUN,
+       {"lubrication.enabled", "expected true or false, got an integer"}},
+      {"SceneRateIsNan", scene({{"flow.rate", "nan"}}), RUN, {"scene.toml:", "flow.rate", "must be a finite number"}},
+      {"SceneK0IsInf", scene({{"contact.k0", "inf"}}), RUN, {"scene.toml:", "contact.k0", "must be a finite number"}},
+      {"SceneRateNegative", scene({{"flow.rate", "-1.0"}}), RUN, {"scene.toml:", "flow.rate", "must be >= 0, got -1"}},
+      {"ScenePhiAboveRandomClosePacking", scene({{"system.phi", "0.7"}}), RUN,
+       {"scene.toml:", "system.phi", "random close packing"}},
+      {"SceneHugeN", scene({{"system.N", "1e15"}}), RUN, {"scene.toml:", "system.N", "needs about", "is available"}},
+      {"SceneNBeyond64Bits", scene({{"system.N", "1e30"}}), RUN, {"scene.toml:", "system.N", "expected an integer"}},
+      {"SceneSeedTooLarge", scene({{"system.seed", "5000000000"}}), RUN, {"system.seed", "must be < 2^32"}},
+      {"SceneIntegratorUnknown", scene({}, "[integrator]\ntype = \"rk4\"\n"), RUN,
+       {"integrator.type", "\"rk4\" is not one of"}},
+      {"SceneDtIsAWord", scene({}, "[integrator]\ndt = \"fast\"\n"), RUN,
+       {"integrator.dt", "expected a number or \"auto\", got \"fast\""}},
+      {"SceneAnalysisKOutOfRange", scene({}, "[analysis]\nk = [4, 13]\n"), RUN,
+       {"analysis.k", "contact counts from 1 to 12, got 13"}},
+      {"SceneAnalysisKStrings", scene({}, "[analysis]\nk = [\"four\"]\n"), RUN,
+       {"analysis.k", "expected an array of integers"}},
+      {"SceneOutputFileEmpty", scene({}, "file = \"\"\n"), "run {d}/scene.toml", {"output.file", "must not be empty"}},
+      {"SceneStrainIsADate", scene({{"run.strain", "1979-05-27"}}), RUN, {"run.strain", "expected a number, got a date"}},
+      {"SceneSampleEveryZero", scene({{"output.sample_every", "0"}}), RUN, {"output.sample_every", "must be > 0"}},
+      {"SceneBoxTooSmall", scene({{"system.N", "10"}}), RUN, {"system.N", "smaller than twice the interaction range"}},
+      {"ScenePhiDisagreesWithNAndL", scene({}), RUN + "--set system.L=10",
+       {"scene.toml:", "system.phi", "disagrees with N = 400 and L = 10"}},
+      // ---- --set
+      {"SetWithoutEquals", scene({}), RUN + "--set flow.rate", {"--set flow.rate", "expected --set table.key=value"}},
+      {"SetTypoSuggestsTheKey", scene({}), RUN + "--set anaylsis.k=4", {"anaylsis.k", "did you mean 'analysis.k'"}},
+      {"SetNan", scene({}), RUN + "--set flow.rate=nan", {"--set flow.rate=nan", "flow.rate", "must be a finite number"}},
+      {"SetMinusInf", scene({}), RUN + "--set contact.k0=-inf", {"--set contact.k0=-inf", "must be a finite number"}},
+      {"SetWordForInteger", scene({}), RUN + "--set system.N=many", {"system.N", "expected an integer", "many"}},
+      {"SetWordForBoolean", scene({}), RUN + "--set lubrication.enabled=yes", {"lubrication.enabled", "expected true or false"}},
+      {"SetEmptyValue", scene({}), RUN + "--set flow.rate=", {"--set flow.rate=", "expected a number"}},
+      {"SetHugeN", scene({}), RUN + "--set system.N=1e13", {"--set system.N=1e13", "needs about"}},
+      {"SetPhiZero", scene({}), RUN + "--set system.phi=0", {"--set system.phi=0", "system.phi"}},
+      {"SetUnknownTable", scene({}), RUN + "--set foo.bar=1", {"--set foo.bar=1", "unknown key 'foo.bar'"}},
+      {"SetTargetErrorAboveOne", scene({}), RUN + "--set run.target_error=1.5", {"run.target_error", "must be in [0, 1)"}},
+      // ---- LAMMPS data file (system.init)
+      {"DataMissing", file("scene.toml", init_scene()), RUN, {"system.init", "data.data", "not found"}},
+      {"DataEmpty", with_data(""), RUN, {"system.init", "data.data", "empty file"}},
+      {"DataBinary", with_data(garbage(false)), RUN, {"system.init", "data.data", "the header has no 'N atoms' line"}},
+      {"DataTruncatedAtoms", with_data(data_text("1 1 1 1.9 0.5 0.5 0.5", "3")), RUN,
+       {"data.data:", "the Atoms section has 1 lines but the header says 3 atoms"}},
+      {"DataNanPosition", with_data(data_text("1 1 1 1.9 nan 0.5 0.5\n2 1 1 1.9 2 2 2")), RUN,
+       {"data.data:", "'nan' is not a finite number (x)"}},
+      {"DataInfDiameter", with_data(data_text("1 1 inf 1.9 0.5 0.5 0.5\n2 1 1 1.9 2 2 2")), RUN,
+       {"data.data:", "'inf' is not a finite number (diameter)"}},
+      {"DataAtomFarOutsideTheBox", with_data(data_text("1 1 1 1.9 1e300 0.5 0.5\n2 1 1 1.9 2 2 2")), RUN,
+       {"data.data:", "atom id 1", "outside the box"}},
+      {"DataHugeAtomCount", with_data(data_text("", "1000000000000000")), RUN,
+       {"system.init", "data.data", "needs about", "is available"}},
+      {"DataBoxNotCubic", with_data(data_text("1 1 1 1.9 0.5 0.5 0.5\n2 1 1 1.9 2 2 2", "2",
+                                              "0 5 xlo xhi\n0 6 ylo yhi\n0 5 zlo zhi")),
+       RUN, {"system.init", "needs a cubic box"}},
+      {"DataBoxTilted", with_data(data_text("1 1 1 1.9 0.5 0.5 0.5\n2 1 1 1.9 2 2 2", "2",
+                                            "0 5 xlo xhi\n0 5 ylo yhi\n0 5 zlo zhi\n1 0 0 xy xz yz")),
+       RUN, {"system.init", "tilted box"}},
+      {"DataBoxInverted", with_data(data_text("", "2", "5 0 xlo xhi\n0 5 ylo yhi\n0 5 zlo zhi")), RUN,
+       {"data.data:", "xhi must be larger than xlo"}},
+      {"DataWrongColumns", with_data(data_text("1 1 0.5 0.5 0.5\n2 1 2 2 2")), RUN,
+       {"data.data:", "expected 7 or 10 columns", "got 5"}},
+      {"DataDuplicateId", with_data(data_text("1 1 1 1.9 0.5 0.5 0.5\n1 1 1 1.9 2 2 2")), RUN,
+       {"data.data:", "atom id 1 appears twice"}},
+      {"DataBadNumber", with_data(data_text("1 1 1 1.9 1.2.3 0.5 0.5\n2 1 1 1.9 2 2 2")), RUN,
+       {"data.data:", "cannot read '1.2.3' as a number (x)"}},
+      {"DataAtomStyleAtomic", with_data(data_text("1 1 0.5 0.5 0.5\n2 1 2 2 2", "2",
+                                                  "0 5 xlo xhi\n0 5 ylo yhi\n0 5 zlo zhi", "atomic")),
+       RUN, {"data.data:", "atom_style 'atomic'"}},
+      {"DataNDisagreesWithScene", with_data(data_text(), "[output]\nsample_every = 0.005\n"),
+       RUN + "--set system.N=400", {"system.N", "has 2 atoms"}},
+      // ---- LAMMPS dump (thicken analyze)
+      {"DumpTruncated", file("in.dump", dump_text().substr(0, 70)), "analyze {d}/in.dump" + ANALYZE_TO,
+       {"in.dump:", "unexpected end of file"}},
+      {"DumpBinary", file("in.dump", garbage(false)), "analyze {d}/in.dump" + ANALYZE_TO,
+       {"in.dump:1:", "expected 'ITEM: TIMESTEP'"}},
+      {"DumpEmpty", file("in.dump", ""), "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump", "no frames in this file"}},
+      {"DumpNanPosition", file("in.dump", dump_text("pp pp pp\n0 5\n0 5\n0 5", "id x y z", "1 nan 0.5 0.5\n2 2 2 2")),
+       "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "'nan' is not a finite number (x)"}},
+      {"DumpInfBox", file("in.dump", dump_text("pp pp pp\n0 inf\n0 5\n0 5")), "analyze {d}/in.dump" + ANALYZE_TO,
+       {"in.dump:", "'inf' is not a finite number (xhi)"}},
+      {"DumpHugeAtomCount", file("in.dump", dump_text("pp pp pp\n0 5\n0 5\n0 5", "id x y z", "1 0.5 0.5 0.5",
+                                                     "1000000000000000")),
+       "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "truncated frame", "promises 1000000000000000 atom lines"}},
+      {"DumpNoIdColumn", file("in.dump", dump_text("pp pp pp\n0 5\n0 5\n0 5", "x y z", "0.5 0.5 0.5\n2 2 2")),
+       "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "no 'id'"}},
+      {"DumpNotPeriodic", file("in.dump", dump_text("ff pp pp\n0 5\n0 5\n0 5")), "analyze {d}/in.dump" + ANALYZE_TO,
+       {"in.dump:", "boundary 'ff'", "periodic"}},
+      {"DumpBadNumber", file("in.dump", dump_text("pp pp pp\n0 5\n0 5\n0 5", "id x y z", "1 x1 0.5 0.5\n2 2 2 2")),
+       "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "cannot read 'x1' as a number (x)"}},
+      {"DumpDuplicateId", file("in.dump", dump_text("pp pp pp\n0 5\n0 5\n0 5", "id x y z", "1 0.5 0.5 0.5\n1 2 2 2")),
+       "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "atom id 1 appears twice"}},
+      {"DumpColumnCount", file("in.dump", dump_text("pp pp pp\n0 5\n0 5\n0 5", "id x y z", "1 0.5 0.5\n2 2 2 2")),
+       "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "expected 4 columns (id x y z), got 3"}},
+      {"DumpZeroBox", file("in.dump", dump_text("pp pp pp\n0 0\n0 5\n0 5")), "analyze {d}/in.dump" + ANALYZE_TO,
+       {"in.dump:", "no extent along x"}},
+      {"DumpXyTilt", file("in.dump", dump_text("xy xz yz pp pp pp\n0 6 1\n0 5 0\n0 5 0")),
+       "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "only an xz tilt"}},
+      // ---- thicken analyze: options
+      {"AnalyzeMissingInput", nothing(), "analyze {d}/none.dump" + ANALYZE_TO, {"none.dump", "file not found"}},
+      {"AnalyzeStrainMinKeepsNoFrame", file("in.dump", dump_text()), "analyze {d}/in.dump --strain-min 100" + ANALYZE_TO,
+       {"--strain-min 100 keeps no frame", "--rate and --dt"}},
+      {"AnalyzeStrainMinNan", file("in.dump", dump_text()), "analyze {d}/in.dump --strain-min nan" + ANALYZE_TO,
+       {"--strain-min", "must be a finite number"}},
+      {"AnalyzeOutputIsTheInput", copy_of(good_h5(), "run.h5"), "analyze {d}/run.h5 -o {d}/run.h5",
+       {"-o", "run.h5", "is also an input"}},
+      {"AnalyzeKZero", file("in.dump", dump_text()), "analyze {d}/in.dump --k 0" + ANALYZE_TO,
+       {"--k", "contact counts from 1 to 12, got 0"}},
+      {"AnalyzeKTwice", file("in.dump", dump_text()), "analyze {d}/in.dump --k 4,4" + ANALYZE_TO,
+       {"--k", "4 is listed twice"}},
+      {"AnalyzeKWord", file("in.dump", dump_text()), "analyze {d}/in.dump --k four" + ANALYZE_TO, {"--k", "four"}},
+      {"AnalyzeSlabWidthNan", file("in.dump", dump_text()), "analyze {d}/in.dump --slab-width nan" + ANALYZE_TO,
+       {"--slab-width", "must be > 0"}},
+      {"AnalyzeCriterionUnknown", file("in.dump", dump_text()), "analyze {d}/in.dump --criterion cube" + ANALYZE_TO,
+       {"--criterion", "cube"}},
+      {"AnalyzeOutputFolderMissing", file("in.dump", dump_text()), "analyze {d}/in.dump -o {d}/nodir/out.h5",
+       {"-o", "nodir", "does not exist"}},
+      {"AnalyzeOutputFolderIsAFile", files({{"in.dump", dump_text()}, {"afile", "x"}}),
+       "analyze {d}/in.dump -o {d}/afile/out.h5", {"-o", "afile", "is not a folder"}},
+      // ---- HDF5 trajectory (thicken analyze)
+      {"TrajectoryAbsent", copy_of(shared() / "notraj.h5", "run.h5"), "analyze {d}/run.h5" + ANALYZE_TO,
+       {"run.h5", "/particles/all/position/value", "no trajectory in this file"}},
+      {"TrajectoryTruncated", copy_of(good_h5(), "run.h5", truncated(20000)), "analyze {d}/run.h5" + ANALYZE_TO,
+       {"run.h5", "cannot open HDF5 file", "truncated file"}},
+      {"TrajectoryGarbageAfterSignature", file("run.h5", garbage(true)), "analyze {d}/run.h5" + ANALYZE_TO,
+       {"run.h5", "HDF5 file"}},
+      {"TrajectoryFramesDisagree",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 auto f = thicken::io::h5::File::open_rw(p.string());
+                 f.open_group("particles/all").open_dataset("position/time").append(1.0);
+                 f.close();
+               }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/particles/all", "disagree on the number of frames"}},
+      {"TrajectoryHugeShape", [](const fs::path& d) { write_huge_shape(d / "run.h5"); },
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/particles/all/position/value", "need about", "is available"}},
+      // ---- checkpoint (--restart)
+      {"CheckpointMissing", shared_runs(), RESTART + "{d}/none.ckpt", {"--restart", "none.ckpt"}},
+      {"CheckpointTruncated", copy_of(good_ckpt(), "in.ckpt", truncated(5000)), RESTART + "{d}/in.ckpt",
+       {"in.ckpt", "truncated file"}},
+      {"CheckpointGarbage", file("in.ckpt", garbage(false)), RESTART + "{d}/in.ckpt", {"in.ckpt", "HDF5 file"}},
+      {"CheckpointIsARunOutput", copy_of(good_h5(), "in.ckpt"), RESTART + "{d}/in.ckpt",
+       {"in.ckpt", "/checkpoint: not a thicken checkpoint"}},
+      {"CheckpointOfOtherPhysics", copy_of(good_ckpt(), "in.ckpt"), RESTART + "{d}/in.ckpt --set contact.k0=2e5",
+       {"in.ckpt", "contact.k0"}},
+      {"CheckpointWithoutFormat",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_delete_attr(p, "checkpoint", "format"); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "format 'none' is not 'thicken checkpoint 2'"}},
+      {"CheckpointMissingArray",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_unlink(p, "checkpoint/particles/x"); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "particles/x", "no dataset here"}},
+      {"CheckpointIsTheOutput", copy_of(good_ckpt(), "in.ckpt"), "run {s}/scene.toml --restart {d}/in.ckpt -o {d}/in.ckpt",
+       {"-o", "in.ckpt", "is also an input"}},
+      // ---- thicken run: options and the output
+      {"RunOutputIsTheScene", scene({}), "run {d}/scene.toml -o {d}/scene.toml", {"-o", "scene.toml", "is also an input"}},
+      {"RunThreadsZero", scene({}), RUN + "--threads 0", {"--threads", "must be a whole number >= 1, got '0'"}},
+      {"RunThreadsWord", scene({}), RUN + "--threads many", {"--threads", "got 'many'"}},
+      {"RunUnknownOption", scene({}), RUN + "--frobnicate", {"--frobnicate"}},
+      {"RunOutputFolderMissing", scene({}), "run {d}/scene.toml -o {d}/nodir/out.h5", {"-o", "nodir", "does not exist"}},
+      {"RunOutputFolderIsAFile", files({{"scene.toml", scene_text()}, {"afile", "x"}}),
+       "run {d}/scene.toml -o {d}/afile/out.h5", {"-o", "afile", "is not a folder"}},
+      {"RunOutputIsAFolder", files({{"scene.toml", scene_text()}}), "run {d}/scene.toml -o {d}", {"-o", "is a folder"}},
+      {"RunOutputFileFolderMissing", [](const fs::path& d) { write_bytes(d / "scene.toml", scene_text({}, "file = \"" + (d / "nodir/x.h5").string() + "\"\n")); },
+       "run {d}/scene.toml", {"output.file", "nodir", "does not exist"}},
+      {"NoCommand", nothing(), "", {"subcommand is required"}},
+      {"UnknownCommand", nothing(), "frob {d}/x", {"unknown command 'frob'"}},
+      // ---- sweep files (thicken sweep)
+      {"SweepMissing", nothing(), SWEEP, {"sweep.toml", "sweep file not found"}},
+      {"SweepBinary", sweep(garbage(false)), SWEEP, {"sweep.toml:", "TOML syntax error"}},
+      {"SweepUnknownKey", sweep(sweep_head + "jbos = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml", "jbos", "unknown key"}},
+      {"SweepDuplicateKey", sweep(sweep_head + "jobs = 1\njobs = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml:", "cannot redefine", "jobs"}},
+      {"SweepNoGrid", sweep(sweep_head), SWEEP, {"sweep.toml", "grid", "required"}},
+      {"SweepGridNan", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1, nan]\n"), SWEEP,
+       {"sweep.toml", "grid.flow.rate", "every value must be a finite number"}},
+      {"SweepGridBoolean", sweep(sweep_head + "[grid]\n\"flow.rate\" = [true]\n"), SWEEP,
+       {"sweep.toml", "grid.flow.rate", "finite number"}},
+      {"SweepGridValueTwice", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1, 1]\n"), SWEEP,
+       {"sweep.toml", "grid.flow.rate", "listed twice"}},
+      {"SweepGridNotAList", sweep(sweep_head + "[grid]\n\"flow.rate\" = \"fast\"\n"), SWEEP,
+       {"sweep.toml", "grid.flow.rate", "non-empty list of numbers"}},
+      {"SweepJobsZero", sweep(sweep_head + "jobs = 0\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml", "jobs", "whole number >= 1"}},
+      {"SweepCheckpointEveryNan", sweep(sweep_head + "checkpoint_every = nan\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml", "checkpoint_every", "strain > 0"}},
+      {"SweepSceneMissing", file("sweep.toml", "scene = \"none.toml\"\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml", "scene", "none.toml", "not found"}},
+      {"SweepPointInvalid", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1, -1]\n"), SWEEP,
+       {"sweep.toml", "point rate--1", "flow.rate", "must be >= 0"}},
+      {"SweepSetUnknownKey", sweep(sweep_head + "[set]\n\"contact.mu_s\" = 1\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml", "contact.mu_s", "did you mean 'contact.mu'"}},
+      {"SweepKeyInSetAndGrid", sweep(sweep_head + "[set]\n\"flow.rate\" = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml", "grid.flow.rate", "is also in [set]"}},
+      {"SweepHugeGrid", sweep(sweep_head + "[grid]\n" + [] {
+         std::string g;
+         for (const char* k : {"flow.rate", "contact.k0", "run.strain"}) {
+           g += std::string("\"") + k + "\" = [";
+           for (int i = 0; i < 100; ++i) g += (i ? ", " : "") + std::to_string(1 + i);
+           g += "]\n";
+         }
+         return g;
+       }()),
+       SWEEP, {"sweep.toml", "grid", "1000000 points is more than 10000"}},
+      {"SweepOutputIsAFile", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "afile", "x");
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"afile\"\n[grid]\n\"flow.rate\" = [1]\n");
+       },
+       SWEEP, {"sweep.toml", "output", "cannot create the folder", "afile"}},
+      // ---- sweep summaries (thicken fss)
+      {"FssMissing", nothing(), "fss {d}/summary.h5", {"summary", "summary.h5"}},
+      {"FssGarbage", file("summary.h5", garbage(true)), "fss {d}/summary.h5", {"summary.h5", "HDF5 file"}},
+      {"FssNotASummary", copy_of(shared() / "notraj.h5", "summary.h5"), "fss {d}/summary.h5",
+       {"summary.h5", "/points: not a sweep summary"}},
+      {"FssMissingColumn", [](const fs::path& d) {
+         auto c = fss_columns();
+         c.erase("R_4");
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "/points/R_4", "no such column"}},
+      {"FssTooFewPoints", [](const fs::path& d) {
+         write_summary(d / "summary.h5", {{"flow.rate", {1, 2}}, {"L", {8, 8}}, {"R_4", {0.1, 0.9}}, {"R_4_error", {0.1, 0.1}}}, 2);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "/points", "at least 2 system sizes"}},
+      {"FssColumnsOfUnequalLength", [](const fs::path& d) {
+         auto c = fss_columns();
+         c["L"] = {8, 8};
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "/points/L: 2 values, but /points/flow.rate has 6"}},
+      {"FssRateInf", [](const fs::path& d) {
+         auto c = fss_columns();
+         c["flow.rate"][0] = INFINITY;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "/points/flow.rate", "point 0 has rate inf"}},
+      {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
+      {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
+      // ---- thicken pack
+      {"PackPhiNan", nothing(), "pack --N 100 --phi nan -o {d}/out.data", {"--phi", "got nan"}},
+      {"PackPhiAboveRandomClosePacking", nothing(), "pack --N 100 --phi 0.7 -o {d}/out.data", {"--phi", "got 0.7"}},
+      {"PackNZero", nothing(), "pack --N 0 -o {d}/out.data", {"--N", "got 0"}},
+      {"PackNHuge", nothing(), "pack --N 1000000000000 -o {d}/out.data", {"--N", "1000000000000"}},
+      {"PackNWord", nothing(), "pack --N many -o {d}/out.data", {"--N", "many"}},
+      {"PackOutputFolderMissing", nothing(), "pack --N 100 -o {d}/nodir/out.data", {"-o", "nodir", "does not exist"}},
+      // ---- thicken plot
+      {"PlotFolderMissing", nothing(), "plot {d}/nodir", {"folder", "nodir"}},
+      {"PlotNotASweepFolder", nothing(), "plot {d}", {"summary.h5", "not a sweep folder"}},
+  };
+}
+
+// Every file in a folder (recursively) with its bytes.
+std::map<std::string, std::string> snapshot(const fs::path& d) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::recursive_directory_iterator(d))
+    m[fs::relative(e.path(), d).string()] = e.is_regular_file() ? read_bytes(e.path()) : std::string("<folder>");
+  return m;
+}
+
+class BadInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ExitsWith2NamingTheKeyAndWritesNothing) {
+  const Case& c = GetParam();
+  const fs::path d = thicken::testing::scratch_path("thicken-test-bad-input", c.name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  c.make(d);
+  if (HasFailure()) return;
+  const auto before = snapshot(d);
+  const auto r = sh(expand(c.args, d));
+  EXPECT_EQ(r.code, 2) << r.out;
+  for (const auto& s : c.expect) EXPECT_NE(r.out.find(expand(s, d)), std::string::npos) << "'" << s << "' in:\n" << r.out;
+  // One clear line: no HDF5 error stack, no CLI11 help text.
+  EXPECT_EQ(r.out.find("HDF5-DIAG"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("o_flags"), std::string::npos) << r.out;
+  EXPECT_EQ(snapshot(d), before) << "the case's folder changed: an output was created or overwritten";
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, BadInput, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& i) { return i.param.name; });
+
+// Permissions do not bind root, so this one case needs an ordinary user.
+TEST(BadInputPermissions, UnwritableOutputFolderIsRefusedAtStart) {
+  if (::geteuid() == 0) GTEST_SKIP() << "running as root: a read-only folder is still writable (see FullDisk for a "
+                                        "read-only mount)";
+  const fs::path d = thicken::testing::scratch_path("thicken-test-bad-input", "readonly");
+  fs::create_directories(d / "ro");
+  write_bytes(d / "scene.toml", scene_text());
+  fs::permissions(d / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const auto r = sh("run " + (d / "scene.toml").string() + " -o " + (d / "ro/out.h5").string());
+  fs::permissions(d / "ro", fs::perms::owner_all);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is not writable"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "ro/out.h5"));
+}
+
+}  // namespace

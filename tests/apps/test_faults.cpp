@@ -1,0 +1,152 @@
+// Faults that must lose nothing (issue 23 item 4): a disk that fills during a run, an output on a
+// read-only file system, and SIGKILL while checkpoints are being written.
+#include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "io/checkpoint.hpp"
+#include "io/h5.hpp"
+#include "run_thicken.hpp"
+
+namespace fs = std::filesystem;
+using thicken::testing::sh;
+
+namespace {
+
+fs::path tmp(const std::string& name) { return thicken::testing::scratch_path("thicken-test-faults", name); }
+
+// 400 particles at phi 0.5: about 10^4 steps per second, a sample every 0.005 strain.
+std::string scene(const std::string& name, const std::string& extra) {
+  const fs::path p = tmp(name);
+  std::ofstream(p) << "[system]\nN = 400\nphi = 0.5\nseed = 3\n[flow]\nrate = 5.0\n[contact]\nk0 = 1e5\n"
+                   << "[run]\nstrain = 1.0\nstrain_min = 0.05\n[output]\nsample_every = 0.005\n" << extra;
+  return p.string();
+}
+
+// A small tmpfs at `dir`, or the reason it cannot be had (not root, no mount in this container).
+std::string mount_tmpfs(const fs::path& dir, const std::string& size, bool read_only = false) {
+  fs::create_directories(dir);
+  ::umount2(dir.c_str(), MNT_DETACH);  // a mount left by an interrupted run of this test
+  if (::mount("tmpfs", dir.c_str(), "tmpfs", read_only ? MS_RDONLY : 0, ("size=" + size).c_str()) != 0)
+    return std::string("cannot mount a tmpfs at ") + dir.string() + ": " + std::strerror(errno);
+  return "";
+}
+
+struct Unmount {
+  fs::path dir;
+  ~Unmount() { ::umount2(dir.c_str(), MNT_DETACH); }
+};
+
+}  // namespace
+
+// The output's disk fills during a run: the run stops with exit 1 (not bad input: the scene and the
+// output were fine when it started, conventions.md "1 anything else"), names the file, and the
+// output still holds the samples flushed before, intact.
+TEST(FullDisk, TheRunSaysSoAndTheSamplesBeforeStayReadable) {
+  const fs::path disk = tmp("disk");
+  // 3 MB: two checkpoints (~0.5 MB each, one a temporary) and the output, whose trajectory (9.6 KB a
+  // frame, every 0.001 strain) fills the rest long before run.strain = 1.
+  if (const std::string why = mount_tmpfs(disk, "3m"); !why.empty()) GTEST_SKIP() << why;
+  const Unmount unmount{disk};
+  const fs::path out = disk / "run.h5";
+  // Checkpoints flush the output every 0.02 strain: the samples up to the last one are on disk.
+  const auto r = sh("run " + scene("full.toml", "checkpoint_every = 0.02\ntrajectory_every = 0.001\n") +
+                    " --threads 1 --quiet -o " + out.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find(disk.string()), std::string::npos) << r.out;  // the file that could not be written
+  EXPECT_NE(r.out.find("No space left on device"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the output " + out.string() + " holds"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("HDF5-DIAG"), std::string::npos) << r.out;
+
+  // What was flushed is a readable file, and intact: its samples are bit for bit those of the same
+  // run on a disk with room.
+  auto f = thicken::io::h5::File::open(out.string());
+  const auto strain = f.read<double>("timeseries/strain");
+  const auto stress = f.read<double>("timeseries/stress");
+  ASSERT_GE(strain.size(), 4u) << "at least the samples before the first checkpoint (0.02 strain)";
+  ASSERT_EQ(stress.size(), 6 * strain.size());
+  const fs::path ref = tmp("full-ref.h5");
+  ASSERT_EQ(sh("run " + scene("full.toml", "checkpoint_every = 0.02\ntrajectory_every = 0.001\n") +
+               " --threads 1 --quiet --set run.strain=" + std::to_string(strain.back() + 0.001) + " -o " + ref.string())
+                .code,
+            0);
+  auto g = thicken::io::h5::File::open(ref.string());
+  const auto ref_strain = g.read<double>("timeseries/strain");
+  const auto ref_stress = g.read<double>("timeseries/stress");
+  ASSERT_EQ(ref_strain.size(), strain.size());
+  for (std::size_t i = 0; i < strain.size(); ++i) ASSERT_EQ(strain[i], ref_strain[i]) << i;
+  for (std::size_t i = 0; i < stress.size(); ++i) ASSERT_EQ(stress[i], ref_stress[i]) << i;
+  // The checkpoint on disk, if any, is whole (written to a temporary name, then renamed).
+  if (fs::exists(out.string() + ".ckpt")) {
+    std::string toml;
+    EXPECT_NO_THROW(thicken::io::read_checkpoint(out.string() + ".ckpt", &toml));
+  }
+  EXPECT_FALSE(fs::exists(out.string() + ".lock"));
+}
+
+// An output folder that cannot be written (a read-only mount: permissions do not stop root) is
+// refused when the run starts, with exit 2, before anything runs.
+TEST(FullDisk, AReadOnlyOutputIsRefusedAtStart) {
+  const fs::path disk = tmp("rodisk");
+  if (const std::string why = mount_tmpfs(disk, "1m", true); !why.empty()) GTEST_SKIP() << why;
+  const Unmount unmount{disk};
+  const auto r = sh("run " + scene("ro.toml", "") + " --quiet -o " + (disk / "run.h5").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("-o " + (disk / "run.h5").string()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("is not writable (Read-only file system)"), std::string::npos) << r.out;
+}
+
+// SIGKILL at random moments while checkpoints are written back to back: the checkpoint on disk is
+// always a whole one that --restart loads, and a temporary left by a kill does not disturb the
+// next run.
+TEST(CheckpointCrash, TheLastGoodCheckpointSurvivesAKillDuringAWrite) {
+  // A checkpoint at every step (checkpoint_every rounds up to one step): most of the run is spent
+  // writing them, so most kills land inside a write.
+  const std::string sc = scene("ckpt.toml", "checkpoint_every = 1e-9\n");
+  const fs::path out = tmp("ckpt.h5"), ckpt = tmp("ckpt.h5.ckpt"), temp = tmp("ckpt.h5.ckpt.tmp");
+  for (const auto& p : {out, ckpt, temp}) fs::remove(p);
+  std::mt19937 rng(2024);  // fixed: the same kill moments every time
+  std::uniform_real_distribution<double> moment(0.3, 1.2);
+  int loaded = 0, temps_left = 0;
+  double last_step = -1, last_strain = 0;
+  for (int round = 0; round < 10; ++round) {
+    const std::string args = "run " + sc + (fs::exists(ckpt) ? " --restart " + ckpt.string() : std::string()) +
+                             " --quiet -o " + out.string();
+    const int code = thicken::testing::run_killed_after(moment(rng), args);
+    ASSERT_TRUE(code == 137 || code == 0) << "round " << round << ": exit " << code;
+    if (!fs::exists(ckpt)) continue;  // killed before the first checkpoint
+    temps_left += fs::exists(temp);
+    std::string toml;
+    thicken::io::RunProgress progress;
+    const auto st = thicken::io::read_checkpoint(ckpt.string(), &toml, &progress);  // throws if torn
+    ++loaded;
+    EXPECT_FALSE(st.particles.tag.empty());
+    EXPECT_TRUE(progress.present);
+    EXPECT_GE(double(st.step), last_step) << "a checkpoint never goes back";
+    last_step = double(st.step);
+    last_strain = st.strain0 + 5.0 * st.time;  // flow.rate = 5
+  }
+  ASSERT_GT(loaded, 0) << "no round lived long enough to write a checkpoint";
+  RecordProperty("checkpoints_loaded", loaded);
+  RecordProperty("temporaries_left_by_kills", temps_left);
+  std::printf("%d checkpoints loaded after kills, %d kills left a temporary (a write in progress)\n", loaded,
+              temps_left);
+  // The next run continues from the checkpoint to the end, even past a torn temporary (planted
+  // here, so that the case is tested whatever the kills hit).
+  std::ofstream(temp, std::ios::binary) << "torn: half a checkpoint\n";
+  const auto r = sh("run " + sc + " --set run.strain=" + std::to_string(last_strain + 0.01) + " --restart " +
+                    ckpt.string() + " --quiet -o " + out.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_FALSE(fs::exists(temp)) << "the last checkpoint write replaced the temporary";
+  std::string toml;
+  EXPECT_GT(thicken::io::read_checkpoint(ckpt.string(), &toml).step, static_cast<std::uint64_t>(last_step));
+}

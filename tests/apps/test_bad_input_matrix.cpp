@@ -26,12 +26,18 @@ namespace {
 
 // Shared, valid inputs made once: a scene, a run output with a trajectory, its checkpoint.
 const fs::path& shared() {
-  static const fs::path dir = [] {
-    const fs::path d = thicken::testing::scratch_path("thicken-test-bad-input", "shared");
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  // One per process: CTest runs the cases as separate processes, two at a time with -j2. Removed
+  // when the process ends.
+  struct Folder {
+    fs::path dir = thicken::testing::scratch_path("thicken-test-bad-input", "shared-" + std::to_string(::getpid()));
+    Folder() { fs::create_directories(dir); }
+    ~Folder() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  };
+  static const Folder folder;
+  return folder.dir;
 }
 
 const std::vector<std::pair<std::string, std::string>>& base_keys() {

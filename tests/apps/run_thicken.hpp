@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace thicken::testing {
@@ -33,9 +34,16 @@ inline int run_killed_after(double seconds, const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The temporary folder `folder` of this build: worktrees (and their builds) that run the same tests
+// at once must not share run outputs, locks and sweep folders.
+inline std::filesystem::path scratch_folder(const std::string& folder) {
+  const std::size_t build = std::hash<std::string>{}(THICKEN_BINARY_DIR) % 0x10000;
+  return std::filesystem::temp_directory_path() / (folder + "-" + std::to_string(build));
+}
+
 // `name` inside the temporary folder `folder`, which is created.
 inline std::filesystem::path scratch_path(const std::string& folder, const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / folder;
+  const std::filesystem::path dir = scratch_folder(folder);
   std::filesystem::create_directories(dir);
   return dir / name;
 }

@@ -171,6 +171,7 @@ struct Case {
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::string expand(std::string s, const fs::path& d) {
+  if (s.find("{s}") != std::string::npos) make_shared_runs();
   for (const auto& [from, to] : {std::pair{std::string("{d}"), d.string()}, std::pair{std::string("{s}"), shared().string()}})
     for (std::size_t at; (at = s.find(from)) != std::string::npos;) s.replace(at, from.size(), to);
   return s;

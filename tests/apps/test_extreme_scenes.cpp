@@ -14,6 +14,7 @@
 #include <string>
 
 #include "io/h5.hpp"
+#include "run_thicken.hpp"
 
 namespace fs = std::filesystem;
 using namespace thicken;
@@ -34,7 +35,7 @@ struct Case {
 };
 
 fs::path dir() {
-  const fs::path d = fs::temp_directory_path() / "thicken-test-extreme";
+  const fs::path d = thicken::testing::scratch_folder("thicken-test-extreme");
   fs::create_directories(d);
   return d;
 }

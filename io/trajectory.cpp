@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "engine/errors.hpp"
+#include "io/output_path.hpp"
 
 namespace thicken::io {
 
@@ -134,6 +135,13 @@ Layout open_layout(const std::string& path) {
   if (d.size() != 3 || d[2] != 3)
     throw InputError(fmt::format("{}: /{}: expected frames x N x 3 (H5MD), found rank {}", path, kPosition, d.size()));
   l.frames = d[0], l.n = d[1];
+  // The dataset's shape is only a header: refuse one that cannot fit (read, then copied into
+  // snapshots) before allocating it.
+  const double need = 2.0 * 8.0 * double(l.frames) * double(l.n) * 3.0;
+  if (const double avail = mem_available(); avail > 0 && need > avail)
+    throw InputError(fmt::format("{}: /{}: {} frames x {} particles need about {:.3g} GB, but only {:.3g} GB is "
+                                 "available",
+                                 path, kPosition, l.frames, l.n, need / 1e9, avail / 1e9));
   for (const char* name : {"observables/strain/value", "observables/le_offset/value", "particles/all/position/time",
                            "particles/all/box/edges/value"}) {
     if (!l.file.exists(name))

@@ -144,7 +144,7 @@ void h5_delete_attr(const fs::path& p, const char* group, const char* attr) {
   ASSERT_GE(H5Adelete(g, attr), 0);
   H5Gclose(g), H5Fclose(f);
 }
-// A trajectory whose position dataset claims 1 frame of 3e11 values (2.4 TB) but holds no data: its
+// A trajectory whose position dataset claims 1 frame of 1e11 x 3 values (2.4 TB) but holds no data: its
 // chunks are never written, so the file is tiny. A reader must not allocate it.
 void write_huge_shape(const fs::path& p) {
   const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -153,10 +153,11 @@ void write_huge_shape(const fs::path& p) {
     H5Pset_create_intermediate_group(l, 1);
     return l;
   }(), H5P_DEFAULT, H5P_DEFAULT);
-  const hsize_t dims[2] = {1, 300000000000ull}, maxd[2] = {H5S_UNLIMITED, 300000000000ull}, chunk[2] = {1, 1 << 16};
-  const hid_t sp = H5Screate_simple(2, dims, maxd);
+  const hsize_t dims[3] = {1, 100000000000ull, 3}, maxd[3] = {H5S_UNLIMITED, 100000000000ull, 3},
+                chunk[3] = {1, 1 << 16, 3};
+  const hid_t sp = H5Screate_simple(3, dims, maxd);
   const hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
-  H5Pset_chunk(pl, 2, chunk);
+  H5Pset_chunk(pl, 3, chunk);
   const hid_t ds = H5Dcreate2(g, "value", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl, H5P_DEFAULT);
   H5Dclose(ds), H5Pclose(pl), H5Sclose(sp), H5Gclose(g), H5Fclose(f);
 }
@@ -363,10 +364,10 @@ std::vector<Case> cases() {
        copy_of(good_h5(), "run.h5",
                [](const fs::path& p) {
                  auto f = thicken::io::h5::File::open_rw(p.string());
-                 f.open_group("particles/all").open_dataset("position/time").append(1.0);
+                 f.open_group("observables").open_dataset("strain/value").append(1.0);
                  f.close();
                }),
-       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/particles/all", "disagree on the number of frames"}},
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/observables/strain/value", "rows for", "frames of positions"}},
       {"TrajectoryHugeShape", [](const fs::path& d) { write_huge_shape(d / "run.h5"); },
        "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/particles/all/position/value", "need about", "is available"}},
       // ---- checkpoint (--restart)

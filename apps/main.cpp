@@ -14,10 +14,12 @@
 #include "apps/fss_command.hpp"
 #include "apps/plot_command.hpp"
 #include "engine/errors.hpp"
+#include "io/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"thicken: sheared dense suspensions that shear-thicken"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("thicken ") + thicken::io::thicken_version());
   thicken::app::RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "simulate a scene and write its HDF5 output");
   run_cmd->add_option("scene", run.scene, "scene file (TOML)")->required();

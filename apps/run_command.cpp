@@ -191,6 +191,20 @@ void print_estimate(const char* name, const MeanEstimate& e, const char* note = 
 void print_k(const analysis::KSummary& k) {
   std::printf("  k = %d: R %.3g +- %.2g   P %.4g +- %.2g   S %.4g +- %.2g   S_max %.4g +- %.2g\n", k.k, k.R.mean,
               k.R.error, k.P.mean, k.P.error, k.S.mean, k.S.error, k.S_max.mean, k.S_max.error);
+  // The caveats of the errors (in /analysis/k<K> too), on screen: "+- 0" from a few snapshots means
+  // nothing by itself.
+  for (const auto* e : {&k.R, &k.P, &k.S, &k.S_max}) {
+    const bool capped = e->method.find("capped") != std::string::npos;
+    const bool under = e->method.find("likely underestimated") != std::string::npos;
+    const bool unconverged = e->method.find("not converged") != std::string::npos;
+    if (capped || under || unconverged) {
+      std::printf("          errors: %s%s%s (%lld snapshots): likely underestimated, analyse more snapshots\n",
+                  capped ? "block capped at n/5" : "", capped && (under || unconverged) ? ", " : "",
+                  unconverged ? "not converged" : under ? "block shorter than tau_int" : "",
+                  static_cast<long long>(e->n));
+      break;
+    }
+  }
 }
 
 }  // namespace

@@ -150,7 +150,9 @@ struct Entry {
 toml::table parse_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(fmt::format("{}: scene file not found", path));
+  if (!fs::exists(path, ec))
+    throw InputError(fmt::format("{}: scene file not found (looked for {}, from the working directory {})", path,
+                                 fs::absolute(path, ec).lexically_normal().string(), fs::current_path(ec).string()));
   if (fs::is_directory(path, ec))
     throw InputError(fmt::format("{}: is a directory, not a scene file", path));
   std::ifstream in(path, std::ios::binary);

@@ -65,8 +65,10 @@ void resolve_init(Scene& s, const Origins& given, const std::string& scene_path,
   std::error_code ec;
   p = fs::absolute(p, ec).lexically_normal();
   if (!fs::is_regular_file(p, ec))
-    c.fail("system.init", fmt::format("LAMMPS data file '{}' not found (relative paths in a scene file are "
-                                      "relative to the scene file's folder)", p.string()));
+    c.fail("system.init", fmt::format("LAMMPS data file '{}' not found ({})", p.string(),
+                                      it != given.end() && it->second.from_file
+                                          ? "relative paths in a scene file are relative to the scene file's folder"
+                                          : "a relative path given with --set is relative to the working directory"));
   s.system.init = p.string();
 
   LammpsData head;

@@ -260,6 +260,27 @@ TEST(Cli, NewcomerTraps) {
             std::string::npos) << short_run.out;
 }
 
+TEST(Cli, MoreNewcomerTraps) {
+  const auto version = sh("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_EQ(version.out.rfind("thicken ", 0), 0u) << version.out;
+  // a missing scene: its absolute path and the working directory
+  const auto missing = sh("run no-such-scene.toml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("from the working directory " + fs::current_path().string()), std::string::npos)
+      << missing.out;
+  EXPECT_NE(missing.out.find((fs::current_path() / "no-such-scene.toml").string()), std::string::npos) << missing.out;
+  // a relative --set path is the working directory's, and the message says so
+  const auto init = sh("run " + small_scene() + " --set system.init=no-such.data");
+  EXPECT_EQ(init.code, 2);
+  EXPECT_NE(init.out.find("given with --set is relative to the working directory"), std::string::npos) << init.out;
+  // R_k errors from a few snapshots: their caveat on screen, not only in the file
+  const fs::path out = tmp("few.h5");
+  const auto few = sh("run " + small_scene() + " -o " + out.string());
+  EXPECT_EQ(few.code, 0) << few.out;
+  EXPECT_NE(few.out.find("likely underestimated, analyse more snapshots"), std::string::npos) << few.out;
+}
+
 // One output, one writer; a lock left by a killed run is taken over.
 TEST(Cli, ASecondRunOnALiveOutputIsRefused) {
   const fs::path out = tmp("locked.h5"), lock = tmp("locked.h5.lock");

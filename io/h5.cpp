@@ -491,10 +491,32 @@ Dataset Group::open_dataset(const std::string& name) const {
 
 // ---- File -----------------------------------------------------------------------------------
 
+namespace {
+// A writer's metadata stays in memory until a flush: HDF5's cache would otherwise evict dirty
+// entries at any moment, and a process killed between such an eviction and the next flush leaves an
+// object on disk that points past the file's recorded end (unreadable: "addr overflow"). Without
+// evictions what is on disk is always the state of the last flush. The cache then grows with the
+// file's metadata (a few MB for a run's output).
+void keep_metadata_until_flush(hid_t fapl) {
+  H5AC_cache_config_t c;
+  c.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  if (H5Pget_mdc_config(fapl, &c) < 0) return;
+  c.incr_mode = H5C_incr__off;
+  c.flash_incr_mode = H5C_flash_incr__off;
+  c.decr_mode = H5C_decr__off;
+  c.evictions_enabled = false;
+  c.set_initial_size = true;
+  c.initial_size = 4 << 20;
+  c.max_size = std::max<std::size_t>(c.max_size, c.initial_size);
+  H5Pset_mdc_config(fapl, &c);
+}
+}  // namespace
+
 File File::create(const std::string& path) {
   quiet();
   const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), close_plist);
   H5Pset_file_locking(fapl.get(), 0, 1);
+  keep_metadata_until_flush(fapl.get());
   Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), close_file);
   if (!f) {
     const std::string why = hdf5_reason();
@@ -517,6 +539,7 @@ File File::open_mode(const std::string& path, bool write) {
   // No lock either: a reader must not stop a run from reopening its own file, and vice versa.
   const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), close_plist);
   H5Pset_file_locking(fapl.get(), 0, 1);
+  if (write) keep_metadata_until_flush(fapl.get());
   Handle f(H5Fopen(path.c_str(), write ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.get()), close_file);
   if (!f) {
     const std::string why = hdf5_reason();

@@ -2,6 +2,7 @@
 // positions, velocities and the Lees-Edwards box; position + image . edges is continuous; the
 // per-particle virials add up to the frame's pair stress; `thicken analyze` reads it back.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,9 @@ fs::path tmp(const std::string& name) { return testing::scratch_path("thicken-te
 // that each frame's step has a sample of its own stress alone.
 const fs::path& trajectory_file() {
   static const fs::path out = [] {
-    const fs::path scene = tmp("h5md.toml"), o = tmp("h5md.h5");
+    // One file per test process: CTest runs the tests of this file side by side.
+    const std::string tag = std::to_string(::getpid());
+    const fs::path scene = tmp("h5md-" + tag + ".toml"), o = tmp("h5md-" + tag + ".h5");
     std::ofstream(scene) << "[system]\nN = 400\nphi = 0.5\nseed = 3\n[flow]\nrate = 5.0\n[contact]\nk0 = 1e5\n"
                          << "[thermal]\nlubrication_noise = true\n[run]\nstrain = 0.8\nstrain_min = 0.1\n"
                          << "[output]\ntrajectory_every = 0.05\nsample_every = 1e-9\n[analysis]\nenabled = false\n";
@@ -95,7 +98,7 @@ TEST(TrajectoryH5md, PerParticleVirialsAddUpToTheFramesPairStress) {
 }
 
 TEST(TrajectoryH5md, ThickenAnalyzeReadsItBack) {
-  const fs::path o = tmp("h5md-analysis.h5");
+  const fs::path o = tmp("h5md-analysis-" + std::to_string(::getpid()) + ".h5");
   fs::remove(o);
   const auto r = sh("analyze " + trajectory_file().string() + " --strain-min 0.3 -o " + o.string());
   ASSERT_EQ(r.code, 0) << r.out;

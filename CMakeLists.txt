@@ -23,6 +23,7 @@ if(NOT THICKEN_GATHERS AND THICKEN_CAN_AVOID_GATHERS)
   string(APPEND CMAKE_CXX_FLAGS_RELEASE " -mtune-ctrl=^use_gather,^use_gather_2parts,^use_gather_4parts")
 endif()
 add_compile_options(-Wall -Wextra)
+include(cmake/sanitize.cmake)
 
 option(THICKEN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(THICKEN_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)

@@ -23,3 +23,7 @@ endif()
 # Eigen's AVX-512 reductions, inlined here, trip GCC 12's false maybe-uninitialized warning inside
 # GCC's own intrinsics headers (_mm512_undefined_*).
 set_source_files_properties(engine/test_dissipative.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+# The libFuzzer targets (clang, THICKEN_SANITIZE=fuzz; docs/fuzzing.md).
+if(THICKEN_SANITIZE STREQUAL "fuzz")
+  add_subdirectory(fuzz)
+endif()

@@ -52,6 +52,38 @@ void each_array(State& st, F&& f) {
   f(std::string("pairs/hz"), l.hz);
 }
 
+// The restart indexes particles and pairs with these arrays: a corrupt checkpoint must stop here,
+// not read out of bounds in the engine.
+void check_state(const std::string& path, const SimulationState& st) {
+  const auto& p = st.particles;
+  const auto& l = st.pairs;
+  const std::size_t n = p.tag.size(), pairs = l.col.size();
+  auto bad = [&](const char* what) {
+    throw InputError(fmt::format("{}: /checkpoint: {} ({} particles, {} pairs)", path, what, n, pairs));
+  };
+  bool sizes = true;
+  each_array(st, [&](const std::string& name, const auto& v) {
+    const bool per_pair = name.starts_with("pairs/h") || name == "pairs/col" || name == "pairs/tpair";
+    const bool offsets = name == "pairs/row" || name == "pairs/trow";
+    sizes = sizes && v.size() == (offsets ? n + 1 : per_pair ? pairs : n);
+  });
+  if (!sizes) bad("arrays of inconsistent sizes");
+  for (const auto* row : {&l.row, &l.trow}) {
+    if ((*row)[0] != 0 || static_cast<std::size_t>((*row)[n]) != pairs) bad("pair offsets do not run from 0 to the pair count");
+    for (std::size_t i = 0; i < n; ++i)
+      if ((*row)[i + 1] < (*row)[i]) bad("pair offsets decrease");
+  }
+  for (std::size_t k = 0; k < pairs; ++k)
+    if (l.col[k] < 0 || static_cast<std::size_t>(l.col[k]) >= n || l.tpair[k] < 0 ||
+        static_cast<std::size_t>(l.tpair[k]) >= pairs)
+      bad("a pair index out of range");
+  std::vector<bool> seen(n, false);
+  for (const auto t : p.tag) {
+    if (t < 0 || static_cast<std::size_t>(t) >= n || seen[t]) bad("the particle tags are not 0 to N-1, once each");
+    seen[t] = true;
+  }
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml,
@@ -113,9 +145,7 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
   st.pairs.built_strain = root.attr_double("built_strain");
   st.pairs.builds = root.attr_int64("builds");
   each_array(st, [&](const std::string& name, auto& v) { get(root, name, v); });
-  const std::size_t n = st.particles.tag.size();
-  if (st.particles.x.size() != n || st.pairs.row.size() != n + 1 || st.pairs.hx.size() != st.pairs.col.size())
-    throw InputError(fmt::format("{}: /checkpoint: arrays of inconsistent sizes", path));
+  check_state(path, st);
   if (progress && root.exists("run")) {
     const auto g = root.open_group("run");
     const auto acc = g.attr_doubles("acc");

@@ -160,15 +160,23 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
   const int c_diameter = c_radius < 0 ? find_col(cols, {"diameter"}) : -1;
 
   const auto n = static_cast<std::size_t>(natoms);
-  std::vector<std::int64_t> id(n);
-  std::vector<int> type(c_type >= 0 ? n : 0);
-  std::vector<double> x(n), y(n), z(n), r(c_radius >= 0 || c_diameter >= 0 ? n : 0);
+  // Sized as the lines arrive, not from the header's count: a damaged count must not allocate.
+  const std::size_t grow = std::min<std::size_t>(n, 1 << 16);
+  std::vector<std::int64_t> id(grow);
+  std::vector<int> type(c_type >= 0 ? grow : 0);
+  std::vector<double> x(grow), y(grow), z(grow), r(c_radius >= 0 || c_diameter >= 0 ? grow : 0);
   const double* L = f.snap.L;
   const double xy = f.tilt[0], xz = f.tilt[1], yz = f.tilt[2];
   for (std::size_t i = 0; i < n; ++i) {
     if (!in_.next(line_))
       in_.fail_eof(fmt::format("truncated frame at timestep {}: 'ITEM: ATOMS' on line {} promises {} atom lines, "
                                "found {}", f.timestep, header_line, n, i));
+    if (i == x.size()) {  // doubled as the lines arrive
+      const std::size_t m = std::min(n, 2 * i);
+      id.resize(m), x.resize(m), y.resize(m), z.resize(m);
+      if (c_type >= 0) type.resize(m);
+      if (c_radius >= 0 || c_diameter >= 0) r.resize(m);
+    }
     split_ws(line_, tok_);
     if (tok_.size() != cols.size()) {
       if (!tok_.empty() && tok_[0] == "ITEM:")
@@ -190,6 +198,8 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
       rx = p0 - f.lo[0], ry = p1 - f.lo[1], rz = p2 - f.lo[2];
     }
     wrap_lees_edwards(L, f.snap.le_offset, rx, ry, rz);
+    if (!(rx >= 0 && rx < L[0] && ry >= 0 && ry < L[1] && rz >= 0 && rz < L[2]))
+      in_.fail(fmt::format("this position cannot be placed in the box of {} x {} x {}", L[0], L[1], L[2]));
     x[i] = rx, y[i] = ry, z[i] = rz;
     if (c_radius >= 0) r[i] = in_.to_double(tok_[c_radius], "radius");
     if (c_diameter >= 0) r[i] = 0.5 * in_.to_double(tok_[c_diameter], "diameter");

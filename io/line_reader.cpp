@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstring>
 
 #include "engine/errors.hpp"
@@ -35,6 +36,8 @@ double LineReader::to_double(std::string_view t, std::string_view what) const {
   const auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
   if (ec != std::errc() || p != t.data() + t.size())
     fail(fmt::format("cannot read '{}' as a number ({})", t, what));
+  // from_chars reads "nan" and "inf": no box, position or velocity of these files may be either.
+  if (!std::isfinite(v)) fail(fmt::format("'{}' is not a finite number ({})", t, what));
   return v;
 }
 

@@ -19,7 +19,7 @@ namespace thicken::io {
 namespace {
 
 [[noreturn]] void fail(const std::string& where, std::string_view key, const std::string& reason) {
-  throw InputError(fmt::format("{}: {}: {}", where, key, reason));
+  throw InputError(one_line(fmt::format("{}: {}: {}", where, key, reason)));
 }
 
 std::string at(const std::string& path, const toml::source_region& r) {
@@ -158,7 +158,7 @@ toml::table parse_file(const std::string& path) {
   try {
     return toml::parse(in, path);
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}: TOML syntax error: {}", at(path, e.source()), e.description()));
+    throw InputError(one_line(fmt::format("{}: TOML syntax error: {}", at(path, e.source()), e.description())));
   }
 }
 
@@ -209,7 +209,7 @@ void apply_override(Scene& s, const std::string& text, detail::Origins& given) {
   const std::string where = "--set " + text;
   const auto eq = text.find('=');
   if (eq == std::string::npos)
-    throw InputError(fmt::format("{}: expected --set table.key=value", where));
+    throw InputError(one_line(fmt::format("{}: expected --set table.key=value", where)));
   const std::string name = trim(std::string_view(text).substr(0, eq));
   const std::string value = trim(std::string_view(text).substr(eq + 1));
   const SceneKey* k = find_scene_key(name);

@@ -151,6 +151,18 @@ std::string format_double(double v) {
   return s;
 }
 
+std::string one_line(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\x{:02x}", static_cast<unsigned>(u));
+    else
+      out += c;
+  }
+  return out;
+}
+
 std::string toml_quote(std::string_view s) {
   std::string out = "\"";
   for (const char c : s) {

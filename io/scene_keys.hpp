@@ -50,6 +50,9 @@ std::string key_value_text(const Scene& s, const SceneKey& k);
 // Shortest text that reads back to the same double, always with a '.' or exponent so that TOML
 // reads it as a float.
 std::string format_double(double v);
+// The text with control characters (a newline in a --set value or a TOML string) written as \xNN,
+// so that an error message quoting it stays one line.
+std::string one_line(std::string_view s);
 // A TOML basic string literal with the required escapes.
 std::string toml_quote(std::string_view s);
 

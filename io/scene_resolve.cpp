@@ -12,6 +12,7 @@
 #include "engine/errors.hpp"
 #include "engine/packing.hpp"
 #include "io/lammps_data.hpp"
+#include "io/scene_keys.hpp"
 
 namespace thicken::io::detail {
 namespace {
@@ -31,7 +32,7 @@ class Checker {
     return path_.empty() ? "<defaults>" : path_;
   }
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
-    throw InputError(fmt::format("{}: {}: {}", where(key), key, reason));
+    throw InputError(one_line(fmt::format("{}: {}: {}", where(key), key, reason)));
   }
   void require(bool ok, const std::string& key, const std::string& reason) const {
     if (!ok) fail(key, reason);
@@ -129,6 +130,9 @@ void resolve_size(Scene& s, const Checker& c, bool from_file) {
   } else if (L_given) {
     const double n = sys.phi * sys.L * sys.L * sys.L / kSphereVolume;
     c.require(n >= 0.5, "system.L", fmt::format("L = {} holds no particle at phi = {}", sys.L, sys.phi));
+    // llround of more than 2^63 is undefined; the engine indexes particles with 32-bit integers.
+    c.require(n < 2147483647.0, "system.L",
+              fmt::format("L = {} holds {:.3g} particles at phi = {}, more than 2^31", sys.L, n, sys.phi));
     sys.N = static_cast<std::int64_t>(std::llround(n));
     sys.phi = sys.N * kSphereVolume / (sys.L * sys.L * sys.L);  // the phi actually simulated
   } else {

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "engine/errors.hpp"
+#include "io/lammps_dump.hpp"
 
 namespace thicken::io {
 
@@ -54,9 +57,23 @@ std::vector<analysis::Snapshot> read_trajectory(const std::string& path) {
     auto& s = out[k];
     s.strain = strain[k], s.time = time[k], s.le_offset = offset[k];
     for (int d = 0; d < 3; ++d) s.L[d] = edges[3 * k + d];
+    // The analyses index cells by position: a frame they cannot place stops here.
+    auto bad = [&](const std::string& what) {
+      throw InputError(fmt::format("{}: /particles/all: frame {}: {}", path, k, what));
+    };
+    for (int d = 0; d < 3; ++d)
+      if (!(s.L[d] > 0 && std::isfinite(s.L[d]))) bad(fmt::format("box edge {} is not a positive number", s.L[d]));
+    if (!std::isfinite(s.le_offset)) bad("the Lees-Edwards offset is not a finite number");
+    s.le_offset -= s.L[0] * std::floor(s.le_offset / s.L[0]);  // into [0, Lx), as written
+    if (!(s.le_offset < s.L[0])) s.le_offset = 0;
     s.x.resize(n), s.y.resize(n), s.z.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      s.x[i] = pos[k * cols + 3 * i], s.y[i] = pos[k * cols + 3 * i + 1], s.z[i] = pos[k * cols + 3 * i + 2];
+      double x = pos[k * cols + 3 * i], y = pos[k * cols + 3 * i + 1], z = pos[k * cols + 3 * i + 2];
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad(fmt::format("particle {} has a non-finite position", i));
+      wrap_lees_edwards(s.L, s.le_offset, x, y, z);  // a no-op on what thicken writes
+      if (!(x >= 0 && x < s.L[0] && y >= 0 && y < s.L[1] && z >= 0 && z < s.L[2]))
+        bad(fmt::format("particle {} cannot be placed in a box of {} x {} x {}", i, s.L[0], s.L[1], s.L[2]));
+      s.x[i] = x, s.y[i] = y, s.z[i] = z;
     }
   }
   return out;

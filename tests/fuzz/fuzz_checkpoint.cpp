@@ -1,11 +1,12 @@
-// libFuzzer target: the checkpoint reader (io::read_checkpoint) on the bytes of an HDF5 file. A
+// libFuzzer target: the checkpoint reader (io::read_checkpoint) on edited copies of a real
+// checkpoint, or on raw bytes (h5_edit.hpp). A
 // checkpoint that reads must be one the engine can restore without reading out of bounds: the
 // pair list's rows and transposed rows are offsets into their arrays, every column and pair index
 // within range, the tags a permutation.
 #include <algorithm>
 #include <vector>
 
-#include "fuzz_input.hpp"
+#include "h5_edit.hpp"
 #include "io/checkpoint.hpp"
 
 using namespace thicken;
@@ -21,7 +22,7 @@ void check_offsets(const V& row, std::size_t n, std::size_t total, const char* n
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = fuzz::write_input("in.ckpt", data, size);
+  const std::string path = fuzz::h5_input(THICKEN_FUZZ_SEEDS "/checkpoint/tiny.ckpt", "in.ckpt", data, size);
   fuzz::expect_input_error_or_success([&] {
     std::string toml;
     io::RunProgress progress;

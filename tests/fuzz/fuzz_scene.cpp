@@ -41,7 +41,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const InputError& e) {
       fuzz::broken(std::string("the resolved scene does not load again: ") + e.what() + "\n" + resolved);
     }
-    if (io::scene_to_toml(again) != resolved) fuzz::broken("the resolved scene reads back differently:\n" + resolved);
+    // Every key's value, not the text: its header comment names the file it came from.
+    const auto a = io::scene_flat(s), b = io::scene_flat(again);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (i >= b.size() || a[i] != b[i])
+        fuzz::broken(a[i].first + " = " + a[i].second + " reads back as " + (i < b.size() ? b[i].second : "nothing"));
   });
   return 0;
 }

@@ -32,10 +32,14 @@ phase "build" cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fu
 mkdir -p build-fuzz/crashes
 for t in "${targets[@]}"; do
   mkdir -p "build-fuzz/corpus/$t"
+  # The HDF5 targets read their input as a list of edits to the seed file (tests/fuzz/h5_edit.hpp):
+  # a few hundred bytes say all they can, and shorter inputs mutate faster.
+  len=()
+  [[ $t == checkpoint || $t == trajectory ]] && len=(-max_len=1024)
   # -timeout: seconds per input; -rss_limit_mb / -malloc_limit_mb: a reader that believes a size in
   # the file and allocates for it fails here instead of on the user's machine.
   phase "fuzz $t (${seconds} s)" "build-fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 \
-    -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix="build-fuzz/crashes/$t-" \
+    -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 "${len[@]}" -artifact_prefix="build-fuzz/crashes/$t-" \
     "build-fuzz/corpus/$t" "tests/fuzz/corpus/$t" 2>"build-fuzz/fuzz-$t.log" ||
     { tail -n 60 "build-fuzz/fuzz-$t.log"; echo "ci_fuzz: fuzz_$t failed; input in build-fuzz/crashes/" >&2; exit 1; }
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/fuzz-$t.log" | tr '\n' ' ' | sed "s/^/ci_fuzz: $t: /"; echo

@@ -25,9 +25,10 @@ phase() {  # phase NAME COMMAND...: runs it, then prints how long it took
   "$@"
   echo "ci_fuzz: $name: $((SECONDS - t0)) s"
 }
+quiet() { "$@" >/dev/null; }
 
-phase "configure" cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DTHICKEN_SANITIZE=fuzz \
-  -DTHICKEN_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" >/dev/null
+phase "configure" quiet cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DTHICKEN_SANITIZE=fuzz \
+  -DTHICKEN_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}"
 phase "build" cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 mkdir -p build-fuzz/crashes
 for t in "${targets[@]}"; do
@@ -42,5 +43,5 @@ for t in "${targets[@]}"; do
     -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 "${len[@]}" -artifact_prefix="build-fuzz/crashes/$t-" \
     "build-fuzz/corpus/$t" "tests/fuzz/corpus/$t" 2>"build-fuzz/fuzz-$t.log" ||
     { tail -n 60 "build-fuzz/fuzz-$t.log"; echo "ci_fuzz: fuzz_$t failed; input in build-fuzz/crashes/" >&2; exit 1; }
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/fuzz-$t.log" | tr '\n' ' ' | sed "s/^/ci_fuzz: $t: /"; echo
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/fuzz-$t.log" | tr '\n' ' ' | tr -s ' ' | sed "s/^/ci_fuzz: $t: /"; echo
 done

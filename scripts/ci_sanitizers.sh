@@ -23,6 +23,7 @@ phase() {  # phase NAME COMMAND...: runs it, then prints how long it took
   "$@"
   echo "ci_sanitizers: $name: $((SECONDS - t0)) s"
 }
+quiet() { "$@" >/dev/null; }
 
 # ctest -E pattern from the names of asan_exclude.txt (first word of each non-comment line).
 exclude_pattern() {
@@ -41,8 +42,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 asan() {
   local scope=$1
-  phase "asan configure" cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DTHICKEN_SANITIZE=address \
-    -DTHICKEN_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ "${launcher[@]}" >/dev/null
+  phase "asan configure" quiet cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DTHICKEN_SANITIZE=address \
+    -DTHICKEN_BUILD_BENCH=OFF "${launcher[@]}"
   phase "asan build" cmake --build build-asan -j "$jobs"
   local filter=()
   [[ $scope == all ]] || filter=(-E "$(exclude_pattern)")
@@ -53,8 +54,8 @@ tsan() {
   # The engine's and the analysis' threads, and libomp's own, all seen by TSan.
   local archer
   archer=$(ls /usr/lib/llvm-*/lib/libarcher.so | tail -1)
-  phase "tsan configure" cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DTHICKEN_SANITIZE=thread \
-    -DTHICKEN_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" >/dev/null
+  phase "tsan configure" quiet cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DTHICKEN_SANITIZE=thread \
+    -DTHICKEN_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}"
   phase "tsan build" cmake --build build-tsan -j "$jobs" --target test_engine test_analysis test_apps thicken
   OMP_TOOL_LIBRARIES="$archer" TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
     phase "tsan tests" ctest --test-dir build-tsan --output-on-failure -j 1 -R "$(tsan_pattern)"

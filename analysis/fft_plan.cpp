@@ -9,7 +9,9 @@ namespace thicken::analysis {
 fftw_plan r2c_plan(int n) {
   if (n < 1) throw std::invalid_argument("FFT length must be >= 1");
   static std::mutex mutex;
-  static std::map<int, fftw_plan> plans;
+  // Never destroyed: a plan stays valid until the process ends, also for a thread still running
+  // while static objects are destroyed, and LeakSanitizer sees the plans held, not leaked.
+  static auto& plans = *new std::map<int, fftw_plan>;
   const std::lock_guard<std::mutex> lock(mutex);
   if (const auto it = plans.find(n); it != plans.end()) return it->second;
   FftwBuffer<double> in(n);

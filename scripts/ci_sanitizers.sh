@@ -37,7 +37,9 @@ tsan_pattern() {
 
 symbolizer=$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symbolizer 2>/dev/null | tail -1 || true)
 export ASAN_SYMBOLIZER_PATH="$symbolizer" TSAN_SYMBOLIZER_PATH="$symbolizer"
-export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1"
+# Not detect_stack_use_after_return: GCC 12's fake stack frames are 32-byte aligned, and the AVX-512
+# spills of the pair pass (vmovdqa64, 64-byte aligned) fault on them (docs/fuzzing.md).
+export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 asan() {
@@ -57,7 +59,10 @@ tsan() {
   phase "tsan configure" quiet cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DTHICKEN_SANITIZE=thread \
     -DTHICKEN_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}"
   phase "tsan build" cmake --build build-tsan -j "$jobs" --target test_engine test_analysis test_apps thicken
-  OMP_TOOL_LIBRARIES="$archer" TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
+  # ignore_noninstrumented_modules: libomp's own code is not instrumented; Archer asks for it, as
+  # without it TSan reports libomp's internal allocations as races. Accesses in thicken's code,
+  # Eigen's and the standard library's (all compiled here) are all checked.
+  OMP_TOOL_LIBRARIES="$archer" TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1" \
     phase "tsan tests" ctest --test-dir build-tsan --output-on-failure -j 1 -R "$(tsan_pattern)"
 }
 

@@ -178,7 +178,7 @@ TEST(ErrorCoverage, TelegraphMeanAndBootstrap) {
 TEST(ErrorCoverage, ShortSeriesVarianceRightOnAverage) {
   for (const auto& [rho, n] : {std::pair{0.9, std::size_t{1000}}, std::pair{0.98, std::size_t{5000}}}) {
     const Runs r = cover(1000, variance_of_mean(n, rho, 1 / (1 - rho * rho)),
-                         [&](std::mt19937_64& g) { return ar1(n, rho, g); }, true, 24);
+                         [&, n = n, rho = rho](std::mt19937_64& g) { return ar1(n, rho, g); }, true, 24);
     const std::string what = "AR(1) " + std::to_string(rho) + ", n " + std::to_string(n);
     expect_variance_right(r.est, what + ", estimate_mean");
     expect_variance_right(r.boot, what + ", bootstrap");

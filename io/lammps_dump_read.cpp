@@ -177,6 +177,12 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
     if (!in_.next(line_))
       in_.fail_eof(fmt::format("truncated frame at timestep {}: 'ITEM: ATOMS' on line {} promises {} atom lines, "
                                "found {}", f.timestep, header_line, n, i));
+    if (i == x.size()) {  // doubled as the lines arrive
+      const std::size_t m = std::min(n, 2 * i);
+      id.resize(m), x.resize(m), y.resize(m), z.resize(m);
+      if (c_type >= 0) type.resize(m);
+      if (c_radius >= 0 || c_diameter >= 0) r.resize(m);
+    }
     split_ws(line_, tok_);
     if (tok_.size() != cols.size()) {
       if (!tok_.empty() && tok_[0] == "ITEM:")
@@ -198,6 +204,8 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
       rx = p0 - f.lo[0], ry = p1 - f.lo[1], rz = p2 - f.lo[2];
     }
     wrap_lees_edwards(L, f.snap.le_offset, rx, ry, rz);
+    if (!(rx >= 0 && rx < L[0] && ry >= 0 && ry < L[1] && rz >= 0 && rz < L[2]))
+      in_.fail(fmt::format("this position cannot be placed in the box of {} x {} x {}", L[0], L[1], L[2]));
     x.push_back(rx), y.push_back(ry), z.push_back(rz);
     if (c_radius >= 0) r.push_back(in_.to_double(tok_[c_radius], "radius"));
     if (c_diameter >= 0) r.push_back(0.5 * in_.to_double(tok_[c_diameter], "diameter"));

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "engine/errors.hpp"
+#include "io/lammps_dump.hpp"
 #include "io/output_path.hpp"
 
 namespace thicken::io {
@@ -159,6 +160,26 @@ void fill(analysis::Snapshot& s, const std::vector<double>& pos, std::size_t n, 
   for (std::size_t i = 0; i < n; ++i) s.x[i] = pos[3 * i], s.y[i] = pos[3 * i + 1], s.z[i] = pos[3 * i + 2];
 }
 
+// The analyses index cells by position: a frame they cannot place stops here, naming it.
+void check_frame(const std::string& path, std::size_t k, analysis::Snapshot& s) {
+  auto bad = [&](const std::string& what) {
+    throw InputError(fmt::format("{}: /particles/all: frame {}: {}", path, k, what));
+  };
+  for (int d = 0; d < 3; ++d)
+    if (!(s.L[d] > 0 && std::isfinite(s.L[d]))) bad(fmt::format("box edge {} is not a positive number", s.L[d]));
+  if (!std::isfinite(s.le_offset)) bad("the Lees-Edwards offset is not a finite number");
+  s.le_offset -= s.L[0] * std::floor(s.le_offset / s.L[0]);  // into [0, Lx), as written
+  if (!(s.le_offset < s.L[0])) s.le_offset = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double x = s.x[i], y = s.y[i], z = s.z[i];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad(fmt::format("particle {} has a non-finite position", i));
+    wrap_lees_edwards(s.L, s.le_offset, x, y, z);  // a no-op on what thicken writes
+    if (!(x >= 0 && x < s.L[0] && y >= 0 && y < s.L[1] && z >= 0 && z < s.L[2]))
+      bad(fmt::format("particle {} cannot be placed in a box of {} x {} x {}", i, s.L[0], s.L[1], s.L[2]));
+    s.x[i] = x, s.y[i] = y, s.z[i] = z;
+  }
+}
+
 }  // namespace
 
 std::size_t trajectory_frames(const std::string& path) { return open_layout(path).frames; }
@@ -176,6 +197,7 @@ std::vector<analysis::Snapshot> read_trajectory(const std::string& path) {
     s.strain = strain[k], s.time = time[k], s.le_offset = offset[k];
     fill(s, std::vector<double>(pos.begin() + 3 * l.n * k, pos.begin() + 3 * l.n * (k + 1)), l.n,
          std::vector<double>(edges.begin() + 9 * k, edges.begin() + 9 * (k + 1)));
+    check_frame(path, k, s);
   }
   return out;
 }
@@ -194,6 +216,7 @@ TrajectoryFrame read_trajectory_frame(const std::string& path, std::int64_t fram
   f.snap.strain = row("observables/strain/value").at(0);
   f.snap.le_offset = row("observables/le_offset/value").at(0);
   f.snap.time = row("particles/all/position/time").at(0);
+  check_frame(path, u, f.snap);
   f.step = l.file.open_dataset("particles/all/position/step").read_rows<std::int64_t>(u, 1).at(0);
   if (l.file.exists("particles/all/velocity/value")) f.velocity = row("particles/all/velocity/value");
   if (l.file.exists("particles/all/image/value"))

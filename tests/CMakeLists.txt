@@ -35,3 +35,7 @@ set_tests_properties(install_example PROPERTIES TIMEOUT 600)
 add_test(NAME slurm_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_sweep.sh $<TARGET_FILE:thicken>)
 set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1200
                                             ENVIRONMENT CTEST_SKIP_UNLESS_ASKED=1)
+# The libFuzzer targets (clang, THICKEN_SANITIZE=fuzz; docs/fuzzing.md).
+if(THICKEN_SANITIZE STREQUAL "fuzz")
+  add_subdirectory(fuzz)
+endif()

@@ -44,6 +44,11 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   const bool has_v = f.velocity.size() == 3 * n, has_i = f.image.size() == 3 * n, has_w = f.virial.size() == 6 * n;
   for (int d = 0; d < 3; ++d) v[d].assign(n, 0.0), im[d].assign(n, 0.0);
   for (int c = 0; c < 6; ++c) w[c].assign(n, NAN);
+  // The dump's box has the tilt in [-Lx/2, Lx/2) (io/lammps_dump_write.cpp): when that is
+  // le_offset - Lx its third edge is c - a, so an image of iz c is one of iz (c - a) + iz a.
+  double tilt = std::fmod(f.snap.le_offset, f.snap.L[0]);
+  if (tilt < 0) tilt += f.snap.L[0];
+  const bool tilt_shifted = tilt >= 0.5 * f.snap.L[0];
   std::size_t members = 0;
   for (std::size_t i = 0; i < n; ++i) {
     degree[i] = g.degree(i);
@@ -55,6 +60,7 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
       if (has_v) v[d][i] = f.velocity[3 * i + d];
       if (has_i) im[d][i] = static_cast<double>(f.image[3 * i + d]);
     }
+    if (has_i && tilt_shifted) im[0][i] += im[2][i];
     if (has_w)
       for (int c6 = 0; c6 < 6; ++c6) w[c6][i] = f.virial[6 * i + c6];
     local_xz[i] = has_w ? f.virial[6 * i + 4] / volume : NAN;
@@ -74,9 +80,10 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   {
     io::DumpWriter atoms(out.atoms);
     atoms.write(f.snap, f.step, &ids, &types, columns);
+    atoms.flush();
   }
-  // Each contact once (i < j): batom1 batom2 (ids), whether both ends are k-neighbour particles of
-  // one cluster (the k-network's bonds), and the image shift of the partner across the boundary.
+  // Each contact once (i < j): batom1 batom2 (ids) and whether both ends are k-neighbour particles
+  // (the k-network's bonds).
   std::vector<double> rows;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::int64_t e = g.offset[i]; e < g.offset[i + 1]; ++e) {
@@ -89,6 +96,7 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   {
     io::DumpWriter bonds(out.bonds);
     bonds.write_local(f.snap, f.step, {"batom1", "batom2", "k_bond"}, rows);
+    bonds.flush();
   }
   out.particles = n;
   out.contacts = g.n_contacts();

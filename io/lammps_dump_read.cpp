@@ -177,12 +177,6 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
     if (!in_.next(line_))
       in_.fail_eof(fmt::format("truncated frame at timestep {}: 'ITEM: ATOMS' on line {} promises {} atom lines, "
                                "found {}", f.timestep, header_line, n, i));
-    if (i == x.size()) {  // doubled as the lines arrive
-      const std::size_t m = std::min(n, 2 * i);
-      id.resize(m), x.resize(m), y.resize(m), z.resize(m);
-      if (c_type >= 0) type.resize(m);
-      if (c_radius >= 0 || c_diameter >= 0) r.resize(m);
-    }
     split_ws(line_, tok_);
     if (tok_.size() != cols.size()) {
       if (!tok_.empty() && tok_[0] == "ITEM:")

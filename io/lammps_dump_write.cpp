@@ -60,7 +60,7 @@ void DumpWriter::write(const analysis::Snapshot& s, std::int64_t timestep, const
     fmt::format_to(out, "\n");
   }
   out_.write(b.data(), static_cast<std::streamsize>(b.size()));
-  if (!out_) throw InputError(fmt::format("{}: cannot write dump frame at timestep {}", path_, timestep));
+  if (!out_) throw IoError(fmt::format("{}: cannot write dump frame at timestep {} ({})", path_, timestep, std::strerror(errno)));
 }
 
 void DumpWriter::write_local(const analysis::Snapshot& box, std::int64_t timestep, const std::vector<std::string>& names,
@@ -80,9 +80,12 @@ void DumpWriter::write_local(const analysis::Snapshot& box, std::int64_t timeste
     fmt::format_to(out, "\n");
   }
   out_.write(b.data(), static_cast<std::streamsize>(b.size()));
-  if (!out_) throw InputError(fmt::format("{}: cannot write dump local frame at timestep {}", path_, timestep));
+  if (!out_) throw IoError(fmt::format("{}: cannot write dump local frame at timestep {} ({})", path_, timestep, std::strerror(errno)));
 }
 
-void DumpWriter::flush() { out_.flush(); }
+void DumpWriter::flush() {
+  out_.flush();
+  if (!out_) throw IoError(fmt::format("{}: cannot write the dump ({})", path_, std::strerror(errno)));
+}
 
 }  // namespace thicken::io

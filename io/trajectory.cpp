@@ -51,7 +51,8 @@ TrajectoryWriter::TrajectoryWriter(h5::File& file, std::size_t n, const std::str
   virial_.value.set_attr("definition",
                          "per particle: half the virial sym(dr (x) F) of each of its pairs, all pair terms "
                          "(contact, friction, lubrication, pair noise); sum / volume = the pair stress of the "
-                         "frame's step; no kinetic part; NaN when the step made none");
+                         "frame's step (its symmetric part: validation.unsymmetrised_xz is not applied); no "
+                         "kinetic part; NaN when the step made none (the overdamped midpoint scheme)");
   auto obs = file.group("observables");
   strain_ = element(obs, "strain", h5::Type::Double, {});
   offset_ = element(obs, "le_offset", h5::Type::Double, {});
@@ -147,9 +148,12 @@ Layout open_layout(const std::string& path) {
                            "particles/all/box/edges/value"}) {
     if (!l.file.exists(name))
       throw InputError(fmt::format("{}: /{}: missing from the trajectory", path, name));
-    if (l.file.open_dataset(name).rows() != l.frames)
-      throw InputError(fmt::format("{}: /{}: {} rows for {} frames of positions", path, name,
-                                   l.file.open_dataset(name).rows(), l.frames));
+    const auto ds = l.file.open_dataset(name);
+    if (ds.rows() != l.frames)
+      throw InputError(fmt::format("{}: /{}: {} rows for {} frames of positions", path, name, ds.rows(), l.frames));
+    const std::size_t want = std::string_view(name).ends_with("edges/value") ? 9 : 1;  // 3 x 3 box vectors
+    if (ds.row_size() != want)
+      throw InputError(fmt::format("{}: /{}: {} values per frame, expected {}", path, name, ds.row_size(), want));
   }
   return l;
 }

@@ -19,11 +19,13 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -
 export ASAN_SYMBOLIZER_PATH=$(command -v llvm-symbolizer || true)
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
-phase() {  # phase NAME COMMAND...: runs it, then prints how long it took
-  local name=$1 t0=$SECONDS
+phase() {  # phase NAME COMMAND...: runs it, prints how long it took, returns its status
+  # (explicitly: set -e does not act inside a function called on the left of ||)
+  local name=$1 t0=$SECONDS rc=0
   shift
-  "$@"
+  "$@" || rc=$?
   echo "ci_fuzz: $name: $((SECONDS - t0)) s"
+  return $rc
 }
 quiet() { "$@" >/dev/null; }
 

@@ -17,11 +17,13 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 jobs=$(nproc)
 
-phase() {  # phase NAME COMMAND...: runs it, then prints how long it took
-  local name=$1 t0=$SECONDS
+phase() {  # phase NAME COMMAND...: runs it, prints how long it took, returns its status
+  # (explicitly: set -e does not act inside a function called on the left of ||)
+  local name=$1 t0=$SECONDS rc=0
   shift
-  "$@"
+  "$@" || rc=$?
   echo "ci_sanitizers: $name: $((SECONDS - t0)) s"
+  return $rc
 }
 quiet() { "$@" >/dev/null; }
 
@@ -49,7 +51,7 @@ asan() {
   phase "asan build" cmake --build build-asan -j "$jobs"
   local filter=()
   [[ $scope == all ]] || filter=(-E "$(exclude_pattern)")
-  phase "asan tests ($scope)" ctest --test-dir build-asan --output-on-failure -j 1 "${filter[@]}"
+  phase "asan tests ($scope)" ctest --test-dir build-asan --output-on-failure --no-tests=error -j 1 "${filter[@]}"
 }
 
 tsan() {
@@ -63,7 +65,7 @@ tsan() {
   # without it TSan reports libomp's internal allocations as races. Accesses in thicken's code,
   # Eigen's and the standard library's (all compiled here) are all checked.
   OMP_TOOL_LIBRARIES="$archer" TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1" \
-    phase "tsan tests" ctest --test-dir build-tsan --output-on-failure -j 1 -R "$(tsan_pattern)"
+    phase "tsan tests" ctest --test-dir build-tsan --output-on-failure --no-tests=error -j 1 -R "$(tsan_pattern)"
 }
 
 steps=("$@")

@@ -62,8 +62,8 @@ Table read_items(const fs::path& path, const std::string& item) {
 TEST(ExportOvito, FrameDumpAndBondsAgreeWithTheTrajectoryAndItsStress) {
   const fs::path scene = tmp("ovito.toml"), out = tmp("ovito.h5"), prefix = tmp("frame");
   std::ofstream(scene) << "[system]\nN = 400\nphi = 0.56\nseed = 4\n[flow]\nrate = 8.0\n[contact]\nk0 = 1e5\n"
-                       << "[thermal]\nlubrication_noise = true\n[run]\nstrain = 0.5\nstrain_min = 0.1\n"
-                       << "[output]\ntrajectory_every = 0.25\nsample_every = 1e-9\n[analysis]\nenabled = false\n";
+                       << "[thermal]\nlubrication_noise = true\n[run]\nstrain = 0.7\nstrain_min = 0.1\n"
+                       << "[output]\ntrajectory_every = 0.35\nsample_every = 1e-9\n[analysis]\nenabled = false\n";
   ASSERT_EQ(sh("run " + scene.string() + " --quiet -o " + out.string()).code, 0);
   const auto r = sh("export ovito " + out.string() + " --frame 1 --k 2 -o " + prefix.string());
   ASSERT_EQ(r.code, 0) << r.out;
@@ -81,6 +81,23 @@ TEST(ExportOvito, FrameDumpAndBondsAgreeWithTheTrajectoryAndItsStress) {
     EXPECT_EQ(atoms.column(i, "type") == 2, degree >= 2) << "type 2 = k-neighbour particle, particle " << i;
     EXPECT_EQ(atoms.column(i, "cluster") >= 0, degree >= 2) << i;
     sxz += atoms.column(i, "c_virial[5]");
+  }
+  // The images in the dump unwrap with the dump's own box (its tilt in [-Lx/2, Lx/2)) to the
+  // trajectory's unwrapped positions (H5MD: c = (le_offset, 0, Lz)).
+  double xz = NAN;
+  {
+    std::ifstream in(prefix.string() + ".dump");
+    std::string line;
+    while (std::getline(in, line) && line.rfind("ITEM: BOX BOUNDS", 0) != 0) {}
+    std::getline(in, line), std::getline(in, line);
+    std::istringstream(line) >> xz >> xz >> xz;
+  }
+  ASSERT_TRUE(std::isfinite(xz));
+  const double Lx = frame.snap.L[0];
+  for (std::size_t i = 0; i < atoms.rows.size(); ++i) {
+    const double from_dump = atoms.column(i, "x") + atoms.column(i, "ix") * Lx + atoms.column(i, "iz") * xz;
+    const double from_h5 = frame.snap.x[i] + double(frame.image[3 * i]) * Lx + double(frame.image[3 * i + 2]) * frame.snap.le_offset;
+    EXPECT_NEAR(from_dump, from_h5, 1e-9 * Lx) << "particle " << i;
   }
   EXPECT_GT(degrees, 0.0);
   EXPECT_EQ(degrees, 2.0 * double(bonds.rows.size()));

@@ -242,6 +242,13 @@ int run_command(const RunOptions& opt) {
   const std::string checkpoint_path = scene.output.file + ".ckpt";
   const Physics& ph = sim.physics();
   const Cadence cad = make_cadence(scene, ph);
+  // A checkpoint at the end of the run restarted into a new output would have nothing to average:
+  // its output is gone (or was not this run's), and only a rerun can make the averages again.
+  if (saved && !resume && sim.steps() >= cad.total)
+    throw InputError(fmt::format("{}: --restart: the checkpoint is at the end of the run (step {}), but {} does not "
+                                 "hold the run it belongs to (missing, another run's, or cut short by a crash), so "
+                                 "there is nothing to compute the averages from: run again without --restart",
+                                 opt.restart, sim.steps(), scene.output.file));
   const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
   const analysis::AnalysisOptions aopt = analysis_options(scene);
 

@@ -356,8 +356,13 @@ int sweep_command(const SweepOptions& opt) {
     if (g_terminate) {
       for (const auto& [pid, i] : running) {
         ::kill(pid, SIGTERM);
-        ::waitpid(pid, nullptr, 0);
-        fs::remove(PointFiles(spec.output, points[i].name).running, ec);
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        const PointFiles f(spec.output, points[i].name);
+        fs::remove(f.running, ec);
+        // A point that finished just before the signal (not reaped yet) is done, not interrupted:
+        // resumed, its restart would find nothing to run.
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 0) std::ofstream(f.done) << "ok\n";
       }
       if (table) write_table(spec, points);
       std::fprintf(stderr, "sweep %s: terminated (SIGTERM): %zu points left to resume from their checkpoints\n",

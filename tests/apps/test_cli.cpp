@@ -315,4 +315,13 @@ TEST(Cli, RestartAtTheEndSaysThereIsNothingToRun) {
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("nothing to run"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("particle-steps/s"), std::string::npos) << r.out;
+  // Into an output that is not the run's (here: none), there is nothing to average: refused, not a
+  // summary of zero samples.
+  const fs::path other = tmp("done-elsewhere.h5");
+  fs::remove(other);
+  const auto e = sh("run " + small_scene() + " --set run.strain=0.06 --restart " + out.string() + ".ckpt --quiet -o " +
+                    other.string());
+  EXPECT_EQ(e.code, 2) << e.out;
+  EXPECT_NE(e.out.find("the checkpoint is at the end of the run"), std::string::npos) << e.out;
+  EXPECT_FALSE(fs::exists(other));
 }

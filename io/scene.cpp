@@ -207,8 +207,23 @@ std::string trim(std::string_view v) {
   return std::string(v.substr(b, e - b + 1));
 }
 
+// Whether s is valid UTF-8 (what TOML strings must be, so that the resolved scene loads again).
+bool valid_utf8(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (len == 0 || i + len > s.size()) return false;
+    for (int k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
+    i += len;
+  }
+  return true;
+}
+
 void apply_override(Scene& s, const std::string& text, detail::Origins& given) {
   const std::string where = "--set " + text;
+  if (!valid_utf8(text))
+    throw InputError(one_line(fmt::format("{}: not valid UTF-8 text (TOML values must be)", where)));
   const auto eq = text.find('=');
   if (eq == std::string::npos)
     throw InputError(one_line(fmt::format("{}: expected --set table.key=value", where)));

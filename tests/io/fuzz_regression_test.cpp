@@ -49,6 +49,13 @@ TEST(FuzzRegression, ControlCharactersInSceneInputStayOnOneLine) {
 }
 
 // L = 1e10 at the default phi used to give llround(1e30 particles), a negative N.
+// A --set string of invalid UTF-8 used to be accepted, then written into a resolved scene that
+// TOML could not read again.
+TEST(FuzzRegression, ASetValueOfInvalidUtf8IsRefused) {
+  expect_one_line_naming(input_error_of([] { thicken::io::load_scene("", {"output.file=a\xff.h5"}); }),
+                         "not valid UTF-8");
+}
+
 TEST(FuzzRegression, ABoxTooLargeForTheEngineIsRefused) {
   expect_one_line_naming(input_error_of([] { thicken::io::load_scene("", {"system.L=1e10", "system.N=0"}); }),
                          "more than 2^31");

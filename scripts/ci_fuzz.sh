@@ -19,15 +19,8 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -
 export ASAN_SYMBOLIZER_PATH=$(command -v llvm-symbolizer || true)
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
-phase() {  # phase NAME COMMAND...: runs it, prints how long it took, returns its status
-  # (explicitly: set -e does not act inside a function called on the left of ||)
-  local name=$1 t0=$SECONDS rc=0
-  shift
-  "$@" || rc=$?
-  echo "ci_fuzz: $name: $((SECONDS - t0)) s"
-  return $rc
-}
-quiet() { "$@" >/dev/null; }
+CI_NAME=ci_fuzz
+source "$(dirname "$0")/ci_phase.sh"
 
 phase "configure" quiet cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DTHICKEN_SANITIZE=fuzz \
   -DTHICKEN_BUILD_BENCH=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}"

@@ -17,15 +17,8 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 jobs=$(nproc)
 
-phase() {  # phase NAME COMMAND...: runs it, prints how long it took, returns its status
-  # (explicitly: set -e does not act inside a function called on the left of ||)
-  local name=$1 t0=$SECONDS rc=0
-  shift
-  "$@" || rc=$?
-  echo "ci_sanitizers: $name: $((SECONDS - t0)) s"
-  return $rc
-}
-quiet() { "$@" >/dev/null; }
+CI_NAME=ci_sanitizers
+source "$(dirname "$0")/ci_phase.sh"
 
 # ctest -E pattern from the names of asan_exclude.txt (first word of each non-comment line).
 exclude_pattern() {

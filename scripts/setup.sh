@@ -10,14 +10,4 @@ packages=(
   python3-mdanalysis  # reads the H5MD trajectories in a test (users open them with it)
   lammps openmpi-bin  # the peer engine: a cross-check in tests, the reference in bench/peer.sh
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}" >&2
-  sudo=""
-  [[ $(id -u) == 0 ]] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
-fi
+exec "$(dirname "$0")/need_packages.sh" "${packages[@]}"

@@ -13,6 +13,7 @@
 
 #include "tests/apps/h5_compare.hpp"
 #include "tests/apps/run_thicken.hpp"
+#include "tests/apps/sweep_table.hpp"
 
 namespace thicken {
 namespace {
@@ -34,24 +35,7 @@ std::string sweep_file(const std::string& name, const std::string& folder, const
 
 const char* kGrid = "flow.rate = [1, 5]\nsystem.seed = [1, 2]\n";
 const char* kPoints[] = {"rate-1_seed-1", "rate-1_seed-2", "rate-5_seed-1", "rate-5_seed-2"};
-// The table without the columns that measure time.
-std::string table_without_timings(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string header;
-  std::getline(in, header);
-  std::vector<bool> keep;
-  std::stringstream hs(header);
-  for (std::string c; std::getline(hs, c, ',');) keep.push_back(c != "wall_s" && c != "particle_steps_per_s");
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream ls(line);
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ','); ++i)
-      if (i < keep.size() && keep[i]) out += c + ",";
-    out += "\n";
-  }
-  return out;
-}
+using testing::table_without_timings;
 
 TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   const fs::path a = tmp("straight"), b = tmp("killed");

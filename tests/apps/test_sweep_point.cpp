@@ -14,6 +14,7 @@
 
 #include "tests/apps/h5_compare.hpp"
 #include "tests/apps/run_thicken.hpp"
+#include "tests/apps/sweep_table.hpp"
 
 namespace thicken {
 namespace {
@@ -36,23 +37,7 @@ std::string text(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
-// The table without the columns that measure time.
-std::string table_without_timings(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string header, out;
-  std::getline(in, header);
-  std::vector<bool> keep;
-  std::stringstream hs(header);
-  for (std::string c; std::getline(hs, c, ',');) keep.push_back(c != "wall_s" && c != "particle_steps_per_s");
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream ls(line);
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ','); ++i)
-      if (i < keep.size() && keep[i]) out += c + ",";
-    out += "\n";
-  }
-  return out;
-}
+using testing::table_without_timings;
 
 const char* kPoints[] = {"rate-1", "rate-5"};
 

@@ -41,7 +41,8 @@ thicken_point() {  # variant rate
   "$build/thicken" run "$root/scenes/peer-1688.toml" --quiet --threads 1 -o "$file" \
     --set flow.rate="$rate" --set integrator.dt="$dt" --set run.strain="$STRAIN" --set run.strain_min="$strain_min" \
     --set validation.lammps_rotation=$on --set validation.boundary_noise=$on \
-    --set validation.one_body_stresslet=$on --set validation.unsymmetrised_xz=$on > "$file.txt" 2>&1
+    --set validation.one_body_stresslet=$on --set validation.unsymmetrised_xz=$on \
+    --set validation.gap_clamp=$on --set validation.contact_point_flow=$on > "$file.txt" 2>&1
   date -u +%FT%TZ > "$file.done"
 }
 export -f thicken_point point_steps; export out build root STRAIN strain_min

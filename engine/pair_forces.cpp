@@ -37,6 +37,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const double c_squeeze = ph.c_squeeze, c_squeeze_log = ph.squeeze_log ? ph.c_squeeze * 0.9 : 0.0;
   const double c_shear = ph.c_shear, c_pump = ph.c_pump, delta = ph.lub_delta;
   const double spin_shift_a = a * ph.lammps_spin_shift;
+  const double gap_shift = ph.lub_gap_shift, cp_flow = ph.contact_point_flow;
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -86,7 +87,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
                                                     pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
-                                                    c_pump, delta, spin_shift_a, n, ph, pair_virial)
+                                                    c_pump, delta, spin_shift_a, gap_shift, cp_flow, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -178,8 +179,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
         double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
         if constexpr (Lub) {
-          // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1).
-          const double xi = std::max(-overlap * inv_a, 0.0) + delta;
+          // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1; LAMMPS' clamp under
+          // validation.gap_clamp).
+          const double xi = lubrication_xi(-overlap * inv_a, gap_shift, delta);
           // Listed pairs beyond the cutoff (the skin) give exactly zero: every coefficient times 0.
           const double live = r2 < cut2 ? 1.0 : 0.0;
           const double X = live / xi;
@@ -188,13 +190,17 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           const double a_sq = c_squeeze * X + c_squeeze_log * Lg;
           const double a_sh = c_shear * Lg;
           const double a_pu = c_pump * Lg;
-          // LAMMPS' rotation reference (validation only, else 0): the pair modes see the spin sum
-          // less rate (Lz - 1) in y, so the tangential velocity gains a (rate (Lz - 1) y) x n.
-          const double lutx = utx + spin_shift_a * nz, lutz = utz - spin_shift_a * nx;
-          fx = a_sq * vn * nx + a_sh * lutx;
-          fy = a_sq * vn * ny + a_sh * uty;
-          fz = a_sq * vn * nz + a_sh * lutz;
-          const double shx = a_sh * lutx, shy = a_sh * uty, shz = a_sh * lutz;
+          // Validation only, else 0 (docs/validation.md). LAMMPS' rotation reference: the pair modes
+          // see the spin sum less rate (Lz - 1) in y, so the tangential velocity gains
+          // a (rate (Lz - 1) y) x n. LAMMPS' contact-point flow: du gains overlap rate n_z x.
+          const double fl = cp_flow * overlap * nz;
+          const double lvn = vn + fl * nx;
+          const double lutx = (utx + fl * (1.0 - nx * nx)) + spin_shift_a * nz, luty = uty - fl * (nx * ny);
+          const double lutz = (utz - fl * (nx * nz)) - spin_shift_a * nx;
+          fx = a_sq * lvn * nx + a_sh * lutx;
+          fy = a_sq * lvn * ny + a_sh * luty;
+          fz = a_sq * lvn * nz + a_sh * lutz;
+          const double shx = a_sh * lutx, shy = a_sh * luty, shz = a_sh * lutz;
           const double tx = a * (ny * shz - nz * shy), ty = a * (nz * shx - nx * shz), tz = a * (nx * shy - ny * shx);
           // pump torque -c_p (I - nn)(w_i - w_j) on i, the opposite on j
           const double ox = wix - wx[j], oy = wiy - wy[j], oz = wiz - wz[j];

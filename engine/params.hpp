@@ -97,6 +97,8 @@ struct ValidationParams {
   bool boundary_noise = false;      // pairs across a periodic face: independent noise on each sphere (pair brownian, newton off)
   bool one_body_stresslet = false;  // FLD's one-body stresslet RS0 E in the virial: + 2.5 phi in eta_r
   bool unsymmetrised_xz = false;    // xz = sum dx F_z as LAMMPS' pxz, not the symmetric part
+  bool gap_clamp = false;           // resistances at max(xi, delta) instead of max(xi, 0) + delta (pair_lubricate/brownian)
+  bool contact_point_flow = false;  // lubrication sees the imposed flow at the contact points, a n from each centre
 };
 
 struct Scene {

@@ -44,9 +44,11 @@ Physics make_physics(const Scene& s) {
   p.drag_spin_y = p.rotation_towards_flow ? 0.5 * p.rate : 0.0;
   // LAMMPS' pair_lubricate takes 0.5 h_rate[4] = 0.5 rate Lz as the flow's spin, both for the
   // one-body torque and, through shifted spins, in the pair modes (docs/validation.md).
-  // The two pair-level artefacts are emulated in the explicit force pass only.
+  // The pair-level artefacts are emulated in the explicit force pass only.
   for (const auto& [on, key] : {std::pair{s.validation.lammps_rotation, "validation.lammps_rotation"},
-                                std::pair{s.validation.boundary_noise, "validation.boundary_noise"}})
+                                std::pair{s.validation.boundary_noise, "validation.boundary_noise"},
+                                std::pair{s.validation.gap_clamp, "validation.gap_clamp"},
+                                std::pair{s.validation.contact_point_flow, "validation.contact_point_flow"}})
     if (on && p.scheme != Scheme::verlet)
       throw InputError(fmt::format("{}: {}: emulated with integrator.type = \"verlet\" only", s.source, key));
   if (s.validation.lammps_rotation) {
@@ -61,6 +63,10 @@ Physics make_physics(const Scene& s) {
   p.log_terms = s.lubrication.log_terms;
   p.squeeze_log = s.lubrication.squeeze_log;
   p.lub_delta = s.lubrication.delta;
+  p.lub_gap_shift = s.validation.gap_clamp ? 0.0 : p.lub_delta;
+  // LAMMPS' pair modes subtract the flow at the contact points, 2a apart, where model.md's relative
+  // surface velocity carries the flow between the centres, r apart: the difference is overlap Gamma.n.
+  p.contact_point_flow = s.validation.contact_point_flow ? p.rate : 0.0;
   p.lub_max_gap = s.lubrication.max_gap;
   p.c_squeeze = 6 * M_PI * p.eta0 * a / 4;
   p.c_shear = p.log_terms ? 6 * M_PI * p.eta0 * a / 6 : 0.0;

@@ -85,18 +85,19 @@ std::vector<LammpsDifference> lammps_differences(const Scene& s, const Physics& 
                  "face or an MPI rank's boundary; thicken's switch acts on the pairs across its box faces only",
                  ""});
   if (ph.lubrication) {
-    d.push_back({fmt::format("Gap regularisation: lubricate{} clamps the gap, coefficients at xi = delta = {:g} for "
+    if (!s.validation.gap_clamp)
+      d.push_back({fmt::format("Gap regularisation: lubricate{} clamps the gap, coefficients at xi = delta = {:g} for "
                              "every r < {:.6g} (cut_inner), and stay on in contact; thicken shifts, coefficients at max(xi, 0) "
                              "+ delta: equal at contact, up to a factor 2 apart in the squeeze for 0 < xi < delta",
                              ph.lubrication_noise ? " (and brownian's pair noise)" : "", ph.lub_delta,
                              2 * a + ph.lub_delta * a),
-                 ""});
-    if (shear)
+                 "validation.gap_clamp=true"});
+    if (shear && !s.validation.contact_point_flow)
       d.push_back({fmt::format("Flow at the contact points: lubricate evaluates the imposed flow at the points a n from each "
                                "centre (- Ef.xl), thicken takes the total relative surface velocity: they differ by "
                                "(r/a - 2)(E + Omega).a n, 0 at contact and up to {:.3g} d rate at the cutoff",
                                ph.lub_max_gap * a),
-                   ""});
+                   "validation.contact_point_flow=true"});
     if (ph.log_terms && s.lubrication.pump != "lammps")
       d.push_back({fmt::format("Pump torque: lubricate's coefficient is a^3 L/40, thicken's {} (lubrication.pump = \"{}\")",
                                s.lubrication.pump == "jo" ? "a^3 L/10 (Jeffrey-Onishi)" : "0", s.lubrication.pump),

@@ -68,6 +68,8 @@ const std::vector<SceneKey>& scene_keys() {
         THICKEN_KEY(validation, boundary_noise),
         THICKEN_KEY(validation, one_body_stresslet),
         THICKEN_KEY(validation, unsymmetrised_xz),
+        THICKEN_KEY(validation, gap_clamp),
+        THICKEN_KEY(validation, contact_point_flow),
     };
     for (auto& key : k)
       if (key.table == "integrator" && key.key == "dt") key.auto_zero = true;

@@ -26,7 +26,9 @@ std::vector<std::string> scene_warnings(const Scene& s) {
       {v.lammps_rotation, "validation.lammps_rotation"},
       {v.boundary_noise, "validation.boundary_noise"},
       {v.one_body_stresslet, "validation.one_body_stresslet"},
-      {v.unsymmetrised_xz, "validation.unsymmetrised_xz"}};
+      {v.unsymmetrised_xz, "validation.unsymmetrised_xz"},
+      {v.gap_clamp, "validation.gap_clamp"},
+      {v.contact_point_flow, "validation.contact_point_flow"}};
   for (const auto& [on, key] : artefacts)
     if (on) w.push_back(std::string(key) + " = true reproduces a LAMMPS artefact for validation, not model.md's physics");
   return w;

@@ -3,6 +3,7 @@
 // step without noise, within the noise with it. Skipped when lmp or mpirun is not installed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -39,7 +40,8 @@ std::string scene() {
 // The switches that make thicken do what the exported LAMMPS script does (its comments list them).
 const std::string kLikeLammps =
     " --set validation.lammps_rotation=true --set validation.unsymmetrised_xz=true"
-    " --set validation.one_body_stresslet=true --set lubrication.pump=lammps --set lubrication.squeeze_log=true";
+    " --set validation.one_body_stresslet=true --set validation.gap_clamp=true --set validation.contact_point_flow=true"
+    " --set lubrication.pump=lammps --set lubrication.squeeze_log=true";
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);
@@ -180,12 +182,44 @@ TEST(ExportLammps, FrictionalContactsAgreeStepByStepWithoutNoise) {
   EXPECT_GT(contacts, 0);
 }
 
+TEST(ExportLammps, LubricatedStressAgreesStepByStepWithoutNoise) {
+  // kT = 0 with lubrication, friction and every switch: thicken does what LAMMPS does, so every
+  // stress sample agrees up to the time stepping (BAOAB's exact drag against nve/sphere's explicit
+  // one). Without the gap clamp and the contact-point flow the engines are 3.5-5 % apart here
+  // (docs/export.md), which the band below excludes.
+  if (!have("lmp") || !have("mpirun")) GTEST_SKIP() << "lmp or mpirun (Debian lammps, openmpi-bin) not installed";
+  const fs::path dir = tmp("lubricated");
+  export_and_run(dir, kLikeLammps + " --set thermal.kT=0", 2);
+  const std::string data = (dir / "initial.data").string();
+  const auto thicken_run = [&](const std::string& sets, const std::string& name) {
+    const fs::path h5 = dir / name;
+    EXPECT_EQ(sh("run " + scene() + sets + " --set thermal.kT=0 --set system.init=" + data + " --quiet --threads 1 -o " +
+                 h5.string()).code, 0);
+    return thicken_sxz(h5);
+  };
+  const auto lmp = ave_time_column(dir / "stress.txt", 1);
+  const auto like = thicken_run(kLikeLammps, "like.h5");
+  const auto model_gap = thicken_run(kLikeLammps + " --set validation.gap_clamp=false --set validation.contact_point_flow=false",
+                                     "model-gap.h5");
+  ASSERT_EQ(lmp.size(), 40u);
+  ASSERT_EQ(like.size(), lmp.size());
+  ASSERT_EQ(model_gap.size(), lmp.size());
+  double worst = 0, worst_model = 0;
+  for (std::size_t i = 0; i < lmp.size(); ++i) {
+    worst = std::max(worst, std::abs(like[i] / lmp[i] - 1));
+    worst_model = std::max(worst_model, std::abs(model_gap[i] / lmp[i] - 1));
+  }
+  std::printf("largest relative sxz difference to LAMMPS over 40 samples: %.2e with every switch, %.2e with "
+              "model.md's gap and flow\n", worst, worst_model);
+  EXPECT_LT(worst, 2e-3);  // measured 4.3e-4; without the two switches 4.7e-2
+  EXPECT_GT(worst_model, 0.02);
+}
+
 TEST(ExportLammps, ThermalStressAgreesWithinTheNoise) {
-  // The whole model with lubrication and noise, thicken set to LAMMPS' choices where a switch exists.
-  // Without noise the engines still differ by the two differences without a switch (the gap clamp
-  // and the flow at the contact points, ~5 % of the early lubrication stress here). So the noise's
-  // share, <sxz(kT = 1)> - <sxz(kT = 0)> over the 400 steps from the same start, is compared: the
-  // same in both within 4 standard errors, each from the spread over independent noise seeds.
+  // The whole model with lubrication and noise, thicken set to LAMMPS' choices by every switch. The
+  // noise's share, <sxz(kT = 1)> - <sxz(kT = 0)> over the 400 steps from the same start, is
+  // compared: the same in both within 4 standard errors, each from the spread over independent
+  // noise seeds.
   if (!have("lmp") || !have("mpirun")) GTEST_SKIP() << "lmp or mpirun (Debian lammps, openmpi-bin) not installed";
   const fs::path dir = tmp("thermal");
   export_and_run(dir / "athermal", kLikeLammps + " --set thermal.kT=0", 1);

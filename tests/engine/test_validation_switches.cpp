@@ -204,3 +204,81 @@ TEST(ValidationSwitches, BoundaryNoiseIsIndependentAcrossAFaceOnly) {
     EXPECT_NEAR(fj2 / fi2, 1.0, 4 * std::sqrt(4.0 / K)) << (gaussian ? "gaussian" : "uniform");
   }
 }
+
+namespace {
+
+// LAMMPS' lubricate for one pair on the shear flow (v = rate z x, w = Omega), transcribed from
+// pair_lubricate.cpp compute() with flaglog 1: the surface velocities at the points xl = a n from
+// each centre, less the imposed strain there (- Ef.xl, with w - Omega for the spins), and the
+// resistances at h_sep = max(r - 2a, cut_inner - 2a) / a. Written from j's side (thicken's du):
+//   du = 2 a E.n = a rate (nz, 0, nx), where model.md's relative surface velocity carries the flow
+//   between the centres: du = rate ((r - a) nz, 0, a nx) (test_stress_lubrication.cpp).
+// clamp / at_contact_points: which of LAMMPS' two conventions to use; the rest is model.md's.
+Stress pair_lubrication_stress(double nx, double nz, double r, double rate, bool clamp, bool at_contact_points) {
+  constexpr double a = 0.5, delta = 1e-3, eta0 = 1.0, L = 8.0;
+  const double g = (r - 2 * a) / a;
+  const double xi = clamp ? std::max(g, delta) : std::max(g, 0.0) + delta;
+  const double a_sq = 6 * M_PI * eta0 * a * (1.0 / 4.0 / xi + 9.0 / 40.0 * std::log(1.0 / xi));
+  const double a_sh = 6 * M_PI * eta0 * a * (1.0 / 6.0 * std::log(1.0 / xi));
+  const double carried = at_contact_points ? 2 * a : r;  // the distance the flow is taken across
+  const double du[3] = {rate * (carried - a) * nz, 0.0, rate * a * nx};
+  const double n[3] = {nx, 0.0, nz};
+  const double vn = du[0] * n[0] + du[2] * n[2];
+  double F[3];
+  for (int c = 0; c < 3; ++c) F[c] = a_sq * vn * n[c] + a_sh * (du[c] - vn * n[c]);
+  const double V = L * L * L;
+  Stress s{};
+  s[XX] = r * n[0] * F[0] / V;
+  s[ZZ] = r * n[2] * F[2] / V;
+  s[XZ] = r * (n[0] * F[2] + n[2] * F[0]) / 2 / V;
+  return s;
+}
+
+Stress thicken_pair_lubrication(double nx, double nz, double r, double rate, bool clamp, bool at_contact_points,
+                                bool across) {
+  Scene s = bare_scene();
+  s.flow.rate = rate;
+  s.drag.eta0 = 1.0;
+  s.lubrication.enabled = true;
+  s.lubrication.squeeze_log = true;  // LAMMPS' (9/40) log(1/xi) with its log terms
+  s.contact.mu = 0.0;
+  s.validation.gap_clamp = clamp;
+  s.validation.contact_point_flow = at_contact_points;
+  const double L = 8.0, zi = across ? (nz > 0 ? L - 0.3 : 0.3) : 3.0;
+  const double xi[3] = {3.0, 4.0, zi}, xj[3] = {3.0 + r * nx, 4.0, zi + r * nz};
+  InitialState st = two_particles(L, xi, xj);
+  st.strain = across ? 0.37 : 0.0;  // across the top: the pair meets through the LE boundary
+  Simulation sim(s, st);
+  StressByTerm out;
+  sim.refresh(true, &out);
+  return out.term[LUBRICATION];
+}
+
+}  // namespace
+
+TEST(ValidationSwitches, GapClampAndContactPointFlowGiveLammpsPairForce) {
+  // Each switch alone and both together against the transcription above, at a gap below delta
+  // (where the clamp moves the squeeze coefficient by (g + delta) / delta = 1.4), two ordinary gaps,
+  // and in contact (where the two gap conventions agree). Off, the pass is model.md's formula.
+  const double s2 = 1 / std::sqrt(2.0), rate = 3.0;
+  const double dirs[][2] = {{0.6, 0.8}, {s2, -s2}};
+  for (const auto& d : dirs)
+    for (double r : {0.998, 1.0002, 1.02, 1.2})
+      for (bool across : {false, true})
+        for (int sw = 0; sw < 4; ++sw) {
+          const bool clamp = sw & 1, cpf = sw & 2;
+          const Stress got = thicken_pair_lubrication(d[0], d[1], r, rate, clamp, cpf, across);
+          const Stress want = pair_lubrication_stress(d[0], d[1], r, rate, clamp, cpf);
+          const double scale = std::abs(want[XX]) + std::abs(want[XZ]) + std::abs(want[ZZ]);
+          for (int c : {XX, ZZ, XZ})
+            EXPECT_NEAR(got[c], want[c], 1e-12 * scale) << "n = (" << d[0] << ", 0, " << d[1] << "), r = " << r
+                                                        << ", clamp " << clamp << ", contact-point flow " << cpf
+                                                        << ", across " << across << ", component " << c;
+        }
+  // The cases exercise each switch: the clamp below delta, the flow at a finite gap; in contact the
+  // clamp changes nothing.
+  const auto xz = [&](double r, bool clamp, bool cpf) { return pair_lubrication_stress(0.6, 0.8, r, rate, clamp, cpf)[XZ]; };
+  EXPECT_GT(xz(1.0002, true, false) / xz(1.0002, false, false), 1.2);
+  EXPECT_GT(std::abs(xz(1.2, false, true) / xz(1.2, false, false) - 1), 0.05);
+  EXPECT_EQ(xz(0.998, true, false), xz(0.998, false, false));
+}

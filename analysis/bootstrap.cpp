@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "analysis/drift.hpp"
 #include "analysis/mean_error.hpp"
 
 namespace thicken::analysis {
@@ -39,6 +40,7 @@ std::string BootstrapResult::method() const {
     m += ", block too short for tau_int: not corrected, error likely underestimated";
   m += fmt::format(": tau_int {:.3g} samples, n_eff {:.3g}", tau.tau_int, tau.n_eff());
   if (!note.empty()) m += "; " + note;
+  if (drift.drifting && note != drift.note()) m += "; " + drift.note();
   return m;
 }
 
@@ -105,7 +107,12 @@ BootstrapResult block_bootstrap_mean(std::span<const double> x, const BootstrapO
   const double kept = 1.0 - double(b) / double(n) - lacks;
   r.corrected = kept >= 0.5;
   r.correction = r.corrected ? 1.0 / std::sqrt(kept) : 1.0;
-  r.error = r.raw_error * r.correction;
+  r.error = r.stationary_error = r.raw_error * r.correction;
+  r.drift = split_half_drift(x, o.reference.window);
+  if (r.drift.drifting) {
+    r.error = std::max(r.error, r.drift.systematic());
+    if (r.note.empty()) r.note = r.drift.note();
+  }
   return r;
 }
 

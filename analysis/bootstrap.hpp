@@ -17,12 +17,15 @@
 // test_error_coverage.cpp). With a reference, the part of tau_int beyond the series' own window
 // lacks tau_ref / b instead. A block so short that this factor is below 1/2 is not corrected, and
 // the method string says the error is likely underestimated.
+// Drift. A series whose halves differ beyond their errors (drift.hpp, with the reference's window)
+// is not converged, and its error is at least that difference.
 // Resampling is deterministic: a splitmix64 stream from a fixed seed, so reruns give equal errors.
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "analysis/autocorrelation.hpp"
+#include "analysis/drift.hpp"
 
 namespace thicken::analysis {
 
@@ -40,7 +43,8 @@ struct BootstrapOptions {
 
 struct BootstrapResult {
   double mean = 0.0;        // of the original series
-  double error = 0.0;       // standard deviation of the resampled means, bias-corrected
+  double error = 0.0;       // standard deviation of the resampled means, bias-corrected, raised by the drift check
+  double stationary_error = 0.0;  // the same before the drift check
   double raw_error = 0.0;   // the same without the correction
   double correction = 1.0;  // error / raw_error
   std::int64_t n = 0;
@@ -49,6 +53,7 @@ struct BootstrapResult {
   bool block_capped = false;  // the automatic block hit n/5
   bool corrected = false;     // false: the block is too short for tau_int (see above)
   AutocorrelationTime tau;    // of the series
+  DriftCheck drift;           // split-half check: a drifting series' error is at least the halves' difference
   std::string note;           // convergence_note(tau), else the reference's: "" or "not converged: .."
   bool converged() const { return note.empty(); }
   std::string method() const;

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "analysis/drift.hpp"
 
 namespace thicken::analysis {
 
@@ -43,6 +46,12 @@ MeanEstimate estimate_mean(std::span<const double> x) {
                          "tau_int {:.3g} samples, n_eff {:.3g}, error uncertain by {:.0f} %",
                          kSokalWindow, a.window, a.tau_int, e.n_eff, 100.0 * a.relative_error());
   if (!e.converged) e.method += "; " + note;
+  const DriftCheck d = split_half_drift(x);
+  if (d.drifting) {
+    e.error = std::max(e.error, d.systematic());
+    e.converged = false;
+    e.method += "; " + d.note();
+  }
   return e;
 }
 

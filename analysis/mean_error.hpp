@@ -12,6 +12,9 @@
 // AR(1) series with a true n_eff of 2.5 and 5 give an estimate of 10 or more in about half the
 // cases, of 20 or more in 10-15 % (tests/analysis/test_error_coverage.cpp). The error of the error
 // is about sqrt(5 / n_eff) (50 % at n_eff 20); the method string gives it.
+//
+// A series whose halves differ beyond their errors (drift.hpp) is not converged either, and its
+// error is at least that difference.
 #include <span>
 #include <string>
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "analysis/bootstrap.hpp"
+#include "analysis/drift.hpp"
 #include "analysis/mean_error.hpp"
 
 namespace thicken::analysis {
@@ -141,7 +142,7 @@ TEST(ErrorCoverage, Ar1LongSeriesMeanAndBootstrap) {
                        [&](std::mt19937_64& g) { return ar1(n, rho, g); }, true, 21);
   expect_variance_right(r.est, "AR(1) 0.9, estimate_mean");
   expect_chi2_in_range(r.est, "AR(1) 0.9, estimate_mean");
-  EXPECT_EQ(r.est.not_converged, 0);
+  EXPECT_LE(r.est.not_converged, 0.03 * 1000);  // the split-half check's 1 % false alarms (drift.hpp)
   expect_variance_right(r.boot, "AR(1) 0.9, bootstrap");
   expect_chi2_in_range(r.boot, "AR(1) 0.9, bootstrap");
   expect_rejected(r.naive, "AR(1) 0.9, sd/sqrt(n)");
@@ -154,7 +155,7 @@ TEST(ErrorCoverage, Ar1SlowLongSeries) {
                        [&](std::mt19937_64& g) { return ar1(n, rho, g); }, false, 22);
   expect_variance_right(r.est, "AR(1) 0.98, estimate_mean");
   expect_chi2_in_range(r.est, "AR(1) 0.98, estimate_mean");
-  EXPECT_EQ(r.est.not_converged, 0);
+  EXPECT_LE(r.est.not_converged, 0.03 * 400);  // the split-half check's 1 % false alarms (drift.hpp)
   expect_rejected(r.naive, "AR(1) 0.98, sd/sqrt(n)");
 }
 
@@ -242,12 +243,54 @@ TEST(ErrorCoverage, SpikySeriesOfASlowNetworkNeedsTheNetworksWindow) {
     BootstrapOptions o;
     o.reference = autocorrelation_time(degree);
     const BootstrapResult shared = block_bootstrap_mean(s, o);
-    own.add(alone.mean - mean_q, alone.error, (2.0 * double(alone.tau.window) + 1.0) / double(n));
+    // The own window's error before the drift check, which catches some of these replicas (their
+    // halves' errors miss the slow part too).
+    own.add(alone.mean - mean_q, alone.stationary_error, (2.0 * double(alone.tau.window) + 1.0) / double(n));
     with_ref.add(shared.mean - mean_q, shared.error, (2.0 * double(shared.tau.window) + 1.0) / double(n));
   }
   expect_rejected(own, "spiky series, its own window");
   expect_variance_right(with_ref, "spiky series, the network's window");
   expect_chi2_in_range(with_ref, "spiky series, the network's window");
+}
+
+// A run that still relaxes inside its averaging window (drift.hpp): AR(1) rho 0.9 (V = 19/n) plus
+// a linear drift of total size D. (a) Without drift the split-half check fires in about 1 % of the
+// replicas (its 99 % level; measured 5 of 400); (b) a drift of D = 60 sqrt(V), whose halves differ
+// by 30 sqrt(V), is flagged by both estimators in most replicas (measured 91 of 100: the drift also
+// lengthens each half's tau_int, which lowers z), and a flagged estimate's error is then at least
+// the halves' difference: for a linear drift, the distance from the window's mean to the run's
+// latest state.
+TEST(ErrorCoverage, DriftingSeriesIsFlaggedAndItsErrorHoldsTheDrift) {
+  const std::size_t n = 4000;
+  const double rho = 0.9, V = variance_of_mean(n, rho, 1 / (1 - rho * rho)), sd = std::sqrt(V);
+  std::mt19937_64 rng(29);
+  const auto drifting = [&](double D) {
+    std::vector<double> x = ar1(n, rho, rng);
+    for (std::size_t t = 0; t < n; ++t) x[t] -= D * double(t) / double(n);
+    return x;
+  };
+  const int R = 400;
+  int flagged = 0;
+  for (int rep = 0; rep < R; ++rep) flagged += estimate_mean(drifting(0.0)).method.find("drifts") != std::string::npos;
+  int found = 0;
+  for (int rep = 0; rep < 100; ++rep) {
+    const std::vector<double> x = drifting(60 * sd);
+    const MeanEstimate e = estimate_mean(x);
+    const BootstrapResult b = block_bootstrap_mean(x);
+    const DriftCheck d = split_half_drift(x);
+    if (!d.drifting) continue;
+    ++found;
+    EXPECT_NE(e.method.find("drifts"), std::string::npos) << e.method;
+    EXPECT_FALSE(e.converged);
+    EXPECT_TRUE(b.drift.drifting);
+    EXPECT_FALSE(b.converged()) << b.method();
+    EXPECT_GE(e.error, d.systematic());
+    EXPECT_GE(b.error, b.drift.systematic());
+    EXPECT_GT(d.systematic(), 0.6 * 30 * sd);
+  }
+  std::printf("stationary: %d of %d flagged; D = 60 sqrt(V): %d of 100 flagged\n", flagged, R, found);
+  EXPECT_LE(flagged, 0.03 * R);  // 1 % expected; 3 % is 4 binomial standard errors above
+  EXPECT_GE(found, 80);
 }
 
 // A reference that has not converged makes the derived series say so.

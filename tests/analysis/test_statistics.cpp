@@ -48,10 +48,12 @@ TEST(Statistics, BlockBootstrapErrorOfAr1Mean) {
     const BootstrapResult b = block_bootstrap_mean(x);
     EXPECT_GE(b.block, 30);  // ~ 10 tau_int
     EXPECT_FALSE(b.block_capped);
-    mean_err += b.error / 20;
+    // The bootstrap itself, before the split-half drift check (drift.hpp), which fires on one of
+    // these 20 stationary series (its 1 % false alarms) and would dominate a mean of 20.
+    mean_err += b.stationary_error / 20;
     BootstrapOptions iid;
     iid.block = 1;
-    mean_naive += block_bootstrap_mean(x, iid).error / 20;
+    mean_naive += block_bootstrap_mean(x, iid).stationary_error / 20;
   }
   EXPECT_NEAR(mean_err / ar1_se(n, rho), 1.0, 0.10);
   // blocks of one sample ignore the correlation: too small by sqrt(2 tau_int) = 3

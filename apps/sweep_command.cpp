@@ -127,15 +127,20 @@ std::uint64_t point_steps(const SweepPoint& p) {
 }
 double particle_steps(const SweepPoint& p) { return double(point_steps(p)) * double(p.scene.system.N); }
 
-// The last strain a point's output holds (it may be being written: "?" then).
-std::string strain_so_far(const PointFiles& f) {
+// The last strain a point's output holds: 0 without one, NaN while it cannot be read (being written).
+double strain_reached(const PointFiles& f) {
+  std::error_code ec;
+  if (!fs::exists(f.h5, ec)) return 0.0;
   try {
-    const auto file = io::h5::File::open(f.h5);
-    const auto s = file.read<double>("timeseries/strain");
-    return s.empty() ? "0" : fmt::format("{:.3g}", s.back());
+    const auto s = io::h5::File::open(f.h5).read<double>("timeseries/strain");
+    return s.empty() ? 0.0 : s.back();
   } catch (const std::exception&) {
-    return "?";
+    return std::nan("");
   }
+}
+std::string strain_so_far(const PointFiles& f) {
+  const double s = strain_reached(f);
+  return std::isnan(s) ? "?" : fmt::format("{:.3g}", s);
 }
 
 std::string self_exe() {
@@ -341,8 +346,18 @@ int sweep_command(const SweepOptions& opt) {
   if (!opt.quiet)
     std::fprintf(stderr, "sweep %s: %zu points: %d done, %d failed before, %zu to run, %d at a time, %d threads each\n",
                  opt.file.c_str(), selected.size(), skipped_ok, skipped_failed, todo.size(), s.jobs, s.threads);
-  double total_ps = 0;
-  for (const auto i : todo) total_ps += particle_steps(points[i]);
+  // The ETA's bookkeeping, in particle-steps: what is left of each point when the sweep starts
+  // (a resumed point from its strain), and what has run since, a running point by its strain.
+  std::map<std::size_t, double> start_strain;
+  double left_ps = 0;
+  for (const auto i : todo) {
+    const double s0 = strain_reached(PointFiles(spec.output, points[i].name));
+    start_strain[i] = std::isnan(s0) ? 0.0 : s0;
+    left_ps += particle_steps(points[i]) * (1 - start_strain[i] / points[i].scene.run.strain);
+  }
+  const auto ps_since_start = [&](std::size_t i, double strain) {
+    return particle_steps(points[i]) * std::max(0.0, strain - start_strain[i]) / points[i].scene.run.strain;
+  };
 
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
@@ -382,7 +397,8 @@ int sweep_command(const SweepOptions& opt) {
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid > 0 && running.count(pid)) {
-      const SweepPoint& p = points[running[pid]];
+      const std::size_t running_index = running[pid];
+      const SweepPoint& p = points[running_index];
       const PointFiles f(spec.output, p.name);
       running.erase(pid);
       fs::remove(f.running, ec);
@@ -390,7 +406,7 @@ int sweep_command(const SweepOptions& opt) {
       if (code == 0) {
         std::ofstream(f.done) << "ok\n";
         ++finished;
-        done_ps += particle_steps(p);
+        done_ps += ps_since_start(running_index, p.scene.run.strain);
         if (!opt.quiet) std::fprintf(stderr, "sweep: %s done\n", p.name.c_str());
       } else if (code == 3 || code == 2 || code == 1) {
         std::ofstream(f.failed) << "exit " << code << ": " << last_lines(f.log, 3);
@@ -409,14 +425,18 @@ int sweep_command(const SweepOptions& opt) {
       last_report = now;
       const double elapsed = std::chrono::duration<double>(now - t0).count();
       std::string run_list;
+      double progress_ps = done_ps;
       for (const auto& [_, i] : running) {
         const PointFiles f(spec.output, points[i].name);
+        const double strain = strain_reached(f);
+        if (!std::isnan(strain)) progress_ps += ps_since_start(i, strain);
         run_list += fmt::format(" {} (strain {} of {:g})", points[i].name, strain_so_far(f), points[i].scene.run.strain);
       }
-      const double eta = done_ps > 0 ? (total_ps - done_ps) * elapsed / done_ps : std::nan("");
+      // At most: a point with run.target_error may stop before its run.strain.
+      const double eta = progress_ps > 0 ? std::max(0.0, left_ps - progress_ps) * elapsed / progress_ps : std::nan("");
       std::fprintf(stderr, "sweep: %d done, %zu running:%s; %zu left, %d failed; ETA %s\n", skipped_ok + finished,
                    running.size(), run_list.c_str(), todo.size() - next, failed,
-                   std::isnan(eta) ? "-" : fmt::format("{:.0f} s", eta).c_str());
+                   std::isnan(eta) ? "-" : fmt::format("at most {:.0f} s", eta).c_str());
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }

@@ -28,7 +28,7 @@ std::int64_t BoundaryNoise::apply(Particles& p, const Box& box, const PairList& 
       // The pass's coefficients for this gap (pair_forces.cpp), so that its draw is rebuilt exactly.
       const double r = std::sqrt(r2), inv_r = 1.0 / r;
       const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
-      const double xi = lubrication_xi(-(2 * a - r) * inv_a, ph.lub_gap_shift, ph.lub_delta);
+      const double xi = lubrication_xi(-(2 * a - r) * inv_a, ph.lub_gap_shift(), ph.lub_delta);
       const double Lg = 0.0 - log_branch_free(std::min(xi, 1.0));
       const double X = 1.0 / xi;
       const double a_sq = ph.c_squeeze * X + c_squeeze_log * Lg;

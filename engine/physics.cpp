@@ -63,7 +63,7 @@ Physics make_physics(const Scene& s) {
   p.log_terms = s.lubrication.log_terms;
   p.squeeze_log = s.lubrication.squeeze_log;
   p.lub_delta = s.lubrication.delta;
-  p.lub_gap_shift = s.validation.gap_clamp ? 0.0 : p.lub_delta;
+  p.gap_clamp = s.validation.gap_clamp;
   // LAMMPS' pair modes subtract the flow at the contact points, 2a apart, where model.md's relative
   // surface velocity carries the flow between the centres, r apart: the difference is overlap Gamma.n.
   p.contact_point_flow = s.validation.contact_point_flow ? p.rate : 0.0;

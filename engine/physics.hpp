@@ -37,7 +37,7 @@ struct Physics {
   // LAMMPS peer artefacts, for validation only (ValidationParams, docs/validation.md)
   double lammps_spin_shift = 0.0;  // rate (Lz - 1): taken off the pair's spin sum (y) in the lubrication modes
   bool boundary_noise = false, one_body_stresslet = false, unsymmetrised_xz = false;
-  double lub_gap_shift = 1e-3;     // delta, or 0 with LAMMPS' gap clamp (lubrication_xi)
+  bool gap_clamp = false;           // LAMMPS' clamp of the lubrication gap (lubrication_xi)
   double contact_point_flow = 0.0;  // rate with LAMMPS' contact-point flow, else 0: the pair modes see du + overlap rate n_z x
   // integration
   Scheme scheme = Scheme::verlet;
@@ -49,6 +49,8 @@ struct Physics {
   double cutoff = 1.0, skin = 0.05;
 
   double omega_flow_y() const { return drag_spin_y; }
+  // The shift of lubrication_xi: delta (model.md), or 0 with LAMMPS' clamp.
+  double lub_gap_shift() const { return gap_clamp ? 0.0 : lub_delta; }
   // Strain per step; without shear, strain-valued scene keys are read as times.
   double strain_per_step() const { return rate > 0 ? rate * dt : dt; }
   // eta_r = sigma_xz / (eta0 rate), without the solvent's 1; NaN without shear or solvent.

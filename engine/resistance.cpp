@@ -102,7 +102,7 @@ void ResistanceMatrix::pair_coefficients(const Particles& p, const Box& box, con
       // The same expressions as the force pass (engine/pair_forces.cpp), so R is its exact Jacobian.
       const double r = std::sqrt(r2), inv_r = 1.0 / r;
       const double overlap = 2 * a - r;
-      const double xi = lubrication_xi(-overlap * inv_a, ph_.lub_gap_shift, ph_.lub_delta);
+      const double xi = lubrication_xi(-overlap * inv_a, ph_.lub_gap_shift(), ph_.lub_delta);
       const double X = 1.0 / xi;
       const double Lg = 0.0 - log_branch_free(std::min(xi, 1.0));
       double* c = &coef_[kCoef * q];

@@ -7,7 +7,8 @@
 #   bench/flow_curve.sh [OUT]          (default OUT = flow-curve)
 # Env: RATES, STRAIN, STRAIN_MIN, JOBS (2: single-threaded points at a time), BUILD (build),
 #      VARIANTS ("model peer"), PEER (1; 0 = thicken only), NEWTON (off, as in.peer; "on" too:
-#      NEWTON="off on"). Finished points are kept and skipped, so an interrupted call resumes.
+#      NEWTON="off on"), SEEDS (more noise seeds of thicken's points, e.g. "2 3 4 5": system.seed,
+#      the same packing). Finished points are kept and skipped, so an interrupted call resumes.
 # Cost on 2 cores: thicken about 5 minutes per variant, LAMMPS about an hour.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -32,13 +33,13 @@ if [[ ${PEER:-1} == 1 ]]; then
   done
 fi
 
-thicken_point() {  # variant rate
-  local variant=$1 rate=$2 dt
+thicken_point() {  # variant rate [seed]: without a seed the scene's own (its noise), else system.seed
+  local variant=$1 rate=$2 seed=${3:-} dt
   read -r dt _ < <(point_steps "$rate")
-  local file=$out/thicken-$variant-r$rate.h5 on=false
+  local file=$out/thicken-$variant-r$rate${seed:+-s$seed}.h5 on=false
   [[ $variant == peer ]] && on=true
   [[ -s $file.done ]] && return 0
-  "$build/thicken" run "$root/scenes/peer-1688.toml" --quiet --threads 1 -o "$file" \
+  "$build/thicken" run "$root/scenes/peer-1688.toml" --quiet --threads 1 -o "$file" ${seed:+--set system.seed=$seed} \
     --set flow.rate="$rate" --set integrator.dt="$dt" --set run.strain="$STRAIN" --set run.strain_min="$strain_min" \
     --set validation.lammps_rotation=$on --set validation.boundary_noise=$on \
     --set validation.one_body_stresslet=$on --set validation.unsymmetrised_xz=$on \
@@ -48,5 +49,8 @@ thicken_point() {  # variant rate
 export -f thicken_point point_steps; export out build root STRAIN strain_min
 for variant in ${VARIANTS:-model peer}; do
   printf '%s\n' $RATES_LIST | xargs -P "${JOBS:-2}" -I{} bash -c "thicken_point $variant {}"
+  for seed in ${SEEDS:-}; do  # more noise seeds of every rate, combined by table.py
+    printf '%s\n' $RATES_LIST | xargs -P "${JOBS:-2}" -I{} bash -c "thicken_point $variant {} $seed"
+  done
 done
 /usr/bin/python3 "$here/flow_curve/table.py" "$out" --strain-min "$strain_min" --png "$out/flow_curve.png"

@@ -6,7 +6,9 @@
 For each rate and engine: eta_r +- error over strain > strain_min, contacts per particle (the
 contact network's 2E/N, thicken analyze on both engines' snapshots) and R_4 +- error (slab
 criterion). thicken: OUT/thicken-<variant>-r<rate>.h5; LAMMPS: OUT/lammps-<newton>-r<rate>.log
-(sxz every 0.01 strain) and OUT/lammps-<newton>-r<rate>.h5 (thicken analyze of its dump). Both
+(sxz every 0.01 strain) and OUT/lammps-<newton>-r<rate>.h5 (thicken analyze of its dump); more noise
+seeds of a thicken point as OUT/thicken-<variant>-r<rate>-s<seed>.h5 (flow_curve.sh's SEEDS), combined
+by combine(). Both
 engines' eta_r errors come from the same estimator, here: the integrated autocorrelation time with
 Sokal's automatic window (c = 10, as analysis/mean_error.hpp), error = sqrt(2 tau var / n). The last columns compare each
 thicken variant with the peer: the difference over the combined standard error.
@@ -84,6 +86,21 @@ def thicken_eta(h5, strain_min):
         return ts["eta_r"][()][s > strain_min]
 
 
+def combine(runs):
+    """Runs of one point with independent noise (OUT/...-r<rate>-s<seed>.h5): the error-weighted
+    mean, its error at least the seeds' spread sd/sqrt(n) (as thicken fss and plot combine seeds);
+    contacts and R_4 averaged."""
+    if len(runs) == 1:
+        return runs[0]
+    eta = np.array([r[0] for r in runs]); err = np.array([r[1] for r in runs])
+    w = 1 / err**2
+    mean = float(np.sum(w * eta) / np.sum(w))
+    e = max(float(math.sqrt(1 / np.sum(w))), float(np.std(eta, ddof=1) / math.sqrt(len(eta))))
+    r4 = np.array([r[3] for r in runs])
+    return (mean, e, float(np.mean([r[2] for r in runs])), float(np.mean(r4)),
+            max(float(np.sqrt(np.sum(np.array([r[4] for r in runs])**2)) / len(runs)), float(np.std(r4, ddof=1) / math.sqrt(len(r4)))))
+
+
 def label(engine, variant):
     if engine == "lammps":
         return f"LAMMPS peer (newton {variant})"
@@ -98,9 +115,9 @@ def main():
     o = ap.parse_args()
     if not os.path.isdir(o.out):
         sys.exit(f"table.py: {o.out}: no such folder")
-    rows = {}  # (engine, variant) -> rate -> (eta, err, contacts, R4, R4err)
-    for path in glob.glob(os.path.join(o.out, "*-r*.h5")):
-        m = re.match(r"(thicken|lammps)-(.+)-r([0-9.]+)\.h5$", os.path.basename(path))
+    runs = {}  # (engine, variant) -> rate -> [(eta, err, contacts, R4, R4err), one per noise seed]
+    for path in sorted(glob.glob(os.path.join(o.out, "*-r*.h5"))):
+        m = re.match(r"(thicken|lammps)-(.+)-r([0-9.]+)(?:-s[0-9]+)?\.h5$", os.path.basename(path))
         if not m:
             continue
         engine, variant, rate = m.group(1), m.group(2), float(m.group(3))
@@ -114,7 +131,9 @@ def main():
         except (OSError, KeyError) as e:
             print(f"# skipped {path}: {e}", file=sys.stderr)
             continue
-        rows.setdefault((engine, variant), {})[rate] = (eta, err, c, r4, r4e)
+        runs.setdefault((engine, variant), {}).setdefault(rate, []).append((eta, err, c, r4, r4e))
+    rows = {k: {r: combine(v) for r, v in by_rate.items()} for k, by_rate in runs.items()}
+    seeds = {k: {r: len(v) for r, v in by_rate.items()} for k, by_rate in runs.items()}
     if not rows:
         sys.exit(f"table.py: {o.out}: no finished points")
     series = sorted(rows, key=lambda k: (k[0] != "lammps", k[1]))
@@ -132,7 +151,8 @@ def main():
         for k in series:
             if r in rows[k]:
                 eta, err, c, r4, r4e = rows[k][r]
-                cells += [f"{eta:.1f} +- {err:.1f}", f"{c:.2f}", f"{r4:.2f} +- {r4e:.2f}"]
+                n = seeds[k][r]
+                cells += [f"{eta:.1f} +- {err:.1f}" + (f" ({n} seeds)" if n > 1 else ""), f"{c:.2f}", f"{r4:.2f} +- {r4e:.2f}"]
             else:
                 cells += ["-", "-", "-"]
         if peer:

@@ -3,7 +3,8 @@
 # LAMMPS peer side by side: rates 0.5 .. 20, STRAIN (10) strain units each, averages over strain >
 # STRAIN_MIN (2), the same dt in both (bench/flow_curve/points.sh). thicken runs twice: as model.md
 # says ("model") and with the [validation] switches that reproduce the peer's artefacts ("peer";
-# docs/validation.md). Prints the table of bench/flow_curve/table.py and writes OUT/flow_curve.png.
+# docs/validation.md; VARIANTS=peer-newton-on: all but validation.boundary_noise, to set against
+# NEWTON=on). Prints the table of bench/flow_curve/table.py and writes OUT/flow_curve.png.
 #   bench/flow_curve.sh [OUT]          (default OUT = flow-curve)
 # Env: RATES, STRAIN, STRAIN_MIN, JOBS (2: single-threaded points at a time), BUILD (build),
 #      VARIANTS ("model peer"), PEER (1; 0 = thicken only), NEWTON (off, as in.peer; "on" too:
@@ -36,12 +37,15 @@ fi
 thicken_point() {  # variant rate [seed]: without a seed the scene's own (its noise), else system.seed
   local variant=$1 rate=$2 seed=${3:-} dt
   read -r dt _ < <(point_steps "$rate")
-  local file=$out/thicken-$variant-r$rate${seed:+-s$seed}.h5 on=false
-  [[ $variant == peer ]] && on=true
+  local file=$out/thicken-$variant-r$rate${seed:+-s$seed}.h5 on=false boundary=false
+  case $variant in  # model: none; peer: every switch; peer-newton-on: all but the boundary noise
+    peer) on=true boundary=true ;;
+    peer-newton-on) on=true ;;
+  esac
   [[ -s $file.done ]] && return 0
   "$build/thicken" run "$root/scenes/peer-1688.toml" --quiet --threads 1 -o "$file" ${seed:+--set system.seed=$seed} \
     --set flow.rate="$rate" --set integrator.dt="$dt" --set run.strain="$STRAIN" --set run.strain_min="$strain_min" \
-    --set validation.lammps_rotation=$on --set validation.boundary_noise=$on \
+    --set validation.lammps_rotation=$on --set validation.boundary_noise=$boundary \
     --set validation.one_body_stresslet=$on --set validation.unsymmetrised_xz=$on \
     --set validation.gap_clamp=$on --set validation.contact_point_flow=$on > "$file.txt" 2>&1
   date -u +%FT%TZ > "$file.done"

@@ -104,7 +104,8 @@ def combine(runs):
 def label(engine, variant):
     if engine == "lammps":
         return f"LAMMPS peer (newton {variant})"
-    return {"model": "thicken, model.md", "peer": "thicken, validation switches"}.get(variant, f"thicken ({variant})")
+    return {"model": "thicken, model.md", "peer": "thicken, validation switches",
+            "peer-newton-on": "thicken, switches but boundary noise"}.get(variant, f"thicken ({variant})")
 
 
 def main():

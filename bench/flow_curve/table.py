@@ -11,7 +11,8 @@ seeds of a thicken point as OUT/thicken-<variant>-r<rate>-s<seed>.h5 (flow_curve
 by combine(). Both
 engines' eta_r errors come from the same estimator, here: the integrated autocorrelation time with
 Sokal's automatic window (c = 10, as analysis/mean_error.hpp), error = sqrt(2 tau var / n). The last columns compare each
-thicken variant with the peer: the difference over the combined standard error.
+thicken variant with the peer it emulates (LAMMPS newton off; newton on for peer-newton-on): the
+difference over the combined standard error.
 """
 import argparse
 import glob
@@ -143,8 +144,12 @@ def main():
     head = ["rate"]
     for e, v in series:
         head += [f"{e} {v}: eta_r", "contacts", "R_4"]
+    # each thicken variant against the peer it emulates: peer-newton-on against LAMMPS' newton on
+    def reference(k):
+        return ("lammps", "on") if k[1] == "peer-newton-on" and ("lammps", "on") in rows else peer
+
     if peer:
-        head += [f"({e} {v} - peer)/sigma" for e, v in series if e == "thicken"]
+        head += [f"({e} {v} - lammps {reference((e, v))[1]})/sigma" for e, v in series if e == "thicken"]
     print("| " + " | ".join(head) + " |")
     print("|" + " --- |" * len(head))
     for r in rates:
@@ -160,8 +165,9 @@ def main():
             for k in series:
                 if k[0] != "thicken":
                     continue
-                if r in rows[k] and r in rows[peer]:
-                    a, b = rows[k][r], rows[peer][r]
+                ref = reference(k)
+                if r in rows[k] and r in rows[ref]:
+                    a, b = rows[k][r], rows[ref][r]
                     cells.append(f"{(a[0] - b[0]) / math.hypot(a[1], b[1]):+.2f}")
                 else:
                     cells.append("-")

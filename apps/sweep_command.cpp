@@ -351,8 +351,10 @@ int sweep_command(const SweepOptions& opt) {
   std::map<std::size_t, double> start_strain;
   double left_ps = 0;
   for (const auto i : todo) {
-    const double s0 = strain_reached(PointFiles(spec.output, points[i].name));
-    start_strain[i] = std::isnan(s0) ? 0.0 : s0;
+    const PointFiles f(spec.output, points[i].name);
+    std::error_code ec;
+    const double s0 = fs::exists(f.ckpt, ec) ? strain_reached(f) : 0.0;  // without a checkpoint it starts over
+    start_strain[i] = std::isnan(s0) ? 0.0 : std::min(s0, points[i].scene.run.strain);
     left_ps += particle_steps(points[i]) * (1 - start_strain[i] / points[i].scene.run.strain);
   }
   const auto ps_since_start = [&](std::size_t i, double strain) {
@@ -430,7 +432,9 @@ int sweep_command(const SweepOptions& opt) {
         const PointFiles f(spec.output, points[i].name);
         const double strain = strain_reached(f);
         if (!std::isnan(strain)) progress_ps += ps_since_start(i, strain);
-        run_list += fmt::format(" {} (strain {} of {:g})", points[i].name, strain_so_far(f), points[i].scene.run.strain);
+        run_list += fmt::format(" {} (strain {} of {:g})", points[i].name,
+                                std::isnan(strain) ? std::string("?") : fmt::format("{:.3g}", strain),
+                                points[i].scene.run.strain);
       }
       // At most: a point with run.target_error may stop before its run.strain.
       const double eta = progress_ps > 0 ? std::max(0.0, left_ps - progress_ps) * elapsed / progress_ps : std::nan("");

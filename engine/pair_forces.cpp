@@ -37,7 +37,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const double c_squeeze = ph.c_squeeze, c_squeeze_log = ph.squeeze_log ? ph.c_squeeze * 0.9 : 0.0;
   const double c_shear = ph.c_shear, c_pump = ph.c_pump, delta = ph.lub_delta;
   const double spin_shift_a = a * ph.lammps_spin_shift;
-  const double gap_shift = ph.lub_gap_shift(), cp_flow = ph.contact_point_flow;
+  const double gap_shift = ph.lub_gap_shift(), cp_flow = ph.contact_point_flow_rate();
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();

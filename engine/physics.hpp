@@ -38,7 +38,7 @@ struct Physics {
   double lammps_spin_shift = 0.0;  // rate (Lz - 1): taken off the pair's spin sum (y) in the lubrication modes
   bool boundary_noise = false, one_body_stresslet = false, unsymmetrised_xz = false;
   bool gap_clamp = false;           // LAMMPS' clamp of the lubrication gap (lubrication_xi)
-  double contact_point_flow = 0.0;  // rate with LAMMPS' contact-point flow, else 0: the pair modes see du + overlap rate n_z x
+  bool contact_point_flow = false;  // LAMMPS' contact-point flow: the pair modes see du + overlap rate n_z x
   // integration
   Scheme scheme = Scheme::verlet;
   double dt = 0.0;
@@ -51,6 +51,8 @@ struct Physics {
   double omega_flow_y() const { return drag_spin_y; }
   // The shift of lubrication_xi: delta (model.md), or 0 with LAMMPS' clamp.
   double lub_gap_shift() const { return gap_clamp ? 0.0 : lub_delta; }
+  // The factor of overlap n_z x in the pair modes' du: the rate with LAMMPS' contact-point flow, else 0.
+  double contact_point_flow_rate() const { return contact_point_flow ? rate : 0.0; }
   // Strain per step; without shear, strain-valued scene keys are read as times.
   double strain_per_step() const { return rate > 0 ? rate * dt : dt; }
   // eta_r = sigma_xz / (eta0 rate), without the solvent's 1; NaN without shear or solvent.

@@ -7,6 +7,7 @@
 
 #include "engine/errors.hpp"
 #include "io/h5.hpp"
+#include "io/replace_file.hpp"
 
 namespace thicken::io {
 
@@ -123,9 +124,8 @@ void write_checkpoint(const std::string& path, const SimulationState& st, const 
     std::filesystem::remove(tmp, ec);
     throw;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw IoError(fmt::format("{}: cannot write the checkpoint: {}", path, ec.message()));
+  if (const auto ec = replace_file(tmp, path))
+    throw IoError(fmt::format("{}: cannot write the checkpoint: {}", path, ec.message()));
 }
 
 SimulationState read_checkpoint(const std::string& path, std::string* scene_toml, RunProgress* progress) {

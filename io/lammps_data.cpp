@@ -13,6 +13,7 @@
 
 #include "engine/errors.hpp"
 #include "io/line_reader.hpp"
+#include "io/replace_file.hpp"
 
 namespace thicken::io {
 namespace {
@@ -222,9 +223,8 @@ void write_lammps_data(const std::string& path, const std::vector<double>& x, co
     }
     if (!out) throw InputError(fmt::format("{}: writing the data file failed", path));
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot write the data file: {}", path, ec.message()));
+  if (const auto ec = replace_file(tmp, path))
+    throw InputError(fmt::format("{}: cannot write the data file: {}", path, ec.message()));
 }
 LammpsData read_lammps_data_header(const std::string& path) { return DataParser(path).run(true); }
 

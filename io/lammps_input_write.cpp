@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "engine/errors.hpp"
+#include "io/replace_file.hpp"
 #include "io/scene.hpp"
 #include "io/version.hpp"
 
@@ -270,9 +271,8 @@ void write_text_file(const std::string& path, const std::string& text) {
     out << text;
     if (!out) throw InputError(fmt::format("{}: writing the file failed", path));
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot write the file: {}", path, ec.message()));
+  if (const auto ec = replace_file(tmp, path))
+    throw InputError(fmt::format("{}: cannot write the file: {}", path, ec.message()));
 }
 
 }  // namespace thicken::io

@@ -10,7 +10,9 @@
 #include <fstream>
 #include <limits>
 
+#include "engine/errors.hpp"
 #include "io/h5.hpp"
+#include "io/replace_file.hpp"
 
 namespace thicken::io {
 
@@ -112,7 +114,8 @@ void write_sweep_table(const std::vector<SweepRow>& rows, const std::string& csv
       out << "\n";
     }
     out.close();
-    std::filesystem::rename(tmp, csv);
+    if (const auto ec = replace_file(tmp, csv))
+      throw IoError(fmt::format("{}: cannot write the table: {}", csv, ec.message()));
   }
   const std::string tmp = h5 + ".tmp";
   {
@@ -141,7 +144,8 @@ void write_sweep_table(const std::vector<SweepRow>& rows, const std::string& csv
     }
     f.close();
   }
-  std::filesystem::rename(tmp, h5);
+  if (const auto ec = replace_file(tmp, h5))
+    throw IoError(fmt::format("{}: cannot write the table: {}", h5, ec.message()));
 }
 
 }  // namespace thicken::io

@@ -8,9 +8,11 @@
 #include <numbers>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "engine/errors.hpp"
 #include "io/scene_keys.hpp"
+#include "io/sweep_file.hpp"
 
 namespace fs = std::filesystem;
 using thicken::InputError;
@@ -324,4 +326,23 @@ TEST_F(SceneTest, ShippedScenesLoad) {
   EXPECT_EQ(load_scene((scenes / "paper-13500.toml").string()).system.N, 13500);
   EXPECT_EQ(load_scene((scenes / "paper-45563.toml").string()).system.N, 45563);
   EXPECT_DOUBLE_EQ(load_scene((scenes / "paper-45563.toml").string()).system.L, 34.92);
+}
+
+// The paper's scenes and the two study sweeps share the regularisation that gives the paper's R_4
+// (docs/scenes.md, "Where the physics defaults come from"); the default scene keeps model.md's.
+TEST_F(SceneTest, PaperScenesAndStudySweepsShareTheirRegularisation) {
+  const fs::path scenes = fs::path(THICKEN_SOURCE_DIR) / "scenes";
+  EXPECT_DOUBLE_EQ(load_scene((scenes / "quick.toml").string()).lubrication.delta, 1e-3);
+  for (const char* name : {"paper-1688", "paper-13500", "paper-45563"})
+    EXPECT_DOUBLE_EQ(load_scene((scenes / (std::string(name) + ".toml")).string()).lubrication.delta, 3e-4) << name;
+  const std::pair<const char*, std::size_t> sweeps[] = {{"laptop/dst-transition.toml", 16},
+                                                        {"paper/rigidity-percolation.toml", 39}};
+  for (const auto& [file, n] : sweeps) {
+    const auto points = thicken::io::expand_sweep(thicken::io::read_sweep((scenes / file).string()));
+    ASSERT_EQ(points.size(), n) << file;
+    for (const auto& p : points) EXPECT_DOUBLE_EQ(p.scene.lubrication.delta, 3e-4) << file << " " << p.name;
+  }
+  // The paper's sizes: the sweep's largest is the paper's 45563 at phi = 0.56.
+  const auto paper = thicken::io::expand_sweep(thicken::io::read_sweep((scenes / "paper/rigidity-percolation.toml").string()));
+  EXPECT_EQ(paper.back().scene.system.N, 45563);
 }

@@ -27,8 +27,9 @@ std::error_code replace_file(const std::string& tmp, const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) return ec;
-  const auto folder = std::filesystem::absolute(path).parent_path();
-  return sync_path(folder.string(), O_RDONLY | O_DIRECTORY);
+  const auto full = std::filesystem::absolute(path, ec);
+  if (ec) return ec;
+  return sync_path(full.parent_path().string(), O_RDONLY | O_DIRECTORY);
 }
 
 }  // namespace thicken::io

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/fast_log.hpp"
+#include "engine/contact_dashpot.hpp"
 #include "engine/pair_noise.hpp"
 
 namespace thicken {
@@ -31,7 +32,7 @@ std::int64_t BoundaryNoise::apply(Particles& p, const Box& box, const PairList& 
       const double xi = lubrication_xi(-(2 * a - r) * inv_a, ph.lub_gap_shift(), ph.lub_delta);
       const double Lg = 0.0 - log_branch_free(std::min(xi, 1.0));
       const double X = 1.0 / xi;
-      const double a_sq = ph.c_squeeze * X + c_squeeze_log * Lg;
+      const double a_sq = ph.c_squeeze * X + c_squeeze_log * Lg + dashpot_in_contact(2 * a - r, ph.c_dash);
       const std::uint64_t key = list.noise_key[q];
       const double sgn = list.noise_flip[q] ? -noise_scale : noise_scale;
       double g[8], h[8];

@@ -11,6 +11,7 @@
 
 #include "engine/fast_log.hpp"
 #include "engine/pair_compact.hpp"
+#include "engine/contact_dashpot.hpp"
 #include "engine/pair_noise.hpp"
 #include "engine/row_expand.hpp"
 
@@ -38,6 +39,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const double c_shear = ph.c_shear, c_pump = ph.c_pump, delta = ph.lub_delta;
   const double spin_shift_a = a * ph.lammps_spin_shift;
   const double gap_shift = ph.lub_gap_shift(), cp_flow = ph.contact_point_flow_rate();
+  const double c_dash = ph.c_dash;
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -87,7 +89,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
                                                     pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, inv_a, jump, cut2, noise_scale, \
                                                     sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
-                                                    c_pump, delta, spin_shift_a, gap_shift, cp_flow, n, ph, pair_virial)
+                                                    c_pump, delta, spin_shift_a, gap_shift, cp_flow, c_dash, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -177,6 +179,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         const double overlap = 2 * a - r;
         b.nx[m] = nx, b.ny[m] = ny, b.nz[m] = nz, b.overlap[m] = overlap;
         if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
+        if constexpr (Contact) b.vn[m] = vn;
         double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
         if constexpr (Lub) {
           // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1; LAMMPS' clamp under
@@ -212,7 +215,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           if constexpr (Noise) {
             double g[7];
             get_g(m, g);
-            const PairNoise k = pair_noise(g, b.sgn[m], noise_scale, a_sq, Lg, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
+            // The contact dashpot's noise rides on the squeeze mode's (FDT for both).
+            const double a_n = a_sq + dashpot_in_contact(overlap, c_dash);
+            const PairNoise k = pair_noise(g, b.sgn[m], noise_scale, a_n, Lg, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
             fx += k.bx, fy += k.by, fz += k.bz;
             tix = (tix + k.nbx) + k.qx, tiy = (tiy + k.nby) + k.qy, tiz = (tiz + k.nbz) + k.qz;
             tjx = (tjx + k.nbx) - k.qx, tjy = (tjy + k.nby) - k.qy, tjz = (tjz + k.nbz) - k.qz;
@@ -247,8 +252,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         for (std::int32_t t = 0; t < nc; ++t) {
           const std::int32_t m = b.cm[t], q = q0 + m;
           const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m], overlap = b.overlap[m];
-          const double fn = ph.kn * overlap;  // Hookean repulsion (§1.2)
-          const double cx = -fn * nx, cy = -fn * ny, cz = -fn * nz;
+          const double fn = ph.kn * overlap;  // Hookean repulsion (§1.2); friction's cap sees this part only
+          const double fc = c_dash * b.vn[m] - fn;  // with the normal dashpot (exactly -fn without one)
+          const double cx = fc * nx, cy = fc * ny, cz = fc * nz;
           double fx = cx, fy = cy, fz = cz;
           if (overlap > part.max_overlap) {
             part.max_overlap = overlap;

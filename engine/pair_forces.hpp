@@ -76,13 +76,13 @@ class PairForces {
   // Per-thread buffers of the pass over one chunk, indexed by the chunk's listed pair m
   // (every pair in cutoff plus skin: those beyond the cutoff get zero coefficients).
   struct Scratch {
-    static constexpr int kDoubles = 42;
+    static constexpr int kDoubles = 43;
     struct View {
       std::int32_t* cm;            // pair m of contact t
       std::uint8_t* touch;         // pair m is in contact (its spring survives)
       double *dx, *dy, *dz;        // minimum image (stored only for the virials)
       double *xi, *yi, *zi;        // position of pair m's first particle
-      double *nx, *ny, *nz, *overlap, *utx, *uty, *utz;
+      double *nx, *ny, *nz, *overlap, *utx, *uty, *utz, *vn;  // vn: normal relative velocity (dashpot)
       double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;  // force on i, torques on i and j
       double *lfx, *lfy, *lfz, *bx, *by, *bz;                     // lubrication and noise forces (stress)
       double *vix, *viy, *viz, *wix, *wiy, *wiz;  // velocity and spin of pair m's first particle
@@ -114,7 +114,7 @@ class PairForces {
                           &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix,    &v.tiy,  &v.tiz, &v.tjx,     &v.tjy,
                           &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sgn,
                           &v.g0,  &v.g1,  &v.g2,  &v.g3,  &v.g4,  &v.g5,     &v.g6,   &v.vix, &v.viy,     &v.viz,
-                          &v.wix, &v.wiy, &v.wiz};
+                          &v.wix, &v.wiy, &v.wiz, &v.vn};
       static_assert(sizeof(slots) / sizeof(slots[0]) == kDoubles);
       double* base = d.data();
       for (double** s : slots) *s = base, base += cap;

@@ -35,6 +35,12 @@ Physics make_physics(const Scene& s) {
                                  s.source, p.kn));
   p.kt = s.contact.kt_ratio * p.kn;
   p.mu = s.contact.mu;
+  // The dashpot's damping ratio is that of the pair's own spring (reduced mass m/2), so a collision's
+  // restitution does not depend on k: a hard-contact limit exists (docs/science.md, "The contact dashpot").
+  p.c_dash = p.contact ? 2 * s.contact.damping_ratio * std::sqrt(p.kn * p.mass / 2) : 0.0;
+  if (p.c_dash > 0 && p.scheme != Scheme::verlet)
+    throw InputError(fmt::format("{}: contact.damping_ratio: the contact dashpot is integrated with "
+                                 "integrator.type = \"verlet\" only", s.source));
   p.friction = p.contact && p.mu > 0 && p.kt > 0;
 
   p.eta0 = s.drag.eta0;
@@ -92,6 +98,7 @@ Physics make_physics(const Scene& s) {
 
 namespace {
 constexpr double kNearContacts = 10.0;  // model.md §5: sum of C over 6-10 near-contacts
+constexpr double kContacts = 6.0;       // touching neighbours of one sphere, each with its dashpot
 }
 
 double auto_time_step(const Physics& p, double safety) {
@@ -116,7 +123,9 @@ double auto_time_step(const Physics& p, double safety) {
   // with several neighbours at once (~10 dashpots in parallel), and needs dt < 2 mu_m / sum C; half
   // of that bound is kept as margin.
   if (p.lubrication && p.scheme == Scheme::verlet)
-    dt = std::min(dt, 0.5 * 2 * mu_m / (kNearContacts * p.c_squeeze / p.lub_delta));
+    dt = std::min(dt, 0.5 * 2 * mu_m / (kNearContacts * p.c_squeeze / p.lub_delta + kContacts * p.c_dash));
+  else if (p.c_dash > 0)
+    dt = std::min(dt, 0.5 * 2 * mu_m / (kContacts * p.c_dash));
   return dt;
 }
 

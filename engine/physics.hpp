@@ -20,6 +20,7 @@ struct Physics {
   // contact (§1.2, §1.3)
   bool contact = true, friction = true;
   double kn = 0.0, kt = 0.0, mu = 0.0;
+  double c_dash = 0.0;  // normal dashpot inside contact: 2 damping_ratio sqrt(kn m/2) (0 = none)
   // lubrication (§1.1), coefficients already multiplied by 6 pi eta0
   bool lubrication = true, log_terms = true, squeeze_log = false;
   double lub_delta = 1e-3, lub_max_gap = 0.5;
@@ -70,7 +71,7 @@ Physics make_physics(const Scene& scene);
 // verlet: dt = min(safety * min(pi sqrt(mu_m / k), pi sqrt(mu_t / k_t)), mu_m / (10 C0)): the normal
 // contact half-period (mu_m = m/2) and the sticking tangential one (mu_t = m/7 with rotation), scaled
 // by the safety factor, capped by half the explicit stability limit of ~10 squeeze dashpots at
-// contact (C0 = 6 pi eta0 a / (4 delta) = 2356 eta0).
+// contact (C0 = 6 pi eta0 a / (4 delta) = 2356 eta0) and of ~6 contact dashpots (c_dash).
 // implicit: the same without the dashpot cap (drag and lubrication are implicit).
 // overdamped: safety * pi * min(1 / (b_n k), 1 / (b_t k_t)), the relaxation times of a contact's
 // normal and sticking tangential modes under drag alone (mobilities b_n = 2/zeta, b_t = 2/zeta +

@@ -25,6 +25,7 @@ const std::vector<SceneKey>& scene_keys() {
         THICKEN_KEY(contact, k),
         THICKEN_KEY(contact, kt_ratio),
         THICKEN_KEY(contact, mu),
+        THICKEN_KEY(contact, damping_ratio),
         THICKEN_KEY(lubrication, enabled),
         THICKEN_KEY(lubrication, delta),
         THICKEN_KEY(lubrication, max_gap),

@@ -165,6 +165,8 @@ void check_physics(const Scene& s, const Checker& c) {
   c.require(ct.k >= 0, "contact.k", fmt::format("must be >= 0 (0 = use k0 * rate), got {}", ct.k));
   c.require(ct.kt_ratio >= 0, "contact.kt_ratio", fmt::format("must be >= 0, got {}", ct.kt_ratio));
   c.require(ct.mu >= 0, "contact.mu", fmt::format("must be >= 0, got {}", ct.mu));
+  c.require(ct.damping_ratio >= 0, "contact.damping_ratio",
+            fmt::format("must be >= 0 (0 = no dashpot), got {}", ct.damping_ratio));
   if (ct.enabled && ct.k == 0) {
     if (s.flow.rate > 0)
       c.require(ct.k0 > 0, "contact.k0", fmt::format("must be > 0 (k = k0 * rate), got {}", ct.k0));

@@ -17,6 +17,12 @@ std::vector<std::string> scene_warnings(const Scene& s) {
     w.push_back(
         "thermal.lubrication_noise = false with lubrication and kT > 0 breaks fluctuation-dissipation (FDT): "
         "the lubrication modes are damped without their noise");
+  // The contact dashpot's noise is drawn with the lubrication's pair noise (engine/contact_dashpot.hpp).
+  if (s.contact.enabled && s.contact.damping_ratio > 0 && s.thermal.kT > 0 &&
+      !(lubricated && s.thermal.lubrication_noise))
+    w.push_back(
+        "contact.damping_ratio > 0 with kT > 0 but without lubrication and its noise breaks fluctuation-dissipation "
+        "(FDT): the dashpot's noise is drawn with the lubrication's pair noise");
   if (s.run.strain <= s.run.strain_min)
     w.push_back(fmt::format("run.strain = {:g} <= run.strain_min = {:g}: no sample will be averaged (raise run.strain "
                             "or lower run.strain_min)",

@@ -48,7 +48,25 @@ void each_leaf(const toml::table& t, const std::string& prefix, F&& f) {
   }
 }
 
-std::string value_text(double v) { return fmt::format("{:g}", v); }
+// A value in a point's name: %g where that reads back as the same number, else the shortest text
+// that does, so that two values never share a name (seeds 1000001 and 1000002 are not "1e+06").
+std::string value_text(double v) {
+  const std::string g = fmt::format("{:g}", v);
+  return std::stod(g) == v ? g : fmt::format("{}", v);
+}
+
+// A [grid] or [zip] list: finite numbers.
+std::vector<double> number_list(const toml::node& n, const std::string& file, const std::string& key) {
+  const auto* a = n.as_array();
+  if (!a || a->empty()) fail(file, key, "expected a non-empty list of numbers");
+  std::vector<double> values;
+  for (const auto& e : *a) {
+    const auto v = e.value<double>();
+    if (!v || !std::isfinite(*v) || e.is_boolean()) fail(file, key, "every value must be a finite number");
+    values.push_back(*v);
+  }
+  return values;
+}
 
 }  // namespace
 
@@ -67,10 +85,11 @@ SweepSpec read_sweep(const std::string& path) {
   SweepSpec s;
   s.file = path;
   const fs::path dir = fs::path(path).parent_path();
-  static const std::set<std::string> known = {"scene", "output", "jobs", "threads", "checkpoint_every", "set", "grid"};
+  static const std::set<std::string> known = {"scene", "output", "jobs", "threads", "checkpoint_every", "set", "grid", "zip"};
   for (const auto& [k, node] : root)
     if (!known.count(std::string(k.str())))
-      fail(path, std::string(k.str()), "unknown key (known: scene, output, jobs, threads, checkpoint_every, [set], [grid])");
+      fail(path, std::string(k.str()),
+           "unknown key (known: scene, output, jobs, threads, checkpoint_every, [set], [grid], [zip])");
   const auto* scene = root["scene"].as_string();
   if (!scene) fail(path, "scene", "required: the base scene file (a string)");
   s.scene = (dir / scene->get()).lexically_normal().string();
@@ -98,27 +117,49 @@ SweepSpec read_sweep(const std::string& path) {
       s.sets.push_back(key + "=" + as_set_value(n, path, "set." + key));
     });
   }
-  const auto* grid = root["grid"].as_table();
-  if (!grid || grid->empty()) fail(path, "grid", "required: a table [grid] of scene keys, each a list of values");
-  each_leaf(*grid, "", [&](const std::string& key, const toml::node& n) {
-    const auto* a = n.as_array();
-    if (!a || a->empty()) fail(path, "grid." + key, "expected a non-empty list of numbers");
-    std::vector<double> values;
-    for (const auto& e : *a) {
-      const auto v = e.value<double>();
-      if (!v || !std::isfinite(*v) || e.is_boolean()) fail(path, "grid." + key, "every value must be a finite number");
-      values.push_back(*v);
-    }
-    std::set<double> seen(values.begin(), values.end());
-    if (seen.size() != values.size()) fail(path, "grid." + key, "a value is listed twice");
+  // A key varied in [grid] or [zip] is given nowhere else.
+  auto once = [&](const std::string& table, const std::string& key) {
     for (const auto& set : s.sets)
       if (set.compare(0, key.size() + 1, key + "=") == 0)
-        fail(path, "grid." + key, fmt::format("is also in [set] ({}); give it in one place", set));
-    s.grid.emplace_back(key, std::move(values));
-  });
+        fail(path, table + "." + key, fmt::format("is also in [set] ({}); give it in one place", set));
+    for (const auto& [other, _] : s.zip)
+      if (other == key) fail(path, table + "." + key, "is also in [zip]; give it in one place");
+  };
+  if (root.contains("zip")) {
+    const auto* zip = root["zip"].as_table();
+    if (!zip || zip->empty()) fail(path, "zip", "expected a table [zip] of scene keys, each a list of one length");
+    each_leaf(*zip, "", [&](const std::string& key, const toml::node& n) {
+      std::vector<double> values = number_list(n, path, "zip." + key);
+      if (!s.zip.empty() && values.size() != s.zip.front().second.size())
+        fail(path, "zip." + key,
+             fmt::format("has {} values, zip.{} has {}: the lists of [zip] are varied together and need one length",
+                         values.size(), s.zip.front().first, s.zip.front().second.size()));
+      once("zip", key);
+      s.zip.emplace_back(key, std::move(values));
+    });
+    std::set<std::vector<double>> entries;
+    for (std::size_t e = 0; e < s.zip.front().second.size(); ++e) {
+      std::vector<double> entry;
+      for (const auto& [_, values] : s.zip) entry.push_back(values[e]);
+      if (!entries.insert(entry).second) fail(path, "zip", fmt::format("entry {} is listed twice", e + 1));
+    }
+  }
+  const auto* grid = root["grid"].as_table();
+  if (root.contains("grid") && (!grid || grid->empty()))
+    fail(path, "grid", "expected a table [grid] of scene keys, each a list of values");
+  if (!grid && s.zip.empty())
+    fail(path, "grid", "required: a table [grid] (or [zip]) of scene keys, each a list of values");
+  if (grid)
+    each_leaf(*grid, "", [&](const std::string& key, const toml::node& n) {
+      std::vector<double> values = number_list(n, path, "grid." + key);
+      std::set<double> seen(values.begin(), values.end());
+      if (seen.size() != values.size()) fail(path, "grid." + key, "a value is listed twice");
+      once("grid", key);
+      s.grid.emplace_back(key, std::move(values));
+    });
   // Every point is a scene validated before the sweep starts: refuse a grid too large to list
   // (a typo such as 1000 values per key) quickly rather than expanding it for minutes.
-  double points = 1;
+  double points = s.zip.empty() ? 1 : double(s.zip.front().second.size());
   for (const auto& [key, values] : s.grid) points *= double(values.size());
   if (points > kMaxSweepPoints)
     fail(path, "grid", fmt::format("{:.0f} points is more than {} in one sweep; split it into several sweep files",
@@ -129,29 +170,37 @@ SweepSpec read_sweep(const std::string& path) {
 std::vector<SweepPoint> expand_sweep(const SweepSpec& spec) {
   // short names for the point names: the key's last part, unless two keys share it
   std::map<std::string, int> uses;
-  for (const auto& [key, _] : spec.grid) ++uses[key.substr(key.rfind('.') + 1)];
+  for (const auto* keys : {&spec.zip, &spec.grid})
+    for (const auto& [key, _] : *keys) ++uses[key.substr(key.rfind('.') + 1)];
+  auto add = [&](SweepPoint& p, const std::string& key, double v) {
+    p.values.emplace_back(key, v);
+    p.sets.push_back(fmt::format("{}={:.17g}", key, v));
+    const std::string shorter = key.substr(key.rfind('.') + 1);
+    p.name += (p.name.empty() ? "" : "_") + (uses[shorter] > 1 ? key : shorter) + "-" + value_text(v);
+  };
   std::vector<SweepPoint> points;
-  std::vector<std::size_t> idx(spec.grid.size(), 0);
-  for (;;) {
-    SweepPoint p;
-    p.sets = spec.sets;
-    for (std::size_t g = 0; g < spec.grid.size(); ++g) {
-      const auto& [key, values] = spec.grid[g];
-      const double v = values[idx[g]];
-      p.values.emplace_back(key, v);
-      p.sets.push_back(fmt::format("{}={:.17g}", key, v));
-      const std::string shorter = key.substr(key.rfind('.') + 1);
-      p.name += (g ? "_" : "") + (uses[shorter] > 1 ? key : shorter) + "-" + value_text(v);
+  std::map<std::string, std::size_t> named;  // a name's first point, for the refusal of a second
+  const std::size_t entries = spec.zip.empty() ? 1 : spec.zip.front().second.size();
+  for (std::size_t e = 0; e < entries; ++e) {
+    std::vector<std::size_t> idx(spec.grid.size(), 0);
+    for (;;) {
+      SweepPoint p;
+      p.sets = spec.sets;
+      for (const auto& [key, values] : spec.zip) add(p, key, values[e]);
+      for (std::size_t g = 0; g < spec.grid.size(); ++g) add(p, spec.grid[g].first, spec.grid[g].second[idx[g]]);
+      if (const auto [it, fresh] = named.emplace(p.name, points.size()); !fresh)
+        throw InputError(fmt::format("{}: point {}: has the name of point {}; every point needs a name of its own",
+                                     spec.file, points.size(), it->second));
+      try {
+        p.scene = load_scene(spec.scene, p.sets);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: point {}: {}", spec.file, p.name, e.what()));
+      }
+      points.push_back(std::move(p));
+      std::size_t g = spec.grid.size();  // odometer, last key fastest
+      while (g > 0 && ++idx[g - 1] == spec.grid[g - 1].second.size()) idx[--g] = 0;
+      if (g == 0) break;
     }
-    try {
-      p.scene = load_scene(spec.scene, p.sets);
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: point {}: {}", spec.file, p.name, e.what()));
-    }
-    points.push_back(std::move(p));
-    std::size_t g = spec.grid.size();  // odometer, last key fastest
-    while (g > 0 && ++idx[g - 1] == spec.grid[g - 1].second.size()) idx[--g] = 0;
-    if (g == 0) break;
   }
   return points;
 }

@@ -13,6 +13,9 @@
 //   [grid]
 //   flow.rate = [0.5, 1, 2]
 //   system.N = [1688, 13500]
+//   [zip]                            # optional: lists of one length varied together (series of
+//   drag.eta0 = [1, 10]              # explicit points), each entry combined with every grid point;
+//   contact.k0 = [1e7, 1e8]          # [grid] may then be left out
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,19 +35,22 @@ struct SweepSpec {
   double checkpoint_every = 1.0;     // strain
   std::vector<std::string> sets;     // "table.key=value", in file order
   std::vector<std::pair<std::string, std::vector<double>>> grid;  // key, values; keys sorted
+  std::vector<std::pair<std::string, std::vector<double>>> zip;   // key, values (one length); keys sorted
 };
 
 struct SweepPoint {
-  std::string name;                                   // "rate-0.5_N-1688": file names in the folder
-  std::vector<std::pair<std::string, double>> values; // the grid keys' values at this point
+  std::string name;                                   // "rate-0.5_N-1688": file names in the folder, unique
+  std::vector<std::pair<std::string, double>> values; // the zip's then the grid's keys' values at this point
   std::vector<std::string> sets;                      // every override, fixed ones first
   Scene scene;                                        // resolved and validated
 };
 
 // InputError naming the sweep file, the key and the reason for anything malformed.
 SweepSpec read_sweep(const std::string& path);
-// The grid's points: keys in alphabetical order (toml++ keeps tables sorted), the first slowest. A point whose scene is invalid is an
-// InputError naming the sweep file and the point.
+// The points: each zip entry (slowest) with every grid point, the grid's keys in alphabetical order
+// (toml++ keeps tables sorted), the first slowest. A point's name holds every value exactly. A point
+// whose scene is invalid, or two points with one name, is an InputError naming the sweep file and
+// the point.
 std::vector<SweepPoint> expand_sweep(const SweepSpec& spec);
 
 }  // namespace thicken::io

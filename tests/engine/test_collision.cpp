@@ -16,11 +16,11 @@ struct Collision {
 
 // Two spheres just touching, approaching at relative speed v0 along x. Steps until they part and
 // measures the time in contact (interpolated at the crossings), the exit speed and the peak overlap.
-Collision collide(Scene s, double v0) {
+Collision collide(Scene s, double v0, double k = 5e7) {
   s.contact.enabled = true;
-  s.contact.k = 5e7;
+  s.contact.k = k;
   s.contact.mu = 0.0;
-  const double k = 5e7, mu_m = 0.5;
+  const double mu_m = 0.5;
   s.integrator.dt = M_PI * std::sqrt(mu_m / k) / 400;
   const double a[3] = {3.0, 4.0, 4.0}, b[3] = {4.0, 4.0, 4.0};
   InitialState st = two_particles(8.0, a, b);
@@ -74,4 +74,21 @@ TEST(Collision, LubricationDampedAtContact) {
   const auto r = collide(s, 1.0);
   EXPECT_NEAR(r.restitution, e, 5e-3);
   EXPECT_NEAR(r.duration, M_PI / (std::sqrt(5e7 / 0.5) * std::sqrt(1 - c * c)), 3e-6);
+}
+
+TEST(Collision, ContactDashpotSetsTheRestitutionWhateverTheStiffness) {
+  // A spring and a dashpot of damping ratio zeta (contact.damping_ratio): the pair is a damped
+  // oscillator of frequency omega = sqrt(k / mu_m), e = exp(-pi zeta / sqrt(1 - zeta^2)) and a time in
+  // contact pi / (omega sqrt(1 - zeta^2)), with no lubrication and no drag: e is the same at k and
+  // 100 k (a lubrication film's e tends to 1 as k grows, LubricationDampedAtContact).
+  for (double k : {5e7, 5e9})
+    for (double zeta : {0.2, 0.5}) {
+      Scene s = bare_scene();
+      s.contact.damping_ratio = zeta;
+      const double e = std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta));
+      const auto r = collide(s, 1.0, k);
+      EXPECT_NEAR(r.restitution, e, 5e-3) << "zeta " << zeta << " k " << k;
+      EXPECT_NEAR(r.duration, M_PI / (std::sqrt(k / 0.5) * std::sqrt(1 - zeta * zeta)), 3e-6 * std::sqrt(5e7 / k))
+          << "zeta " << zeta << " k " << k;
+    }
 }

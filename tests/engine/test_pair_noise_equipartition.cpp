@@ -40,7 +40,7 @@ void block_mean(const std::vector<double>& x, int blocks, double& mean, double& 
 // dissipative term and both noises on; dt auto (2.1e-5, the squeeze-dashpot cap). Started at
 // v = w = 0, equilibrated for t = 0.3 (2.8 m/zeta; the pair modes relax far faster), then per-particle
 // kinetic temperatures sampled every 0.01 for t = 3.
-Temperatures run_at_rest(double mu) {
+Temperatures run_at_rest(double mu, double damping_ratio = 0.0) {
   const int N = 500;
   const Packing pk = make_packing(N, packing_box_length(N, 0.5), 3);
   InitialState st;
@@ -50,6 +50,7 @@ Temperatures run_at_rest(double mu) {
   s.flow.rate = 0.0;
   s.contact.k = 1e4;
   s.contact.mu = mu;
+  s.contact.damping_ratio = damping_ratio;
   s.drag.eta0 = 1.0;
   s.thermal.kT = 1.0;
   s.thermal.lubrication_noise = true;
@@ -94,6 +95,19 @@ TEST(PairNoise, DenseLubricatedSuspensionAtRestKeepsEquipartition) {
   EXPECT_GT(t.contacts, 0.5);  // dense: contacts everywhere, lubricated neighbours everywhere
   EXPECT_LT(t.tv_err, 0.004);
   EXPECT_LT(t.tw_err, 0.004);
+  EXPECT_NEAR(t.tv, 1.0, 3.5 * t.tv_err) << "<m v_a^2> / kT";
+  EXPECT_NEAR(t.tw, 1.0, 3.5 * t.tw_err) << "<I w_a^2> / kT";
+}
+
+// A contact dashpot (damping ratio 20: 2828 eta0 on each touching pair, more than the squeeze
+// resistance at contact) dissipates through its own noise, which rides on the squeeze mode's: the
+// suspension keeps equipartition as without it.
+TEST(PairNoise, ContactDashpotKeepsEquipartition) {
+  const Temperatures t = run_at_rest(0.0, 20.0);
+  std::printf("<m v_a^2> = %.4f +- %.4f, <I w_a^2> = %.4f +- %.4f kT, %.2f contacts per particle\n", t.tv, t.tv_err,
+              t.tw, t.tw_err, t.contacts);
+  EXPECT_GT(t.contacts, 0.5);
+  EXPECT_LT(t.tv_err, 0.004);
   EXPECT_NEAR(t.tv, 1.0, 3.5 * t.tv_err) << "<m v_a^2> / kT";
   EXPECT_NEAR(t.tw, 1.0, 3.5 * t.tw_err) << "<I w_a^2> / kT";
 }

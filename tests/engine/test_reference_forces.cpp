@@ -37,8 +37,9 @@ double nearest_image(const Particles& p, const Box& box, std::size_t i, std::siz
   return best;
 }
 
-// Straight from the formulas: every pair of particles, LE minimum image by brute force over images.
-Ref reference(const Particles& p, const Box& box, const Physics& ph) {
+// Straight from the formulas: every pair of particles, LE minimum image by brute force over images;
+// dashpot: the normal contact dashpot's resistance (0 = none).
+Ref reference(const Particles& p, const Box& box, const Physics& ph, double dashpot = 0.0) {
   const std::size_t n = p.size();
   Ref out{std::vector<double>(3 * n, 0.0), std::vector<double>(3 * n, 0.0)};
   const double a = 0.5;
@@ -61,7 +62,7 @@ Ref reference(const Particles& p, const Box& box, const Physics& ph) {
       for (int k = 0; k < 3; ++k) ut[k] = du[k] - vn * nv[k];
       double F[3] = {0, 0, 0}, Fsh[3] = {0, 0, 0}, Tp[3] = {0, 0, 0};
       if (dist < 1.0)
-        for (int k = 0; k < 3; ++k) F[k] -= ph.kn * (1 - dist) * nv[k];
+        for (int k = 0; k < 3; ++k) F[k] += (dashpot * vn - ph.kn * (1 - dist)) * nv[k];
       const double xi = std::max(2 * (dist - 1), 0.0) + ph.lub_delta;
       const double L = xi < 1 ? std::log(1 / xi) : 0.0;
       const double eta6 = 6 * M_PI * ph.eta0;
@@ -135,12 +136,15 @@ Ref reference_friction(const Particles& p, const Box& box, const Physics& ph, co
 
 }  // namespace
 
-TEST(ReferenceForces, CellListPathEqualsBruteForceOnDenseShearedState) {
+// The pass against the reference on a dense sheared state, with a contact dashpot of this damping
+// ratio (0 = none).
+static void expect_pass_equals_reference(double damping_ratio) {
   Scene s = bare_scene();
   s.flow.rate = 3.0;
   s.contact.enabled = true;
   s.contact.k0 = 1e3;
   s.contact.mu = 0.0;  // springs need history; checked in test_friction
+  s.contact.damping_ratio = damping_ratio;
   s.lubrication.enabled = true;
   s.drag.eta0 = 1.0;
   const Physics ph = make_physics(s);
@@ -164,7 +168,8 @@ TEST(ReferenceForces, CellListPathEqualsBruteForceOnDenseShearedState) {
   PairForces forces(ph, 1);
   const auto res = forces.compute(p, box, list, 1, 0.0, false);
   EXPECT_GT(res.contacts, 100);
-  const Ref ref = reference(p, box, ph);
+  // The dashpot resistance of a pair of reduced mass m/2: 2 zeta sqrt(k m/2) (model.md's damping ratio).
+  const Ref ref = reference(p, box, ph, 2 * damping_ratio * std::sqrt(ph.kn * 0.5));
   double fmax = 0;
   for (double v : ref.f) fmax = std::max(fmax, std::abs(v));
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -181,6 +186,12 @@ TEST(ReferenceForces, CellListPathEqualsBruteForceOnDenseShearedState) {
   for (std::size_t i = 0; i < p.size(); ++i) sum[0] += p.fx[i], sum[1] += p.fy[i], sum[2] += p.fz[i];
   for (double v : sum) EXPECT_NEAR(v, 0.0, 1e-10 * fmax * std::sqrt(double(p.size())));
 }
+
+TEST(ReferenceForces, CellListPathEqualsBruteForceOnDenseShearedState) { expect_pass_equals_reference(0.0); }
+
+// The normal dashpot inside contact (contact.damping_ratio) adds 2 zeta sqrt(k m/2) vn n on every
+// touching pair and nothing elsewhere.
+TEST(ReferenceForces, ContactDashpotEqualsBruteForce) { expect_pass_equals_reference(0.8); }
 
 TEST(ReferenceForces, FrictionFromAKnownSpringStateEqualsBruteForce) {
   // The dense sheared state of the test above with friction (mu = 0.7, k_t = 0.6 k), one pass from

@@ -113,3 +113,24 @@ TEST(ContactStiffness, CollisionPeakOverlapFollowsK0Rate) {
     EXPECT_NEAR(peak, v0 * std::sqrt(0.5 / k), 5e-3 * v0 * std::sqrt(0.5 / k)) << "rate " << rate;
   }
 }
+
+TEST(ContactStiffness, DashpotIsTheSpringsDampingRatioAndVerletOnly) {
+  Scene s = contact_scene(5.0, 1e7);
+  s.contact.damping_ratio = 0.5;
+  // 2 zeta sqrt(k mu_m), mu_m = m/2: critical damping of the pair's own spring at zeta = 1.
+  EXPECT_DOUBLE_EQ(make_physics(s).c_dash, 2 * 0.5 * std::sqrt(5e7 * 0.5));
+  s.contact.enabled = false;
+  EXPECT_EQ(make_physics(s).c_dash, 0.0);
+  // The implicit and overdamped integrators have no dashpot in their resistance matrix: refused.
+  s.contact.enabled = true;
+  s.drag.eta0 = 1.0;
+  for (const char* type : {"implicit", "overdamped"}) {
+    s.integrator.type = type;
+    try {
+      make_physics(s);
+      ADD_FAILURE() << type << " accepted a contact dashpot";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("contact.damping_ratio"), std::string::npos) << e.what();
+    }
+  }
+}

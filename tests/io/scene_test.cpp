@@ -123,6 +123,7 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
   const Scene a = load_scene("", {
       "system.L=9.5", "system.phi=0.5", "system.seed=99", "flow.rate=0.5",
       "contact.enabled=false", "contact.k0=3e5", "contact.k=12.5", "contact.kt_ratio=0.4", "contact.mu=0.3",
+      "contact.damping_ratio=0.6",
       "lubrication.enabled=false", "lubrication.delta=2e-3", "lubrication.max_gap=0.4",
       "lubrication.log_terms=false", "lubrication.pump=lammps", "lubrication.squeeze_log=true",
       "drag.eta0=2", "drag.rotation=zero", "thermal.kT=0.1", "thermal.lubrication_noise=false",
@@ -220,6 +221,7 @@ TEST_F(SceneTest, BadValuesNameTheirKey) {
       {"[flow]\nrate = 0\n", "contact.k"},
       {"[contact]\nmu = -1\n", "contact.mu"},
       {"[contact]\nkt_ratio = -1\n", "contact.kt_ratio"},
+      {"[contact]\ndamping_ratio = -0.5\n", "contact.damping_ratio"},
       {"[lubrication]\ndelta = 0\n", "lubrication.delta"},
       {"[lubrication]\nmax_gap = 0\n", "lubrication.max_gap"},
       {"[lubrication]\nmax_gap = 1.0\n", "lubrication.max_gap"},

@@ -91,7 +91,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> plot_args;
   auto* plot_cmd = app.add_subcommand("plot", "the paper's figures of a sweep folder (PNG; --pdf also PDF)");
   plot_cmd->add_option("folder", plot_folder, "a sweep's output folder")->required()->check(CLI::ExistingDirectory);
-  plot_cmd->add_option("args", plot_args, "--k K, --point NAME, --pdf, -o OUTDIR (scripts/plot_study.py)");
+  // Everything after the folder goes to scripts/plot_study.py in its order (--k K, --point NAME,
+  // --pdf, -o OUTDIR): kept as extras, since a positional list would take OUTDIR away from its -o.
   plot_cmd->allow_extras();
   const auto export_cmds = thicken::app::add_export_commands(app);
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.

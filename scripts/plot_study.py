@@ -12,7 +12,10 @@ FOLDER/figures):
                         default the rate nearest the critical one, else the middle rate)
   fig3_R                R_k against rate per size, and its collapse (with fss-k<K>.json of `thicken fss`)
   fig4_P_S_Smax         P, S, S_max against rate per size, and their collapses (same)
-  timescale_collapse    eta_r against (sigma_xz / eta0) sqrt(m / k), one series per (eta0, k0)
+  figS1_eta_sigma       the paper's SI Fig. S1: eta_r against sigma_xz, one series per (eta0, k0)
+                        and size, R_k below
+  figS2_eta_X           the paper's SI Fig. S2: eta_r against X = (sigma_xz / eta0) sqrt(m / k),
+                        k = k0 rate, the same series, R_k below
   spectrum              the sigma_xz power spectrum of every rate (the largest size)
   fig5_network          one frame's k-neighbour contact network, coloured by the local |sigma_xz|
                         (--frame-point NAME, default the highest rate of the largest size whose
@@ -113,7 +116,7 @@ def main():
             smin = f"{f0['summary'].attrs.get('strain_min', float('nan')):g}"
     Ns = sorted({int(n) for n in t["N"][ok]}) if "N" in t else []
     rates = sorted(set(t[a.rate_key][ok]))
-    caption = (f"data: {os.path.abspath(a.folder)}/summary.h5; N = {', '.join(map(str, Ns))}; rates "
+    caption = (f"data: {os.path.normpath(a.folder)}/summary.h5; N = {', '.join(map(str, Ns))}; rates "
                f"{', '.join(f'{r:g}' for r in rates)}; averages over strain > {smin}"
                + (f" (up to {np.nanmax(t['strain_simulated'][ok]):.3g})" if "strain_simulated" in t and ok.any() else ""))
 
@@ -216,25 +219,11 @@ def main():
     fig.tight_layout()
     save(fig, "fig4_P_S_Smax")
 
-    # The paper's time-scale collapse: eta_r against (sigma_xz / eta0) sqrt(m / k), k = k0 rate, one
-    # series per (eta0, k0); points that differ only in eta0 and k0 fall on one curve if the contact
-    # time sqrt(m/k) against the viscous time eta0/sigma is what sets the state.
-    series = {}
-    for i in np.flatnonzero(ok):
-        with h5py.File(point_file(i), "r") as f:
-            p = f["parameters"].attrs
-            eta0, k0 = float(p["drag.eta0"]), float(p["contact.k0"])
-        rate = t[a.rate_key][i]
-        x = t["sigma_xz"][i] / eta0 * np.sqrt(1.0 / (k0 * rate))
-        series.setdefault((eta0, k0), []).append((x, t["eta_r"][i], t["eta_r_error"][i]))
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    for (eta0, k0), pts in sorted(series.items()):
-        pts = np.array(sorted(pts))
-        ax.errorbar(pts[:, 0], pts[:, 1], yerr=pts[:, 2], marker="o", ls="", capsize=2, label=f"eta0 {eta0:g}, k0 {k0:g}")
-    ax.set_xscale("log"), ax.set_yscale("log")
-    ax.set_xlabel("(sigma_xz / eta0) sqrt(m / k)"), ax.set_ylabel("eta_r"), ax.legend(fontsize=7)
-    fig.tight_layout()
-    save(fig, "timescale_collapse")
+    # The paper's SI Figs. S1 and S2: eta_r against sigma_xz, and against the paper's
+    # X = (sigma_xz / eta0) sqrt(m / k), k = k0 rate, one series per (eta0, k0) (and size), with R_k
+    # below each. Points that differ only in eta0 and k0 fall on one curve of S2 if the contact time
+    # sqrt(m/k) against the viscous time eta0/sigma is what sets the state (docs/science.md).
+    timescale_figures(a, t, ok, point_file, save, plt)
 
     # sigma_xz spectra
     fig, ax = plt.subplots(figsize=(6, 4.5))
@@ -247,6 +236,51 @@ def main():
     save(fig, "spectrum")
 
     fig5(a, t, ok, largest, point_file, out, save, plt)
+
+
+def series_parameters(t, i, point_file):
+    """(eta0, k0) of point i: its summary columns when the sweep varies them, else its file's scene."""
+    if "drag.eta0" in t and "contact.k0" in t:
+        return float(t["drag.eta0"][i]), float(t["contact.k0"][i])
+    with h5py.File(point_file(i), "r") as f:
+        p = f["parameters"].attrs
+        return float(p["drag.eta0"]), float(p["contact.k0"])
+
+
+def timescale_figures(a, t, ok, point_file, save, plt):
+    col = f"R_{a.k}"
+    series = {}
+    for i in np.flatnonzero(ok):
+        eta0, k0 = series_parameters(t, i, point_file)
+        rate = t[a.rate_key][i]
+        s, se = t["sigma_xz"][i], t["sigma_xz_error"][i]
+        scale = np.sqrt(1.0 / (k0 * rate)) / eta0
+        n = int(t["N"][i]) if "N" in t else 0
+        series.setdefault((eta0, k0, n), []).append(
+            (s, se, s * scale, se * scale, t["eta_r"][i], t["eta_r_error"][i], t[col][i], t[col + "_error"][i]))
+    sizes = sorted({key[2] for key in series})
+    markers = dict(zip(sizes, "os^D"))
+    for name, xi, xlabel in (("figS1_eta_sigma", 0, "sigma_xz (kT / d^3)"),
+                             ("figS2_eta_X", 2, "X = (sigma_xz / eta0) sqrt(m / k)")):
+        fig, axs = plt.subplots(2, 1, figsize=(6.5, 7), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
+        for c, ((eta0, k0, n), pts) in enumerate(sorted(series.items())):
+            p = np.array(sorted(pts))
+            colour = f"C{sorted({(e, k) for e, k, _ in series}).index((eta0, k0)) % 10}"
+            lab = f"eta0 {eta0:g}, k0 {k0:g}" + (f", N {n}" if len(sizes) > 1 else "")
+            mk = markers.get(n, "o")
+            axs[0].errorbar(p[:, xi], p[:, 4], xerr=p[:, xi + 1], yerr=p[:, 5], marker=mk, color=colour,
+                            ls="-" if n == sizes[0] else ":", capsize=2, ms=4, label=lab)
+            axs[1].errorbar(p[:, xi], p[:, 6], xerr=p[:, xi + 1], yerr=p[:, 7], marker=mk, color=colour,
+                            ls="-" if n == sizes[0] else ":", capsize=2, ms=4)
+        axs[0].set_xscale("log"), axs[0].set_yscale("log")
+        axs[0].set_ylabel("eta_r (particle stress / (eta0 rate))"), axs[0].legend(fontsize=6)
+        axs[1].set_ylabel(col), axs[1].set_ylim(-0.05, 1.05), axs[1].set_xlabel(xlabel)
+        if xi == 2:
+            for ax in axs:
+                ax.axvline(1.0, color="0.6", lw=0.8, ls="--")
+        axs[0].set_title("eta_r against " + ("the stress (SI Fig. S1)" if xi == 0 else "the paper's X (SI Fig. S2)"))
+        fig.tight_layout(rect=(0, 0.03, 1, 1))
+        save(fig, name)
 
 
 def read_dump_items(path, item):

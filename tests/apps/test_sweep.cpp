@@ -77,13 +77,17 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   const auto plot = sh("plot " + a.string());
   ASSERT_EQ(plot.code, 0) << plot.out;
   for (const char* fig : {"fig1a_flow_curve", "fig1b_stress_strain", "fig2_rk_strain", "fig3_R", "fig4_P_S_Smax",
-                          "timescale_collapse", "spectrum", "fig5_network"}) {
+                          "figS1_eta_sigma", "figS2_eta_X", "spectrum", "fig5_network"}) {
     std::ifstream png(a / "figures" / (std::string(fig) + ".png"), std::ios::binary);
     char magic[8] = {};
     png.read(magic, 8);
     EXPECT_EQ(std::string(magic + 1, 3), "PNG") << fig;
   }
   EXPECT_TRUE(fs::exists(a / "figures" / "fig5_frame.bonds.dump"));  // Fig. 5's frame, for OVITO too
+  // -o OUTDIR after the folder reaches the script with its value.
+  const auto elsewhere = sh("plot " + a.string() + " -o " + (a / "elsewhere").string());
+  ASSERT_EQ(elsewhere.code, 0) << elsewhere.out;
+  EXPECT_TRUE(fs::exists(a / "elsewhere" / "figS2_eta_X.png")) << elsewhere.out;
 
   const auto status = sh("sweep " + sa + " --status");
   EXPECT_EQ(status.code, 0);

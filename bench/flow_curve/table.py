@@ -51,7 +51,8 @@ def estimate(x):
 
 
 def lammps_eta(log, rate, strain_min):
-    """sxz / rate per thermo line with strain > strain_min (in.peer's eta0 = 1)."""
+    """sxz / (eta0 rate) per thermo line with strain > strain_min (eta0: ETA0, as flow_curve.sh gives it)."""
+    eta0 = float(os.environ.get("ETA0", "1"))
     vals, in_run = [], False
     for line in open(log):
         f = line.split()
@@ -66,7 +67,7 @@ def lammps_eta(log, rate, strain_min):
             except ValueError:
                 continue
             if rate * t > strain_min:
-                vals.append(sxz / rate)
+                vals.append(sxz / (eta0 * rate))
     return vals
 
 

@@ -330,19 +330,27 @@ TEST_F(SceneTest, ShippedScenesLoad) {
   EXPECT_DOUBLE_EQ(load_scene((scenes / "paper-45563.toml").string()).system.L, 34.92);
 }
 
-// The paper's scenes and the two study sweeps share the regularisation that gives the paper's R_4
-// (docs/scenes.md, "Where the physics defaults come from"); the default scene keeps model.md's.
-TEST_F(SceneTest, PaperScenesAndStudySweepsShareTheirRegularisation) {
+// The paper's scenes, the two study sweeps and the time-scale sweep share the model chosen in
+// docs/science.md ("The choice"): delta = 1e-3 and a critical contact dashpot. The default scene
+// keeps model.md's lubrication-only contacts.
+TEST_F(SceneTest, PaperScenesAndStudySweepsShareTheChosenModel) {
   const fs::path scenes = fs::path(THICKEN_SOURCE_DIR) / "scenes";
-  EXPECT_DOUBLE_EQ(load_scene((scenes / "quick.toml").string()).lubrication.delta, 1e-3);
+  const Scene quick = load_scene((scenes / "quick.toml").string());
+  EXPECT_DOUBLE_EQ(quick.lubrication.delta, 1e-3);
+  EXPECT_DOUBLE_EQ(quick.contact.damping_ratio, 0.0);
+  auto expect_chosen = [](const Scene& s, const std::string& what) {
+    EXPECT_DOUBLE_EQ(s.lubrication.delta, 1e-3) << what;
+    EXPECT_DOUBLE_EQ(s.contact.damping_ratio, 1.0) << what;
+  };
   for (const char* name : {"paper-1688", "paper-13500", "paper-45563"})
-    EXPECT_DOUBLE_EQ(load_scene((scenes / (std::string(name) + ".toml")).string()).lubrication.delta, 3e-4) << name;
-  const std::pair<const char*, std::size_t> sweeps[] = {{"laptop/dst-transition.toml", 16},
-                                                        {"paper/rigidity-percolation.toml", 39}};
+    expect_chosen(load_scene((scenes / (std::string(name) + ".toml")).string()), name);
+  const std::pair<const char*, std::size_t> sweeps[] = {{"laptop/dst-transition.toml", 13},
+                                                        {"paper/rigidity-percolation.toml", 39},
+                                                        {"science/time-scales.toml", 36}};
   for (const auto& [file, n] : sweeps) {
     const auto points = thicken::io::expand_sweep(thicken::io::read_sweep((scenes / file).string()));
     ASSERT_EQ(points.size(), n) << file;
-    for (const auto& p : points) EXPECT_DOUBLE_EQ(p.scene.lubrication.delta, 3e-4) << file << " " << p.name;
+    for (const auto& p : points) expect_chosen(p.scene, std::string(file) + " " + p.name);
   }
   // The paper's sizes: the sweep's largest is the paper's 45563 at phi = 0.56.
   const auto paper = thicken::io::expand_sweep(thicken::io::read_sweep((scenes / "paper/rigidity-percolation.toml").string()));

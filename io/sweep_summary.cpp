@@ -58,6 +58,7 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   figure(r, s, "eta_r_converged", "eta_r_converged");
   r.figures.emplace_back("sigma_xz_rel_fluctuation",
                          relative_fluctuation(f, s.has_attr("strain_min") ? s.attr_double("strain_min") : 0.0));
+  figure(r, s, "max_overlap", "max_overlap");  // the run's largest, in d: the paper keeps it under 3 %
   if (f.exists("analysis")) {
     const auto an = f.open_group("analysis");
     for (const auto& g : an.children()) {

@@ -16,6 +16,8 @@ FOLDER/figures):
                         and size, R_k below
   figS2_eta_X           the paper's SI Fig. S2: eta_r against X = (sigma_xz / eta0) sqrt(m / k),
                         k = k0 rate, the same series, R_k below
+  fig_contact_energy    the same against E_c / kT = (sigma_xz d^2)^2 / (2 k kT), the energy of a
+                        contact loaded by the stress over kT (docs/science.md)
   spectrum              the sigma_xz power spectrum of every rate (the largest size)
   fig5_network          one frame's k-neighbour contact network, coloured by the local |sigma_xz|
                         (--frame-point NAME, default the highest rate of the largest size whose
@@ -239,29 +241,34 @@ def main():
 
 
 def series_parameters(t, i, point_file):
-    """(eta0, k0) of point i: its summary columns when the sweep varies them, else its file's scene."""
-    if "drag.eta0" in t and "contact.k0" in t:
-        return float(t["drag.eta0"][i]), float(t["contact.k0"][i])
+    """(eta0, k0, kT) of point i: its summary columns where the sweep varies them, else its file's scene."""
+    keys = ("drag.eta0", "contact.k0", "thermal.kT")
+    if all(k in t for k in keys):
+        return tuple(float(t[k][i]) for k in keys)
     with h5py.File(point_file(i), "r") as f:
         p = f["parameters"].attrs
-        return float(p["drag.eta0"]), float(p["contact.k0"])
+        return tuple(float(t[k][i]) if k in t else float(p[k]) for k in keys)
 
 
 def timescale_figures(a, t, ok, point_file, save, plt):
     col = f"R_{a.k}"
     series = {}
     for i in np.flatnonzero(ok):
-        eta0, k0 = series_parameters(t, i, point_file)
+        eta0, k0, kT = series_parameters(t, i, point_file)
         rate = t[a.rate_key][i]
         s, se = t["sigma_xz"][i], t["sigma_xz_error"][i]
         scale = np.sqrt(1.0 / (k0 * rate)) / eta0
+        # the energy of a contact loaded by sigma d^2, over kT: (sigma d^2)^2 / (2 k kT)
+        energy = s * s / (2 * k0 * rate * kT) if kT > 0 else np.nan
         n = int(t["N"][i]) if "N" in t else 0
         series.setdefault((eta0, k0, n), []).append(
-            (s, se, s * scale, se * scale, t["eta_r"][i], t["eta_r_error"][i], t[col][i], t[col + "_error"][i]))
+            (s, se, s * scale, se * scale, t["eta_r"][i], t["eta_r_error"][i], t[col][i], t[col + "_error"][i],
+             energy, 2 * energy * se / s if s else np.nan))
     sizes = sorted({key[2] for key in series})
     markers = dict(zip(sizes, "os^D"))
     for name, xi, xlabel in (("figS1_eta_sigma", 0, "sigma_xz (kT / d^3)"),
-                             ("figS2_eta_X", 2, "X = (sigma_xz / eta0) sqrt(m / k)")):
+                             ("figS2_eta_X", 2, "X = (sigma_xz / eta0) sqrt(m / k)"),
+                             ("fig_contact_energy", 8, "E_c / kT = (sigma_xz d^2)^2 / (2 k kT)")):
         fig, axs = plt.subplots(2, 1, figsize=(6.5, 7), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
         for c, ((eta0, k0, n), pts) in enumerate(sorted(series.items())):
             p = np.array(sorted(pts))
@@ -275,10 +282,11 @@ def timescale_figures(a, t, ok, point_file, save, plt):
         axs[0].set_xscale("log"), axs[0].set_yscale("log")
         axs[0].set_ylabel("eta_r (particle stress / (eta0 rate))"), axs[0].legend(fontsize=6)
         axs[1].set_ylabel(col), axs[1].set_ylim(-0.05, 1.05), axs[1].set_xlabel(xlabel)
-        if xi == 2:
+        if xi >= 2:
             for ax in axs:
                 ax.axvline(1.0, color="0.6", lw=0.8, ls="--")
-        axs[0].set_title("eta_r against " + ("the stress (SI Fig. S1)" if xi == 0 else "the paper's X (SI Fig. S2)"))
+        axs[0].set_title("eta_r against " + {0: "the stress (SI Fig. S1)", 2: "the paper's X (SI Fig. S2)",
+                                             8: "the contact's energy over kT"}[xi])
         fig.tight_layout(rect=(0, 0.03, 1, 1))
         save(fig, name)
 

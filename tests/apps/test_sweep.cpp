@@ -77,7 +77,7 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   const auto plot = sh("plot " + a.string());
   ASSERT_EQ(plot.code, 0) << plot.out;
   for (const char* fig : {"fig1a_flow_curve", "fig1b_stress_strain", "fig2_rk_strain", "fig3_R", "fig4_P_S_Smax",
-                          "figS1_eta_sigma", "figS2_eta_X", "spectrum", "fig5_network"}) {
+                          "figS1_eta_sigma", "figS2_eta_X", "fig_contact_energy", "spectrum", "fig5_network"}) {
     std::ifstream png(a / "figures" / (std::string(fig) + ".png"), std::ios::binary);
     char magic[8] = {};
     png.read(magic, 8);

@@ -1,7 +1,7 @@
 #pragma once
-// The normal contact dashpot (contact.damping_ratio, docs/science.md, "The contact dashpot"): a resistance c_dash that
-// acts on the normal relative velocity while two spheres overlap, and is 0 apart. Its noise rides on
-// the squeeze mode's pair noise, so FDT holds for it too.
+// The normal contact dashpot (contact.damping_ratio; docs/science.md, "The contact dashpot"): a
+// resistance c_dash on the normal relative velocity while two spheres overlap, 0 apart. Its noise
+// rides on the squeeze mode's pair noise, so FDT holds for it too.
 namespace thicken {
 
 // Branch-free, so that the pair loop stays vectorised: c_dash in contact, else 0.

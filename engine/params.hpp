@@ -26,7 +26,7 @@ struct ContactParams {
   double kt_ratio = 1.0;  // k_t = kt_ratio * k (paper: k_t = k)
   double mu = 1.0;        // Coulomb coefficient; 0 switches friction off entirely
   // Normal dashpot inside contact, as a damping ratio of the pair's spring: 2 damping_ratio
-  // sqrt(k m/2); 0 = none (the paper's text), >= 1 = no rebound (docs/science.md, "The contact dashpot").
+  // sqrt(k m/2); 0 = none (the paper's text), >= 1 = no rebound (docs/science.md, section 2).
   double damping_ratio = 0.0;
 };
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The flow curve of the peer scene (N = 1688 from ../shared/peer/packed-1688.data), thicken and the
+# The flow curve of the peer scene (N = 1688 from scenes/peer/packed-1688.data), thicken and the
 # LAMMPS peer side by side: rates 0.5 .. 20, STRAIN (10) strain units each, averages over strain >
 # STRAIN_MIN (2), the same dt in both (bench/flow_curve/points.sh). thicken runs twice: as model.md
 # says ("model") and with the [validation] switches that reproduce the peer's artefacts ("peer";

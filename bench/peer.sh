@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Side-by-side throughput of thicken and the LAMMPS peer on the peer scene (../shared/peer/):
+# Side-by-side throughput of thicken and the LAMMPS peer on the peer scene (scenes/peer/):
 # same packing, N, phi, rate 5, k0 1e7, dt 5e-6 and active terms (friction with history,
 # lubrication, Stokes drag, Brownian noise on the lubrication modes).
 # Prints one line per engine and configuration in the conventions.md format (medians of REPEAT runs,
@@ -23,7 +23,7 @@
 # sample every step), which costs more.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-peer=${PEER_DIR:-$root/../shared/peer}
+peer=${PEER_DIR:-$root/scenes/peer}
 build=${BUILD:-$root/build}
 steps=${STEPS:-2000}
 repeat=${REPEAT:-3}

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Relative viscosity of a LAMMPS peer run (../shared/peer/in.peer) from its log.
+"""Relative viscosity of a LAMMPS peer run (scenes/peer/in.peer) from its log.
 
 in.peer prints `step time v_sxz` every 1000 steps; eta_r = sxz / (eta0 rate), solvent not included
 (as thicken reports it). The mean is over strain >= STRAIN_MIN, and its standard error comes from

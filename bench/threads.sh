@@ -12,7 +12,7 @@
 #   bench/threads.sh            N = 13500
 #   bench/threads.sh N          another size (1688 uses the peer's packing; others bench/peer.sh's)
 # Env: REPEAT (default 7), STEPS (default 2000), STRESS_EVERY (default 1000), BUILD (default build),
-# PEER_DIR (default ../shared/peer, as bench/peer.sh).
+# PEER_DIR (default scenes/peer, as bench/peer.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$root/build}
@@ -27,7 +27,7 @@ export PEER_CACHE=${PEER_CACHE:-${TMPDIR:-/tmp}/thicken-peer}
 mkdir -p "$PEER_CACHE"
 
 # The packing: the peer's own at 1688; for other sizes the one bench/peer.sh makes (with LAMMPS).
-data=${PEER_DIR:-$root/../shared/peer}/packed-1688.data
+data=${PEER_DIR:-$root/scenes/peer}/packed-1688.data
 if [[ $n != 1688 ]]; then
   data=$PEER_CACHE/packed-$n.data
   if [[ ! -s $data ]]; then

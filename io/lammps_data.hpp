@@ -1,5 +1,5 @@
 #pragma once
-// Reading LAMMPS data files with atom_style sphere (the peer's packings, ../shared/peer/). The
+// Reading LAMMPS data files with atom_style sphere (the peer's packings, scenes/peer/). The
 // project's LAMMPS scripts shear with an xz tilt, i.e. x = flow and z = gradient as in thicken, so
 // no axes are swapped here (docs/scenes.md, "Initial state from a LAMMPS data file").
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // LAMMPS input scripts for a thicken scene (`thicken export lammps`, docs/export.md): model.md mapped
-// onto the stock styles the peer uses (../shared/peer/in.peer: gran/hooke/history, lubricate,
+// onto the stock styles the peer uses (scenes/peer/in.peer: gran/hooke/history, lubricate,
 // brownian, fix deform xz erate remap v, nve/sphere), with every remaining difference from
 // thicken's model written into the script as a comment, next to the scene key that makes thicken
 // do what LAMMPS does where there is one.

@@ -7,7 +7,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/points.sh"
 out=${1:?OUT}; mkdir -p "$out"
-peer=${PEER_DIR:-$here/../../../shared/peer}
+peer=${PEER_DIR:-$here/../../scenes/peer}
 newton=${NEWTON:-off}
 cut_inner=$(awk -v d="${DELTA:-1e-3}" 'BEGIN { printf "%.10g", 1 + d / 2 }')
 run_point() {

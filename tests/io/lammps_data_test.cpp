@@ -15,7 +15,7 @@ using thicken::io::read_lammps_data;
 
 namespace {
 
-std::string peer_data() { return fs::path(THICKEN_SOURCE_DIR).parent_path() / "shared/peer/packed-1688.data"; }
+std::string peer_data() { return fs::path(THICKEN_SOURCE_DIR) / "scenes/peer/packed-1688.data"; }
 
 std::string scratch(const std::string& name, const std::string& text) {
   const fs::path dir = fs::path(THICKEN_BINARY_DIR) / "test-scratch" / "lammps_data";
@@ -65,7 +65,6 @@ Velocities
 }  // namespace
 
 TEST(LammpsData, PeerPacking) {
-  if (!fs::exists(peer_data())) GTEST_SKIP() << "no " << peer_data();
   const auto d = read_lammps_data(peer_data());
   ASSERT_EQ(d.natoms, 1688);
   ASSERT_EQ(d.size(), 1688u);
@@ -97,7 +96,6 @@ TEST(LammpsData, PeerPacking) {
 }
 
 TEST(LammpsData, HeaderOnly) {
-  if (!fs::exists(peer_data())) GTEST_SKIP();
   const auto h = thicken::io::read_lammps_data_header(peer_data());
   EXPECT_EQ(h.natoms, 1688);
   EXPECT_DOUBLE_EQ(h.length(2), 11.64);

@@ -59,7 +59,7 @@ std::string flat_text(const Scene& s) {
   return out;
 }
 
-std::string peer_data() { return fs::path(THICKEN_SOURCE_DIR).parent_path() / "shared/peer/packed-1688.data"; }
+std::string peer_data() { return fs::path(THICKEN_SOURCE_DIR) / "scenes/peer/packed-1688.data"; }
 
 }  // namespace
 
@@ -182,7 +182,6 @@ TEST_F(SceneTest, SizeFromNorLorBoth) {
 }
 
 TEST_F(SceneTest, InitFileGivesNandLAndResolvesRelativeToTheScene) {
-  if (!fs::exists(peer_data())) GTEST_SKIP() << "no peer data file";
   fs::create_directories(dir / "sub");
   fs::copy_file(peer_data(), dir / "sub" / "p.data");
   const Scene s = load_scene(write("s.toml", "[system]\ninit = \"sub/p.data\"\n"));
@@ -321,7 +320,6 @@ TEST_F(SceneTest, DocsMentionEveryKey) {
 TEST_F(SceneTest, ShippedScenesLoad) {
   for (const char* name : {"quick", "paper-1688", "paper-13500", "paper-45563", "peer-1688"}) {
     const fs::path p = fs::path(THICKEN_SOURCE_DIR) / "scenes" / (std::string(name) + ".toml");
-    if (std::string(name) == "peer-1688" && !fs::exists(peer_data())) continue;
     EXPECT_NO_THROW(load_scene(p.string())) << p;
   }
   const fs::path scenes = fs::path(THICKEN_SOURCE_DIR) / "scenes";

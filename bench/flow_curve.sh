@@ -10,7 +10,8 @@
 #      VARIANTS ("model peer"), PEER (1; 0 = thicken only), NEWTON (off, as in.peer; "on" too:
 #      NEWTON="off on"), SEEDS (more noise seeds of thicken's points, e.g. "2 3 4 5": system.seed,
 #      the same packing), DELTA (lubrication.delta of every point, 1e-3; the peer's cut_inner follows:
-#      1 + DELTA/2), ETA0 (drag.eta0, 1) and K0 (contact.k0, 1e7) of both engines. Finished points
+#      1 + DELTA/2), ETA0 (drag.eta0, 1), K0 (contact.k0, 1e7) and DAMPING (contact.damping_ratio, 0;
+#      gran/hooke's gamma_n = 2 DAMPING sqrt(2 kn) in the peer) of both engines. Finished points
 #      are kept and skipped, so an interrupted call resumes.
 # Cost on 2 cores: thicken about 5 minutes per variant, LAMMPS about an hour.
 set -euo pipefail
@@ -46,13 +47,14 @@ thicken_point() {  # variant rate [seed]: without a seed the scene's own (its no
   esac
   [[ -s $file.done ]] && return 0
   "$build/thicken" run "$root/scenes/peer-1688.toml" --quiet --threads 1 -o "$file" ${seed:+--set system.seed=$seed} \
-    --set flow.rate="$rate" --set integrator.dt="$dt" --set lubrication.delta="${DELTA:-1e-3}" --set drag.eta0="${ETA0:-1}" --set contact.k0="${K0:-1e7}" --set run.strain="$STRAIN" --set run.strain_min="$strain_min" \
+    --set flow.rate="$rate" --set integrator.dt="$dt" --set lubrication.delta="${DELTA:-1e-3}" --set drag.eta0="${ETA0:-1}" --set contact.k0="${K0:-1e7}" --set contact.damping_ratio="${DAMPING:-0}" --set run.strain="$STRAIN" --set run.strain_min="$strain_min" \
     --set validation.lammps_rotation=$on --set validation.boundary_noise=$boundary \
     --set validation.one_body_stresslet=$on --set validation.unsymmetrised_xz=$on \
-    --set validation.gap_clamp=$on --set validation.contact_point_flow=$on > "$file.txt" 2>&1
+    --set validation.gap_clamp=$on --set validation.contact_point_flow=$on \
+    --set validation.friction_cap_with_dashpot=$on > "$file.txt" 2>&1
   date -u +%FT%TZ > "$file.done"
 }
-export -f thicken_point point_steps; export out build root STRAIN strain_min DELTA ETA0 K0
+export -f thicken_point point_steps; export out build root STRAIN strain_min DELTA ETA0 K0 DAMPING
 for variant in ${VARIANTS:-model peer}; do
   printf '%s\n' $RATES_LIST | xargs -P "${JOBS:-2}" -I{} bash -c "thicken_point $variant {}"
   for seed in ${SEEDS:-}; do  # more noise seeds of every rate, combined by table.py

@@ -272,7 +272,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
             hx -= hn * nx, hy -= hn * ny, hz -= hn * nz;
             double ftx = ph.kt * hx, fty = ph.kt * hy, ftz = ph.kt * hz;
             const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-            const double cap_t = ph.mu * fn;
+            // Coulomb on the spring force (model.md §1.3), or on |spring + dashpot| as LAMMPS' gran/hooke
+            // (validation.friction_cap_with_dashpot): the same bits without a dashpot, |-fn| = fn.
+            const double cap_t = ph.mu * (ph.cap_with_dashpot ? std::abs(fc) : fn);
             if (ft2 > cap_t * cap_t) {  // slip: the stored spring sits on the Coulomb cone
               const double scale = cap_t / std::sqrt(ft2);
               hx *= scale, hy *= scale, hz *= scale;

@@ -102,6 +102,7 @@ struct ValidationParams {
   bool unsymmetrised_xz = false;    // xz = sum dx F_z as LAMMPS' pxz, not the symmetric part
   bool gap_clamp = false;           // resistances at max(xi, delta) instead of max(xi, 0) + delta (pair_lubricate/brownian)
   bool contact_point_flow = false;  // lubrication sees the imposed flow at the contact points, a n from each centre
+  bool friction_cap_with_dashpot = false;  // Coulomb cap mu |spring + dashpot| (gran/hooke/history), not mu k overlap
 };
 
 struct Scene {

@@ -73,6 +73,7 @@ Physics make_physics(const Scene& s) {
   // LAMMPS' pair modes subtract the flow at the contact points, 2a apart, where model.md's relative
   // surface velocity carries the flow between the centres, r apart: the difference is overlap Gamma.n.
   p.contact_point_flow = s.validation.contact_point_flow;
+  p.cap_with_dashpot = s.validation.friction_cap_with_dashpot;
   p.lub_max_gap = s.lubrication.max_gap;
   p.c_squeeze = 6 * M_PI * p.eta0 * a / 4;
   p.c_shear = p.log_terms ? 6 * M_PI * p.eta0 * a / 6 : 0.0;

@@ -40,6 +40,7 @@ struct Physics {
   bool boundary_noise = false, one_body_stresslet = false, unsymmetrised_xz = false;
   bool gap_clamp = false;           // LAMMPS' clamp of the lubrication gap (lubrication_xi)
   bool contact_point_flow = false;  // LAMMPS' contact-point flow: the pair modes see du + overlap rate n_z x
+  bool cap_with_dashpot = false;    // LAMMPS' Coulomb cap on the whole normal force, dashpot included
   // integration
   Scheme scheme = Scheme::verlet;
   double dt = 0.0;

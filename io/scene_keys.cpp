@@ -71,6 +71,7 @@ const std::vector<SceneKey>& scene_keys() {
         THICKEN_KEY(validation, unsymmetrised_xz),
         THICKEN_KEY(validation, gap_clamp),
         THICKEN_KEY(validation, contact_point_flow),
+        THICKEN_KEY(validation, friction_cap_with_dashpot),
     };
     for (auto& key : k)
       if (key.table == "integrator" && key.key == "dt") key.auto_zero = true;

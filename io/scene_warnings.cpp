@@ -34,7 +34,8 @@ std::vector<std::string> scene_warnings(const Scene& s) {
       {v.one_body_stresslet, "validation.one_body_stresslet"},
       {v.unsymmetrised_xz, "validation.unsymmetrised_xz"},
       {v.gap_clamp, "validation.gap_clamp"},
-      {v.contact_point_flow, "validation.contact_point_flow"}};
+      {v.contact_point_flow, "validation.contact_point_flow"},
+      {v.friction_cap_with_dashpot, "validation.friction_cap_with_dashpot"}};
   for (const auto& [on, key] : artefacts)
     if (on) w.push_back(std::string(key) + " = true reproduces a LAMMPS artefact for validation, not model.md's physics");
   return w;

@@ -2,7 +2,7 @@
 # The LAMMPS half of bench/flow_curve.sh: one single-rank run per rate, JOBS at a time, into OUT.
 # Each point: OUT/lammps-<newton>-r<rate>.{log,dump}. Env: RATES, STRAIN (10), NEWTON (off), JOBS (2),
 # DELTA (thicken's lubrication.delta, 1e-3: in.peer's cut_inner 1.0005 = 1 + DELTA a/d), ETA0 (1)
-# and K0 (1e7): the solvent viscosity and k = K0 rate.
+# K0 (1e7) and DAMPING (0): the solvent viscosity, k = K0 rate and the contact dashpot's damping ratio.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/points.sh"
@@ -15,10 +15,10 @@ run_point() {
   read -r dt steps thermo dumpevery < <(point_steps "$rate")
   local base=$out/lammps-$newton-r$rate
   [[ -s $base.done ]] && return 0
-  lmp -in "$here/peer-flow.lmp" -var data "$peer/packed-1688.data" -var rate "$rate" -var k0 "${K0:-1e7}" -var eta0 "${ETA0:-1}" \
+  lmp -in "$here/peer-flow.lmp" -var data "$peer/packed-1688.data" -var rate "$rate" -var k0 "${K0:-1e7}" -var eta0 "${ETA0:-1}" -var damping "${DAMPING:-0}" \
     -var dt "$dt" -var nsteps "$steps" -var thermo "$thermo" -var dumpevery "$dumpevery" \
     -var dump "$base.dump" -var newton "$newton" -var cut_inner "$cut_inner" -var seed 20231 -log "$base.log" -screen none
   date -u +%FT%TZ > "$base.done"
 }
-export -f run_point point_steps; export out here peer newton cut_inner STRAIN ETA0 K0
+export -f run_point point_steps; export out here peer newton cut_inner STRAIN ETA0 K0 DAMPING
 printf '%s\n' $RATES_LIST | xargs -P "${JOBS:-2}" -I{} bash -c 'run_point {}'

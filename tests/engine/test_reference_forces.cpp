@@ -90,9 +90,10 @@ using SpringMap = std::map<std::pair<int, int>, std::array<double, 3>>;
 // Friction alone (model.md §1.3), from the springs before the step: for every ordered pair in
 // contact, h = h0 + du_t dt, projected onto the plane normal to n, capped at |k_t h| <= mu k delta;
 // F_i = k_t h, torques a n x F_i on both. Pairs out of contact keep no spring. Returns the forces
-// and torques by tag and the springs after the step (by ordered tag pair).
+// and torques by tag and the springs after the step (by ordered tag pair). With cap_total the cap is
+// mu |k delta - dashpot vn|, the whole normal force (LAMMPS' gran/hooke/history).
 Ref reference_friction(const Particles& p, const Box& box, const Physics& ph, const SpringMap& before, double dt,
-                       SpringMap& after, int& capped) {
+                       SpringMap& after, int& capped, double dashpot = 0.0, bool cap_total = false) {
   const std::size_t n = p.size();
   Ref out{std::vector<double>(3 * n, 0.0), std::vector<double>(3 * n, 0.0)};
   const double a = 0.5;
@@ -118,7 +119,7 @@ Ref reference_friction(const Particles& p, const Box& box, const Physics& ph, co
       for (int k = 0; k < 3; ++k) h[k] += (du[k] - vn * nv[k]) * dt, hn += h[k] * nv[k];
       for (int k = 0; k < 3; ++k) h[k] -= hn * nv[k];
       const double ft = ph.kt * std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-      const double cap = ph.mu * ph.kn * (1 - dist);
+      const double cap = ph.mu * (cap_total ? std::abs(ph.kn * (1 - dist) - dashpot * vn) : ph.kn * (1 - dist));
       if (ft > cap) {
         for (double& c : h) c *= cap / ft;
         ++capped;
@@ -193,21 +194,25 @@ TEST(ReferenceForces, CellListPathEqualsBruteForceOnDenseShearedState) { expect_
 // touching pair and nothing elsewhere.
 TEST(ReferenceForces, ContactDashpotEqualsBruteForce) { expect_pass_equals_reference(0.8); }
 
-TEST(ReferenceForces, FrictionFromAKnownSpringStateEqualsBruteForce) {
-  // The dense sheared state of the test above with friction (mu = 0.7, k_t = 0.6 k), one pass from
-  // springs set by hand: on every contact a random spring of 0 to 2 times the Coulomb length
-  // mu k delta / k_t (about half of them slide and are rescaled onto the cone), and on half the
-  // listed pairs out of contact a spring left over that must die. The pass's forces, torques and
-  // springs after the step against the O(N^2) reference.
+// The dense sheared state of the test above with friction (mu = 0.7, k_t = 0.6 k), one pass from
+// springs set by hand: on every contact a random spring of 0 to 2 times the Coulomb length
+// mu k delta / k_t (about half of them slide and are rescaled onto the cone), and on half the
+// listed pairs out of contact a spring left over that must die. The pass's forces, torques and
+// springs after the step against the O(N^2) reference; with a contact dashpot of this damping ratio,
+// and its force in the Coulomb cap or not (validation.friction_cap_with_dashpot).
+static void expect_friction_equals_reference(double damping_ratio, bool cap_with_dashpot) {
   Scene s = bare_scene();
   s.flow.rate = 3.0;
   s.contact.enabled = true;
   s.contact.k0 = 1e3;
   s.contact.kt_ratio = 0.6;
   s.contact.mu = 0.7;
+  s.contact.damping_ratio = damping_ratio;
+  s.validation.friction_cap_with_dashpot = cap_with_dashpot;
   s.lubrication.enabled = true;
   s.drag.eta0 = 1.0;
   const Physics ph = make_physics(s);
+  const double dashpot = 2 * damping_ratio * std::sqrt(ph.kn * 0.5);
   InitialState st = jittered_lattice(9, 0.56, 0.12, 3);
   Particles p;
   p.resize(st.x.size());
@@ -250,10 +255,10 @@ TEST(ReferenceForces, FrictionFromAKnownSpringStateEqualsBruteForce) {
   PairForces forces(ph, 1);
   const auto res = forces.compute(p, box, list, 1, dt, false);
   ASSERT_EQ(res.contacts, contacts);
-  const Ref ref = reference(p, box, ph);
+  const Ref ref = reference(p, box, ph, dashpot);
   SpringMap after;
   int capped = 0;
-  const Ref fr = reference_friction(p, box, ph, before, dt, after, capped);
+  const Ref fr = reference_friction(p, box, ph, before, dt, after, capped, dashpot, cap_with_dashpot);
   // Every path is exercised: sliding and sticking springs, springs that die, rows with several contacts.
   EXPECT_GT(capped, 50);
   EXPECT_GT(contacts - capped, 50);
@@ -287,6 +292,14 @@ TEST(ReferenceForces, FrictionFromAKnownSpringStateEqualsBruteForce) {
     ASSERT_NEAR(list.hz[q], it->second[2], scale);
   }
   EXPECT_EQ(alive, contacts);
+}
+
+TEST(ReferenceForces, FrictionFromAKnownSpringStateEqualsBruteForce) { expect_friction_equals_reference(0.0, false); }
+
+// The dashpot's force enters the Coulomb cap only under validation.friction_cap_with_dashpot.
+TEST(ReferenceForces, FrictionWithADashpotEqualsBruteForce) {
+  expect_friction_equals_reference(0.8, false);
+  expect_friction_equals_reference(0.8, true);
 }
 
 TEST(ReferenceForces, MomentumConservedWithFrictionAndPairNoise) {

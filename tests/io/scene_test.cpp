@@ -136,7 +136,8 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
       "analysis.enabled=false", "analysis.k=[1,7]", "analysis.slab_width=0.4", "analysis.criterion=wrap",
       "analysis.kcore=true", "analysis.sample_every=0.1", "analysis.queue=9", "analysis.welch_segment=64",
       "validation.lammps_rotation=true", "validation.boundary_noise=true", "validation.one_body_stresslet=true",
-      "validation.unsymmetrised_xz=true", "validation.gap_clamp=true", "validation.contact_point_flow=true"});
+      "validation.unsymmetrised_xz=true", "validation.gap_clamp=true", "validation.contact_point_flow=true",
+      "validation.friction_cap_with_dashpot=true"});
   const Scene defaults;
   const Scene b = load_scene(write("resolved.toml", thicken::io::scene_to_toml(a)));
   EXPECT_EQ(flat_text(a), flat_text(b));

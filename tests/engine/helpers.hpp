@@ -4,6 +4,7 @@
 #include <random>
 #include <vector>
 
+#include "engine/packing.hpp"
 #include "engine/params.hpp"
 #include "engine/simulation.hpp"
 
@@ -64,6 +65,15 @@ inline InitialState jittered_lattice(int n_side, double phi, double jitter, std:
     st.y[i] = wrap(st.y[i] + u(rng));
     st.z[i] = wrap(st.z[i] + u(rng));
   }
+  return st;
+}
+
+// N spheres of the built-in overlap-free packing at volume fraction phi, at rest.
+inline InitialState packed(int N, double phi, std::uint64_t seed) {
+  const Packing pk = make_packing(N, packing_box_length(N, phi), seed);
+  InitialState st;
+  st.L[0] = st.L[1] = st.L[2] = pk.L;
+  st.x = pk.x, st.y = pk.y, st.z = pk.z;
   return st;
 }
 

@@ -42,10 +42,7 @@ void block_mean(const std::vector<double>& x, int blocks, double& mean, double& 
 // kinetic temperatures sampled every 0.01 for t = 3.
 Temperatures run_at_rest(double mu, double damping_ratio = 0.0) {
   const int N = 500;
-  const Packing pk = make_packing(N, packing_box_length(N, 0.5), 3);
-  InitialState st;
-  st.L[0] = st.L[1] = st.L[2] = pk.L;
-  st.x = pk.x, st.y = pk.y, st.z = pk.z;
+  const InitialState st = packed(N, 0.5, 3);
   Scene s;
   s.flow.rate = 0.0;
   s.contact.k = 1e4;

@@ -26,10 +26,7 @@ struct Sheared {
 // drag with its noise. 300 spheres at phi = 0.56, 3000 steps of dt auto.
 Sheared shear(double lambda, double kT) {
   const int N = 300;
-  const Packing pk = make_packing(N, packing_box_length(N, 0.56), 7);
-  InitialState st;
-  st.L[0] = st.L[1] = st.L[2] = pk.L;
-  st.x = pk.x, st.y = pk.y, st.z = pk.z;
+  const InitialState st = packed(N, 0.56, 7);
   Scene s;
   s.flow.rate = 3.0 * lambda;
   s.contact.k0 = 1e6 * lambda;

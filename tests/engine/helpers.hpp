@@ -69,7 +69,7 @@ inline InitialState jittered_lattice(int n_side, double phi, double jitter, std:
 }
 
 // N spheres of the built-in overlap-free packing at volume fraction phi, at rest.
-inline InitialState packed(int N, double phi, std::uint64_t seed) {
+inline InitialState packed(std::int64_t N, double phi, std::uint64_t seed) {
   const Packing pk = make_packing(N, packing_box_length(N, phi), seed);
   InitialState st;
   st.L[0] = st.L[1] = st.L[2] = pk.L;

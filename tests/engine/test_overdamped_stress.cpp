@@ -51,14 +51,6 @@ Scene brownian_scene(const std::string& type) {
   return s;
 }
 
-InitialState packed(std::int64_t n, double phi, std::uint64_t seed) {
-  const Packing pk = make_packing(n, packing_box_length(n, phi), seed);
-  InitialState st;
-  st.L[0] = st.L[1] = st.L[2] = pk.L;
-  st.x = pk.x, st.y = pk.y, st.z = pk.z;
-  return st;
-}
-
 // One thread (the budget of this test is one core), restored afterwards; the engine gives the same
 // bits for any thread count.
 struct OneThread {
@@ -78,7 +70,7 @@ struct Viscosity {
 Viscosity measure(const std::string& type, std::uint64_t seed, double strain, int stress_every) {
   Scene s = brownian_scene(type);
   s.system.seed = seed;
-  Simulation sim(s, packed(100, 0.35, seed));
+  Simulation sim(s, thicken::testing::packed(100, 0.35, seed));
   const Physics& ph = sim.physics();
   const auto steps = static_cast<std::uint64_t>(std::ceil(strain / ph.strain_per_step()));
   const auto per_sample = static_cast<std::uint64_t>(std::llround(0.01 / ph.strain_per_step()));
@@ -170,7 +162,7 @@ TEST(OverdampedStress, EvaluatingTheStressLeavesTheTrajectoryAlone) {
   std::vector<double> end[2];
   for (int want = 0; want < 2; ++want) {
     Scene s = brownian_scene("overdamped");
-    Simulation sim(s, packed(100, 0.35, 1));
+    Simulation sim(s, thicken::testing::packed(100, 0.35, 1));
     StressByTerm acc;
     for (int k = 0; k < 200; ++k) sim.step(want == 1, &acc);
     sim.state_in_tag_order(end[want], 0);

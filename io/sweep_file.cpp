@@ -137,6 +137,7 @@ SweepSpec read_sweep(const std::string& path) {
       once("zip", key);
       s.zip.emplace_back(key, std::move(values));
     });
+    if (s.zip.empty()) fail(path, "zip", "expected a table [zip] of scene keys, each a list of one length");
     std::set<std::vector<double>> entries;
     for (std::size_t e = 0; e < s.zip.front().second.size(); ++e) {
       std::vector<double> entry;
@@ -157,6 +158,8 @@ SweepSpec read_sweep(const std::string& path) {
       once("grid", key);
       s.grid.emplace_back(key, std::move(values));
     });
+  if (s.grid.empty() && s.zip.empty())  // e.g. a [grid.flow] table with no keys
+    fail(path, "grid", "required: a table [grid] (or [zip]) of scene keys, each a list of values");
   // Every point is a scene validated before the sweep starts: refuse a grid too large to list
   // (a typo such as 1000 values per key) quickly rather than expanding it for minutes.
   double points = s.zip.empty() ? 1 : double(s.zip.front().second.size());

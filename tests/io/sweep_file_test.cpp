@@ -84,4 +84,7 @@ TEST_F(SweepFile, BadZipsNameTheKey) {
             std::string::npos);
   EXPECT_NE(refusal("zip = 3\n").find("zip: expected a table"), std::string::npos);
   EXPECT_NE(refusal("[set]\nrun.strain = 2\n").find("grid: required"), std::string::npos);
+  // tables without a key in them vary nothing
+  EXPECT_NE(refusal("[zip.flow]\n").find("zip: expected a table"), std::string::npos);
+  EXPECT_NE(refusal("[grid.flow]\n").find("grid: required"), std::string::npos);
 }

@@ -14,6 +14,7 @@
 #include "apps/fss_command.hpp"
 #include "apps/plot_command.hpp"
 #include "engine/errors.hpp"
+#include "io/message_text.hpp"
 #include "io/version.hpp"
 
 int main(int argc, char** argv) {
@@ -99,13 +100,16 @@ int main(int argc, char** argv) {
   if (!first.empty() && first[0] != '-' &&
       !std::set<std::string>{"run", "analyze", "pack", "sweep", "fss", "plot", "export"}.count(first)) {
     std::fprintf(stderr, "thicken: error: unknown command '%s' (commands: run, analyze, pack, sweep, fss, plot, export; "
-                         "thicken --help)\n", argv[1]);
+                         "thicken --help)\n", thicken::io::clip(first).c_str());
     return 2;
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line, whatever the option's value held (CLI11 echoes it).
+    std::fprintf(stderr, "thicken: error: %s (thicken --help)\n", thicken::io::short_message(e.what()).c_str());
+    return 2;
   }
   try {
     if (*run_cmd) return thicken::app::run_command(run);
@@ -122,13 +126,13 @@ int main(int argc, char** argv) {
       return thicken::app::plot_command(plot_folder, plot_args);
     }
   } catch (const thicken::InputError& e) {
-    std::fprintf(stderr, "thicken: error: %s\n", e.what());
+    std::fprintf(stderr, "thicken: error: %s\n", thicken::io::short_message(e.what()).c_str());
     return 2;
   } catch (const thicken::NumericalError& e) {
-    std::fprintf(stderr, "thicken: numerical failure: %s\n", e.what());
+    std::fprintf(stderr, "thicken: numerical failure: %s\n", thicken::io::short_message(e.what()).c_str());
     return 3;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "thicken: %s\n", e.what());
+    std::fprintf(stderr, "thicken: %s\n", thicken::io::short_message(e.what()).c_str());
     return 1;
   }
   return 1;

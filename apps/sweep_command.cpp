@@ -29,9 +29,11 @@
 #include "io/checkpoint.hpp"
 #include "io/h5.hpp"
 #include "io/output_lock.hpp"
+#include "io/output_path.hpp"
 #include "io/resume.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_summary.hpp"
+#include "io/toml_nesting.hpp"
 #include "apps/sweep_slurm.hpp"
 
 namespace thicken::app {
@@ -296,7 +298,9 @@ std::size_t point_index(const io::SweepSpec& spec, const std::vector<SweepPoint>
 }  // namespace
 
 int sweep_command(const SweepOptions& opt) {
+  io::check_toml_file_nesting(opt.file);  // before toml++ (io/toml_nesting.hpp)
   const io::SweepSpec spec = io::read_sweep(opt.file);
+  io::check_path_text(spec.output, opt.file + ": output");
   const std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
   std::error_code ec;
   fs::create_directories(spec.output, ec);

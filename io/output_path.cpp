@@ -9,17 +9,46 @@
 #include <fstream>
 
 #include "engine/errors.hpp"
+#include "io/message_text.hpp"
+#include "io/scene_keys.hpp"
 
 namespace thicken::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+constexpr std::size_t kNameMax = 255, kPathMax = 4095;  // NAME_MAX and PATH_MAX - 1 of Linux
+}
+
+int control_character(std::string_view name) {
+  for (const char c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return static_cast<unsigned char>(c);
+  return -1;
+}
+
+void check_path_text(const std::string& path, const std::string& option) {
+  if (const int c = control_character(path); c >= 0)
+    throw InputError(fmt::format("{} {}: the name holds the control character \\x{:02x} {}", option, one_line(clip(path)),
+                                 c, kControlCharacterReason));
+}
+
 void check_output_path(const std::string& path, const std::string& option) {
+  check_path_text(path, option);
   const std::string where = fmt::format("{} {}", option, path);
   if (path.empty()) throw InputError(fmt::format("{}: empty output path", option));
+  if (path.size() > kPathMax)
+    throw InputError(fmt::format("{} {}: the path is {} bytes long, more than {}", option, clip(path), path.size(), kPathMax));
+  for (const auto& part : fs::path(path))
+    if (part.native().size() > kNameMax)
+      throw InputError(fmt::format("{} {}: the name '{}' is {} bytes long, more than {}", option, clip(path),
+                                   clip(part.native()), part.native().size(), kNameMax));
   std::error_code ec;
   if (fs::is_directory(path, ec))
     throw InputError(fmt::format("{}: is a folder; give a file name inside it", where));
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: is not a regular file (a device, pipe or socket); thicken writes files it can "
+                                 "replace, give a file name",
+                                 where));
   fs::path folder = fs::path(path).parent_path();
   if (folder.empty()) folder = ".";
   if (!fs::exists(folder, ec))

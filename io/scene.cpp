@@ -10,16 +10,20 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <sstream>
 
 #include "engine/errors.hpp"
+#include "io/message_text.hpp"
+#include "io/output_path.hpp"
 #include "io/scene_keys.hpp"
 #include "io/scene_resolve.hpp"
+#include "io/toml_nesting.hpp"
 
 namespace thicken::io {
 namespace {
 
 [[noreturn]] void fail(const std::string& where, std::string_view key, const std::string& reason) {
-  throw InputError(one_line(fmt::format("{}: {}: {}", where, key, reason)));
+  throw InputError(one_line(fmt::format("{}: {}: {}", where, clip(key), reason)));
 }
 
 std::string at(const std::string& path, const toml::source_region& r) {
@@ -42,7 +46,7 @@ std::string_view type_name(const toml::node& n) {
 }
 
 std::string describe(const toml::node& n) {
-  if (const auto* s = n.as_string()) return fmt::format("the string \"{}\"", s->get());
+  if (const auto* s = n.as_string()) return fmt::format("the string \"{}\"", clip(s->get()));
   return std::string(type_name(n));
 }
 
@@ -62,14 +66,14 @@ std::optional<std::int64_t> as_integer(const toml::node& n) {
   const auto dot = name.find('.');
   const std::string table = dot == std::string::npos ? "" : name.substr(0, dot);
   if (const std::string near = nearest_scene_key(name); !near.empty())
-    fail(where, name, fmt::format("unknown key '{}'; did you mean '{}'?", name, near));
+    fail(where, name, fmt::format("unknown key '{}'; did you mean '{}'?", clip(name), near));
   if (is_scene_table(table)) {
     std::vector<std::string> keys;
     for (const auto& k : scene_keys())
       if (k.table == table) keys.emplace_back(k.key);
-    fail(where, name, fmt::format("unknown key '{}'; [{}] has {}", name, table, fmt::join(keys, ", ")));
+    fail(where, name, fmt::format("unknown key '{}'; [{}] has {}", clip(name), table, fmt::join(keys, ", ")));
   }
-  fail(where, name, fmt::format("unknown key '{}'", name));
+  fail(where, name, fmt::format("unknown key '{}'", clip(name)));
 }
 
 // Stores node n into the field of key k. `raw` is the unparsed --set text: a string-valued key
@@ -98,7 +102,7 @@ void assign(Scene& s, const SceneKey& k, const toml::node& n, const std::string&
         } else if constexpr (std::is_same_v<T, double>) {
           if (const auto* str = n.as_string(); str && k.auto_zero) {
             if (str->get() != "auto")
-              fail(where, name, fmt::format("expected a number or \"auto\", got \"{}\"", str->get()));
+              fail(where, name, fmt::format("expected a number or \"auto\", got \"{}\"", clip(str->get())));
             *p = 0.0;
             return;
           }
@@ -149,6 +153,7 @@ struct Entry {
 
 toml::table parse_file(const std::string& path) {
   namespace fs = std::filesystem;
+  check_path_text(path, "scene file");
   std::error_code ec;
   if (!fs::exists(path, ec))
     throw InputError(fmt::format("{}: scene file not found (looked for {}, from the working directory {})", path,
@@ -157,10 +162,14 @@ toml::table parse_file(const std::string& path) {
     throw InputError(fmt::format("{}: is a directory, not a scene file", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open scene file for reading", path));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  check_toml_nesting(text, path);  // before toml++, which recurses once per level
   try {
-    return toml::parse(in, path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    throw InputError(one_line(fmt::format("{}: TOML syntax error: {}", at(path, e.source()), e.description())));
+    throw InputError(one_line(fmt::format("{}: TOML syntax error: {}", at(path, e.source()), clip(e.description(), 240))));
   }
 }
 
@@ -180,8 +189,8 @@ void read_file_into(Scene& s, const std::string& path, detail::Origins& given) {
     if (!is_scene_table(tname)) {
       const std::string near = nearest_scene_table(tname);
       fail(at(path, tkey.source()), tname,
-           near.empty() ? fmt::format("unknown table '{}'; tables are {}", tname, fmt::join(scene_tables(), ", "))
-                        : fmt::format("unknown table '{}'; did you mean '{}'?", tname, near));
+           near.empty() ? fmt::format("unknown table '{}'; tables are {}", clip(tname), fmt::join(scene_tables(), ", "))
+                        : fmt::format("unknown table '{}'; did you mean '{}'?", clip(tname), near));
     }
     for (const auto& [key, node] : *table)
       entries.push_back({tname + "." + std::string(key.str()), &node, node.source(), key.source()});
@@ -221,7 +230,7 @@ bool valid_utf8(std::string_view s) {
 }
 
 void apply_override(Scene& s, const std::string& text, detail::Origins& given) {
-  const std::string where = "--set " + text;
+  const std::string where = "--set " + clip(text);
   if (!valid_utf8(text))
     throw InputError(one_line(fmt::format("{}: not valid UTF-8 text (TOML values must be)", where)));
   const auto eq = text.find('=');
@@ -233,6 +242,7 @@ void apply_override(Scene& s, const std::string& text, detail::Origins& given) {
   if (!k) unknown_key(where, name);
   // The value is TOML (5, 1e-3, true, "x", [2,3]); anything that is not, is a bare string.
   std::optional<toml::table> parsed;
+  check_toml_nesting("v = " + value, where);
   try {
     parsed = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {

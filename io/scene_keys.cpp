@@ -116,6 +116,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 namespace {
+constexpr std::size_t kLongestName = 64;  // longer than any table.key: nothing near it
 // A suggestion further than this is noise rather than help.
 bool close_enough(std::size_t d, std::string_view typed, std::size_t floor) {
   return d <= std::max<std::size_t>(floor, typed.size() / 3);
@@ -123,6 +124,7 @@ bool close_enough(std::size_t d, std::string_view typed, std::size_t floor) {
 }  // namespace
 
 std::string nearest_scene_key(std::string_view full_name) {
+  if (full_name.size() > kLongestName) return "";  // no key is that long (and edit distances cost its length)
   // Compare both the full name and the bare key, so that `N = 5` at the top level or
   // `contact.phi` (right key, wrong table) still find `system.N` / `system.phi`.
   const auto dot = full_name.rfind('.');
@@ -149,6 +151,7 @@ std::string nearest_scene_key(std::string_view full_name) {
 }
 
 std::string nearest_scene_table(std::string_view table) {
+  if (table.size() > kLongestName) return "";
   std::size_t best = SIZE_MAX;
   std::string best_name;
   for (auto t : scene_tables()) {

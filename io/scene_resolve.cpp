@@ -12,6 +12,7 @@
 #include "engine/errors.hpp"
 #include "engine/packing.hpp"
 #include "io/lammps_data.hpp"
+#include "io/message_text.hpp"
 #include "io/output_path.hpp"
 #include "io/scene_keys.hpp"
 
@@ -43,7 +44,7 @@ class Checker {
       if (value == a) return;
     std::string list;
     for (const char* a : allowed) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", a);
-    fail(key, fmt::format("\"{}\" is not one of {}", value, list));
+    fail(key, fmt::format("\"{}\" is not one of {}", clip(value), list));
   }
 
  private:
@@ -58,6 +59,8 @@ std::string gb(double bytes) { return fmt::format("{:.3g} GB", bytes / 1e9); }
 void resolve_init(Scene& s, const Origins& given, const std::string& scene_path, const Checker& c) {
   namespace fs = std::filesystem;
   if (s.system.init == "pack") return;
+  if (const int ch = control_character(s.system.init); ch >= 0)
+    c.fail("system.init", fmt::format("the path holds the control character \\x{:02x} {}", ch, kControlCharacterReason));
   c.require(!s.system.init.empty(), "system.init", "must be \"pack\" or the path of a LAMMPS data file");
   fs::path p(s.system.init);
   const auto it = given.find("system.init");
@@ -213,6 +216,8 @@ void check_run(const Scene& s, const Checker& c) {
 
   const auto& o = s.output;
   c.require(!o.file.empty(), "output.file", "must not be empty");
+  if (const int ch = control_character(o.file); ch >= 0)
+    c.fail("output.file", fmt::format("the name holds the control character \\x{:02x} {}", ch, kControlCharacterReason));
   c.require(o.sample_every > 0, "output.sample_every", fmt::format("must be > 0, got {}", o.sample_every));
   c.require(o.stress_every >= 1, "output.stress_every", fmt::format("must be >= 1, got {}", o.stress_every));
   c.require(o.checkpoint_every >= 0, "output.checkpoint_every",

@@ -162,6 +162,19 @@ void write_huge_shape(const fs::path& p) {
   H5Dclose(ds), H5Pclose(pl), H5Sclose(sp), H5Gclose(g), H5Fclose(f);
 }
 
+std::string repeat(const std::string& s, int times) {
+  std::string out;
+  for (int i = 0; i < times; ++i) out += s;
+  return out;
+}
+
+// "a.a.a...": a key path of `levels` components.
+std::string dotted(int levels) {
+  std::string s = "a";
+  for (int i = 1; i < levels; ++i) s += ".a";
+  return s;
+}
+
 struct Case {
   std::string name;
   std::function<void(const fs::path&)> make;  // writes the case's inputs into its folder
@@ -260,6 +273,28 @@ std::vector<Case> cases() {
       {"SceneBoxTooSmall", scene({{"system.N", "10"}}), RUN, {"system.N", "smaller than twice the interaction range"}},
       {"ScenePhiDisagreesWithNAndL", scene({}), RUN + "--set system.L=10",
        {"scene.toml:", "system.phi", "disagrees with N = 400 and L = 10"}},
+      // ---- hostile text: nesting toml++ would recurse into, huge keys and values, NUL bytes
+      {"SceneTableHeaderTooDeep", file("scene.toml", scene_text() + "[" + dotted(70000) + "]\nx = 1\n"), RUN,
+       {"scene.toml:14:", "nesting", "more than 64 levels"}},
+      {"SceneDottedKeyTooDeep", file("scene.toml", scene_text() + "[drag]\n" + dotted(70000) + " = 1\n"), RUN,
+       {"scene.toml:", "nesting", "more than 64 levels"}},
+      {"SceneInlineTablesTooDeep", file("scene.toml", scene_text() + "[drag]\nx = " + repeat("{a = ", 300) + "1" + std::string(300, '}') + "\n"), RUN,
+       {"scene.toml:15:", "nesting", "more than 64 levels"}},
+      {"SceneArraysTooDeep", file("scene.toml", scene_text() + "[drag]\nx = " + std::string(300, '[') + std::string(300, ']') + "\n"), RUN,
+       {"scene.toml:15:", "nesting", "more than 64 levels"}},
+      {"SetTableHeaderTooDeep", scene({}), RUN + "--set 'run.strain=1\n[" + dotted(30000) + "]'",
+       {"--set run.strain=1\\x0a[a.a.a", "...", "nesting", "more than 64 levels"}},
+      {"SceneHugeKey", file("scene.toml", scene_text() + "[drag]\n" + std::string(1 << 20, 'x') + " = 1\n"), RUN,
+       {"scene.toml:", "drag.xxxxxxxxxx", "...: unknown key", "[drag] has eta0"}},
+      {"SceneHugeValue", scene({}, "[integrator]\ntype = \"" + std::string(1 << 20, 'x') + "\"\n"), RUN,
+       {"scene.toml:", "integrator.type", "xxx...\" is not one of"}},
+      {"SetHugeValue", scene({}), RUN + "--set integrator.type=" + std::string(100000, 'x'),
+       {"--set integrator.type=xxx", "...: integrator.type", "is not one of"}},
+      {"SceneOutputFileWithNul", scene({{"output.sample_every", "0.005\nfile = \"out.h5\\u0000x\""}}), "run {d}/scene.toml",
+       {"scene.toml:", "output.file", "control character \\x00"}},
+      {"SetInitWithNul", scene({}), RUN + "--set 'system.init=\"data.data\\u0000x\"'",
+       {"--set system.init=", "system.init", "control character \\x00"}},
+      {"RunOutputIsADevice", scene({}), "run {d}/scene.toml -o /dev/null", {"-o /dev/null", "is not a regular file"}},
       // ---- --set
       {"SetWithoutEquals", scene({}), RUN + "--set flow.rate", {"--set flow.rate", "expected --set table.key=value"}},
       {"SetTypoSuggestsTheKey", scene({}), RUN + "--set anaylsis.k=4", {"anaylsis.k", "did you mean 'analysis.k'"}},
@@ -444,6 +479,12 @@ std::vector<Case> cases() {
          write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"afile\"\n[grid]\n\"flow.rate\" = [1]\n");
        },
        SWEEP, {"sweep.toml", "output", "cannot create the folder", "afile"}},
+      {"SweepTableHeaderTooDeep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1]\n[" + dotted(70000) + "]\n"), SWEEP,
+       {"sweep.toml:4:", "nesting", "more than 64 levels"}},
+      {"SweepHugeKey", sweep(sweep_head + std::string(1 << 20, 'j') + " = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml", "jjjjjjjj...", "unknown key"}},
+      {"SweepOutputWithNul", sweep(sweep_head + "output = \"pts\\u0000x\"\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml: output", "control character \\x00"}},
       // ---- sweep summaries (thicken fss)
       {"FssMissing", nothing(), "fss {d}/summary.h5", {"summary", "summary.h5"}},
       {"FssGarbage", file("summary.h5", garbage(true)), "fss {d}/summary.h5", {"summary.h5", "HDF5 file"}},
@@ -510,6 +551,8 @@ TEST_P(BadInput, ExitsWith2NamingTheKeyAndWritesNothing) {
   // One clear line: no HDF5 error stack, no CLI11 help text.
   EXPECT_EQ(r.out.find("HDF5-DIAG"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("o_flags"), std::string::npos) << r.out;
+  // One line of reasonable length, whatever the input echoed (a 1 MB key is clipped).
+  EXPECT_LT(r.out.size(), 2048u) << r.out.substr(0, 4096);
   EXPECT_EQ(snapshot(d), before) << "the case's folder changed: an output was created or overwritten";
 }
 

@@ -3,7 +3,7 @@
 # the reader sources alone (they need nothing of the engine but its huge-page allocator), so that a
 # fuzz build does not compile the engine and the analyses.
 set(READERS scene scene_keys scene_resolve scene_warnings scene_write lammps_data lammps_dump_read line_reader
-            checkpoint trajectory h5 output_path replace_file)
+            checkpoint trajectory h5 output_path replace_file toml_nesting message_text)
 list(TRANSFORM READERS PREPEND ${CMAKE_SOURCE_DIR}/io/)
 list(TRANSFORM READERS APPEND .cpp)
 add_library(thicken_fuzz_readers STATIC ${READERS} ${CMAKE_SOURCE_DIR}/engine/huge_page_vector.cpp)

@@ -11,6 +11,7 @@
 
 #include "engine/errors.hpp"
 #include "engine/packing.hpp"
+#include "engine/physics.hpp"
 #include "io/lammps_data.hpp"
 #include "io/message_text.hpp"
 #include "io/output_path.hpp"
@@ -239,6 +240,30 @@ void check_run(const Scene& s, const Checker& c) {
   c.require(a.welch_segment >= 2, "analysis.welch_segment", fmt::format("must be >= 2, got {}", a.welch_segment));
 }
 
+// The step counter is 64 bits and the clock step * dt a double: a strain (or a cadence) of more
+// than 2^53 steps can be neither counted nor timed exactly (run.strain = 1e20 overflowed the count
+// to 2^64 - 1 steps and started running).
+void check_step_counts(const Scene& s, const Checker& c) {
+  Physics ph;
+  try {
+    ph = make_physics(s);
+  } catch (const InputError&) {
+    return;  // refused when the run makes its physics, with that reason
+  }
+  const double per_step = ph.strain_per_step(), max_steps = 9007199254740992.0;  // 2^53
+  const std::pair<const char*, double> spans[] = {{"run.strain", s.run.strain},
+                                                  {"output.sample_every", s.output.sample_every},
+                                                  {"output.checkpoint_every", s.output.checkpoint_every},
+                                                  {"output.trajectory_every", s.output.trajectory_every},
+                                                  {"analysis.sample_every", s.analysis.sample_every},
+                                                  {"run.check_window", s.run.check_dt ? s.run.check_window : 0.0}};
+  for (const auto& [key, span] : spans)
+    if (!(span / per_step <= max_steps))
+      c.fail(key, fmt::format("{:g} is {:.3g} steps of dt {:.4g}{}: more than 2^53, which the step counter and the "
+                              "clock cannot count exactly",
+                              span, span / per_step, ph.dt, ph.rate > 0 ? fmt::format(" at rate {:g}", ph.rate) : ""));
+}
+
 }  // namespace
 
 void resolve_scene(Scene& s, const Origins& given, const std::string& scene_path) {
@@ -247,7 +272,8 @@ void resolve_scene(Scene& s, const Origins& given, const std::string& scene_path
   resolve_size(s, c, s.system.init != "pack");
   check_physics(s, c);
   check_run(s, c);
-  check_system(s, c);  // last: the box check needs the validated lubrication and skin values
+  check_system(s, c);  // the box check needs the validated lubrication and skin values
+  check_step_counts(s, c);  // last: the time step needs everything else
 }
 
 }  // namespace thicken::io::detail

@@ -273,6 +273,10 @@ std::vector<Case> cases() {
       {"SceneBoxTooSmall", scene({{"system.N", "10"}}), RUN, {"system.N", "smaller than twice the interaction range"}},
       {"ScenePhiDisagreesWithNAndL", scene({}), RUN + "--set system.L=10",
        {"scene.toml:", "system.phi", "disagrees with N = 400 and L = 10"}},
+      {"SceneStrainOverflowsTheStepCount", scene({{"run.strain", "1e20"}}), RUN,
+       {"scene.toml:", "run.strain", "1e+20 is", "steps of dt", "more than 2^53"}},
+      {"SetSampleEveryOverflowsTheStepCount", scene({}), RUN + "--set output.sample_every=1e300",
+       {"--set output.sample_every=1e300", "output.sample_every", "more than 2^53"}},
       // ---- hostile text: nesting toml++ would recurse into, huge keys and values, NUL bytes
       {"SceneTableHeaderTooDeep", file("scene.toml", scene_text() + "[" + dotted(70000) + "]\nx = 1\n"), RUN,
        {"scene.toml:14:", "nesting", "more than 64 levels"}},
@@ -479,6 +483,8 @@ std::vector<Case> cases() {
          write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"afile\"\n[grid]\n\"flow.rate\" = [1]\n");
        },
        SWEEP, {"sweep.toml", "output", "cannot create the folder", "afile"}},
+      {"SweepStrainOverflowsTheStepCount", sweep(sweep_head + "[set]\n\"run.strain\" = 1e20\n[grid]\n\"flow.rate\" = [1]\n"),
+       SWEEP, {"sweep.toml", "run.strain", "more than 2^53"}},
       {"SweepTableHeaderTooDeep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1]\n[" + dotted(70000) + "]\n"), SWEEP,
        {"sweep.toml:4:", "nesting", "more than 64 levels"}},
       {"SweepHugeKey", sweep(sweep_head + std::string(1 << 20, 'j') + " = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,

@@ -45,7 +45,7 @@ struct Cadence {
 Cadence make_cadence(const Scene& s, const Physics& ph) {
   const double per_step = ph.strain_per_step();
   Cadence c;
-  c.total = static_cast<std::uint64_t>(std::ceil(s.run.strain / per_step - 1e-9));
+  c.total = ph.steps_of(s.run.strain);
   c.sample = std::max<std::uint64_t>(1, std::llround(s.output.sample_every / per_step));
   c.stress = std::max(1, s.output.stress_every);
   if (s.output.trajectory_every > 0)
@@ -227,15 +227,19 @@ int run_command(const RunOptions& opt) {
                  opt.threads > 0 ? "--threads" : "OMP_NUM_THREADS", cores, cores);
   omp_set_num_threads(std::min(asked, cores));
   std::optional<SimulationState> saved;
+  std::optional<Scene> its_run;  // the scene the checkpoint was written with
   io::RunProgress progress_at_ckpt;
   if (!opt.restart.empty()) {
     std::string saved_toml;
     saved = io::read_checkpoint(opt.restart, &saved_toml, &progress_at_ckpt);
-    io::check_same_physics(opt.restart, saved_toml, scene);
+    its_run = io::load_saved_scene(opt.restart, saved_toml);
+    io::check_same_physics(opt.restart, *its_run, scene);
+    io::check_checkpoint_run(opt.restart, *saved, *its_run);
   }
   // A restart continues into its own output when that file is still the run's (io/resume.hpp);
   // otherwise it starts a new output at the checkpoint.
   const bool resume = saved && io::output_continues(scene.output.file, progress_at_ckpt);
+  if (resume) io::check_same_output_layout(opt.restart, *its_run, scene);
   const InitialState init = saved ? state_positions(*saved, scene) : make_initial_state(scene);
   Simulation sim(scene, init);
   if (saved) sim.restore_state(*saved);

@@ -104,13 +104,19 @@ State state_of(const PointFiles& f) {
   return State::fresh;
 }
 
-// A point run before must keep its physics: the scene of its checkpoint or its output.
+// A point run before must keep its physics: the scene of its checkpoint or its output. A checkpoint
+// must be a whole one of its run, and the point it resumes into its own output must keep that
+// output's layout (analysis.k, ...): refused here, before any point runs.
 void check_physics(const SweepPoint& p, const PointFiles& f) {
   std::error_code ec;
   std::string saved;
   if (fs::exists(f.ckpt, ec)) {
-    (void)io::read_checkpoint(f.ckpt, &saved);
-    io::check_same_physics(f.ckpt, saved, p.scene);
+    io::RunProgress progress;
+    const SimulationState st = io::read_checkpoint(f.ckpt, &saved, &progress);
+    const Scene its_run = io::load_saved_scene(f.ckpt, saved);
+    io::check_same_physics(f.ckpt, its_run, p.scene);
+    io::check_checkpoint_run(f.ckpt, st, its_run);
+    if (io::output_continues(f.h5, progress)) io::check_same_output_layout(f.ckpt, its_run, p.scene);
   } else if (fs::exists(f.h5, ec)) {
     try {
       const auto file = io::h5::File::open(f.h5);
@@ -119,14 +125,11 @@ void check_physics(const SweepPoint& p, const PointFiles& f) {
     } catch (const InputError&) {
       return;  // unreadable: killed before its first flush; it starts again
     }
-    io::check_same_physics(f.h5, saved, p.scene);
+    io::check_same_physics(f.h5, io::load_saved_scene(f.h5, saved), p.scene);
   }
 }
 
-std::uint64_t point_steps(const SweepPoint& p) {
-  const Physics ph = make_physics(p.scene);
-  return static_cast<std::uint64_t>(std::ceil(p.scene.run.strain / ph.strain_per_step() - 1e-9));
-}
+std::uint64_t point_steps(const SweepPoint& p) { return make_physics(p.scene).steps_of(p.scene.run.strain); }
 double particle_steps(const SweepPoint& p) { return double(point_steps(p)) * double(p.scene.system.N); }
 
 // The last strain a point's output holds: 0 without one, NaN while it cannot be read (being written).

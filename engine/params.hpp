@@ -114,6 +114,7 @@ struct Scene {
   AnalysisParams analysis;
   ValidationParams validation;
   std::string source = "<defaults>";  // the file it came from, for error messages
+  std::vector<std::string> given;     // the keys the file or --set set (the others are defaults or derived), for messages
 };
 
 }  // namespace thicken

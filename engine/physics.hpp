@@ -3,6 +3,7 @@
 // unless the scene says otherwise. Pair kernels read only this struct.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "engine/params.hpp"
 
@@ -55,6 +56,10 @@ struct Physics {
   double contact_point_flow_rate() const { return contact_point_flow ? rate : 0.0; }
   // Strain per step; without shear, strain-valued scene keys are read as times.
   double strain_per_step() const { return rate > 0 ? rate * dt : dt; }
+  // The steps that cover a strain (a time without shear): the last one may end just past it.
+  std::uint64_t steps_of(double strain) const {
+    return static_cast<std::uint64_t>(std::ceil(strain / strain_per_step() - 1e-9));
+  }
   // eta_r = sigma_xz / (eta0 rate), without the solvent's 1; NaN without shear or solvent.
   double eta_r(double sigma_xz) const { return rate > 0 && eta0 > 0 ? sigma_xz / (eta0 * rate) : NAN; }
 };

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <span>
+#include <type_traits>
+#include <utility>
 
 #include "engine/errors.hpp"
 #include "io/h5.hpp"
@@ -85,6 +88,40 @@ void check_state(const std::string& path, const SimulationState& st) {
   }
 }
 
+[[noreturn]] void corrupt(const std::string& path, const std::string& where, const std::string& what) {
+  throw InputError(fmt::format("{}: /checkpoint{}: {} (a corrupt checkpoint: restart from another one, or run again)",
+                               path, where, what));
+}
+
+// Values no run writes: a step count below 0 (read back as 2^64 - 5 steps, the run "complete"), a
+// clock or a position that is not a number.
+void check_values(const std::string& path, const SimulationState& st, std::int64_t step, std::int64_t step0) {
+  if (step < 0) corrupt(path, "", fmt::format("attribute step = {} is negative", step));
+  if (step0 < 0 || step0 > step) corrupt(path, "", fmt::format("attribute step0 = {} is not in [0, step = {}]", step0, step));
+  for (const auto& [name, v] : {std::pair{"time", st.time}, std::pair{"time0", st.time0}, std::pair{"strain0", st.strain0},
+                                std::pair{"r_list", st.pairs.r_list}, std::pair{"built_strain", st.pairs.built_strain}})
+    if (!std::isfinite(v)) corrupt(path, "", fmt::format("attribute {} = {} is not a finite number", name, v));
+  if (st.pairs.builds < 1) corrupt(path, "", fmt::format("attribute builds = {} (a run builds its pair list at least once)", st.pairs.builds));
+  each_array(st, [&](const std::string& name, const auto& v) {
+    if constexpr (std::is_floating_point_v<std::decay_t<decltype(v[0])>>)
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i])) corrupt(path, "/" + name, fmt::format("value {} is {}, not a finite number", i, v[i]));
+  });
+}
+
+void check_progress(const std::string& path, const RunProgress& p, std::uint64_t step) {
+  for (const auto& t : p.acc.term)
+    for (const double v : t)
+      if (!std::isfinite(v)) corrupt(path, "/run", fmt::format("attribute acc holds {}, not a finite number", v));
+  const auto steps = static_cast<std::int64_t>(step);
+  for (const auto& [name, v] : {std::pair{"acc_count", p.acc_count}, std::pair{"timeseries_rows", p.timeseries_rows},
+                                std::pair{"analysis_rows", p.analysis_rows}, std::pair{"trajectory_rows", p.trajectory_rows}})
+    if (v < 0 || v > steps) corrupt(path, "/run", fmt::format("attribute {} = {} is not in [0, step = {}]", name, v, steps));
+  for (const auto& [name, v] : {std::pair{"interval_overlap", p.interval_overlap}, std::pair{"wall_s", p.wall_s}})
+    if (!(v >= 0 && std::isfinite(v))) corrupt(path, "/run", fmt::format("attribute {} = {} is not a finite number >= 0", name, v));
+  if (!std::isfinite(p.last_strain)) corrupt(path, "/run", fmt::format("attribute last_strain = {} is not a finite number", p.last_strain));
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml,
@@ -139,8 +176,9 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
                                  path, root.has_attr("format") ? root.attr_string("format") : "none", kFormat));
   SimulationState st;
   if (scene_toml) *scene_toml = root.attr_string("scene_toml");
-  st.step = static_cast<std::uint64_t>(root.attr_int64("step"));
-  st.step0 = static_cast<std::uint64_t>(root.attr_int64("step0"));
+  const std::int64_t step = root.attr_int64("step"), step0 = root.attr_int64("step0");
+  st.step = static_cast<std::uint64_t>(step);
+  st.step0 = static_cast<std::uint64_t>(step0);
   st.time = root.attr_double("time");
   st.time0 = root.attr_double("time0");
   st.strain0 = root.attr_double("strain0");
@@ -150,6 +188,7 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
   st.pairs.builds = root.attr_int64("builds");
   each_array(st, [&](const std::string& name, auto& v) { get(root, name, v); });
   check_state(path, st);
+  check_values(path, st, step, step0);
   if (progress && root.exists("run")) {
     const auto g = root.open_group("run");
     const auto acc = g.attr_doubles("acc");
@@ -165,8 +204,49 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
     progress->last_strain = g.attr_double("last_strain");
     progress->wall_s = g.attr_double("wall_s");
     progress->present = true;
+    check_progress(path, *progress, st.step);
   }
   return st;
+}
+
+
+void check_checkpoint_run(const std::string& path, const SimulationState& st, const Scene& run) {
+  const Physics ph = make_physics(run);
+  const std::size_t n = st.particles.size();
+  if (n != static_cast<std::size_t>(run.system.N))
+    corrupt(path, "/particles", fmt::format("{} particles, but its run has system.N = {}", n, run.system.N));
+  // The clock the engine keeps: time = time0 + (step - step0) dt, to the bit.
+  const double time = st.time0 + static_cast<double>(st.step - st.step0) * ph.dt;
+  if (st.time != time)
+    corrupt(path, "", fmt::format("attributes step = {} and time = {} disagree: {} steps of dt {} are time {}", st.step,
+                                  st.time, st.step - st.step0, ph.dt, time));
+  const std::uint64_t total = ph.steps_of(run.run.strain);
+  if (st.step > total)
+    corrupt(path, "", fmt::format("attribute step = {} is past the end of its run (run.strain = {} is {} steps)", st.step,
+                                  run.run.strain, total));
+  if (st.strain0 != 0.0) corrupt(path, "", fmt::format("attribute strain0 = {}: every run starts at strain 0", st.strain0));
+  const double strain = st.strain0 + ph.rate * st.time;
+  if (st.pairs.r_list != ph.cutoff + ph.skin)
+    corrupt(path, "", fmt::format("attribute r_list = {} is not the run's cutoff + skin = {}", st.pairs.r_list,
+                                  ph.cutoff + ph.skin));
+  // The list is rebuilt before the strain since its build (times r_list) uses up the skin.
+  const double since = strain - st.pairs.built_strain;
+  if (!(since >= 0 && since * st.pairs.r_list <= 2 * ph.skin + 1e-12))
+    corrupt(path, "", fmt::format("attribute built_strain = {} is not within the skin of the strain {}",
+                                  st.pairs.built_strain, strain));
+  const auto& p = st.particles;
+  const double L = run.system.L, slack = 1e-9 * L;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const auto& [name, v] : {std::pair{"x", p.x[i]}, std::pair{"y", p.y[i]}, std::pair{"z", p.z[i]}})
+      if (!(v >= -slack && v < L + slack))
+        corrupt(path, fmt::format("/particles/{}", name),
+                fmt::format("particle {} (tag {}) at {} is outside the box [0, {})", i, p.tag[i], v, L));
+    // The displacement since the last build stays within the skin (else the list is rebuilt).
+    const double d = std::sqrt(p.dx[i] * p.dx[i] + p.dy[i] * p.dy[i] + p.dz[i] * p.dz[i]);
+    if (!(d <= ph.skin + 1e-12))
+      corrupt(path, "/particles/dx", fmt::format("particle {} moved {} since the list's build, more than the skin {}", i,
+                                                 d, ph.skin));
+  }
 }
 
 }  // namespace thicken::io

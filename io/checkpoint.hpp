@@ -23,9 +23,17 @@ struct RunProgress {
 
 void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml,
                       const RunProgress* progress = nullptr);
-// InputError naming the file and dataset if it is not a thicken checkpoint. scene_toml (if given)
+// InputError naming the file and dataset if it is not a thicken checkpoint, or holds a value no run
+// writes (a negative step, a value that is not a finite number). scene_toml (if given)
 // receives the resolved scene the checkpoint was written with, progress (if given) the run's.
 SimulationState read_checkpoint(const std::string& path, std::string* scene_toml = nullptr,
                                 RunProgress* progress = nullptr);
+
+// InputError naming the file and the dataset or attribute when the state is not one its own run
+// (`run`: the scene it was written with, its scene_toml) can have reached: as many particles as
+// system.N, every one inside the box, a step within run.strain and a clock that agrees with it
+// to the bit, a pair list and displacements within the skin. read_checkpoint checks what needs no
+// scene: finite values, steps >= 0, consistent arrays.
+void check_checkpoint_run(const std::string& path, const SimulationState& st, const Scene& run);
 
 }  // namespace thicken::io

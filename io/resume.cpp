@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "engine/errors.hpp"
@@ -35,26 +37,70 @@ const std::vector<std::string> kKGroupSets = {"percolating", "percolating_axes",
 
 }  // namespace
 
-void check_same_physics(const std::string& where, const std::string& saved_toml, const Scene& now) {
+Scene load_saved_scene(const std::string& where, const std::string& saved_toml) {
   const auto tmp = std::filesystem::temp_directory_path() / fmt::format("thicken-saved-{}.toml", ::getpid());
   std::ofstream(tmp) << saved_toml;
-  Scene saved;
   try {
-    saved = load_scene(tmp.string());
-  } catch (...) {
+    Scene saved = load_scene(tmp.string());
     std::filesystem::remove(tmp);
-    throw;
+    return saved;
+  } catch (const InputError& e) {
+    std::filesystem::remove(tmp);
+    std::string why = e.what();  // "<tmp>:line:col: key: reason", or "<tmp>: ..."
+    if (why.starts_with(tmp.string())) why = "scene_toml" + why.substr(tmp.string().size());
+    throw InputError(fmt::format("{}: {} (the scene it was written with)", where, why));
   }
-  std::filesystem::remove(tmp);
+}
+
+namespace {
+
+// The first key of `keys` (in scene_flat order) whose value differs, preferring one the scene
+// `now` was given over one it derived; "" when none differs.
+std::string changed_key(const Scene& saved, const Scene& now, const std::function<bool(const std::string&)>& keys,
+                        std::string* was, std::string* is) {
   const auto a = scene_flat(saved), b = scene_flat(now);
+  std::size_t first = a.size();
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    const std::string& key = a[i].first;
-    if (key.starts_with("run.") || key.starts_with("output.") || key.starts_with("analysis.")) continue;
-    if (a[i].second != b[i].second)
-      throw InputError(fmt::format("{}: {}: it was run with {}, the scene now says {}; a continued run keeps "
-                                   "the same physics",
-                                   where, key, a[i].second, b[i].second));
+    if (!keys(a[i].first) || a[i].second == b[i].second) continue;
+    const bool given = std::find(now.given.begin(), now.given.end(), a[i].first) != now.given.end();
+    if (first == a.size() || given) first = i;
+    if (given) break;
   }
+  if (first == a.size()) return "";
+  *was = a[first].second, *is = b[first].second;
+  return a[first].first;
+}
+
+}  // namespace
+
+void check_same_physics(const std::string& where, const Scene& saved, const Scene& now) {
+  std::string was, is;
+  const std::string key = changed_key(
+      saved, now,
+      [](const std::string& k) { return !k.starts_with("run.") && !k.starts_with("output.") && !k.starts_with("analysis."); },
+      &was, &is);
+  if (!key.empty())
+    throw InputError(fmt::format("{}: {}: it was run with {}, the scene now says {}; a continued run keeps the same "
+                                 "physics",
+                                 where, key, was, is));
+}
+
+void check_same_output_layout(const std::string& where, const Scene& saved, const Scene& now) {
+  const bool analysed = saved.analysis.enabled || now.analysis.enabled;
+  std::string was, is;
+  const std::string key = changed_key(
+      saved, now,
+      [&](const std::string& k) {
+        return k == "output.sample_every" || k == "output.stress_every" || k == "analysis.enabled" ||
+               (analysed && (k == "analysis.k" || k == "analysis.kcore" || k == "analysis.criterion" ||
+                             k == "analysis.slab_width" || k == "analysis.sample_every"));
+      },
+      &was, &is);
+  if (!key.empty())
+    throw InputError(fmt::format("{}: {}: its output was written with {}, the scene now says {}; a run continued into "
+                                 "its own output keeps how that output is sampled and analysed (restore {}, or "
+                                 "restart into another -o)",
+                                 where, key, was, is, key));
 }
 
 bool output_continues(const std::string& path, const RunProgress& p) {

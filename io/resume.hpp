@@ -14,10 +14,19 @@
 
 namespace thicken::io {
 
+// The scene a checkpoint or an output was written with (its scene_toml); InputError naming `where`.
+Scene load_saved_scene(const std::string& where, const std::string& saved_toml);
+
 // A continued run (a restart, a sweep point run before) must have the same physics: every key
-// outside run, output and analysis of the saved scene (TOML) must equal the scene's, else an
-// InputError names `where` and the key (those three tables may change, e.g. to extend the run).
-void check_same_physics(const std::string& where, const std::string& saved_toml, const Scene& now);
+// outside run, output and analysis of the saved scene must equal the scene's, else an InputError
+// names `where` and the key, the one the scene sets when several differ (system.phi rather than
+// the system.L it derives); those three tables may change, e.g. to extend the run.
+void check_same_physics(const std::string& where, const Scene& saved, const Scene& now);
+
+// A run continued into its own output must also keep what shapes that output's rows: the analysis
+// (enabled, k, kcore, criterion, slab_width, sample_every) and the sampling (output.sample_every,
+// output.stress_every), else an InputError names `where` and the key, before the output is touched.
+void check_same_output_layout(const std::string& where, const Scene& saved, const Scene& now);
 
 // True when `path` is the output the checkpoint's progress describes: it exists, holds at least
 // the checkpoint's rows, and its row timeseries_rows - 1 has the recorded strain.

@@ -266,6 +266,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.source = path;
   }
   for (const auto& o : overrides) apply_override(s, o, given);
+  for (const auto& [key, _] : given) s.given.push_back(key);
   detail::resolve_scene(s, given, path);
   return s;
 }

@@ -144,6 +144,45 @@ void h5_delete_attr(const fs::path& p, const char* group, const char* attr) {
   ASSERT_GE(H5Adelete(g, attr), 0);
   H5Gclose(g), H5Fclose(f);
 }
+// Overwrites an existing numeric attribute (read back as the type it has on disk).
+void h5_set_attr(const fs::path& p, const char* group, const char* attr, double value) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t g = H5Gopen2(f, group, H5P_DEFAULT);
+  const hid_t a = H5Aopen(g, attr, H5P_DEFAULT);
+  ASSERT_GE(a, 0);
+  const hid_t t = H5Aget_type(a);
+  const bool integer = H5Tget_class(t) == H5T_INTEGER;
+  const std::int64_t i = static_cast<std::int64_t>(value);
+  ASSERT_GE(integer ? H5Awrite(a, H5T_NATIVE_INT64, &i) : H5Awrite(a, H5T_NATIVE_DOUBLE, &value), 0);
+  H5Tclose(t), H5Aclose(a), H5Gclose(g), H5Fclose(f);
+}
+void h5_set_string_attr(const fs::path& p, const char* group, const char* attr, const std::string& value) {
+  auto f = thicken::io::h5::File::open_rw(p.string());
+  f.open_group(group).set_attr(attr, value);
+  f.close();
+}
+// Element `index` of a 1-D double dataset set to `value`.
+void h5_poke(const fs::path& p, const char* dataset, hsize_t index, double value) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, dataset, H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hid_t space = H5Dget_space(d);
+  const hsize_t one = 1;
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, &index, nullptr, &one, nullptr);
+  const hid_t mem = H5Screate_simple(1, &one, nullptr);
+  ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, &value), 0);
+  H5Sclose(mem), H5Sclose(space), H5Dclose(d), H5Fclose(f);
+}
+// The second half of a file overwritten with zeros (a disk that lost it), the size unchanged.
+void zero_second_half(const fs::path& p) {
+  const auto size = fs::file_size(p);
+  std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(static_cast<std::streamoff>(size / 2));
+  f << std::string(size - size / 2, '\0');
+}
+
 // A trajectory whose position dataset claims 1 frame of 1e11 x 3 values (2.4 TB) but holds no data: its
 // chunks are never written, so the file is tiny. A reader must not allocate it.
 void write_huge_shape(const fs::path& p) {
@@ -424,6 +463,67 @@ std::vector<Case> cases() {
       {"CheckpointMissingArray",
        copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_unlink(p, "checkpoint/particles/x"); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "particles/x", "no dataset here"}},
+      {"CheckpointStepNegative",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "step", -5); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "step = -5 is negative", "a corrupt checkpoint"}},
+      {"CheckpointStepDisagreesWithTime",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "step", 1e6); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "step = 1000000 and time", "disagree"}},
+      {"CheckpointTimeInf",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "time", INFINITY); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "time = inf is not a finite number"}},
+      {"CheckpointStrainShifted",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "strain0", 3.5); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "strain0 = 3.5"}},
+      {"CheckpointPositionHuge",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/x", 3, 1e300); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/x", "particle 3", "outside the box", "a corrupt checkpoint"}},
+      {"CheckpointPositionNegative",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/z", 0, -2.0); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/z", "outside the box"}},
+      {"CheckpointVelocityNan",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/vx", 0, NAN); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/vx", "not a finite number"}},
+      {"CheckpointForceInf",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/fz", 7, -INFINITY); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/fz", "value 7 is -inf"}},
+      {"CheckpointDisplacementBeyondTheSkin",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/dx", 2, 5.0); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/dx", "more than the skin"}},
+      {"CheckpointListBuiltInTheFuture",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "built_strain", 7.0); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "built_strain = 7"}},
+      {"CheckpointListRadiusChanged",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "r_list", 0.5); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "r_list = 0.5"}},
+      {"CheckpointRowsNegative",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint/run", "timeseries_rows", -1); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/run", "timeseries_rows = -1"}},
+      {"CheckpointSampleInProgressNan",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint/run", "interval_overlap", NAN); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/run", "interval_overlap = nan"}},
+      {"CheckpointSceneGarbage",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_string_attr(p, "checkpoint", "scene_toml", "[run\n"); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt: scene_toml:1:", "TOML syntax error", "the scene it was written with"}},
+      {"CheckpointZeroedHalf", copy_of(good_ckpt(), "in.ckpt", zero_second_half), RESTART + "{d}/in.ckpt",
+       {"in.ckpt", "/checkpoint"}},
+      // A run resumed into its own output keeps that output's analysis and sampling.
+      {"RestartIntoItsOutputChangesAnalysisK",
+       [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "run.h5");
+         fs::copy_file(good_ckpt(), d / "run.h5.ckpt");
+       },
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5 --set run.strain=0.03 --set 'analysis.k=[4]'",
+       {"run.h5.ckpt", "analysis.k", "its output was written with [2, 3, 4, 5, 6]", "[4]"}},
+      {"RestartIntoItsOutputChangesSampleEvery",
+       [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "run.h5");
+         fs::copy_file(good_ckpt(), d / "run.h5.ckpt");
+       },
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5 --set output.sample_every=0.002",
+       {"run.h5.ckpt", "output.sample_every", "its output was written with 0.005"}},
       {"CheckpointIsTheOutput", copy_of(good_ckpt(), "in.ckpt"), "run {s}/scene.toml --restart {d}/in.ckpt -o {d}/in.ckpt",
        {"-o", "in.ckpt", "is also an input"}},
       // ---- thicken run: options and the output
@@ -485,6 +585,23 @@ std::vector<Case> cases() {
        SWEEP, {"sweep.toml", "output", "cannot create the folder", "afile"}},
       {"SweepStrainOverflowsTheStepCount", sweep(sweep_head + "[set]\n\"run.strain\" = 1e20\n[grid]\n\"flow.rate\" = [1]\n"),
        SWEEP, {"sweep.toml", "run.strain", "more than 2^53"}},
+      // A point run before, whose physics the sweep file then changes: named by the key the file changed
+      // (system.phi), not by the box edge it derives (system.L).
+      {"SweepPointRunWithAnotherPhi", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[grid]\n\"flow.rate\" = [5]\n");
+         ASSERT_EQ(sh("sweep " + (d / "sweep.toml").string() + " --quiet").code, 0);
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[set]\n\"system.phi\" = 0.45\n[grid]\n\"flow.rate\" = [5]\n");
+       },
+       SWEEP, {"rate-5.h5.ckpt: system.phi: it was run with 0.5, the scene now says 0.45"}},
+      {"SweepPointResumedWithAnotherAnalysisK", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[grid]\n\"flow.rate\" = [5]\n");
+         ASSERT_EQ(sh("sweep " + (d / "sweep.toml").string() + " --quiet").code, 0);
+         fs::remove(d / "sweep-points/rate-5.done");  // as if killed at its last checkpoint
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[set]\n\"analysis.k\" = [4]\n[grid]\n\"flow.rate\" = [5]\n");
+       },
+       "sweep {d}/sweep.toml", {"rate-5.h5.ckpt: analysis.k: its output was written with [2, 3, 4, 5, 6]"}},
       {"SweepTableHeaderTooDeep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1]\n[" + dotted(70000) + "]\n"), SWEEP,
        {"sweep.toml:4:", "nesting", "more than 64 levels"}},
       {"SweepHugeKey", sweep(sweep_head + std::string(1 << 20, 'j') + " = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,

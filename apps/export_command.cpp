@@ -10,6 +10,8 @@
 #include "engine/physics.hpp"
 #include "io/lammps_data.hpp"
 #include "io/lammps_input_write.hpp"
+#include "io/output_lock.hpp"
+#include "io/output_path.hpp"
 #include "io/scene.hpp"
 
 namespace thicken::app {
@@ -24,17 +26,22 @@ int export_lammps_command(const ExportLammpsOptions& opt) {
   const InitialState init = make_initial_state(scene);
 
   namespace fs = std::filesystem;
+  if (opt.dir.empty()) throw InputError("-o: an empty folder name (give the folder for in.lammps and initial.data)");
+  io::check_path_text(opt.dir, "-o");
   std::error_code ec;
   fs::create_directories(opt.dir, ec);
   if (ec || !fs::is_directory(opt.dir))
     throw InputError(fmt::format("{}: -o: cannot create the folder{}", opt.dir, ec ? ": " + ec.message() : ""));
+  const fs::path dir(opt.dir);
+  for (const auto& name : {files.data, std::string("in.lammps")}) io::check_output_path((dir / name).string(), "-o");
+  // Never files another command is writing.
+  const io::OutputLock data_lock((dir / files.data).string(), "export"), input_lock((dir / "in.lammps").string(), "export");
   // The start thicken's run takes: positions of the packing or data file, velocities on the flow.
   io::LammpsVelocities v;
   const std::size_t n = init.x.size();
   v.vx.resize(n), v.vy.assign(n, 0.0), v.vz.assign(n, 0.0);
   v.wx.assign(n, 0.0), v.wy.assign(n, ph.omega_flow_y()), v.wz.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) v.vx[i] = ph.rate * init.z[i];
-  const fs::path dir(opt.dir);
   io::write_lammps_data((dir / files.data).string(), init.x, init.y, init.z, init.L,
                         fmt::format("thicken export lammps: the start of {} (d = 1, m = 1)", opt.scene), &v);
   io::write_text_file((dir / "in.lammps").string(), in.text);

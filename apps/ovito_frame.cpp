@@ -12,17 +12,29 @@
 #include "analysis/slab_percolation.hpp"
 #include "engine/errors.hpp"
 #include "io/lammps_dump.hpp"
+#include "io/message_text.hpp"
+#include "io/output_lock.hpp"
+#include "io/output_path.hpp"
 #include "io/trajectory.hpp"
 
 namespace thicken::app {
 
 OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   if (o.k < 0 || o.k > 12) throw InputError(fmt::format("--k {}: k must be 0 .. 12 (contacts per particle)", o.k));
-  if (!(o.slab_width > 0)) throw InputError(fmt::format("--slab-width {}: must be > 0", o.slab_width));
-  const auto parent = std::filesystem::path(o.output).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
-    throw InputError(fmt::format("{}: -o: the folder {} does not exist", o.output, parent.string()));
+  if (!(o.slab_width > 0 && std::isfinite(o.slab_width)))
+    throw InputError(fmt::format("--slab-width {}: must be a finite number > 0", o.slab_width));
+  // -o is a prefix of two files: it must name a file (not "" or "dir/", which make hidden ".dump" files).
+  if (o.output.empty() || o.output.back() == '/' || std::filesystem::path(o.output).filename() == "." ||
+      std::filesystem::path(o.output).filename() == "..")
+    throw InputError(fmt::format("-o '{}': the prefix of PREFIX.dump and PREFIX.bonds.dump must end in a file name",
+                                 io::clip(o.output)));
+  OvitoFrameWritten out;
+  out.atoms = o.output + ".dump";
+  out.bonds = o.output + ".bonds.dump";
+  for (const auto& path : {out.atoms, out.bonds}) {
+    io::check_output_path(path, "-o");
+    io::check_not_an_input(path, "-o", {o.file});
+  }
   const io::TrajectoryFrame f = io::read_trajectory_frame(o.file, o.frame);
   const std::size_t n = f.snap.size();
 
@@ -70,9 +82,8 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
       {"iz", &im[2]},        {"degree", &degree},    {"cluster", &cluster}, {"percolating", &perc}, {"c_virial[1]", &w[0]},
       {"c_virial[2]", &w[1]}, {"c_virial[3]", &w[2]}, {"c_virial[4]", &w[3]}, {"c_virial[5]", &w[4]},
       {"c_virial[6]", &w[5]}, {"sigma_xz_local", &local_xz}};
-  OvitoFrameWritten out;
-  out.atoms = o.output + ".dump";
-  out.bonds = o.output + ".bonds.dump";
+  // Never files another command is writing.
+  const io::OutputLock atoms_lock(out.atoms, "export"), bonds_lock(out.bonds, "export");
   std::vector<std::int64_t> ids(n);
   for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::int64_t>(i + 1);  // tag + 1
   std::vector<int> types(n);

@@ -7,6 +7,7 @@
 #include "engine/errors.hpp"
 #include "engine/packing.hpp"
 #include "io/lammps_data.hpp"
+#include "io/output_lock.hpp"
 #include "io/output_path.hpp"
 
 namespace thicken::app {
@@ -21,6 +22,7 @@ int pack_command(const PackOptions& opt) {
     throw InputError(fmt::format("thicken pack: --N: {} spheres need about {:.3g} GB, but only {:.3g} GB is available",
                                  opt.N, 1024.0 * double(opt.N) / 1e9, avail / 1e9));
   io::check_output_path(opt.output, "-o");
+  const io::OutputLock lock(opt.output, "pack");  // never a file another command is writing
   const double L = packing_box_length(opt.N, opt.phi);
   const Packing p = make_packing(opt.N, L, opt.seed);
   const double box[3] = {p.L, p.L, p.L};

@@ -212,11 +212,18 @@ void print_k(const analysis::KSummary& k) {
 int run_command(const RunOptions& opt) {
   Scene scene = io::load_scene(opt.scene, opt.sets);
   if (!opt.output.empty()) scene.output.file = opt.output;
-  {  // the output's folder, before anything runs; never one of the inputs
+  const std::string checkpoint_path = scene.output.file + ".ckpt";
+  {  // every file the run writes, before anything runs; never one of the inputs
     const std::string option = opt.output.empty() ? "output.file" : "-o";
+    const std::string init = scene.system.init == "pack" ? "" : scene.system.init;
     io::check_output_path(scene.output.file, option);
-    io::check_not_an_input(scene.output.file, option,
-                           {opt.scene, scene.system.init == "pack" ? "" : scene.system.init, opt.restart});
+    io::check_not_an_input(scene.output.file, option, {opt.scene, init, opt.restart});
+    if (scene.output.checkpoint_every > 0) {  // its checkpoint, written through a temporary
+      const std::string what = fmt::format("{} {}: its checkpoint", option, scene.output.file);
+      io::check_output_path(checkpoint_path, what);
+      io::check_output_path(checkpoint_path + ".tmp", what);
+      io::check_not_an_input(checkpoint_path, what, {opt.scene, init});  // it continues --restart's own
+    }
   }
   for (const auto& w : io::scene_warnings(scene)) std::fprintf(stderr, "thicken: warning: %s\n", w.c_str());
   // More threads than cores only wait for each other (280x slower at 64 on 2 cores): clamped.
@@ -243,7 +250,6 @@ int run_command(const RunOptions& opt) {
   const InitialState init = saved ? state_positions(*saved, scene) : make_initial_state(scene);
   Simulation sim(scene, init);
   if (saved) sim.restore_state(*saved);
-  const std::string checkpoint_path = scene.output.file + ".ckpt";
   const Physics& ph = sim.physics();
   const Cadence cad = make_cadence(scene, ph);
   // A checkpoint at the end of the run restarted into a new output would have nothing to average:
@@ -256,7 +262,8 @@ int run_command(const RunOptions& opt) {
   const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
   const analysis::AnalysisOptions aopt = analysis_options(scene);
 
-  const io::OutputLock lock(scene.output.file);  // one writer per output: refused if another run holds it
+  // One writer per file: refused if another command holds the output or its checkpoint.
+  const io::OutputLock lock(scene.output.file), checkpoint_lock(checkpoint_path);
   // Everything is validated: only now is the output file created (or overwritten, or reopened).
   io::RunOutput out = resume ? io::RunOutput(io::reopen_output(scene.output.file, progress_at_ckpt), scene, terms,
                                              omp_get_max_threads())

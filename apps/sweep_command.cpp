@@ -15,6 +15,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,12 +23,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "engine/errors.hpp"
 #include "engine/physics.hpp"
 #include "io/checkpoint.hpp"
 #include "io/h5.hpp"
+#include "io/message_text.hpp"
 #include "io/output_lock.hpp"
 #include "io/output_path.hpp"
 #include "io/resume.hpp"
@@ -288,14 +291,13 @@ int status_view(const io::SweepSpec& spec, const std::vector<SweepPoint>& points
 
 // --point: the index or the name of one point.
 std::size_t point_index(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, const std::string& which) {
-  if (!which.empty() && which.find_first_not_of("0123456789") == std::string::npos) {
-    const unsigned long long i = std::stoull(which);
-    if (i < points.size()) return static_cast<std::size_t>(i);
-  }
+  std::size_t index = 0;  // an index too large for 64 bits is no point either
+  const auto [end, err] = std::from_chars(which.data(), which.data() + which.size(), index);
+  if (!which.empty() && err == std::errc() && end == which.data() + which.size() && index < points.size()) return index;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (points[i].name == which) return i;
   throw InputError(fmt::format("{}: --point {}: no such point (an index 0 to {} or a name, see --status)", spec.file,
-                               which, points.size() - 1));
+                               io::clip(which), points.size() - 1));
 }
 
 }  // namespace
@@ -305,20 +307,32 @@ int sweep_command(const SweepOptions& opt) {
   const io::SweepSpec spec = io::read_sweep(opt.file);
   io::check_path_text(spec.output, opt.file + ": output");
   const std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
-  std::error_code ec;
-  fs::create_directories(spec.output, ec);
-  if (ec) throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
   // The points this call runs: all, or the one of --point.
   std::vector<std::size_t> selected;
   if (!opt.point.empty())
     selected.push_back(point_index(spec, points, opt.point));
   else
     for (std::size_t i = 0; i < points.size(); ++i) selected.push_back(i);
+  std::error_code ec;
+  if (fs::exists(spec.output, ec) && !fs::is_directory(spec.output, ec))
+    throw InputError(fmt::format("{}: output: cannot create the folder '{}': a file of that name exists", opt.file,
+                                 spec.output));
   for (const auto i : selected) check_physics(points[i], PointFiles(spec.output, points[i].name));
+  // --status and --dry-run only read the folder; everything else writes into it: made here, and
+  // refused now (not as a point's failure) when it cannot be written.
+  if (!opt.status && !(opt.dry_run && !opt.slurm.enabled)) {
+    fs::create_directories(spec.output, ec);
+    if (ec)
+      throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
+    io::check_output_path(spec.output + "/summary.h5", opt.file + ": output");
+  }
   Settings s = settings(spec);
   if (!opt.point.empty()) s.jobs = 1;
   if (opt.status) return status_view(spec, points);
+  // The table has one writer: a sweep running points, or --summary.
+  std::optional<io::OutputLock> table_lock;
   if (opt.summary) {
+    table_lock.emplace(spec.output + "/summary.h5", "sweep");
     write_table(spec, points);
     std::fprintf(stderr, "sweep %s: table %s/summary.csv and summary.h5\n", opt.file.c_str(), spec.output.c_str());
     return 0;
@@ -329,6 +343,9 @@ int sweep_command(const SweepOptions& opt) {
       if (const pid_t holder = wait_for_holder(PointFiles(spec.output, points[i].name).running))
         throw InputError(fmt::format("{}: point {} is being run by process {}: one sweep per folder at a time",
                                      spec.output, points[i].name, holder));
+
+  const bool table = opt.point.empty();  // tasks of one array leave the table to --summary
+  if (table && !opt.slurm.enabled) table_lock.emplace(spec.output + "/summary.h5", "sweep");
 
   std::vector<std::size_t> todo;
   int skipped_ok = 0, skipped_failed = 0;
@@ -375,7 +392,6 @@ int sweep_command(const SweepOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;
   std::signal(SIGTERM, on_terminate);
-  const bool table = opt.point.empty();  // tasks of one array leave the table to --summary
   while (next < todo.size() || !running.empty()) {
     if (g_terminate) {
       for (const auto& [pid, i] : running) {

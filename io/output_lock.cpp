@@ -23,11 +23,11 @@ bool process_alive(long pid) {
   return close == std::string::npos || close + 2 >= line.size() || (line[close + 2] != 'Z' && line[close + 2] != 'X');
 }
 
-OutputLock::OutputLock(const std::string& output) : path_(output + ".lock") {
+OutputLock::OutputLock(const std::string& output, const std::string& command) : path_(output + ".lock") {
   for (int attempt = 0; attempt < 3; ++attempt) {
     const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     if (fd >= 0) {
-      const std::string pid = std::to_string(::getpid()) + "\n";
+      const std::string pid = std::to_string(::getpid()) + "\n" + command + "\n";
       const ssize_t n = ::write(fd, pid.data(), pid.size());
       ::close(fd);
       if (n != static_cast<ssize_t>(pid.size()))
@@ -38,11 +38,12 @@ OutputLock::OutputLock(const std::string& output) : path_(output + ".lock") {
       throw InputError(fmt::format("{}: cannot create the output lock: {} (is the folder writable?)", output,
                                    std::strerror(errno)));
     long holder = 0;
-    std::ifstream(path_) >> holder;
+    std::string what;
+    std::ifstream(path_) >> holder >> what;
     if (holder > 0 && holder != ::getpid() && process_alive(holder))
-      throw InputError(fmt::format("{}: another run (process {}) is writing this output; wait for it, or choose "
+      throw InputError(fmt::format("{}: another {} (process {}) is writing this output; wait for it, or choose "
                                    "another -o (lock {})",
-                                   output, holder, path_));
+                                   output, what.empty() || what == "run" ? "run" : "thicken " + what, holder, path_));
     std::error_code ec;
     std::filesystem::remove(path_, ec);  // stale: its run is gone
   }

@@ -1,7 +1,9 @@
 #pragma once
-// One output, one writer: `<output>.lock` holds the pid of the run writing `<output>`. A second run
-// that targets it while that process lives is refused (InputError naming the holder); a lock left
-// by a killed run (its pid gone) is taken over. Released when the OutputLock is destroyed.
+// One output, one writer: `<output>.lock` holds the pid of the command writing `<output>` and its
+// name. Every command that writes a file takes it (run for its output and checkpoint, analyze,
+// pack, export, sweep for its table, fss), so a second one that targets the file while that process
+// lives is refused (InputError naming the holder); a lock left by a killed one (its pid gone) is
+// taken over. Released when the OutputLock is destroyed.
 #include <string>
 
 namespace thicken::io {
@@ -12,7 +14,8 @@ bool process_alive(long pid);
 
 class OutputLock {
  public:
-  explicit OutputLock(const std::string& output);
+  // `command`: what holds it, for the message a second writer gets ("run", "analyze", ...).
+  explicit OutputLock(const std::string& output, const std::string& command = "run");
   ~OutputLock();
   OutputLock(const OutputLock&) = delete;
   OutputLock& operator=(const OutputLock&) = delete;

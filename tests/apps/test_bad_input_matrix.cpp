@@ -537,6 +537,15 @@ std::vector<Case> cases() {
       {"RunOutputIsAFolder", files({{"scene.toml", scene_text()}}), "run {d}/scene.toml -o {d}", {"-o", "is a folder"}},
       {"RunOutputFileFolderMissing", [](const fs::path& d) { write_bytes(d / "scene.toml", scene_text({}, "file = \"" + (d / "nodir/x.h5").string() + "\"\n")); },
        "run {d}/scene.toml", {"output.file", "nodir", "does not exist"}},
+      {"RunCheckpointIsAFolder", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         fs::create_directories(d / "out.h5.ckpt");
+       },
+       RUN + "--set output.checkpoint_every=0.01", {"-o", "out.h5: its checkpoint", "out.h5.ckpt: is a folder"}},
+      {"RunCheckpointIsTheScene", [](const fs::path& d) { write_bytes(d / "run.ckpt", scene_text()); },
+       "run {d}/run.ckpt -o {d}/run --set output.checkpoint_every=0.01", {"its checkpoint", "is also an input"}},
+      {"RunOutputNameTooLong", scene({}), "run {d}/scene.toml -o {d}/" + std::string(300, 'n') + ".h5",
+       {"-o", "bytes long, more than 255"}},
       {"NoCommand", nothing(), "", {"subcommand is required"}},
       {"UnknownCommand", nothing(), "frob {d}/x", {"unknown command 'frob'"}},
       // ---- sweep files (thicken sweep)
@@ -602,6 +611,10 @@ std::vector<Case> cases() {
          write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[set]\n\"analysis.k\" = [4]\n[grid]\n\"flow.rate\" = [5]\n");
        },
        "sweep {d}/sweep.toml", {"rate-5.h5.ckpt: analysis.k: its output was written with [2, 3, 4, 5, 6]"}},
+      {"SweepPointBeyond64Bits", sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
+       "sweep {d}/sweep.toml --point 99999999999999999999999", {"sweep.toml", "--point 99999999999999999999999", "no such point"}},
+      {"SweepPointOutOfRangeCreatesNoFolder", sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
+       "sweep {d}/sweep.toml --point 999", {"sweep.toml", "--point 999", "an index 0 to 0"}},
       {"SweepTableHeaderTooDeep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1]\n[" + dotted(70000) + "]\n"), SWEEP,
        {"sweep.toml:4:", "nesting", "more than 64 levels"}},
       {"SweepHugeKey", sweep(sweep_head + std::string(1 << 20, 'j') + " = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
@@ -637,7 +650,18 @@ std::vector<Case> cases() {
        "fss {d}/summary.h5", {"summary.h5", "/points/flow.rate", "point 0 has rate inf"}},
       {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
       {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
+      // ---- thicken export
+      {"ExportOvitoPrefixEmpty", shared_runs(), "export ovito {s}/good.h5 -o ''", {"-o ''", "must end in a file name"}},
+      {"ExportOvitoPrefixIsAFolder", shared_runs(), "export ovito {s}/good.h5 -o {d}/", {"-o", "must end in a file name"}},
+      {"ExportOvitoOutputIsTheInput", copy_of(good_h5(), "run.h5.dump"), "export ovito {d}/run.h5.dump -o {d}/run.h5",
+       {"-o", "run.h5.dump", "is also an input"}},
+      {"ExportOvitoSlabWidthInf", shared_runs(), "export ovito {s}/good.h5 --slab-width inf -o {d}/f",
+       {"--slab-width inf", "finite number > 0"}},
+      {"ExportLammpsFolderEmpty", scene({}), "export lammps {d}/scene.toml -o ''", {"-o", "empty folder name"}},
+      {"ExportLammpsFolderIsAFile", files({{"scene.toml", scene_text()}, {"afile", "x"}}),
+       "export lammps {d}/scene.toml -o {d}/afile", {"afile", "cannot create the folder"}},
       // ---- thicken pack
+      {"PackOutputIsADevice", nothing(), "pack --N 100 -o /dev/null", {"-o /dev/null", "is not a regular file"}},
       {"PackPhiNan", nothing(), "pack --N 100 --phi nan -o {d}/out.data", {"--phi", "got nan"}},
       {"PackPhiAboveRandomClosePacking", nothing(), "pack --N 100 --phi 0.7 -o {d}/out.data", {"--phi", "got 0.7"}},
       {"PackNZero", nothing(), "pack --N 0 -o {d}/out.data", {"--N", "got 0"}},

@@ -1,6 +1,7 @@
 // Faults that must lose nothing (issue 23 item 4): a disk that fills during a run, an output on a
 // read-only file system, and SIGKILL while checkpoints are being written.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/mount.h>
 #include <unistd.h>
 
@@ -105,6 +106,22 @@ TEST(FullDisk, AReadOnlyOutputIsRefusedAtStart) {
   EXPECT_NE(r.out.find("is not writable (Read-only file system)"), std::string::npos) << r.out;
 }
 
+// A sweep whose points' folder cannot be written is refused at start with exit 2 (before, each point
+// failed and the sweep exited 1), and nothing runs.
+TEST(FullDisk, AReadOnlySweepFolderIsRefusedAtStart) {
+  const fs::path disk = tmp("rosweep");
+  if (const std::string why = mount_tmpfs(disk, "1m", true); !why.empty()) GTEST_SKIP() << why;
+  const Unmount unmount{disk};
+  const fs::path sweep = tmp("rosweep.toml");
+  std::ofstream(sweep) << "scene = \"" << scene("rosweep-scene.toml", "") << "\"\noutput = \"" << disk.string()
+                       << "\"\n[grid]\n\"flow.rate\" = [5]\n";
+  const auto r = sh("sweep " + sweep.string() + " --quiet");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(sweep.string() + ": output"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("is not writable (Read-only file system)"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_empty(disk));
+}
+
 // SIGKILL at random moments while checkpoints are written back to back: the checkpoint on disk is
 // always a whole one that --restart loads, and a temporary left by a kill does not disturb the
 // next run.
@@ -149,4 +166,35 @@ TEST(CheckpointCrash, TheLastGoodCheckpointSurvivesAKillDuringAWrite) {
   EXPECT_FALSE(fs::exists(temp)) << "the last checkpoint write replaced the temporary";
   std::string toml;
   EXPECT_GT(thicken::io::read_checkpoint(ckpt.string(), &toml).step, static_cast<std::uint64_t>(last_step));
+}
+
+// Another command writing a file a run is writing (issue 32): analyze, pack and export take the same
+// output lock as run, so each is refused with exit 2 naming the run, and the run's checkpoint is
+// locked too. Before, both succeeded and the run's /timeseries was unreadable while it exited 0.
+TEST(Concurrency, EveryCommandThatWritesRefusesAFileARunIsWriting) {
+  const fs::path live = tmp("live.dump"), lock = tmp("live.dump.lock"), input = tmp("frames.h5");
+  for (const auto& p : {live, lock, input}) fs::remove(p);
+  ASSERT_EQ(sh("run " + scene("frames.toml", "trajectory_every = 0.005\n") + " --set run.strain=0.01 --quiet -o " +
+               input.string()).code, 0);
+  // A run long enough to be still writing when it is killed below (its output named like a dump, so
+  // that export ovito's PREFIX.dump can collide with it).
+  const std::string cmd = std::string(THICKEN_BINARY_DIR) + "/thicken run " + scene("live.toml", "") +
+                          " --set run.strain=50 --quiet -o " + live.string() + " > /dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  long pid = 0;
+  ASSERT_EQ(std::fscanf(p, "%ld", &pid), 1);
+  pclose(p);
+  for (int i = 0; i < 200 && !fs::exists(lock); ++i) usleep(50000);
+  ASSERT_TRUE(fs::exists(lock));
+  const std::string held = "another run (process " + std::to_string(pid) + ") is writing this output";
+  const std::string prefix = (live.parent_path() / live.stem()).string();  // PREFIX.dump is the run's output
+  for (const std::string& args : {"analyze " + input.string() + " -o " + live.string(),
+                                  "pack --N 100 -o " + live.string(), "pack --N 100 -o " + live.string() + ".ckpt",
+                                  "export ovito " + input.string() + " -o " + prefix}) {
+    const auto r = sh(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(held), std::string::npos) << args << "\n" << r.out;
+  }
+  EXPECT_FALSE(fs::exists(prefix + ".bonds.dump")) << "export ovito wrote nothing";
+  ::kill(static_cast<pid_t>(pid), SIGKILL);
 }

@@ -54,6 +54,12 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   std::vector<double> degree(n), cluster(n), perc(n), v[3], im[3], w[6], local_xz(n);
   const double volume = M_PI / 6.0;  // d = 1
   const bool has_v = f.velocity.size() == 3 * n, has_i = f.image.size() == 3 * n, has_w = f.virial.size() == 6 * n;
+  // A particle in contact carries the contact's virial: six zeros there are data a disk lost.
+  for (std::size_t i = 0; has_w && i < n; ++i)
+    if (g.degree(i) > 0 && std::all_of(f.virial.begin() + 6 * i, f.virial.begin() + 6 * i + 6, [](double c) { return c == 0; }))
+      throw InputError(fmt::format("{}: /particles/all/virial/value: --frame {}: particle {} touches {} others but its "
+                                   "virial is 0 (a damaged file?)",
+                                   o.file, o.frame, i, g.degree(i)));
   for (int d = 0; d < 3; ++d) v[d].assign(n, 0.0), im[d].assign(n, 0.0);
   for (int c = 0; c < 6; ++c) w[c].assign(n, NAN);
   // The dump's box has the tilt in [-Lx/2, Lx/2) (io/lammps_dump_write.cpp): when that is

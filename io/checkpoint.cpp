@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "engine/errors.hpp"
+#include "io/coincident.hpp"
 #include "io/h5.hpp"
 #include "io/replace_file.hpp"
 
@@ -247,6 +248,10 @@ void check_checkpoint_run(const std::string& path, const SimulationState& st, co
       corrupt(path, "/particles/dx", fmt::format("particle {} moved {} since the list's build, more than the skin {}", i,
                                                  d, ph.skin));
   }
+  if (const auto same = coincident_particles(p.x, p.y, p.z))
+    corrupt(path, "/particles", fmt::format("particles {} and {} are both at ({}, {}, {}): no run puts two centres together",
+                                            same->first, same->second, p.x[same->first], p.y[same->first],
+                                            p.z[same->first]));
 }
 
 }  // namespace thicken::io

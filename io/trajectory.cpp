@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "engine/errors.hpp"
+#include "io/coincident.hpp"
 #include "io/lammps_dump.hpp"
 #include "io/output_path.hpp"
 
@@ -58,42 +60,43 @@ TrajectoryWriter::TrajectoryWriter(h5::File& file, std::size_t n, const std::str
   offset_ = element(obs, "le_offset", h5::Type::Double, {});
   offset_.value.set_attr("definition", "x shift of the image above (z + Lz), in [0, Lx)");
   row_.resize(6 * n);
-  image_now_.assign(3 * n, 0);
+  images_ = ImageTracker(n);
 
   // A resumed run: the images go on from the last frame kept.
   const std::size_t rows = position_.value.rows();
   if (rows > 0) {
     const auto pos = position_.value.read_rows<double>(rows - 1, 1);
-    image_now_ = image_.value.read_rows<std::int64_t>(rows - 1, 1);
-    last_strain_ = strain_.value.read_rows<double>(rows - 1, 1).at(0);
-    last_offset_ = offset_.value.read_rows<double>(rows - 1, 1).at(0);
-    last_x_.resize(n), last_y_.resize(n), last_z_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) last_x_[i] = pos[3 * i], last_y_[i] = pos[3 * i + 1], last_z_[i] = pos[3 * i + 2];
-    has_last_ = true;
+    images_.image = image_.value.read_rows<std::int64_t>(rows - 1, 1);
+    images_.last_strain = strain_.value.read_rows<double>(rows - 1, 1).at(0);
+    images_.last_offset = offset_.value.read_rows<double>(rows - 1, 1).at(0);
+    images_.last_x.resize(n), images_.last_y.resize(n), images_.last_z.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      images_.last_x[i] = pos[3 * i], images_.last_y[i] = pos[3 * i + 1], images_.last_z[i] = pos[3 * i + 2];
+    images_.has_last = true;
   }
 }
 
-void TrajectoryWriter::advance_images(const analysis::Snapshot& s) {
+void ImageTracker::advance(const analysis::Snapshot& s) {
   // Between frames a particle moves much less than half a box apart from the affine flow: a jump of
   // about a box edge in y or z is a crossing. In x the unwrapped position follows the flow at the
   // particle's unwrapped height; the image is the whole number of Lx that keeps it closest to that.
   const double Lx = s.L[0], Ly = s.L[1], Lz = s.L[2];
-  if (has_last_) {
-    const double dstrain = s.strain - last_strain_;
-    for (std::size_t i = 0; i < n_; ++i) {
-      std::int64_t* im = &image_now_[3 * i];
-      const double zu_old = last_z_[i] + double(im[2]) * Lz;
-      const double xu_old = last_x_[i] + double(im[0]) * Lx + double(im[2]) * last_offset_;
-      im[1] -= std::llround((s.y[i] - last_y_[i]) / Ly);
-      im[2] -= std::llround((s.z[i] - last_z_[i]) / Lz);
+  if (has_last) {
+    const double dstrain = s.strain - last_strain;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      std::int64_t* im = &image[3 * i];
+      const double zu_old = last_z[i] + double(im[2]) * Lz;
+      const double xu_old = last_x[i] + double(im[0]) * Lx + double(im[2]) * last_offset;
+      im[1] -= std::llround((s.y[i] - last_y[i]) / Ly);
+      im[2] -= std::llround((s.z[i] - last_z[i]) / Lz);
       const double zu_new = s.z[i] + double(im[2]) * Lz;
       const double predicted = xu_old + dstrain * 0.5 * (zu_old + zu_new);
       im[0] = std::llround((predicted - (s.x[i] + double(im[2]) * s.le_offset)) / Lx);
     }
   }
-  last_x_ = s.x, last_y_ = s.y, last_z_ = s.z;
-  last_strain_ = s.strain, last_offset_ = s.le_offset;
-  has_last_ = true;
+  last_x = s.x, last_y = s.y, last_z = s.z;
+  last_strain = s.strain, last_offset = s.le_offset;
+  has_last = true;
 }
 
 void TrajectoryWriter::append_time(Element& e, std::int64_t step, double time) {
@@ -103,11 +106,11 @@ void TrajectoryWriter::append_time(Element& e, std::int64_t step, double time) {
 
 void TrajectoryWriter::append(const analysis::Snapshot& s, std::int64_t step, const std::vector<double>& velocity,
                               const std::vector<double>* virial) {
-  advance_images(s);
+  images_.advance(s);
   for (std::size_t i = 0; i < n_; ++i) row_[3 * i] = s.x[i], row_[3 * i + 1] = s.y[i], row_[3 * i + 2] = s.z[i];
   position_.value.append(std::span<const double>(row_.data(), 3 * n_));
   velocity_.value.append(velocity);
-  image_.value.append(image_now_);
+  image_.value.append(images_.image);
   if (virial) {
     virial_.value.append(*virial);
   } else {
@@ -145,7 +148,7 @@ Layout open_layout(const std::string& path) {
                                  "available",
                                  path, kPosition, l.frames, l.n, need / 1e9, avail / 1e9));
   for (const char* name : {"observables/strain/value", "observables/le_offset/value", "particles/all/position/time",
-                           "particles/all/box/edges/value"}) {
+                           "particles/all/position/step", "particles/all/box/edges/value"}) {
     if (!l.file.exists(name))
       throw InputError(fmt::format("{}: /{}: missing from the trajectory", path, name));
     const auto ds = l.file.open_dataset(name);
@@ -164,14 +167,64 @@ void fill(analysis::Snapshot& s, const std::vector<double>& pos, std::size_t n, 
   for (std::size_t i = 0; i < n; ++i) s.x[i] = pos[3 * i], s.y[i] = pos[3 * i + 1], s.z[i] = pos[3 * i + 2];
 }
 
-// The analyses index cells by position: a frame they cannot place stops here, naming it.
+// Where each frame stands in the run: its step, time, strain, Lees-Edwards offset and box vectors
+// (a few values a frame, read whole).
+struct Clock {
+  std::vector<std::int64_t> step;
+  std::vector<double> time, strain, offset, edges;  // edges: 9 a frame, the vectors a, b, c
+};
+
+Clock read_clock(const Layout& l) {
+  Clock c;
+  c.step = l.file.read<std::int64_t>("particles/all/position/step");
+  c.time = l.file.read<double>("particles/all/position/time");
+  c.strain = l.file.read<double>("observables/strain/value");
+  c.offset = l.file.read<double>("observables/le_offset/value");
+  c.edges = l.file.read<double>("particles/all/box/edges/value");
+  return c;
+}
+
+// The frames of a run follow each other: steps and times increase, the strain never decreases, each
+// box is a = (Lx,0,0), b = (0,Ly,0), c = (offset,0,Lz) with the frame's offset, and the offset is
+// that of the frame's strain (strain Lz mod Lx). Part of a file a disk lost (zeros, or other data)
+// breaks one of these even where each value is a plausible number.
+void check_clock(const std::string& path, const Clock& c) {
+  auto bad = [&](std::size_t k, const char* dataset, const std::string& what) {
+    throw InputError(fmt::format("{}: /{}: frame {}: {} (a damaged file?)", path, dataset, k, what));
+  };
+  constexpr const char* kEdges = "particles/all/box/edges/value";
+  for (std::size_t k = 0; k < c.step.size(); ++k) {
+    const double* e = &c.edges[9 * k];
+    for (int d = 0; d < 3; ++d)
+      if (!(e[4 * d] > 0 && std::isfinite(e[4 * d]))) bad(k, kEdges, fmt::format("box edge {} is not a positive number", e[4 * d]));
+    if (e[1] != 0 || e[2] != 0 || e[3] != 0 || e[5] != 0 || e[7] != 0)
+      bad(k, kEdges, "the box vectors are not a = (Lx,0,0), b = (0,Ly,0), c = (offset,0,Lz)");
+    const double Lx = e[0], Lz = e[8], tol = 1e-9 * Lx;
+    if (!std::isfinite(c.strain[k])) bad(k, "observables/strain/value", fmt::format("strain {} is not a finite number", c.strain[k]));
+    if (!std::isfinite(c.time[k])) bad(k, "particles/all/position/time", fmt::format("time {} is not a finite number", c.time[k]));
+    if (!std::isfinite(c.offset[k]) || std::abs(e[6] - c.offset[k]) > tol)
+      bad(k, "observables/le_offset/value", fmt::format("offset {} is not the box's tilt {}", c.offset[k], e[6]));
+    const double apart = std::abs(std::fmod(c.strain[k] * Lz, Lx) - c.offset[k]);
+    if (std::min(apart, std::abs(apart - Lx)) > tol)
+      bad(k, "observables/le_offset/value",
+          fmt::format("offset {} is not that of strain {} (strain Lz mod Lx = {})", c.offset[k], c.strain[k],
+                      std::fmod(c.strain[k] * Lz, Lx)));
+    if (k == 0) continue;
+    if (c.step[k] <= c.step[k - 1])
+      bad(k, "particles/all/position/step", fmt::format("step {} after step {}: frames go forward", c.step[k], c.step[k - 1]));
+    if (!(c.time[k] > c.time[k - 1]))
+      bad(k, "particles/all/position/time", fmt::format("time {} after time {}: frames go forward", c.time[k], c.time[k - 1]));
+    if (c.strain[k] < c.strain[k - 1])
+      bad(k, "observables/strain/value", fmt::format("strain {} after strain {}: it never decreases", c.strain[k], c.strain[k - 1]));
+  }
+}
+
+// The analyses index cells by position: a frame they cannot place stops here, naming it, and so
+// does one with two particles at one position (zeros where a disk lost the data).
 void check_frame(const std::string& path, std::size_t k, analysis::Snapshot& s) {
   auto bad = [&](const std::string& what) {
-    throw InputError(fmt::format("{}: /particles/all: frame {}: {}", path, k, what));
+    throw InputError(fmt::format("{}: /{}: frame {}: {}", path, kPosition, k, what));
   };
-  for (int d = 0; d < 3; ++d)
-    if (!(s.L[d] > 0 && std::isfinite(s.L[d]))) bad(fmt::format("box edge {} is not a positive number", s.L[d]));
-  if (!std::isfinite(s.le_offset)) bad("the Lees-Edwards offset is not a finite number");
   s.le_offset -= s.L[0] * std::floor(s.le_offset / s.L[0]);  // into [0, Lx), as written
   if (!(s.le_offset < s.L[0])) s.le_offset = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -182,6 +235,30 @@ void check_frame(const std::string& path, std::size_t k, analysis::Snapshot& s) 
       bad(fmt::format("particle {} cannot be placed in a box of {} x {} x {}", i, s.L[0], s.L[1], s.L[2]));
     s.x[i] = x, s.y[i] = y, s.z[i] = z;
   }
+  if (const auto same = coincident_particles(s.x, s.y, s.z))
+    bad(fmt::format("particles {} and {} are both at ({}, {}, {}): no run puts two centres together (a damaged file?)",
+                    same->first, same->second, s.x[same->first], s.y[same->first], s.z[same->first]));
+}
+
+// The images stored for frames 0 .. last against those the frames' positions give, one after the
+// other from 0 (ImageTracker, as the writer made them): zeros where a disk lost them differ.
+void check_images(const std::string& path, const Layout& l, const Clock& c, std::size_t last) {
+  if (!l.file.exists("particles/all/image/value")) return;
+  const auto pos = l.file.open_dataset(kPosition).read_rows<double>(0, last + 1);
+  const auto stored = l.file.open_dataset("particles/all/image/value").read_rows<std::int64_t>(0, last + 1);
+  ImageTracker images(l.n);
+  analysis::Snapshot s;
+  for (std::size_t k = 0; k <= last; ++k) {
+    fill(s, std::vector<double>(pos.begin() + 3 * l.n * k, pos.begin() + 3 * l.n * (k + 1)), l.n,
+         std::vector<double>(c.edges.begin() + 9 * k, c.edges.begin() + 9 * (k + 1)));
+    s.strain = c.strain[k], s.le_offset = c.offset[k];
+    images.advance(s);
+    for (std::size_t i = 0; i < 3 * l.n; ++i)
+      if (stored[3 * l.n * k + i] != images.image[i])
+        throw InputError(fmt::format("{}: /particles/all/image/value: frame {}: particle {} has image {} along {}, but its "
+                                     "positions frame after frame give {} (a damaged file?)",
+                                     path, k, i / 3, stored[3 * l.n * k + i], "xyz"[i % 3], images.image[i]));
+  }
 }
 
 }  // namespace
@@ -190,17 +267,15 @@ std::size_t trajectory_frames(const std::string& path) { return open_layout(path
 
 std::vector<analysis::Snapshot> read_trajectory(const std::string& path) {
   const Layout l = open_layout(path);
+  const Clock c = read_clock(l);
+  check_clock(path, c);
   const auto pos = l.file.open_dataset(kPosition).read<double>();
-  const auto time = l.file.read<double>("particles/all/position/time");
-  const auto strain = l.file.read<double>("observables/strain/value");
-  const auto offset = l.file.read<double>("observables/le_offset/value");
-  const auto edges = l.file.read<double>("particles/all/box/edges/value");
   std::vector<analysis::Snapshot> out(l.frames);
   for (std::size_t k = 0; k < l.frames; ++k) {
     auto& s = out[k];
-    s.strain = strain[k], s.time = time[k], s.le_offset = offset[k];
+    s.strain = c.strain[k], s.time = c.time[k], s.le_offset = c.offset[k];
     fill(s, std::vector<double>(pos.begin() + 3 * l.n * k, pos.begin() + 3 * l.n * (k + 1)), l.n,
-         std::vector<double>(edges.begin() + 9 * k, edges.begin() + 9 * (k + 1)));
+         std::vector<double>(c.edges.begin() + 9 * k, c.edges.begin() + 9 * (k + 1)));
     check_frame(path, k, s);
   }
   return out;
@@ -214,15 +289,26 @@ TrajectoryFrame read_trajectory_frame(const std::string& path, std::int64_t fram
     throw InputError(fmt::format("{}: --frame {}: the trajectory has {} frames (0 .. {}, or -1 for the last)", path,
                                  frame, frames, frames - 1));
   const auto u = static_cast<std::size_t>(k);
+  const Clock c = read_clock(l);  // every frame's: a damaged end shows in them
+  check_clock(path, c);
   const auto row = [&](const char* name) { return l.file.open_dataset(name).read_rows<double>(u, 1); };
   TrajectoryFrame f;
-  fill(f.snap, row(kPosition), l.n, row("particles/all/box/edges/value"));
-  f.snap.strain = row("observables/strain/value").at(0);
-  f.snap.le_offset = row("observables/le_offset/value").at(0);
-  f.snap.time = row("particles/all/position/time").at(0);
+  fill(f.snap, row(kPosition), l.n, std::vector<double>(c.edges.begin() + 9 * u, c.edges.begin() + 9 * (u + 1)));
+  f.snap.strain = c.strain[u], f.snap.le_offset = c.offset[u], f.snap.time = c.time[u];
   check_frame(path, u, f.snap);
-  f.step = l.file.open_dataset("particles/all/position/step").read_rows<std::int64_t>(u, 1).at(0);
+  f.step = c.step[u];
   if (l.file.exists("particles/all/velocity/value")) f.velocity = row("particles/all/velocity/value");
+  // Under shear a velocity is the flow's rate z plus noise: never exactly (0, 0, 0), which zeros
+  // where a disk lost the data are.
+  for (std::size_t i = 0; i + 2 < f.velocity.size(); i += 3) {
+    const double* v = &f.velocity[i];
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) ||
+        (f.snap.strain != 0 && v[0] == 0 && v[1] == 0 && v[2] == 0))
+      throw InputError(fmt::format("{}: /particles/all/velocity/value: frame {}: particle {} has velocity ({}, {}, {}) "
+                                   "in a sheared frame (a damaged file?)",
+                                   path, u, i / 3, v[0], v[1], v[2]));
+  }
+  check_images(path, l, c, u);
   if (l.file.exists("particles/all/image/value"))
     f.image = l.file.open_dataset("particles/all/image/value").read_rows<std::int64_t>(u, 1);
   if (l.file.exists("particles/all/virial/value")) f.virial = row("particles/all/virial/value");

@@ -24,6 +24,20 @@ struct TrajectoryFrame {
   std::vector<double> virial;       // 6N (xx yy zz xy xz yz); empty when the file has none
 };
 
+// The images of frame after frame (docs/outputs.md): 0 at the first, then each frame's from the last
+// frame's. The writer stores them so, and the reader recomputes them to check a file.
+struct ImageTracker {
+  std::vector<double> last_x, last_y, last_z;  // the last frame's wrapped positions
+  double last_strain = 0, last_offset = 0;
+  std::vector<std::int64_t> image;  // 3N: every particle's image now
+  bool has_last = false;
+
+  explicit ImageTracker(std::size_t n = 0) : image(3 * n, 0) {}
+  // Moves on to frame s: a jump of about a box edge in y or z is a crossing; in x the image keeps
+  // the unwrapped position closest to where the affine flow at its unwrapped height takes it.
+  void advance(const analysis::Snapshot& s);
+};
+
 class TrajectoryWriter {
  public:
   // Opens the trajectory of a resumed run where it stands (its images continue from the last frame).
@@ -38,24 +52,19 @@ class TrajectoryWriter {
   };
   Element element(h5::Group& g, const std::string& name, h5::Type type, const std::vector<std::size_t>& shape);
   void append_time(Element& e, std::int64_t step, double time);
-  void advance_images(const analysis::Snapshot& s);
 
   std::size_t n_;
   Element position_, velocity_, image_, virial_, edges_, strain_, offset_;
   std::vector<double> row_;
-  // The last frame's wrapped positions, strain and offset, and every particle's image: what the next
-  // frame's images follow from.
-  std::vector<double> last_x_, last_y_, last_z_;
-  double last_strain_ = 0, last_offset_ = 0;
-  std::vector<std::int64_t> image_now_;
-  bool has_last_ = false;
+  ImageTracker images_;  // what the next frame's images follow from
 };
 
 // All frames of a thicken output file's trajectory, as snapshots (positions and box). InputError
 // naming the file and dataset if it has none or it is malformed.
 std::vector<analysis::Snapshot> read_trajectory(const std::string& path);
 std::size_t trajectory_frames(const std::string& path);
-// One frame with everything stored for it (frame < 0 counts from the end).
+// One frame with everything stored for it (frame < 0 counts from the end). Its images are checked
+// against those the frames up to it give (ImageTracker), its velocities against the flow.
 TrajectoryFrame read_trajectory_frame(const std::string& path, std::int64_t frame);
 
 }  // namespace thicken::io

@@ -162,15 +162,16 @@ void h5_set_string_attr(const fs::path& p, const char* group, const char* attr, 
   f.open_group(group).set_attr(attr, value);
   f.close();
 }
-// Element `index` of a 1-D double dataset set to `value`.
-void h5_poke(const fs::path& p, const char* dataset, hsize_t index, double value) {
+// The element at `at` (one coordinate per dimension) of a dataset set to `value` (converted to its type).
+void h5_poke(const fs::path& p, const char* dataset, std::vector<hsize_t> at, double value) {
   const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   const hid_t d = H5Dopen2(f, dataset, H5P_DEFAULT);
   ASSERT_GE(d, 0);
   const hid_t space = H5Dget_space(d);
   const hsize_t one = 1;
-  H5Sselect_hyperslab(space, H5S_SELECT_SET, &index, nullptr, &one, nullptr);
+  ASSERT_EQ(H5Sget_simple_extent_ndims(space), static_cast<int>(at.size()));
+  H5Sselect_elements(space, H5S_SELECT_SET, 1, at.data());
   const hid_t mem = H5Screate_simple(1, &one, nullptr);
   ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, &value), 0);
   H5Sclose(mem), H5Sclose(space), H5Dclose(d), H5Fclose(f);
@@ -448,6 +449,36 @@ std::vector<Case> cases() {
        "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/observables/strain/value", "rows for", "frames of positions"}},
       {"TrajectoryHugeShape", [](const fs::path& d) { write_huge_shape(d / "run.h5"); },
        "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/particles/all/position/value", "need about", "is available"}},
+      {"TrajectoryZeroedHalf", copy_of(good_h5(), "run.h5", zero_second_half), "analyze {d}/run.h5" + ANALYZE_TO,
+       {"run.h5", "a damaged file?"}},
+      {"TrajectoryStepGoesBack",
+       copy_of(good_h5(), "run.h5", [](const fs::path& p) { h5_poke(p, "particles/all/position/step", {1}, 0); }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/particles/all/position/step: frame 1", "frames go forward"}},
+      {"TrajectoryStrainRewound",
+       copy_of(good_h5(), "run.h5", [](const fs::path& p) { h5_poke(p, "observables/strain/value", {1}, 0.0); }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/observables/le_offset/value: frame 1", "is not that of strain 0"}},
+      {"TrajectoryOffsetIsNotTheTilt",
+       copy_of(good_h5(), "run.h5", [](const fs::path& p) { h5_poke(p, "observables/le_offset/value", {0}, 1.5); }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/observables/le_offset/value: frame 0", "is not the box's tilt"}},
+      {"TrajectoryParticlesCoincide",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 for (const hsize_t i : {0, 1})
+                   for (const hsize_t d : {0, 1, 2}) h5_poke(p, "particles/all/position/value", {0, i, d}, 1.0);
+               }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "frame 0", "particles 0 and 1 are both at (1, 1, 1)"}},
+      {"OvitoOfAZeroedHalf", copy_of(good_h5(), "run.h5", zero_second_half), "export ovito {d}/run.h5 -o {d}/frame",
+       {"run.h5", "a damaged file?"}},
+      {"OvitoVelocityNan",
+       copy_of(good_h5(), "run.h5", [](const fs::path& p) { h5_poke(p, "particles/all/velocity/value", {1, 5, 0}, NAN); }),
+       "export ovito {d}/run.h5 --frame 1 -o {d}/frame", {"run.h5", "/particles/all/velocity/value: frame 1", "particle 5"}},
+      {"CheckpointParticlesCoincide",
+       copy_of(good_ckpt(), "in.ckpt",
+               [](const fs::path& p) {
+                 for (const char* x : {"checkpoint/particles/x", "checkpoint/particles/y", "checkpoint/particles/z"})
+                   for (const hsize_t i : {4, 9}) h5_poke(p, x, {i}, 2.5);
+               }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles", "particles 4 and 9 are both at (2.5, 2.5, 2.5)"}},
       // ---- checkpoint (--restart)
       {"CheckpointMissing", shared_runs(), RESTART + "{d}/none.ckpt", {"--restart", "none.ckpt"}},
       {"CheckpointTruncated", copy_of(good_ckpt(), "in.ckpt", truncated(5000)), RESTART + "{d}/in.ckpt",
@@ -476,19 +507,19 @@ std::vector<Case> cases() {
        copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "strain0", 3.5); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "strain0 = 3.5"}},
       {"CheckpointPositionHuge",
-       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/x", 3, 1e300); }),
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/x", {3}, 1e300); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/x", "particle 3", "outside the box", "a corrupt checkpoint"}},
       {"CheckpointPositionNegative",
-       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/z", 0, -2.0); }),
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/z", {0}, -2.0); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/z", "outside the box"}},
       {"CheckpointVelocityNan",
-       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/vx", 0, NAN); }),
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/vx", {0}, NAN); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/vx", "not a finite number"}},
       {"CheckpointForceInf",
-       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/fz", 7, -INFINITY); }),
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/fz", {7}, -INFINITY); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/fz", "value 7 is -inf"}},
       {"CheckpointDisplacementBeyondTheSkin",
-       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/dx", 2, 5.0); }),
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/dx", {2}, 5.0); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/dx", "more than the skin"}},
       {"CheckpointListBuiltInTheFuture",
        copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "built_strain", 7.0); }),

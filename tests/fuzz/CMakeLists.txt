@@ -4,7 +4,7 @@
 # step of engine/physics.cpp, which the scene's step counts are checked with), so that a
 # fuzz build does not compile the engine and the analyses.
 set(READERS scene scene_keys scene_resolve scene_warnings scene_write lammps_data lammps_dump_read line_reader
-            checkpoint trajectory h5 output_path replace_file toml_nesting message_text)
+            checkpoint trajectory h5 output_path replace_file toml_nesting message_text coincident)
 list(TRANSFORM READERS PREPEND ${CMAKE_SOURCE_DIR}/io/)
 list(TRANSFORM READERS APPEND .cpp)
 add_library(thicken_fuzz_readers STATIC ${READERS} ${CMAKE_SOURCE_DIR}/engine/huge_page_vector.cpp

@@ -1,6 +1,7 @@
 #include "analysis/analyzer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -20,8 +21,8 @@ const char* to_string(Criterion c) { return c == Criterion::slab ? "slab" : "wra
 void validate(const AnalysisOptions& o) {
   for (const int k : o.k)
     if (k < 0) throw std::invalid_argument("analysis.k: " + std::to_string(k) + " is negative");
-  if (!(o.slab_width > 0.0))
-    throw std::invalid_argument("analysis.slab_width must be > 0");
+  if (!(o.slab_width > 0.0 && std::isfinite(o.slab_width)))
+    throw std::invalid_argument("analysis.slab_width must be > 0 and finite");
 }
 
 Analyzer::Analyzer(AnalysisOptions options) : opt_(std::move(options)) { validate(opt_); }

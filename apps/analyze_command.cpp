@@ -16,6 +16,7 @@
 #include "io/analysis_output.hpp"
 #include "io/h5.hpp"
 #include "io/lammps_dump.hpp"
+#include "io/output_lock.hpp"
 #include "io/output_path.hpp"
 #include "io/trajectory.hpp"
 
@@ -57,6 +58,17 @@ int analyze_command(const AnalyzeOptions& opt) {
   }
   if (!std::isfinite(opt.strain_min))
     throw InputError(fmt::format("thicken analyze: --strain-min: must be a finite number, got {}", opt.strain_min));
+  // A dump's time and strain (strain = rate * timestep * dt): both finite, dt > 0, and only for dumps.
+  if (opt.dt_given && !(opt.dt > 0 && std::isfinite(opt.dt)))
+    throw InputError(fmt::format("thicken analyze: --dt: must be a finite time step > 0, got {}", opt.dt));
+  if (opt.rate_given && !(opt.rate >= 0 && std::isfinite(opt.rate)))
+    throw InputError(fmt::format("thicken analyze: --rate: must be a finite shear rate >= 0, got {}", opt.rate));
+  if (opt.rate_given && !opt.dt_given)
+    throw InputError("thicken analyze: --rate: needs --dt too (a dump's strain = rate * timestep * dt)");
+  if ((opt.dt_given || opt.rate_given) && std::all_of(opt.files.begin(), opt.files.end(), is_hdf5))
+    throw InputError(fmt::format("thicken analyze: {}: for LAMMPS dumps only; thicken outputs carry their own strain "
+                                 "and time",
+                                 opt.rate_given ? "--rate" : "--dt"));
   io::check_output_path(opt.output, "-o");
   io::check_not_an_input(opt.output, "-o", opt.files);
   // Read every input before creating the output: a bad file must not clobber anything.
@@ -101,6 +113,7 @@ int analyze_command(const AnalyzeOptions& opt) {
   so.criterion = ao.criterion;
   const analysis::RunSummary summary = analysis::summarize(results, so);
 
+  const io::OutputLock lock(opt.output, "analyze");  // never a file another command is writing
   io::h5::File out = io::h5::File::create(opt.output);
   out.group("parameters").set_attr("sources", fmt::format("{}", fmt::join(opt.files, " ")));
   io::AnalysisOutput aout(out, ao);

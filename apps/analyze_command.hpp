@@ -14,6 +14,7 @@ struct AnalyzeOptions {
   double strain_min = 0.0;
   bool strain_min_given = false;  // not given: every frame is averaged (frame 0 of a dump has strain 0)
   double dt = 0.0, rate = 0.0;  // for LAMMPS dumps: strain = rate * timestep * dt
+  bool dt_given = false, rate_given = false;
   bool json = false;
 };
 

@@ -1,6 +1,8 @@
 // thicken: the command line (conventions.md "Command line"); thin glue over engine/, io/, analysis/.
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
+#include <charconv>
 #include <cstdio>
 #include <exception>
 #include <set>
@@ -17,6 +19,23 @@
 #include "io/message_text.hpp"
 #include "io/version.hpp"
 
+namespace {
+
+// A whole number >= min as the option's text, before CLI11 converts it (which would wrap -1 into an
+// unsigned 2^64 - 1).
+CLI::Validator whole_number(unsigned long long min) {
+  return CLI::Validator(
+      [min](std::string& v) {
+        unsigned long long n = 0;
+        const auto [end, err] = std::from_chars(v.data(), v.data() + v.size(), n);
+        if (!v.empty() && err == std::errc() && end == v.data() + v.size() && n >= min) return std::string();
+        return fmt::format("must be a whole number >= {}, got '{}'", min, v);
+      },
+      fmt::format("N >= {}", min));
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"thicken: sheared dense suspensions that shear-thicken"};
   app.require_subcommand(1);
@@ -29,17 +48,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--restart", run.restart, "continue from a checkpoint (output.checkpoint_every)")
       ->check(CLI::ExistingFile);
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores; at most the cores)")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            try {
-              std::size_t end = 0;
-              const long n = std::stol(v, &end);
-              if (end == v.size() && n >= 1) return std::string();
-            } catch (const std::exception&) {
-            }
-            return "must be a whole number >= 1, got '" + v + "'";
-          },
-          "N >= 1"));
+      ->check(whole_number(1));
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   thicken::app::AnalyzeOptions an;
   auto* an_cmd = app.add_subcommand("analyze", "contact network, k-neighbour clusters and percolation of "
@@ -52,14 +61,14 @@ int main(int argc, char** argv) {
   an_cmd->add_flag("--kcore", an.kcore, "also k-cores (Sedes et al. 2022)");
   auto* an_strain_min = an_cmd->add_option("--strain-min", an.strain_min, "average frames with strain above this "
                                                                            "(default: every frame)");
-  an_cmd->add_option("--dt", an.dt, "LAMMPS dumps: time step, so that strain = rate * timestep * dt");
-  an_cmd->add_option("--rate", an.rate, "LAMMPS dumps: shear rate");
+  auto* an_dt = an_cmd->add_option("--dt", an.dt, "LAMMPS dumps: time step, so that strain = rate * timestep * dt");
+  auto* an_rate = an_cmd->add_option("--rate", an.rate, "LAMMPS dumps: shear rate");
   an_cmd->add_flag("--json", an.json, "print per-frame and per-run figures as JSON on stdout");
   thicken::app::PackOptions pk;
   auto* pack_cmd = app.add_subcommand("pack", "an overlap-free random packing as a LAMMPS data file");
   pack_cmd->add_option("--N", pk.N, "number of spheres (d = 1)")->capture_default_str();
   pack_cmd->add_option("--phi", pk.phi, "volume fraction")->capture_default_str();
-  pack_cmd->add_option("--seed", pk.seed, "random seed")->capture_default_str();
+  pack_cmd->add_option("--seed", pk.seed, "random seed")->capture_default_str()->check(whole_number(0));
   pack_cmd->add_option("-o,--output", pk.output, "data file to write")->capture_default_str();
   thicken::app::SweepOptions sw;
   auto* sweep_cmd = app.add_subcommand("sweep", "run a grid of state points (docs/sweeps.md), resumably");
@@ -115,6 +124,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return thicken::app::run_command(run);
     if (*an_cmd) {
       an.strain_min_given = an_strain_min->count() > 0;
+      an.dt_given = an_dt->count() > 0, an.rate_given = an_rate->count() > 0;
       return thicken::app::analyze_command(an);
     }
     if (*pack_cmd) return thicken::app::pack_command(pk);

@@ -13,6 +13,9 @@
 #include "analysis/fss.hpp"
 #include "engine/errors.hpp"
 #include "io/h5.hpp"
+#include "io/output_lock.hpp"
+#include "io/output_path.hpp"
+#include "io/replace_file.hpp"
 
 namespace thicken::app {
 
@@ -104,6 +107,42 @@ double crossing_start(const std::vector<FssCurve>& d) {
   return 0.5 * (c.rho.front() + c.rho.back());
 }
 
+// rate_c is where R of the sizes crosses 1/2: without at least two sizes whose R takes values on
+// both sides of it there is no crossing, and a collapse "fit" is noise (R = 0 everywhere gave rate_c
+// 5 +- 1.2e4). Refused, naming the sizes and the range R stays in.
+void check_crossing(const std::vector<FssCurve>& R, const std::string& summary, const std::string& column) {
+  std::size_t crossing = 0;
+  std::string ranges;
+  for (const auto& c : R) {
+    const auto [lo, hi] = std::minmax_element(c.A.begin(), c.A.end());
+    crossing += *lo <= 0.5 && *hi >= 0.5 && *lo < *hi;
+    ranges += fmt::format("{}L = {:.4g}: {:.3g} to {:.3g}", ranges.empty() ? "" : ", ", c.L, *lo, *hi);
+  }
+  if (crossing < 2)
+    throw InputError(fmt::format("{}: /points/{}: no crossing: {} of the {} sizes takes values on both sides of 1/2 "
+                                 "({}), so the rates do not bracket a transition and there is no rate_c to fit; "
+                                 "nothing written",
+                                 summary, column, crossing, R.size(), ranges));
+}
+
+// A collapse that found its rate_c outside the rates, a nu that is not a positive number, or errors
+// larger than the rates' span is no result: refused rather than printed and written.
+void check_fit(const FssResult& fr, const std::vector<FssCurve>& R, const std::string& summary, const std::string& column) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& c : R) lo = std::min(lo, c.rho.front()), hi = std::max(hi, c.rho.back());
+  const bool inside = fr.p.rho_c >= lo && fr.p.rho_c <= hi;
+  const bool nu_ok = fr.p.nu > 0 && std::isfinite(fr.p.nu) && std::isfinite(fr.quality);
+  const bool pinned = std::isfinite(fr.error.rho_c) && fr.error.rho_c <= hi - lo && std::isfinite(fr.error.nu) &&
+                      fr.error.nu <= std::abs(fr.p.nu);
+  if (!inside || !nu_ok || !pinned)
+    throw InputError(fmt::format("{}: /points/{}: the collapse gives rate_c {:.4g} +- {:.2g} and nu {:.4g} +- {:.2g} "
+                                 "(quality {:.3g}) for rates {:.4g} to {:.4g}: {}; nothing written",
+                                 summary, column, fr.p.rho_c, fr.error.rho_c, fr.p.nu, fr.error.nu, fr.quality, lo, hi,
+                                 !inside ? "rate_c is outside the rates"
+                                 : !nu_ok ? "nu is not a positive number"
+                                          : "the errors are larger than the values they qualify"));
+}
+
 }  // namespace
 
 int fss_command(const FssCommandOptions& opt) {
@@ -112,6 +151,7 @@ int fss_command(const FssCommandOptions& opt) {
   const auto g = f.open_group("points");
   const std::string k = std::to_string(opt.k);
   const auto R = curves(g, opt.summary, opt.rate_key, "R_" + k);
+  check_crossing(R, opt.summary, "R_" + k);
   FssOptions o;
   o.bootstrap = 0;  // the errors come from the one bootstrap below
   const double r0 = crossing_start(R), span = R.back().rho.back() - R.back().rho.front();
@@ -140,6 +180,43 @@ int fss_command(const FssCommandOptions& opt) {
   const double B = opt.bootstrap;
   auto spread = [&](std::size_t q) { return B > 1 ? std::sqrt(std::max(0.0, (s2[q] - s1[q] * s1[q] / B) / (B - 1))) : 0.0; };
   fr.error.rho_c = spread(0), fr.error.nu = spread(1);
+  check_fit(fr, R, opt.summary, "R_" + k);
+  for (std::size_t q = 0; q < amps.size(); ++q) {
+    auto& a = amps[q];
+    a.r = analysis::fit_collapse(amp_data[q], {fr.p.rho_c, fr.p.nu, 0.0}, {0, 0, 0.5}, oa);
+    a.r.error.a = spread(q + 2);
+    if (!std::isfinite(a.r.p.a) || !std::isfinite(a.r.error.a))
+      throw InputError(fmt::format("{}: /points/{}{}: its collapse at rate_c {:.4g}, nu {:.4g} gives no finite {} ({} +- "
+                                   "{}); nothing written",
+                                   opt.summary, a.column, k, fr.p.rho_c, fr.p.nu, a.name, a.r.p.a, a.r.error.a));
+  }
+  auto rel = [](double v, double e) { return v != 0 ? e / std::abs(v) : 0.0; };
+  const double nu = fr.p.nu, dnu = rel(nu, fr.error.nu);
+  const double bn = -amps[0].r.p.a, gn = amps[1].r.p.a, sn = amps[2].r.p.a;
+  const double beta = bn * nu, gamma = gn * nu, sigma = sn != 0 ? 1.0 / (sn * nu) : NAN;
+
+  // Everything is known: only now is the result written (for thicken plot's collapses, next to the
+  // summary), whole or not at all, and printed.
+  const std::string json = (std::filesystem::path(opt.summary).parent_path() / fmt::format("fss-k{}.json", opt.k)).string();
+  io::check_output_path(json, "fss: its result");
+  io::check_not_an_input(json, "fss: its result", {opt.summary});
+  {
+    const io::OutputLock lock(json, "fss");
+    std::ofstream out(json + ".tmp");
+    out << fmt::format("{{\"k\": {}, \"rate_key\": \"{}\", \"rate_c\": {:.17g}, \"rate_c_error\": {:.17g}, "
+                       "\"nu\": {:.17g}, \"nu_error\": {:.17g}, \"quality_R\": {:.17g}",
+                       opt.k, opt.rate_key, fr.p.rho_c, fr.error.rho_c, nu, fr.error.nu, fr.quality);
+    for (const auto& a : amps)
+      out << fmt::format(", \"a_{}\": {:.17g}, \"a_{}_error\": {:.17g}, \"quality_{}\": {:.17g}", a.column, a.r.p.a,
+                         a.column, a.r.error.a, a.column, a.r.quality);
+    out << "}\n";
+    out.close();
+    if (const auto ec = !out ? std::make_error_code(std::errc::io_error) : io::replace_file(json + ".tmp", json)) {
+      std::error_code ignored;
+      std::filesystem::remove(json + ".tmp", ignored);
+      throw IoError(fmt::format("{}: cannot write the result: {}", json, ec.message()));
+    }
+  }
   std::printf("fss %s: k = %d, %zu sizes (L %s)\n", opt.summary.c_str(), opt.k, R.size(), [&] {
     std::string s;
     for (const auto& c : R) s += fmt::format("{}{:.4g}", s.empty() ? "" : ", ", c.L);
@@ -148,35 +225,16 @@ int fss_command(const FssCommandOptions& opt) {
   std::printf("  R_%d:     rate_c %.5g +- %.2g   nu %.4g +- %.2g   quality %.3g (%lld points)%s\n", opt.k, fr.p.rho_c,
               fr.error.rho_c, fr.p.nu, fr.error.nu, fr.quality, static_cast<long long>(fr.points),
               fr.converged ? "" : "  (Nelder-Mead did not converge)");
-  for (std::size_t q = 0; q < amps.size(); ++q) {
-    auto& a = amps[q];
-    a.r = analysis::fit_collapse(amp_data[q], {fr.p.rho_c, fr.p.nu, 0.0}, {0, 0, 0.5}, oa);
-    a.r.error.a = spread(q + 2);
+  for (const auto& a : amps)
     std::printf("  %-8s %-13s %.4g +- %.2g   quality %.3g (%lld points)\n", (a.column + k).c_str(), a.name,
                 a.sign * a.r.p.a, a.r.error.a, a.r.quality, static_cast<long long>(a.r.points));
-  }
-  auto rel = [](double v, double e) { return v != 0 ? e / std::abs(v) : 0.0; };
-  const double nu = fr.p.nu, dnu = rel(nu, fr.error.nu);
-  const double bn = -amps[0].r.p.a, gn = amps[1].r.p.a, sn = amps[2].r.p.a;
-  const double beta = bn * nu, gamma = gn * nu, sigma = sn != 0 ? 1.0 / (sn * nu) : NAN;
   std::printf("  exponents: nu %.4g +- %.2g, beta %.4g +- %.2g, gamma %.4g +- %.2g, sigma %.4g +- %.2g\n", nu,
               fr.error.nu, beta, std::abs(beta) * std::hypot(dnu, rel(bn, amps[0].r.error.a)), gamma,
               std::abs(gamma) * std::hypot(dnu, rel(gn, amps[1].r.error.a)), sigma,
               std::abs(sigma) * std::hypot(dnu, rel(sn, amps[2].r.error.a)));
   std::printf("  (errors: parametric bootstrap, %d refits; exponents' errors combine nu's and the ratio's)\n",
               opt.bootstrap);
-  {  // for thicken plot's collapses: next to the summary
-    const std::string json = (std::filesystem::path(opt.summary).parent_path() / fmt::format("fss-k{}.json", opt.k)).string();
-    std::ofstream out(json);
-    out << fmt::format("{{\"k\": {}, \"rate_key\": \"{}\", \"rate_c\": {:.17g}, \"rate_c_error\": {:.17g}, "
-                       "\"nu\": {:.17g}, \"nu_error\": {:.17g}, \"quality_R\": {:.17g}",
-                       opt.k, opt.rate_key, fr.p.rho_c, fr.error.rho_c, nu, fr.error.nu, fr.quality);
-    for (const auto& a : amps)
-      out << fmt::format(", \"a_{}\": {:.17g}, \"a_{}_error\": {:.17g}, \"quality_{}\": {:.17g}", a.column, a.r.p.a,
-                         a.column, a.r.error.a, a.column, a.r.quality);
-    out << "}\n";
-    std::printf("  written: %s\n", json.c_str());
-  }
+  std::printf("  written: %s\n", json.c_str());
   // How the R fit moves: a narrower window (the outermost rate on each side dropped), and without
   // the smallest size.
   FssOptions q = o;  // o has no bootstrap of its own

@@ -695,6 +695,24 @@ std::vector<Case> cases() {
          write_summary(d / "summary.h5", c, 6);
        },
        "fss {d}/summary.h5", {"summary.h5", "/points/flow.rate", "point 0 has rate inf"}},
+      {"FssNoCrossing", [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4"] = {0, 0, 0, 0, 0, 0};
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "/points/R_4: no crossing", "0 of the 2 sizes", "nothing written"}},
+      {"FssPercolatingEverywhere", [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4"] = {1, 1, 1, 1, 1, 1};
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "/points/R_4: no crossing", "L = 8: 1 to 1"}},
+      {"FssCrossingInOneSizeOnly", [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4"] = {0.1, 0.5, 0.9, 0, 0.1, 0.2};
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "no crossing", "1 of the 2 sizes"}},
       {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
       {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
       // ---- thicken export

@@ -204,12 +204,24 @@ std::string last_lines(const std::string& path, int n) {
   return out;
 }
 
+// A done point whose file cannot be read (damaged since) is named and gets the status "unreadable":
+// the table of the others is still written, and fss and plot leave that row out.
 void write_table(const io::SweepSpec& spec, const std::vector<SweepPoint>& points) {
   std::vector<io::SweepRow> rows;
   for (const auto& p : points) {
     const PointFiles f(spec.output, p.name);
     const State st = state_of(f);
-    rows.push_back(st == State::ok ? io::read_point_row(p, f.h5, "ok") : io::read_point_row(p, "", state_name(st)));
+    if (st != State::ok) {
+      rows.push_back(io::read_point_row(p, "", state_name(st)));
+      continue;
+    }
+    try {
+      rows.push_back(io::read_point_row(p, f.h5, "ok"));
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "sweep: warning: point %s is done but its output cannot be read, its row says "
+                           "\"unreadable\": %s\n", p.name.c_str(), io::short_message(e.what()).c_str());
+      rows.push_back(io::read_point_row(p, "", "unreadable"));
+    }
   }
   io::write_sweep_table(rows, spec.output + "/summary.csv", spec.output + "/summary.h5");
 }

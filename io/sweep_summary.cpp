@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +37,13 @@ double relative_fluctuation(const h5::File& f, double strain_min) {
   if (n < 2) return std::nan("");
   const double mean = s1 / double(n), var = (s2 - s1 * mean) / double(n - 1);
   return mean != 0 ? std::sqrt(std::max(var, 0.0)) / std::abs(mean) : std::nan("");
+}
+
+// A number stored as text (scene_flat), NaN when it is none (a damaged file).
+double number(const std::string& text) {
+  double v = std::nan("");
+  const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), v);
+  return err == std::errc() && end == text.data() + text.size() ? v : std::nan("");
 }
 
 }  // namespace
@@ -75,7 +83,7 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   figure(r, s, "N", "N");
   // the box edge, for finite-size scaling (scene_flat stores every key as text)
   const auto params = f.open_group("parameters");
-  r.figures.emplace_back("L", params.has_attr("system.L") ? std::stod(params.attr_string("system.L")) : std::nan(""));
+  r.figures.emplace_back("L", params.has_attr("system.L") ? number(params.attr_string("system.L")) : std::nan(""));
   figure(r, s, "dt", "dt");
   if (s.has_attr("stopped_on")) r.stopped_on = s.attr_string("stopped_on");
   if (s.has_attr("status") && s.attr_string("status") != "completed") r.status = "failed";

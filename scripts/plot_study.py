@@ -20,7 +20,8 @@ FOLDER/figures):
                         `thicken export ovito` into fig5_frame.dump and fig5_frame.bonds.dump, which
                         OVITO opens too.
 Each figure has a caption line: the data's source, N, the rates and the averaging window.
-Prints one line per figure written. Exit 2 when FOLDER holds no sweep summary.
+Prints one line per figure written. Exit 2 when FOLDER holds no sweep summary; a point whose file
+cannot be read (truncated, damaged) is named on stderr and left out of every figure.
 """
 import argparse
 import json
@@ -42,10 +43,49 @@ def load_table(folder):
     except (OSError, KeyError) as e:
         print(f"thicken plot: {path}: not a sweep summary ({e})", file=sys.stderr)
         sys.exit(2)
-    t = {k: g[k][:] for k in g}
-    t["name"] = np.array(g.attrs["name"].split("\n"))
-    t["status"] = np.array(g.attrs["status"].split("\n"))
+    try:
+        t = {k: g[k][:] for k in g}
+        t["name"] = np.array(g.attrs["name"].split("\n"))
+        t["status"] = np.array(g.attrs["status"].split("\n"))
+    except (OSError, KeyError, ValueError) as e:
+        print(f"thicken plot: {path}: /points: not a readable sweep summary ({e})", file=sys.stderr)
+        sys.exit(2)
+    for k, v in t.items():
+        if len(v) != len(t["name"]):
+            print(f"thicken plot: {path}: /points/{k}: {len(v)} values for {len(t['name'])} points", file=sys.stderr)
+            sys.exit(2)
     return t
+
+
+def readable(folder, name):
+    """Why the point's file cannot be drawn from (truncated, damaged), or None: what the figures read
+    of it, read once here, so that one bad file is named and left out instead of ending the plot."""
+    path = os.path.join(folder, f"{name}.h5")
+    try:
+        with h5py.File(path, "r") as f:
+            ts = f["timeseries"]
+            ts["strain"][:], ts["stress"][:, 4]
+            dict(f["summary"].attrs), dict(f["parameters"].attrs)
+            if "analysis" in f:
+                for g in f["analysis"]:
+                    if g.startswith("k") and g[1:].isdigit():
+                        f["analysis"][g]["percolating"][:]
+                f["analysis/strain"][:]
+            if "spectrum" in f:
+                f["spectrum/frequency"][:], f["spectrum/psd_sxz"][:]
+    except Exception as e:  # h5py raises OSError, KeyError, ValueError, ... for a damaged file
+        return f"{path}: {type(e).__name__}: {e}"
+    return None
+
+
+def leave_out_unreadable(folder, t):
+    """Points whose file cannot be read are named on stderr and drawn as not finished."""
+    for i in np.flatnonzero(t["status"] == "ok"):
+        why = readable(folder, t["name"][i])
+        if why:
+            print(f"thicken plot: warning: point {t['name'][i]}: cannot be read, left out of every figure ({why})",
+                  file=sys.stderr)
+            t["status"][i] = "unreadable"
 
 
 def combined(t, idx, rate_key, col):
@@ -89,6 +129,8 @@ def main():
     ap.add_argument("-o", "--outdir")
     a = ap.parse_args()
     t = load_table(a.folder)
+    t["status"] = t["status"].astype(object)  # room for "unreadable"
+    leave_out_unreadable(a.folder, t)
     if a.rate_key not in t:
         print(f"thicken plot: {a.folder}/summary.h5: no column {a.rate_key}", file=sys.stderr)
         sys.exit(2)
@@ -101,8 +143,13 @@ def main():
     fss = None
     fpath = os.path.join(a.folder, f"fss-k{a.k}.json")
     if os.path.exists(fpath):
-        with open(fpath) as fh:
-            fss = json.load(fh)
+        try:
+            with open(fpath) as fh:
+                fss = json.load(fh)
+            float(fss["rate_c"]), float(fss["nu"])
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            print(f"thicken plot: warning: {fpath}: not a thicken fss result ({e}): no collapses", file=sys.stderr)
+            fss = None
     groups = list(by_size(t, a.rate_key))
     largest = groups[-1][1] if groups else []
 
@@ -280,8 +327,12 @@ def fig5(a, t, ok, largest, point_file, out, save, plt):
     i = pick[0]
     exe = os.environ.get("THICKEN_EXE", "thicken")
     prefix = os.path.join(out, "fig5_frame")
-    subprocess.run([exe, "export", "ovito", point_file(i), "--frame", "-1", "--k", str(a.k), "-o", prefix],
-                   check=True, stdout=subprocess.DEVNULL)
+    done = subprocess.run([exe, "export", "ovito", point_file(i), "--frame", "-1", "--k", str(a.k), "-o", prefix],
+                          stdout=subprocess.DEVNULL)
+    if done.returncode != 0:  # thicken said why on stderr
+        print(f"fig5_network: skipped: thicken export ovito of {t['name'][i]} failed (exit {done.returncode})",
+              file=sys.stderr)
+        return
     atoms = read_dump_items(prefix + ".dump", "ATOMS")
     bonds = read_dump_items(prefix + ".bonds.dump", "ENTRIES")
     member = atoms["type"] == 2

@@ -90,6 +90,32 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
   EXPECT_NE(status.out.find("4 done, 0 running, 0 interrupted, 0 failed, 0 not run"), std::string::npos) << status.out;
 }
 
+// thicken plot on a sweep one of whose point files was cut short (issue 32): it printed a Python
+// traceback; now it names the point, leaves it out and draws the rest. The table (--summary) does
+// the same: the point's row says "unreadable".
+TEST(Sweep, AnUnreadablePointIsNamedAndTheRestIsPlottedAndTabulated) {
+  const fs::path d = tmp("plot-truncated");
+  fs::remove_all(d);
+  ASSERT_EQ(sh("sweep " + sweep_file("plot-truncated.toml", d.string(), "flow.rate = [1, 5]\n", "", 0.15) + " --quiet").code, 0);
+  fs::resize_file(d / "rate-5.h5", fs::file_size(d / "rate-5.h5") / 2);
+  const auto plot = sh("plot " + d.string());
+  EXPECT_EQ(plot.code, 0) << plot.out;
+  EXPECT_NE(plot.out.find("point rate-5: cannot be read, left out of every figure"), std::string::npos) << plot.out;
+  EXPECT_EQ(plot.out.find("Traceback"), std::string::npos) << plot.out;
+  std::ifstream png(d / "figures" / "fig1a_flow_curve.png", std::ios::binary);
+  char magic[8] = {};
+  png.read(magic, 8);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  // The table of the others is still written; the damaged point's row says so.
+  const auto table = sh("sweep " + (tmp("plot-truncated.toml")).string() + " --summary");
+  EXPECT_EQ(table.code, 0) << table.out;
+  EXPECT_NE(table.out.find("point rate-5 is done but its output cannot be read"), std::string::npos) << table.out;
+  std::ifstream csv(d / "summary.csv");
+  const std::string rows((std::istreambuf_iterator<char>(csv)), {});
+  EXPECT_NE(rows.find("rate-5,5,unreadable"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("rate-1,1,ok"), std::string::npos) << rows;
+}
+
 TEST(Sweep, AFailedPointIsReportedAndNotRetriedUnlessAsked) {
   const fs::path d = tmp("failing");
   fs::remove_all(d);

@@ -25,6 +25,7 @@ namespace thicken::app {
 namespace {
 
 bool is_hdf5(const std::string& path) {
+  io::check_regular_input(path, "the input");  // before opening: a pipe would block
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: file not found", path));
   char sig[8] = {0};

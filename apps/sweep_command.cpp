@@ -315,6 +315,7 @@ std::size_t point_index(const io::SweepSpec& spec, const std::vector<SweepPoint>
 }  // namespace
 
 int sweep_command(const SweepOptions& opt) {
+  io::check_regular_input(opt.file, "the sweep file");
   io::check_toml_file_nesting(opt.file);  // before toml++ (io/toml_nesting.hpp)
   const io::SweepSpec spec = io::read_sweep(opt.file);
   io::check_path_text(spec.output, opt.file + ": output");

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "engine/errors.hpp"
+#include "io/output_path.hpp"
 
 namespace thicken::io::h5 {
 
@@ -532,6 +533,7 @@ File File::open_mode(const std::string& path, bool write) {
   quiet();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(fmt::format("{}: HDF5 file not found", path));
+  check_regular_input(path, "the HDF5 file");
   if (H5Fis_hdf5(path.c_str()) <= 0) {
     const std::string why = hdf5_reason();
     throw InputError(fmt::format("{}: not a readable HDF5 file{}", path, paren(why)));

@@ -7,10 +7,13 @@
 #include <cstring>
 
 #include "engine/errors.hpp"
+#include "io/output_path.hpp"
 
 namespace thicken::io {
 
-LineReader::LineReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+LineReader::LineReader(const std::string& path) : path_(path) {
+  check_regular_input(path, "the file");  // before opening: a pipe would block the open itself
+  in_.open(path, std::ios::binary);
   if (!in_) throw InputError(fmt::format("{}: cannot open for reading ({})", path, std::strerror(errno)));
 }
 

@@ -62,6 +62,12 @@ void check_output_path(const std::string& path, const std::string& option) {
     throw InputError(fmt::format("{}: the file exists and is not writable ({})", where, std::strerror(errno)));
 }
 
+void check_regular_input(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_directory(path, ec) && !fs::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: {} is not a regular file (a device or a pipe, which never ends or blocks)", path, what));
+}
+
 void check_not_an_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs) {
   std::error_code ec;
   if (!fs::exists(output, ec)) return;

@@ -22,6 +22,10 @@ int control_character(std::string_view name);
 inline constexpr const char* kControlCharacterReason =
     "(a NUL byte ends a file name early, so another file would be used): give a plain name";
 
+// InputError "<path>: <what> is not a regular file ..." when `path` exists but is a device or a pipe:
+// reading /dev/zero never ends, a pipe blocks. A missing file is left to its reader to name.
+void check_regular_input(const std::string& path, const std::string& what);
+
 // InputError when `output` is the same file as one of `inputs` (which would be overwritten).
 void check_not_an_input(const std::string& output, const std::string& option, const std::vector<std::string>& inputs);
 

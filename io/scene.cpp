@@ -160,6 +160,7 @@ toml::table parse_file(const std::string& path) {
                                  fs::absolute(path, ec).lexically_normal().string(), fs::current_path(ec).string()));
   if (fs::is_directory(path, ec))
     throw InputError(fmt::format("{}: is a directory, not a scene file", path));
+  check_regular_input(path, "the scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open scene file for reading", path));
   std::stringstream buffer;

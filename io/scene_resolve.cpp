@@ -69,6 +69,8 @@ void resolve_init(Scene& s, const Origins& given, const std::string& scene_path,
     p = fs::path(scene_path).parent_path() / p;
   std::error_code ec;
   p = fs::absolute(p, ec).lexically_normal();
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
+    c.fail("system.init", fmt::format("'{}' is not a regular file (a folder, a device or a pipe)", p.string()));
   if (!fs::is_regular_file(p, ec))
     c.fail("system.init", fmt::format("LAMMPS data file '{}' not found ({})", p.string(),
                                       it != given.end() && it->second.from_file

@@ -274,6 +274,7 @@ std::vector<Case> cases() {
   return {
       // ---- scene file
       {"SceneMissing", nothing(), RUN, {"scene.toml", "scene file not found"}},
+      {"SceneIsADevice", nothing(), "run /dev/zero -o {d}/out.h5", {"/dev/zero", "the scene file is not a regular file"}},
       {"SceneIsAFolder", nothing(), "run {d} -o {d}/out.h5", {"is a directory, not a scene file"}},
       {"SceneBinary", file("scene.toml", garbage(false)), RUN, {"scene.toml:", "TOML syntax error"}},
       {"SceneTruncated", file("scene.toml", "[system]\nN = 400\nphi = 0.5\n[flo"), RUN,
@@ -353,6 +354,7 @@ std::vector<Case> cases() {
       {"SetTargetErrorAboveOne", scene({}), RUN + "--set run.target_error=1.5", {"run.target_error", "must be in [0, 1)"}},
       // ---- LAMMPS data file (system.init)
       {"DataMissing", file("scene.toml", init_scene()), RUN, {"system.init", "data.data", "not found"}},
+      {"DataIsADevice", scene({}), RUN + "--set system.init=/dev/zero", {"system.init", "'/dev/zero' is not a regular file"}},
       {"DataEmpty", with_data(""), RUN, {"system.init", "data.data", "empty file"}},
       {"DataBinary", with_data(garbage(false)), RUN, {"system.init", "data.data", "the header has no 'N atoms' line"}},
       {"DataTruncatedAtoms", with_data(data_text("1 1 1 1.9 0.5 0.5 0.5", "3")), RUN,
@@ -413,6 +415,7 @@ std::vector<Case> cases() {
        "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "only an xz tilt"}},
       // ---- thicken analyze: options
       {"AnalyzeMissingInput", nothing(), "analyze {d}/none.dump" + ANALYZE_TO, {"none.dump", "file not found"}},
+      {"AnalyzeInputIsADevice", nothing(), "analyze /dev/zero" + ANALYZE_TO, {"/dev/zero", "is not a regular file"}},
       {"AnalyzeStrainMinKeepsNoFrame", file("in.dump", dump_text()), "analyze {d}/in.dump --strain-min 100" + ANALYZE_TO,
        {"--strain-min 100 keeps no frame", "--rate and --dt"}},
       {"AnalyzeStrainMinNan", file("in.dump", dump_text()), "analyze {d}/in.dump --strain-min nan" + ANALYZE_TO,
@@ -497,6 +500,7 @@ std::vector<Case> cases() {
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles", "particles 4 and 9 are both at (2.5, 2.5, 2.5)"}},
       // ---- checkpoint (--restart)
       {"CheckpointMissing", shared_runs(), RESTART + "{d}/none.ckpt", {"--restart", "none.ckpt"}},
+      {"CheckpointIsADevice", shared_runs(), RESTART + "/dev/zero", {"/dev/zero", "is not a regular file"}},
       {"CheckpointTruncated", copy_of(good_ckpt(), "in.ckpt", truncated(5000)), RESTART + "{d}/in.ckpt",
        {"in.ckpt", "truncated file"}},
       {"CheckpointGarbage", file("in.ckpt", garbage(false)), RESTART + "{d}/in.ckpt", {"in.ckpt", "HDF5 file"}},
@@ -597,6 +601,7 @@ std::vector<Case> cases() {
       {"UnknownCommand", nothing(), "frob {d}/x", {"unknown command 'frob'"}},
       // ---- sweep files (thicken sweep)
       {"SweepMissing", nothing(), SWEEP, {"sweep.toml", "sweep file not found"}},
+      {"SweepFileIsADevice", nothing(), "sweep /dev/zero", {"/dev/zero", "the sweep file is not a regular file"}},
       {"SweepBinary", sweep(garbage(false)), SWEEP, {"sweep.toml:", "TOML syntax error"}},
       {"SweepUnknownKey", sweep(sweep_head + "jbos = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
        {"sweep.toml", "jbos", "unknown key"}},
@@ -670,6 +675,7 @@ std::vector<Case> cases() {
        {"sweep.toml: output", "control character \\x00"}},
       // ---- sweep summaries (thicken fss)
       {"FssMissing", nothing(), "fss {d}/summary.h5", {"summary", "summary.h5"}},
+      {"FssSummaryIsADevice", nothing(), "fss /dev/zero", {"/dev/zero", "is not a regular file"}},
       {"FssGarbage", file("summary.h5", garbage(true)), "fss {d}/summary.h5", {"summary.h5", "HDF5 file"}},
       {"FssNotASummary", copy_of(shared() / "notraj.h5", "summary.h5"), "fss {d}/summary.h5",
        {"summary.h5", "/points: not a sweep summary"}},

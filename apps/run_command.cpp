@@ -268,6 +268,7 @@ int run_command(const RunOptions& opt) {
   io::RunOutput out = resume ? io::RunOutput(io::reopen_output(scene.output.file, progress_at_ckpt), scene, terms,
                                              omp_get_max_threads())
                              : io::RunOutput(scene.output.file, scene, terms, omp_get_max_threads());
+  const auto output_identity = io::file_identity(scene.output.file);  // checked at the end
   std::optional<io::AnalysisOutput> aout;
   std::optional<analysis::AnalysisThread> worker;
   if (cad.analysis) {
@@ -481,6 +482,11 @@ int run_command(const RunOptions& opt) {
                                                                    : "samples with strain > strain_min");
   }
   out.flush();
+  if (io::file_identity(scene.output.file) != output_identity)
+    throw IoError(fmt::format("{}: the output was removed or replaced by another program while the run wrote it: what "
+                              "the run wrote is not there{}",
+                              scene.output.file,
+                              cad.checkpoint ? "; its last checkpoint is whole: run again with --restart" : ""));
 
   if (code == 3) {
     std::fprintf(stderr, "thicken: %s\n", status.c_str());

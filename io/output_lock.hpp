@@ -4,13 +4,19 @@
 // pack, export, sweep for its table, fss), so a second one that targets the file while that process
 // lives is refused (InputError naming the holder); a lock left by a killed one (its pid gone) is
 // taken over. Released when the OutputLock is destroyed.
+#include <cstdint>
 #include <string>
+#include <utility>
 
 namespace thicken::io {
 
 // A live process: it exists and is no zombie (a killed run or sweep point may wait unreaped where no
 // init reaps it, e.g. in a container). The output lock and the sweep's point markers use it.
 bool process_alive(long pid);
+
+// The file's device and inode ({0, 0} when it is missing): a run compares them at its end, so that
+// an output another program removed or replaced meanwhile is an error, not a success.
+std::pair<std::uint64_t, std::uint64_t> file_identity(const std::string& path);
 
 class OutputLock {
  public:

@@ -112,6 +112,11 @@ bool output_continues(const std::string& path, const RunProgress& p) {
     const auto strain = f.read<double>("timeseries/strain");
     const auto rows = static_cast<std::size_t>(p.timeseries_rows);
     if (strain.size() < rows) return false;
+    // The analysis and the trajectory hold at least the checkpoint's rows too (a file cut short
+    // by a crash or a disk is not continued).
+    for (const auto& [name, want] : {std::pair{"analysis/strain", p.analysis_rows},
+                                     std::pair{"particles/all/position/value", p.trajectory_rows}})
+      if (want > 0 && (!f.exists(name) || f.open_dataset(name).rows() < static_cast<std::size_t>(want))) return false;
     return rows == 0 || strain[rows - 1] == p.last_strain;
   } catch (const InputError&) {
     return false;

@@ -567,6 +567,16 @@ std::vector<Case> cases() {
        },
        "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5 --set run.strain=0.03 --set 'analysis.k=[4]'",
        {"run.h5.ckpt", "analysis.k", "its output was written with [2, 3, 4, 5, 6]", "[4]"}},
+      {"RestartIntoAnOutputWhoseTrajectoryWasCut",
+       [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "run.h5");
+         fs::copy_file(good_ckpt(), d / "run.h5.ckpt");
+         auto f = thicken::io::h5::File::open_rw((d / "run.h5").string());
+         f.open_group("particles/all/position").open_dataset("value").truncate(1);
+         f.close();
+       },
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5", {"run.h5.ckpt", "does not hold the run it belongs to"}},
       {"RestartIntoItsOutputChangesSampleEvery",
        [](const fs::path& d) {
          make_shared_runs();

@@ -198,3 +198,33 @@ TEST(Concurrency, EveryCommandThatWritesRefusesAFileARunIsWriting) {
   EXPECT_FALSE(fs::exists(prefix + ".bonds.dump")) << "export ovito wrote nothing";
   ::kill(static_cast<pid_t>(pid), SIGKILL);
 }
+
+// An output another program replaces while the run writes it (here: renamed over, while the run is
+// stopped) is an error at the end (exit 1 naming the file), not a success.
+TEST(Concurrency, AnOutputReplacedWhileTheRunWritesItIsAnError) {
+  const fs::path out = tmp("replaced.h5"), other = tmp("replaced-by.h5"), log = tmp("replaced.log"),
+                 code = tmp("replaced.code");
+  for (const auto& f : {out, code}) fs::remove(f);
+  // The run in the background; its exit code lands in `code` when it ends.
+  const std::string cmd = "(" + std::string(THICKEN_BINARY_DIR) + "/thicken run " + scene("replaced.toml", "") +
+                          " --set run.strain=1 --quiet -o " + out.string() + " > " + log.string() +
+                          " 2>&1 & echo $!; wait $!; echo $? > " + code.string() + ") &";
+  FILE* p = popen(cmd.c_str(), "r");
+  long pid = 0;
+  ASSERT_EQ(std::fscanf(p, "%ld", &pid), 1);
+  pclose(p);
+  for (int i = 0; i < 6000 && !fs::exists(out); ++i) usleep(10000);
+  ASSERT_EQ(::kill(static_cast<pid_t>(pid), SIGSTOP), 0);
+  std::ofstream(other) << "another program's file\n";
+  fs::rename(other, out);
+  ::kill(static_cast<pid_t>(pid), SIGCONT);
+  const auto ended = [&] { return fs::exists(code) && fs::file_size(code) > 0; };
+  for (int i = 0; i < 60000 && !ended(); ++i) usleep(10000);
+  int exit_code = -1;
+  std::ifstream(code) >> exit_code;
+  EXPECT_EQ(exit_code, 1);
+  std::ifstream in(log);
+  const std::string said((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(said.find(out.string() + ": the output was removed or replaced by another program"), std::string::npos)
+      << said;
+}

@@ -337,7 +337,7 @@ int sweep_command(const SweepOptions& opt) {
     fs::create_directories(spec.output, ec);
     if (ec)
       throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
-    io::check_output_path(spec.output + "/summary.h5", opt.file + ": output");
+    for (const char* table : {"/summary.h5", "/summary.csv"}) io::check_output_path(spec.output + table, opt.file + ": output");
   }
   Settings s = settings(spec);
   if (!opt.point.empty()) s.jobs = 1;

@@ -102,7 +102,9 @@ void check_values(const std::string& path, const SimulationState& st, std::int64
   for (const auto& [name, v] : {std::pair{"time", st.time}, std::pair{"time0", st.time0}, std::pair{"strain0", st.strain0},
                                 std::pair{"r_list", st.pairs.r_list}, std::pair{"built_strain", st.pairs.built_strain}})
     if (!std::isfinite(v)) corrupt(path, "", fmt::format("attribute {} = {} is not a finite number", name, v));
-  if (st.pairs.builds < 1) corrupt(path, "", fmt::format("attribute builds = {} (a run builds its pair list at least once)", st.pairs.builds));
+  if (st.pairs.builds < 1 || st.pairs.builds > step + 1)
+    corrupt(path, "", fmt::format("attribute builds = {} is not in [1, step + 1] (one build at the start, at most one a step)",
+                                  st.pairs.builds));
   each_array(st, [&](const std::string& name, const auto& v) {
     if constexpr (std::is_floating_point_v<std::decay_t<decltype(v[0])>>)
       for (std::size_t i = 0; i < v.size(); ++i)
@@ -183,7 +185,9 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
   st.time = root.attr_double("time");
   st.time0 = root.attr_double("time0");
   st.strain0 = root.attr_double("strain0");
-  st.first = root.attr_int64("first") != 0;
+  const std::int64_t first = root.attr_int64("first");
+  if (first != 0 && first != 1) corrupt(path, "", fmt::format("attribute first = {} is not 0 or 1", first));
+  st.first = first != 0;
   st.pairs.r_list = root.attr_double("r_list");
   st.pairs.built_strain = root.attr_double("built_strain");
   st.pairs.builds = root.attr_int64("builds");
@@ -226,6 +230,9 @@ void check_checkpoint_run(const std::string& path, const SimulationState& st, co
     corrupt(path, "", fmt::format("attribute step = {} is past the end of its run (run.strain = {} is {} steps)", st.step,
                                   run.run.strain, total));
   if (st.strain0 != 0.0) corrupt(path, "", fmt::format("attribute strain0 = {}: every run starts at strain 0", st.strain0));
+  if (st.first != (st.step == st.step0))
+    corrupt(path, "", fmt::format("attribute first = {} at step {} (only a run that has not stepped yet is first)",
+                                  int(st.first), st.step));
   const double strain = st.strain0 + ph.rate * st.time;
   if (st.pairs.r_list != ph.cutoff + ph.skin)
     corrupt(path, "", fmt::format("attribute r_list = {} is not the run's cutoff + skin = {}", st.pairs.r_list,
@@ -242,6 +249,18 @@ void check_checkpoint_run(const std::string& path, const SimulationState& st, co
       if (!(v >= -slack && v < L + slack))
         corrupt(path, fmt::format("/particles/{}", name),
                 fmt::format("particle {} (tag {}) at {} is outside the box [0, {})", i, p.tag[i], v, L));
+    // No particle of a state a run reaches crosses the box in one step: not with its velocity
+    // (apart from the flow's), its spin, nor what its force or torque adds in a step.
+    const double dt = ph.dt, moves[] = {std::hypot(p.vx[i] - ph.rate * p.z[i], p.vy[i], p.vz[i]) * dt,
+                                        std::hypot(p.wx[i], p.wy[i] - ph.omega_flow_y(), p.wz[i]) * ph.radius * dt,
+                                        std::hypot(p.fx[i], p.fy[i], p.fz[i]) / ph.mass * dt * dt,
+                                        std::hypot(p.tx[i], p.ty[i], p.tz[i]) / ph.inertia * ph.radius * dt * dt};
+    const char* what[] = {"vx, vy, vz", "wx, wy, wz", "fx, fy, fz", "tx, ty, tz"};
+    for (int m = 0; m < 4; ++m)
+      if (!(moves[m] <= L))
+        corrupt(path, fmt::format("/particles/{}", what[m]),
+                fmt::format("particle {} would move {:.3g} in one step of dt {:.3g}, more than the box edge {:.4g}", i,
+                            moves[m], dt, L));
     // The displacement since the last build stays within the skin (else the list is rebuilt).
     const double d = std::sqrt(p.dx[i] * p.dx[i] + p.dy[i] * p.dy[i] + p.dz[i] * p.dz[i]);
     if (!(d <= ph.skin + 1e-12))

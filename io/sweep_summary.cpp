@@ -53,9 +53,8 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   r.name = p.name;
   r.status = status;
   r.values = p.values;
-  std::error_code ec;
-  if (!std::filesystem::exists(output, ec)) return r;
-  const h5::File f = h5::File::open(output);
+  if (output.empty()) return r;  // a point without results
+  const h5::File f = h5::File::open(output);  // InputError when it is missing or damaged
   if (!f.exists("summary")) return r;
   const auto s = f.open_group("summary");
   for (const char* name : {"eta_r", "eta_r_total", "sigma_xz", "mean_contacts", "N1", "N2"}) {

@@ -16,8 +16,8 @@ struct SweepRow {
   std::string stopped_on;  // "strain", "target_error", "" if not finished
 };
 
-// The row of a finished point from its output file; `status` as given. InputError naming the file
-// when it cannot be read.
+// The row of a point; `status` as given. With an output file (a finished point) its figures, and an
+// InputError naming the file when it is missing or cannot be read; without one ("") none.
 SweepRow read_point_row(const SweepPoint& p, const std::string& output, const std::string& status);
 
 // CSV (header line, one line per row) and HDF5 (/points/<column> datasets, /points attributes

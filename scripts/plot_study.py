@@ -131,11 +131,27 @@ def main():
     t = load_table(a.folder)
     t["status"] = t["status"].astype(object)  # room for "unreadable"
     leave_out_unreadable(a.folder, t)
-    if a.rate_key not in t:
-        print(f"thicken plot: {a.folder}/summary.h5: no column {a.rate_key}", file=sys.stderr)
-        sys.exit(2)
+    for col, option in ((a.rate_key, "--rate-key"), (f"R_{a.k}", "--k")):
+        if col not in t:
+            print(f"thicken plot: {option}: {a.folder}/summary.h5: no column {col}", file=sys.stderr)
+            sys.exit(2)
+    groups = list(by_size(t, a.rate_key))
+    largest = groups[-1][1] if groups else []
+    # The points asked for, before any figure is written.
+    finished = {t["name"][i] for i in np.flatnonzero(t["status"] == "ok")}
+    for option, name, among in (("--point", a.point, {t["name"][i] for i in largest}), ("--frame-point", a.frame_point, finished)):
+        if name and name not in among:
+            print(f"thicken plot: {option} {name}: no finished point of that name"
+                  + (" in the largest size" if option == "--point" and name in finished else ""), file=sys.stderr)
+            sys.exit(2)
     out = a.outdir or os.path.join(a.folder, "figures")
-    os.makedirs(out, exist_ok=True)
+    try:
+        os.makedirs(out, exist_ok=True)
+        if not os.access(out, os.W_OK | os.X_OK):
+            raise PermissionError(f"'{out}' is not writable")
+    except OSError as e:
+        print(f"thicken plot: -o {out}: cannot write the figures there ({e})", file=sys.stderr)
+        sys.exit(2)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -150,8 +166,6 @@ def main():
         except (OSError, ValueError, KeyError, TypeError) as e:
             print(f"thicken plot: warning: {fpath}: not a thicken fss result ({e}): no collapses", file=sys.stderr)
             fss = None
-    groups = list(by_size(t, a.rate_key))
-    largest = groups[-1][1] if groups else []
 
     ok = t["status"] == "ok"
     smin = "?"

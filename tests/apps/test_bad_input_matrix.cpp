@@ -538,6 +538,18 @@ std::vector<Case> cases() {
       {"CheckpointForceInf",
        copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/fz", {7}, -INFINITY); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/fz", "value 7 is -inf"}},
+      {"CheckpointVelocityHuge",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/vy", {0}, 1e12); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/vx, vy, vz", "more than the box edge"}},
+      {"CheckpointForceHuge",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/fz", {2}, 1e20); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/fx, fy, fz", "particle 2 would move"}},
+      {"CheckpointFirstAfterSteps",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "first", 1); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "attribute first = 1 at step"}},
+      {"CheckpointBuildsBeyondSteps",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "builds", 1e9); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "builds = 1000000000"}},
       {"CheckpointDisplacementBeyondTheSkin",
        copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/dx", {2}, 5.0); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/dx", "more than the skin"}},
@@ -677,6 +689,12 @@ std::vector<Case> cases() {
        "sweep {d}/sweep.toml --point 99999999999999999999999", {"sweep.toml", "--point 99999999999999999999999", "no such point"}},
       {"SweepPointOutOfRangeCreatesNoFolder", sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
        "sweep {d}/sweep.toml --point 999", {"sweep.toml", "--point 999", "an index 0 to 0"}},
+      {"SweepSummaryIsAFolder", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"pts\"\n[grid]\n\"flow.rate\" = [5]\n");
+         fs::create_directories(d / "pts/summary.csv");
+       },
+       "sweep {d}/sweep.toml --summary", {"sweep.toml: output", "summary.csv: is a folder"}},
       {"SweepTableHeaderTooDeep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1]\n[" + dotted(70000) + "]\n"), SWEEP,
        {"sweep.toml:4:", "nesting", "more than 64 levels"}},
       {"SweepHugeKey", sweep(sweep_head + std::string(1 << 20, 'j') + " = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,

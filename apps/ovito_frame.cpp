@@ -12,17 +12,29 @@
 #include "analysis/slab_percolation.hpp"
 #include "engine/errors.hpp"
 #include "io/lammps_dump.hpp"
+#include "io/message_text.hpp"
+#include "io/output_lock.hpp"
+#include "io/output_path.hpp"
 #include "io/trajectory.hpp"
 
 namespace thicken::app {
 
 OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   if (o.k < 0 || o.k > 12) throw InputError(fmt::format("--k {}: k must be 0 .. 12 (contacts per particle)", o.k));
-  if (!(o.slab_width > 0)) throw InputError(fmt::format("--slab-width {}: must be > 0", o.slab_width));
-  const auto parent = std::filesystem::path(o.output).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
-    throw InputError(fmt::format("{}: -o: the folder {} does not exist", o.output, parent.string()));
+  if (!(o.slab_width > 0 && std::isfinite(o.slab_width)))
+    throw InputError(fmt::format("--slab-width {}: must be a finite number > 0", o.slab_width));
+  // -o is a prefix of two files: it must name a file (not "" or "dir/", which make hidden ".dump" files).
+  if (o.output.empty() || o.output.back() == '/' || std::filesystem::path(o.output).filename() == "." ||
+      std::filesystem::path(o.output).filename() == "..")
+    throw InputError(fmt::format("-o '{}': the prefix of PREFIX.dump and PREFIX.bonds.dump must end in a file name",
+                                 io::clip(o.output)));
+  OvitoFrameWritten out;
+  out.atoms = o.output + ".dump";
+  out.bonds = o.output + ".bonds.dump";
+  for (const auto& path : {out.atoms, out.bonds}) {
+    io::check_output_path(path, "-o");
+    io::check_not_an_input(path, "-o", {o.file});
+  }
   const io::TrajectoryFrame f = io::read_trajectory_frame(o.file, o.frame);
   const std::size_t n = f.snap.size();
 
@@ -42,6 +54,12 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   std::vector<double> degree(n), cluster(n), perc(n), v[3], im[3], w[6], local_xz(n);
   const double volume = M_PI / 6.0;  // d = 1
   const bool has_v = f.velocity.size() == 3 * n, has_i = f.image.size() == 3 * n, has_w = f.virial.size() == 6 * n;
+  // A particle in contact carries the contact's virial: six zeros there are data a disk lost.
+  for (std::size_t i = 0; has_w && i < n; ++i)
+    if (g.degree(i) > 0 && std::all_of(f.virial.begin() + 6 * i, f.virial.begin() + 6 * i + 6, [](double c) { return c == 0; }))
+      throw InputError(fmt::format("{}: /particles/all/virial/value: --frame {}: particle {} touches {} others but its "
+                                   "virial is 0 (a damaged file?)",
+                                   o.file, o.frame, i, g.degree(i)));
   for (int d = 0; d < 3; ++d) v[d].assign(n, 0.0), im[d].assign(n, 0.0);
   for (int c = 0; c < 6; ++c) w[c].assign(n, NAN);
   // The dump's box has the tilt in [-Lx/2, Lx/2) (io/lammps_dump_write.cpp): when that is
@@ -70,9 +88,8 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
       {"iz", &im[2]},        {"degree", &degree},    {"cluster", &cluster}, {"percolating", &perc}, {"c_virial[1]", &w[0]},
       {"c_virial[2]", &w[1]}, {"c_virial[3]", &w[2]}, {"c_virial[4]", &w[3]}, {"c_virial[5]", &w[4]},
       {"c_virial[6]", &w[5]}, {"sigma_xz_local", &local_xz}};
-  OvitoFrameWritten out;
-  out.atoms = o.output + ".dump";
-  out.bonds = o.output + ".bonds.dump";
+  // Never files another command is writing.
+  const io::OutputLock atoms_lock(out.atoms, "export"), bonds_lock(out.bonds, "export");
   std::vector<std::int64_t> ids(n);
   for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::int64_t>(i + 1);  // tag + 1
   std::vector<int> types(n);

@@ -45,7 +45,7 @@ struct Cadence {
 Cadence make_cadence(const Scene& s, const Physics& ph) {
   const double per_step = ph.strain_per_step();
   Cadence c;
-  c.total = static_cast<std::uint64_t>(std::ceil(s.run.strain / per_step - 1e-9));
+  c.total = ph.steps_of(s.run.strain);
   c.sample = std::max<std::uint64_t>(1, std::llround(s.output.sample_every / per_step));
   c.stress = std::max(1, s.output.stress_every);
   if (s.output.trajectory_every > 0)
@@ -212,11 +212,18 @@ void print_k(const analysis::KSummary& k) {
 int run_command(const RunOptions& opt) {
   Scene scene = io::load_scene(opt.scene, opt.sets);
   if (!opt.output.empty()) scene.output.file = opt.output;
-  {  // the output's folder, before anything runs; never one of the inputs
+  const std::string checkpoint_path = scene.output.file + ".ckpt";
+  {  // every file the run writes, before anything runs; never one of the inputs
     const std::string option = opt.output.empty() ? "output.file" : "-o";
+    const std::string init = scene.system.init == "pack" ? "" : scene.system.init;
     io::check_output_path(scene.output.file, option);
-    io::check_not_an_input(scene.output.file, option,
-                           {opt.scene, scene.system.init == "pack" ? "" : scene.system.init, opt.restart});
+    io::check_not_an_input(scene.output.file, option, {opt.scene, init, opt.restart});
+    if (scene.output.checkpoint_every > 0) {  // its checkpoint, written through a temporary
+      const std::string what = fmt::format("{} {}: its checkpoint", option, scene.output.file);
+      io::check_output_path(checkpoint_path, what);
+      io::check_output_path(checkpoint_path + ".tmp", what);
+      io::check_not_an_input(checkpoint_path, what, {opt.scene, init});  // it continues --restart's own
+    }
   }
   for (const auto& w : io::scene_warnings(scene)) std::fprintf(stderr, "thicken: warning: %s\n", w.c_str());
   // More threads than cores only wait for each other (280x slower at 64 on 2 cores): clamped.
@@ -227,19 +234,22 @@ int run_command(const RunOptions& opt) {
                  opt.threads > 0 ? "--threads" : "OMP_NUM_THREADS", cores, cores);
   omp_set_num_threads(std::min(asked, cores));
   std::optional<SimulationState> saved;
+  std::optional<Scene> its_run;  // the scene the checkpoint was written with
   io::RunProgress progress_at_ckpt;
   if (!opt.restart.empty()) {
     std::string saved_toml;
     saved = io::read_checkpoint(opt.restart, &saved_toml, &progress_at_ckpt);
-    io::check_same_physics(opt.restart, saved_toml, scene);
+    its_run = io::load_saved_scene(opt.restart, saved_toml);
+    io::check_same_physics(opt.restart, *its_run, scene);
+    io::check_checkpoint_run(opt.restart, *saved, *its_run);
   }
   // A restart continues into its own output when that file is still the run's (io/resume.hpp);
   // otherwise it starts a new output at the checkpoint.
   const bool resume = saved && io::output_continues(scene.output.file, progress_at_ckpt);
+  if (resume) io::check_same_output_layout(opt.restart, *its_run, scene);
   const InitialState init = saved ? state_positions(*saved, scene) : make_initial_state(scene);
   Simulation sim(scene, init);
   if (saved) sim.restore_state(*saved);
-  const std::string checkpoint_path = scene.output.file + ".ckpt";
   const Physics& ph = sim.physics();
   const Cadence cad = make_cadence(scene, ph);
   // A checkpoint at the end of the run restarted into a new output would have nothing to average:
@@ -252,11 +262,13 @@ int run_command(const RunOptions& opt) {
   const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
   const analysis::AnalysisOptions aopt = analysis_options(scene);
 
-  const io::OutputLock lock(scene.output.file);  // one writer per output: refused if another run holds it
+  // One writer per file: refused if another command holds the output or its checkpoint.
+  const io::OutputLock lock(scene.output.file), checkpoint_lock(checkpoint_path);
   // Everything is validated: only now is the output file created (or overwritten, or reopened).
   io::RunOutput out = resume ? io::RunOutput(io::reopen_output(scene.output.file, progress_at_ckpt), scene, terms,
                                              omp_get_max_threads())
                              : io::RunOutput(scene.output.file, scene, terms, omp_get_max_threads());
+  const auto output_identity = io::file_identity(scene.output.file);  // checked at the end
   std::optional<io::AnalysisOutput> aout;
   std::optional<analysis::AnalysisThread> worker;
   if (cad.analysis) {
@@ -470,6 +482,11 @@ int run_command(const RunOptions& opt) {
                                                                    : "samples with strain > strain_min");
   }
   out.flush();
+  if (io::file_identity(scene.output.file) != output_identity)
+    throw IoError(fmt::format("{}: the output was removed or replaced by another program while the run wrote it: what "
+                              "the run wrote is not there{}",
+                              scene.output.file,
+                              cad.checkpoint ? "; its last checkpoint is whole: run again with --restart" : ""));
 
   if (code == 3) {
     std::fprintf(stderr, "thicken: %s\n", status.c_str());

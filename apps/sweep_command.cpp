@@ -15,6 +15,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,16 +23,20 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "engine/errors.hpp"
 #include "engine/physics.hpp"
 #include "io/checkpoint.hpp"
 #include "io/h5.hpp"
+#include "io/message_text.hpp"
 #include "io/output_lock.hpp"
+#include "io/output_path.hpp"
 #include "io/resume.hpp"
 #include "io/sweep_file.hpp"
 #include "io/sweep_summary.hpp"
+#include "io/toml_nesting.hpp"
 #include "apps/sweep_slurm.hpp"
 
 namespace thicken::app {
@@ -102,13 +107,19 @@ State state_of(const PointFiles& f) {
   return State::fresh;
 }
 
-// A point run before must keep its physics: the scene of its checkpoint or its output.
+// A point run before must keep its physics: the scene of its checkpoint or its output. A checkpoint
+// must be a whole one of its run, and the point it resumes into its own output must keep that
+// output's layout (analysis.k, ...): refused here, before any point runs.
 void check_physics(const SweepPoint& p, const PointFiles& f) {
   std::error_code ec;
   std::string saved;
   if (fs::exists(f.ckpt, ec)) {
-    (void)io::read_checkpoint(f.ckpt, &saved);
-    io::check_same_physics(f.ckpt, saved, p.scene);
+    io::RunProgress progress;
+    const SimulationState st = io::read_checkpoint(f.ckpt, &saved, &progress);
+    const Scene its_run = io::load_saved_scene(f.ckpt, saved);
+    io::check_same_physics(f.ckpt, its_run, p.scene);
+    io::check_checkpoint_run(f.ckpt, st, its_run);
+    if (io::output_continues(f.h5, progress)) io::check_same_output_layout(f.ckpt, its_run, p.scene);
   } else if (fs::exists(f.h5, ec)) {
     try {
       const auto file = io::h5::File::open(f.h5);
@@ -117,14 +128,11 @@ void check_physics(const SweepPoint& p, const PointFiles& f) {
     } catch (const InputError&) {
       return;  // unreadable: killed before its first flush; it starts again
     }
-    io::check_same_physics(f.h5, saved, p.scene);
+    io::check_same_physics(f.h5, io::load_saved_scene(f.h5, saved), p.scene);
   }
 }
 
-std::uint64_t point_steps(const SweepPoint& p) {
-  const Physics ph = make_physics(p.scene);
-  return static_cast<std::uint64_t>(std::ceil(p.scene.run.strain / ph.strain_per_step() - 1e-9));
-}
+std::uint64_t point_steps(const SweepPoint& p) { return make_physics(p.scene).steps_of(p.scene.run.strain); }
 double particle_steps(const SweepPoint& p) { return double(point_steps(p)) * double(p.scene.system.N); }
 
 // The last strain a point's output holds: 0 without one, NaN while it cannot be read (being written).
@@ -196,12 +204,24 @@ std::string last_lines(const std::string& path, int n) {
   return out;
 }
 
+// A done point whose file cannot be read (damaged since) is named and gets the status "unreadable":
+// the table of the others is still written, and fss and plot leave that row out.
 void write_table(const io::SweepSpec& spec, const std::vector<SweepPoint>& points) {
   std::vector<io::SweepRow> rows;
   for (const auto& p : points) {
     const PointFiles f(spec.output, p.name);
     const State st = state_of(f);
-    rows.push_back(st == State::ok ? io::read_point_row(p, f.h5, "ok") : io::read_point_row(p, "", state_name(st)));
+    if (st != State::ok) {
+      rows.push_back(io::read_point_row(p, "", state_name(st)));
+      continue;
+    }
+    try {
+      rows.push_back(io::read_point_row(p, f.h5, "ok"));
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "sweep: warning: point %s is done but its output cannot be read, its row says "
+                           "\"unreadable\": %s\n", p.name.c_str(), io::short_message(e.what()).c_str());
+      rows.push_back(io::read_point_row(p, "", "unreadable"));
+    }
   }
   io::write_sweep_table(rows, spec.output + "/summary.csv", spec.output + "/summary.h5");
 }
@@ -283,35 +303,49 @@ int status_view(const io::SweepSpec& spec, const std::vector<SweepPoint>& points
 
 // --point: the index or the name of one point.
 std::size_t point_index(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, const std::string& which) {
-  if (!which.empty() && which.find_first_not_of("0123456789") == std::string::npos) {
-    const unsigned long long i = std::stoull(which);
-    if (i < points.size()) return static_cast<std::size_t>(i);
-  }
+  std::size_t index = 0;  // an index too large for 64 bits is no point either
+  const auto [end, err] = std::from_chars(which.data(), which.data() + which.size(), index);
+  if (!which.empty() && err == std::errc() && end == which.data() + which.size() && index < points.size()) return index;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (points[i].name == which) return i;
   throw InputError(fmt::format("{}: --point {}: no such point (an index 0 to {} or a name, see --status)", spec.file,
-                               which, points.size() - 1));
+                               io::clip(which), points.size() - 1));
 }
 
 }  // namespace
 
 int sweep_command(const SweepOptions& opt) {
+  io::check_regular_input(opt.file, "the sweep file");
+  io::check_toml_file_nesting(opt.file);  // before toml++ (io/toml_nesting.hpp)
   const io::SweepSpec spec = io::read_sweep(opt.file);
+  io::check_path_text(spec.output, opt.file + ": output");
   const std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
-  std::error_code ec;
-  fs::create_directories(spec.output, ec);
-  if (ec) throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
   // The points this call runs: all, or the one of --point.
   std::vector<std::size_t> selected;
   if (!opt.point.empty())
     selected.push_back(point_index(spec, points, opt.point));
   else
     for (std::size_t i = 0; i < points.size(); ++i) selected.push_back(i);
+  std::error_code ec;
+  if (fs::exists(spec.output, ec) && !fs::is_directory(spec.output, ec))
+    throw InputError(fmt::format("{}: output: cannot create the folder '{}': a file of that name exists", opt.file,
+                                 spec.output));
   for (const auto i : selected) check_physics(points[i], PointFiles(spec.output, points[i].name));
+  // --status and --dry-run only read the folder; everything else writes into it: made here, and
+  // refused now (not as a point's failure) when it cannot be written.
+  if (!opt.status && !(opt.dry_run && !opt.slurm.enabled)) {
+    fs::create_directories(spec.output, ec);
+    if (ec)
+      throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
+    for (const char* table : {"/summary.h5", "/summary.csv"}) io::check_output_path(spec.output + table, opt.file + ": output");
+  }
   Settings s = settings(spec);
   if (!opt.point.empty()) s.jobs = 1;
   if (opt.status) return status_view(spec, points);
+  // The table has one writer: a sweep running points, or --summary.
+  std::optional<io::OutputLock> table_lock;
   if (opt.summary) {
+    table_lock.emplace(spec.output + "/summary.h5", "sweep");
     write_table(spec, points);
     std::fprintf(stderr, "sweep %s: table %s/summary.csv and summary.h5\n", opt.file.c_str(), spec.output.c_str());
     return 0;
@@ -322,6 +356,9 @@ int sweep_command(const SweepOptions& opt) {
       if (const pid_t holder = wait_for_holder(PointFiles(spec.output, points[i].name).running))
         throw InputError(fmt::format("{}: point {} is being run by process {}: one sweep per folder at a time",
                                      spec.output, points[i].name, holder));
+
+  const bool table = opt.point.empty();  // tasks of one array leave the table to --summary
+  if (table && !opt.slurm.enabled) table_lock.emplace(spec.output + "/summary.h5", "sweep");
 
   std::vector<std::size_t> todo;
   int skipped_ok = 0, skipped_failed = 0;
@@ -368,7 +405,6 @@ int sweep_command(const SweepOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;
   std::signal(SIGTERM, on_terminate);
-  const bool table = opt.point.empty();  // tasks of one array leave the table to --summary
   while (next < todo.size() || !running.empty()) {
     if (g_terminate) {
       for (const auto& [pid, i] : running) {

@@ -11,7 +11,9 @@
 
 #include "engine/errors.hpp"
 #include "engine/packing.hpp"
+#include "engine/physics.hpp"
 #include "io/lammps_data.hpp"
+#include "io/message_text.hpp"
 #include "io/output_path.hpp"
 #include "io/scene_keys.hpp"
 
@@ -43,7 +45,7 @@ class Checker {
       if (value == a) return;
     std::string list;
     for (const char* a : allowed) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", a);
-    fail(key, fmt::format("\"{}\" is not one of {}", value, list));
+    fail(key, fmt::format("\"{}\" is not one of {}", clip(value), list));
   }
 
  private:
@@ -58,6 +60,8 @@ std::string gb(double bytes) { return fmt::format("{:.3g} GB", bytes / 1e9); }
 void resolve_init(Scene& s, const Origins& given, const std::string& scene_path, const Checker& c) {
   namespace fs = std::filesystem;
   if (s.system.init == "pack") return;
+  if (const int ch = control_character(s.system.init); ch >= 0)
+    c.fail("system.init", fmt::format("the path holds the control character \\x{:02x} {}", ch, kControlCharacterReason));
   c.require(!s.system.init.empty(), "system.init", "must be \"pack\" or the path of a LAMMPS data file");
   fs::path p(s.system.init);
   const auto it = given.find("system.init");
@@ -65,6 +69,8 @@ void resolve_init(Scene& s, const Origins& given, const std::string& scene_path,
     p = fs::path(scene_path).parent_path() / p;
   std::error_code ec;
   p = fs::absolute(p, ec).lexically_normal();
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
+    c.fail("system.init", fmt::format("'{}' is not a regular file (a folder, a device or a pipe)", p.string()));
   if (!fs::is_regular_file(p, ec))
     c.fail("system.init", fmt::format("LAMMPS data file '{}' not found ({})", p.string(),
                                       it != given.end() && it->second.from_file
@@ -215,6 +221,8 @@ void check_run(const Scene& s, const Checker& c) {
 
   const auto& o = s.output;
   c.require(!o.file.empty(), "output.file", "must not be empty");
+  if (const int ch = control_character(o.file); ch >= 0)
+    c.fail("output.file", fmt::format("the name holds the control character \\x{:02x} {}", ch, kControlCharacterReason));
   c.require(o.sample_every > 0, "output.sample_every", fmt::format("must be > 0, got {}", o.sample_every));
   c.require(o.stress_every >= 1, "output.stress_every", fmt::format("must be >= 1, got {}", o.stress_every));
   c.require(o.checkpoint_every >= 0, "output.checkpoint_every",
@@ -236,6 +244,30 @@ void check_run(const Scene& s, const Checker& c) {
   c.require(a.welch_segment >= 2, "analysis.welch_segment", fmt::format("must be >= 2, got {}", a.welch_segment));
 }
 
+// The step counter is 64 bits and the clock step * dt a double: a strain (or a cadence) of more
+// than 2^53 steps can be neither counted nor timed exactly (run.strain = 1e20 overflowed the count
+// to 2^64 - 1 steps and started running).
+void check_step_counts(const Scene& s, const Checker& c) {
+  Physics ph;
+  try {
+    ph = make_physics(s);
+  } catch (const InputError&) {
+    return;  // refused when the run makes its physics, with that reason
+  }
+  const double per_step = ph.strain_per_step(), max_steps = 9007199254740992.0;  // 2^53
+  const std::pair<const char*, double> spans[] = {{"run.strain", s.run.strain},
+                                                  {"output.sample_every", s.output.sample_every},
+                                                  {"output.checkpoint_every", s.output.checkpoint_every},
+                                                  {"output.trajectory_every", s.output.trajectory_every},
+                                                  {"analysis.sample_every", s.analysis.sample_every},
+                                                  {"run.check_window", s.run.check_dt ? s.run.check_window : 0.0}};
+  for (const auto& [key, span] : spans)
+    if (!(span / per_step <= max_steps))
+      c.fail(key, fmt::format("{:g} is {:.3g} steps of dt {:.4g}{}: more than 2^53, which the step counter and the "
+                              "clock cannot count exactly",
+                              span, span / per_step, ph.dt, ph.rate > 0 ? fmt::format(" at rate {:g}", ph.rate) : ""));
+}
+
 }  // namespace
 
 void resolve_scene(Scene& s, const Origins& given, const std::string& scene_path) {
@@ -244,7 +276,8 @@ void resolve_scene(Scene& s, const Origins& given, const std::string& scene_path
   resolve_size(s, c, s.system.init != "pack");
   check_physics(s, c);
   check_run(s, c);
-  check_system(s, c);  // last: the box check needs the validated lubrication and skin values
+  check_system(s, c);  // the box check needs the validated lubrication and skin values
+  check_step_counts(s, c);  // last: the time step needs everything else
 }
 
 }  // namespace thicken::io::detail

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +39,13 @@ double relative_fluctuation(const h5::File& f, double strain_min) {
   return mean != 0 ? std::sqrt(std::max(var, 0.0)) / std::abs(mean) : std::nan("");
 }
 
+// A number stored as text (scene_flat), NaN when it is none (a damaged file).
+double number(const std::string& text) {
+  double v = std::nan("");
+  const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), v);
+  return err == std::errc() && end == text.data() + text.size() ? v : std::nan("");
+}
+
 }  // namespace
 
 SweepRow read_point_row(const SweepPoint& p, const std::string& output, const std::string& status) {
@@ -45,9 +53,8 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   r.name = p.name;
   r.status = status;
   r.values = p.values;
-  std::error_code ec;
-  if (!std::filesystem::exists(output, ec)) return r;
-  const h5::File f = h5::File::open(output);
+  if (output.empty()) return r;  // a point without results
+  const h5::File f = h5::File::open(output);  // InputError when it is missing or damaged
   if (!f.exists("summary")) return r;
   const auto s = f.open_group("summary");
   for (const char* name : {"eta_r", "eta_r_total", "sigma_xz", "mean_contacts", "N1", "N2"}) {
@@ -76,7 +83,7 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   figure(r, s, "N", "N");
   // the box edge, for finite-size scaling (scene_flat stores every key as text)
   const auto params = f.open_group("parameters");
-  r.figures.emplace_back("L", params.has_attr("system.L") ? std::stod(params.attr_string("system.L")) : std::nan(""));
+  r.figures.emplace_back("L", params.has_attr("system.L") ? number(params.attr_string("system.L")) : std::nan(""));
   figure(r, s, "dt", "dt");
   if (s.has_attr("stopped_on")) r.stopped_on = s.attr_string("stopped_on");
   if (s.has_attr("status") && s.attr_string("status") != "completed") r.status = "failed";

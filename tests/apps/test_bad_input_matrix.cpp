@@ -144,6 +144,46 @@ void h5_delete_attr(const fs::path& p, const char* group, const char* attr) {
   ASSERT_GE(H5Adelete(g, attr), 0);
   H5Gclose(g), H5Fclose(f);
 }
+// Overwrites an existing numeric attribute (read back as the type it has on disk).
+void h5_set_attr(const fs::path& p, const char* group, const char* attr, double value) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t g = H5Gopen2(f, group, H5P_DEFAULT);
+  const hid_t a = H5Aopen(g, attr, H5P_DEFAULT);
+  ASSERT_GE(a, 0);
+  const hid_t t = H5Aget_type(a);
+  const bool integer = H5Tget_class(t) == H5T_INTEGER;
+  const std::int64_t i = static_cast<std::int64_t>(value);
+  ASSERT_GE(integer ? H5Awrite(a, H5T_NATIVE_INT64, &i) : H5Awrite(a, H5T_NATIVE_DOUBLE, &value), 0);
+  H5Tclose(t), H5Aclose(a), H5Gclose(g), H5Fclose(f);
+}
+void h5_set_string_attr(const fs::path& p, const char* group, const char* attr, const std::string& value) {
+  auto f = thicken::io::h5::File::open_rw(p.string());
+  f.open_group(group).set_attr(attr, value);
+  f.close();
+}
+// The element at `at` (one coordinate per dimension) of a dataset set to `value` (converted to its type).
+void h5_poke(const fs::path& p, const char* dataset, std::vector<hsize_t> at, double value) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, dataset, H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hid_t space = H5Dget_space(d);
+  const hsize_t one = 1;
+  ASSERT_EQ(H5Sget_simple_extent_ndims(space), static_cast<int>(at.size()));
+  H5Sselect_elements(space, H5S_SELECT_SET, 1, at.data());
+  const hid_t mem = H5Screate_simple(1, &one, nullptr);
+  ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, &value), 0);
+  H5Sclose(mem), H5Sclose(space), H5Dclose(d), H5Fclose(f);
+}
+// The second half of a file overwritten with zeros (a disk that lost it), the size unchanged.
+void zero_second_half(const fs::path& p) {
+  const auto size = fs::file_size(p);
+  std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(static_cast<std::streamoff>(size / 2));
+  f << std::string(size - size / 2, '\0');
+}
+
 // A trajectory whose position dataset claims 1 frame of 1e11 x 3 values (2.4 TB) but holds no data: its
 // chunks are never written, so the file is tiny. A reader must not allocate it.
 void write_huge_shape(const fs::path& p) {
@@ -160,6 +200,19 @@ void write_huge_shape(const fs::path& p) {
   H5Pset_chunk(pl, 3, chunk);
   const hid_t ds = H5Dcreate2(g, "value", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl, H5P_DEFAULT);
   H5Dclose(ds), H5Pclose(pl), H5Sclose(sp), H5Gclose(g), H5Fclose(f);
+}
+
+std::string repeat(const std::string& s, int times) {
+  std::string out;
+  for (int i = 0; i < times; ++i) out += s;
+  return out;
+}
+
+// "a.a.a...": a key path of `levels` components.
+std::string dotted(int levels) {
+  std::string s = "a";
+  for (int i = 1; i < levels; ++i) s += ".a";
+  return s;
 }
 
 struct Case {
@@ -221,6 +274,7 @@ std::vector<Case> cases() {
   return {
       // ---- scene file
       {"SceneMissing", nothing(), RUN, {"scene.toml", "scene file not found"}},
+      {"SceneIsADevice", nothing(), "run /dev/zero -o {d}/out.h5", {"/dev/zero", "the scene file is not a regular file"}},
       {"SceneIsAFolder", nothing(), "run {d} -o {d}/out.h5", {"is a directory, not a scene file"}},
       {"SceneBinary", file("scene.toml", garbage(false)), RUN, {"scene.toml:", "TOML syntax error"}},
       {"SceneTruncated", file("scene.toml", "[system]\nN = 400\nphi = 0.5\n[flo"), RUN,
@@ -260,6 +314,32 @@ std::vector<Case> cases() {
       {"SceneBoxTooSmall", scene({{"system.N", "10"}}), RUN, {"system.N", "smaller than twice the interaction range"}},
       {"ScenePhiDisagreesWithNAndL", scene({}), RUN + "--set system.L=10",
        {"scene.toml:", "system.phi", "disagrees with N = 400 and L = 10"}},
+      {"SceneStrainOverflowsTheStepCount", scene({{"run.strain", "1e20"}}), RUN,
+       {"scene.toml:", "run.strain", "1e+20 is", "steps of dt", "more than 2^53"}},
+      {"SetSampleEveryOverflowsTheStepCount", scene({}), RUN + "--set output.sample_every=1e300",
+       {"--set output.sample_every=1e300", "output.sample_every", "more than 2^53"}},
+      // ---- hostile text: nesting toml++ would recurse into, huge keys and values, NUL bytes
+      {"SceneTableHeaderTooDeep", file("scene.toml", scene_text() + "[" + dotted(70000) + "]\nx = 1\n"), RUN,
+       {"scene.toml:14:", "nesting", "more than 64 levels"}},
+      {"SceneDottedKeyTooDeep", file("scene.toml", scene_text() + "[drag]\n" + dotted(70000) + " = 1\n"), RUN,
+       {"scene.toml:", "nesting", "more than 64 levels"}},
+      {"SceneInlineTablesTooDeep", file("scene.toml", scene_text() + "[drag]\nx = " + repeat("{a = ", 300) + "1" + std::string(300, '}') + "\n"), RUN,
+       {"scene.toml:15:", "nesting", "more than 64 levels"}},
+      {"SceneArraysTooDeep", file("scene.toml", scene_text() + "[drag]\nx = " + std::string(300, '[') + std::string(300, ']') + "\n"), RUN,
+       {"scene.toml:15:", "nesting", "more than 64 levels"}},
+      {"SetTableHeaderTooDeep", scene({}), RUN + "--set 'run.strain=1\n[" + dotted(30000) + "]'",
+       {"--set run.strain=1\\x0a[a.a.a", "...", "nesting", "more than 64 levels"}},
+      {"SceneHugeKey", file("scene.toml", scene_text() + "[drag]\n" + std::string(1 << 20, 'x') + " = 1\n"), RUN,
+       {"scene.toml:", "drag.xxxxxxxxxx", "...: unknown key", "[drag] has eta0"}},
+      {"SceneHugeValue", scene({}, "[integrator]\ntype = \"" + std::string(1 << 20, 'x') + "\"\n"), RUN,
+       {"scene.toml:", "integrator.type", "xxx...\" is not one of"}},
+      {"SetHugeValue", scene({}), RUN + "--set integrator.type=" + std::string(100000, 'x'),
+       {"--set integrator.type=xxx", "...: integrator.type", "is not one of"}},
+      {"SceneOutputFileWithNul", scene({{"output.sample_every", "0.005\nfile = \"out.h5\\u0000x\""}}), "run {d}/scene.toml",
+       {"scene.toml:", "output.file", "control character \\x00"}},
+      {"SetInitWithNul", scene({}), RUN + "--set 'system.init=\"data.data\\u0000x\"'",
+       {"--set system.init=", "system.init", "control character \\x00"}},
+      {"RunOutputIsADevice", scene({}), "run {d}/scene.toml -o /dev/null", {"-o /dev/null", "is not a regular file"}},
       // ---- --set
       {"SetWithoutEquals", scene({}), RUN + "--set flow.rate", {"--set flow.rate", "expected --set table.key=value"}},
       {"SetTypoSuggestsTheKey", scene({}), RUN + "--set anaylsis.k=4", {"anaylsis.k", "did you mean 'analysis.k'"}},
@@ -274,6 +354,7 @@ std::vector<Case> cases() {
       {"SetTargetErrorAboveOne", scene({}), RUN + "--set run.target_error=1.5", {"run.target_error", "must be in [0, 1)"}},
       // ---- LAMMPS data file (system.init)
       {"DataMissing", file("scene.toml", init_scene()), RUN, {"system.init", "data.data", "not found"}},
+      {"DataIsADevice", scene({}), RUN + "--set system.init=/dev/zero", {"system.init", "'/dev/zero' is not a regular file"}},
       {"DataEmpty", with_data(""), RUN, {"system.init", "data.data", "empty file"}},
       {"DataBinary", with_data(garbage(false)), RUN, {"system.init", "data.data", "the header has no 'N atoms' line"}},
       {"DataTruncatedAtoms", with_data(data_text("1 1 1 1.9 0.5 0.5 0.5", "3")), RUN,
@@ -334,6 +415,7 @@ std::vector<Case> cases() {
        "analyze {d}/in.dump" + ANALYZE_TO, {"in.dump:", "only an xz tilt"}},
       // ---- thicken analyze: options
       {"AnalyzeMissingInput", nothing(), "analyze {d}/none.dump" + ANALYZE_TO, {"none.dump", "file not found"}},
+      {"AnalyzeInputIsADevice", nothing(), "analyze /dev/zero" + ANALYZE_TO, {"/dev/zero", "is not a regular file"}},
       {"AnalyzeStrainMinKeepsNoFrame", file("in.dump", dump_text()), "analyze {d}/in.dump --strain-min 100" + ANALYZE_TO,
        {"--strain-min 100 keeps no frame", "--rate and --dt"}},
       {"AnalyzeStrainMinNan", file("in.dump", dump_text()), "analyze {d}/in.dump --strain-min nan" + ANALYZE_TO,
@@ -347,6 +429,22 @@ std::vector<Case> cases() {
       {"AnalyzeKWord", file("in.dump", dump_text()), "analyze {d}/in.dump --k four" + ANALYZE_TO, {"--k", "four"}},
       {"AnalyzeSlabWidthNan", file("in.dump", dump_text()), "analyze {d}/in.dump --slab-width nan" + ANALYZE_TO,
        {"--slab-width", "must be > 0"}},
+      {"AnalyzeRateNan", file("in.dump", dump_text()), "analyze {d}/in.dump --dt 0.001 --rate nan" + ANALYZE_TO,
+       {"--rate", "finite shear rate >= 0, got nan"}},
+      {"AnalyzeRateNegative", file("in.dump", dump_text()), "analyze {d}/in.dump --dt 0.001 --rate -2" + ANALYZE_TO,
+       {"--rate", "got -2"}},
+      {"AnalyzeDtNegative", file("in.dump", dump_text()), "analyze {d}/in.dump --dt -1" + ANALYZE_TO,
+       {"--dt", "finite time step > 0, got -1"}},
+      {"AnalyzeDtInf", file("in.dump", dump_text()), "analyze {d}/in.dump --dt inf" + ANALYZE_TO, {"--dt", "got inf"}},
+      {"AnalyzeDtZero", file("in.dump", dump_text()), "analyze {d}/in.dump --dt 0" + ANALYZE_TO, {"--dt", "got 0"}},
+      {"AnalyzeRateWithoutDt", file("in.dump", dump_text()), "analyze {d}/in.dump --rate 5" + ANALYZE_TO,
+       {"--rate", "needs --dt"}},
+      {"AnalyzeRateOfAThickenOutput", copy_of(good_h5(), "run.h5"), "analyze {d}/run.h5 --dt 1 --rate 5" + ANALYZE_TO,
+       {"--rate", "for LAMMPS dumps only"}},
+      {"AnalyzeSlabWidthInf", file("in.dump", dump_text()), "analyze {d}/in.dump --slab-width inf" + ANALYZE_TO,
+       {"--slab-width", "must be > 0 and finite"}},
+      {"AnalyzeOutputIsADevice", file("in.dump", dump_text()), "analyze {d}/in.dump -o /dev/null",
+       {"-o /dev/null", "is not a regular file"}},
       {"AnalyzeCriterionUnknown", file("in.dump", dump_text()), "analyze {d}/in.dump --criterion cube" + ANALYZE_TO,
        {"--criterion", "cube"}},
       {"AnalyzeOutputFolderMissing", file("in.dump", dump_text()), "analyze {d}/in.dump -o {d}/nodir/out.h5",
@@ -370,8 +468,39 @@ std::vector<Case> cases() {
        "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/observables/strain/value", "rows for", "frames of positions"}},
       {"TrajectoryHugeShape", [](const fs::path& d) { write_huge_shape(d / "run.h5"); },
        "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/particles/all/position/value", "need about", "is available"}},
+      {"TrajectoryZeroedHalf", copy_of(good_h5(), "run.h5", zero_second_half), "analyze {d}/run.h5" + ANALYZE_TO,
+       {"run.h5", "a damaged file?"}},
+      {"TrajectoryStepGoesBack",
+       copy_of(good_h5(), "run.h5", [](const fs::path& p) { h5_poke(p, "particles/all/position/step", {1}, 0); }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/particles/all/position/step: frame 1", "frames go forward"}},
+      {"TrajectoryStrainRewound",
+       copy_of(good_h5(), "run.h5", [](const fs::path& p) { h5_poke(p, "observables/strain/value", {1}, 0.0); }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/observables/le_offset/value: frame 1", "is not that of strain 0"}},
+      {"TrajectoryOffsetIsNotTheTilt",
+       copy_of(good_h5(), "run.h5", [](const fs::path& p) { h5_poke(p, "observables/le_offset/value", {0}, 1.5); }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "/observables/le_offset/value: frame 0", "is not the box's tilt"}},
+      {"TrajectoryParticlesCoincide",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 for (const hsize_t i : {0, 1})
+                   for (const hsize_t d : {0, 1, 2}) h5_poke(p, "particles/all/position/value", {0, i, d}, 1.0);
+               }),
+       "analyze {d}/run.h5" + ANALYZE_TO, {"run.h5", "frame 0", "particles 0 and 1 are both at (1, 1, 1)"}},
+      {"OvitoOfAZeroedHalf", copy_of(good_h5(), "run.h5", zero_second_half), "export ovito {d}/run.h5 -o {d}/frame",
+       {"run.h5", "a damaged file?"}},
+      {"OvitoVelocityNan",
+       copy_of(good_h5(), "run.h5", [](const fs::path& p) { h5_poke(p, "particles/all/velocity/value", {1, 5, 0}, NAN); }),
+       "export ovito {d}/run.h5 --frame 1 -o {d}/frame", {"run.h5", "/particles/all/velocity/value: frame 1", "particle 5"}},
+      {"CheckpointParticlesCoincide",
+       copy_of(good_ckpt(), "in.ckpt",
+               [](const fs::path& p) {
+                 for (const char* x : {"checkpoint/particles/x", "checkpoint/particles/y", "checkpoint/particles/z"})
+                   for (const hsize_t i : {4, 9}) h5_poke(p, x, {i}, 2.5);
+               }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles", "particles 4 and 9 are both at (2.5, 2.5, 2.5)"}},
       // ---- checkpoint (--restart)
       {"CheckpointMissing", shared_runs(), RESTART + "{d}/none.ckpt", {"--restart", "none.ckpt"}},
+      {"CheckpointIsADevice", shared_runs(), RESTART + "/dev/zero", {"/dev/zero", "is not a regular file"}},
       {"CheckpointTruncated", copy_of(good_ckpt(), "in.ckpt", truncated(5000)), RESTART + "{d}/in.ckpt",
        {"in.ckpt", "truncated file"}},
       {"CheckpointGarbage", file("in.ckpt", garbage(false)), RESTART + "{d}/in.ckpt", {"in.ckpt", "HDF5 file"}},
@@ -385,6 +514,89 @@ std::vector<Case> cases() {
       {"CheckpointMissingArray",
        copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_unlink(p, "checkpoint/particles/x"); }),
        RESTART + "{d}/in.ckpt", {"in.ckpt", "particles/x", "no dataset here"}},
+      {"CheckpointStepNegative",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "step", -5); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "step = -5 is negative", "a corrupt checkpoint"}},
+      {"CheckpointStepDisagreesWithTime",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "step", 1e6); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "step = 1000000 and time", "disagree"}},
+      {"CheckpointTimeInf",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "time", INFINITY); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "time = inf is not a finite number"}},
+      {"CheckpointStrainShifted",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "strain0", 3.5); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "strain0 = 3.5"}},
+      {"CheckpointPositionHuge",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/x", {3}, 1e300); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/x", "particle 3", "outside the box", "a corrupt checkpoint"}},
+      {"CheckpointPositionNegative",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/z", {0}, -2.0); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/z", "outside the box"}},
+      {"CheckpointVelocityNan",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/vx", {0}, NAN); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/vx", "not a finite number"}},
+      {"CheckpointForceInf",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/fz", {7}, -INFINITY); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/fz", "value 7 is -inf"}},
+      {"CheckpointVelocityHuge",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/vy", {0}, 1e12); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/vx, vy, vz", "more than the box edge"}},
+      {"CheckpointForceHuge",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/fz", {2}, 1e20); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/fx, fy, fz", "particle 2 would move"}},
+      {"CheckpointFirstAfterSteps",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "first", 1); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "attribute first = 1 at step"}},
+      {"CheckpointBuildsBeyondSteps",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "builds", 1e9); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "builds = 1000000000"}},
+      {"CheckpointDisplacementBeyondTheSkin",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/particles/dx", {2}, 5.0); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/particles/dx", "more than the skin"}},
+      {"CheckpointListBuiltInTheFuture",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "built_strain", 7.0); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "built_strain = 7"}},
+      {"CheckpointListRadiusChanged",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint", "r_list", 0.5); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint", "r_list = 0.5"}},
+      {"CheckpointRowsNegative",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint/run", "timeseries_rows", -1); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/run", "timeseries_rows = -1"}},
+      {"CheckpointSampleInProgressNan",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_attr(p, "checkpoint/run", "interval_overlap", NAN); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt", "/checkpoint/run", "interval_overlap = nan"}},
+      {"CheckpointSceneGarbage",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_set_string_attr(p, "checkpoint", "scene_toml", "[run\n"); }),
+       RESTART + "{d}/in.ckpt", {"in.ckpt: scene_toml:1:", "TOML syntax error", "the scene it was written with"}},
+      {"CheckpointZeroedHalf", copy_of(good_ckpt(), "in.ckpt", zero_second_half), RESTART + "{d}/in.ckpt",
+       {"in.ckpt", "/checkpoint"}},
+      // A run resumed into its own output keeps that output's analysis and sampling.
+      {"RestartIntoItsOutputChangesAnalysisK",
+       [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "run.h5");
+         fs::copy_file(good_ckpt(), d / "run.h5.ckpt");
+       },
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5 --set run.strain=0.03 --set 'analysis.k=[4]'",
+       {"run.h5.ckpt", "analysis.k", "its output was written with [2, 3, 4, 5, 6]", "[4]"}},
+      {"RestartIntoAnOutputWhoseTrajectoryWasCut",
+       [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "run.h5");
+         fs::copy_file(good_ckpt(), d / "run.h5.ckpt");
+         auto f = thicken::io::h5::File::open_rw((d / "run.h5").string());
+         f.open_group("particles/all/position").open_dataset("value").truncate(1);
+         f.close();
+       },
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5", {"run.h5.ckpt", "does not hold the run it belongs to"}},
+      {"RestartIntoItsOutputChangesSampleEvery",
+       [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "run.h5");
+         fs::copy_file(good_ckpt(), d / "run.h5.ckpt");
+       },
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5 --set output.sample_every=0.002",
+       {"run.h5.ckpt", "output.sample_every", "its output was written with 0.005"}},
       {"CheckpointIsTheOutput", copy_of(good_ckpt(), "in.ckpt"), "run {s}/scene.toml --restart {d}/in.ckpt -o {d}/in.ckpt",
        {"-o", "in.ckpt", "is also an input"}},
       // ---- thicken run: options and the output
@@ -398,10 +610,20 @@ std::vector<Case> cases() {
       {"RunOutputIsAFolder", files({{"scene.toml", scene_text()}}), "run {d}/scene.toml -o {d}", {"-o", "is a folder"}},
       {"RunOutputFileFolderMissing", [](const fs::path& d) { write_bytes(d / "scene.toml", scene_text({}, "file = \"" + (d / "nodir/x.h5").string() + "\"\n")); },
        "run {d}/scene.toml", {"output.file", "nodir", "does not exist"}},
+      {"RunCheckpointIsAFolder", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         fs::create_directories(d / "out.h5.ckpt");
+       },
+       RUN + "--set output.checkpoint_every=0.01", {"-o", "out.h5: its checkpoint", "out.h5.ckpt: is a folder"}},
+      {"RunCheckpointIsTheScene", [](const fs::path& d) { write_bytes(d / "run.ckpt", scene_text()); },
+       "run {d}/run.ckpt -o {d}/run --set output.checkpoint_every=0.01", {"its checkpoint", "is also an input"}},
+      {"RunOutputNameTooLong", scene({}), "run {d}/scene.toml -o {d}/" + std::string(300, 'n') + ".h5",
+       {"-o", "bytes long, more than 255"}},
       {"NoCommand", nothing(), "", {"subcommand is required"}},
       {"UnknownCommand", nothing(), "frob {d}/x", {"unknown command 'frob'"}},
       // ---- sweep files (thicken sweep)
       {"SweepMissing", nothing(), SWEEP, {"sweep.toml", "sweep file not found"}},
+      {"SweepFileIsADevice", nothing(), "sweep /dev/zero", {"/dev/zero", "the sweep file is not a regular file"}},
       {"SweepBinary", sweep(garbage(false)), SWEEP, {"sweep.toml:", "TOML syntax error"}},
       {"SweepUnknownKey", sweep(sweep_head + "jbos = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
        {"sweep.toml", "jbos", "unknown key"}},
@@ -444,8 +666,44 @@ std::vector<Case> cases() {
          write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"afile\"\n[grid]\n\"flow.rate\" = [1]\n");
        },
        SWEEP, {"sweep.toml", "output", "cannot create the folder", "afile"}},
+      {"SweepStrainOverflowsTheStepCount", sweep(sweep_head + "[set]\n\"run.strain\" = 1e20\n[grid]\n\"flow.rate\" = [1]\n"),
+       SWEEP, {"sweep.toml", "run.strain", "more than 2^53"}},
+      // A point run before, whose physics the sweep file then changes: named by the key the file changed
+      // (system.phi), not by the box edge it derives (system.L).
+      {"SweepPointRunWithAnotherPhi", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[grid]\n\"flow.rate\" = [5]\n");
+         ASSERT_EQ(sh("sweep " + (d / "sweep.toml").string() + " --quiet").code, 0);
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[set]\n\"system.phi\" = 0.45\n[grid]\n\"flow.rate\" = [5]\n");
+       },
+       SWEEP, {"rate-5.h5.ckpt: system.phi: it was run with 0.5, the scene now says 0.45"}},
+      {"SweepPointResumedWithAnotherAnalysisK", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[grid]\n\"flow.rate\" = [5]\n");
+         ASSERT_EQ(sh("sweep " + (d / "sweep.toml").string() + " --quiet").code, 0);
+         fs::remove(d / "sweep-points/rate-5.done");  // as if killed at its last checkpoint
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[set]\n\"analysis.k\" = [4]\n[grid]\n\"flow.rate\" = [5]\n");
+       },
+       "sweep {d}/sweep.toml", {"rate-5.h5.ckpt: analysis.k: its output was written with [2, 3, 4, 5, 6]"}},
+      {"SweepPointBeyond64Bits", sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
+       "sweep {d}/sweep.toml --point 99999999999999999999999", {"sweep.toml", "--point 99999999999999999999999", "no such point"}},
+      {"SweepPointOutOfRangeCreatesNoFolder", sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
+       "sweep {d}/sweep.toml --point 999", {"sweep.toml", "--point 999", "an index 0 to 0"}},
+      {"SweepSummaryIsAFolder", [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"pts\"\n[grid]\n\"flow.rate\" = [5]\n");
+         fs::create_directories(d / "pts/summary.csv");
+       },
+       "sweep {d}/sweep.toml --summary", {"sweep.toml: output", "summary.csv: is a folder"}},
+      {"SweepTableHeaderTooDeep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1]\n[" + dotted(70000) + "]\n"), SWEEP,
+       {"sweep.toml:4:", "nesting", "more than 64 levels"}},
+      {"SweepHugeKey", sweep(sweep_head + std::string(1 << 20, 'j') + " = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml", "jjjjjjjj...", "unknown key"}},
+      {"SweepOutputWithNul", sweep(sweep_head + "output = \"pts\\u0000x\"\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,
+       {"sweep.toml: output", "control character \\x00"}},
       // ---- sweep summaries (thicken fss)
       {"FssMissing", nothing(), "fss {d}/summary.h5", {"summary", "summary.h5"}},
+      {"FssSummaryIsADevice", nothing(), "fss /dev/zero", {"/dev/zero", "is not a regular file"}},
       {"FssGarbage", file("summary.h5", garbage(true)), "fss {d}/summary.h5", {"summary.h5", "HDF5 file"}},
       {"FssNotASummary", copy_of(shared() / "notraj.h5", "summary.h5"), "fss {d}/summary.h5",
        {"summary.h5", "/points: not a sweep summary"}},
@@ -471,9 +729,39 @@ std::vector<Case> cases() {
          write_summary(d / "summary.h5", c, 6);
        },
        "fss {d}/summary.h5", {"summary.h5", "/points/flow.rate", "point 0 has rate inf"}},
+      {"FssNoCrossing", [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4"] = {0, 0, 0, 0, 0, 0};
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "/points/R_4: no crossing", "0 of the 2 sizes", "nothing written"}},
+      {"FssPercolatingEverywhere", [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4"] = {1, 1, 1, 1, 1, 1};
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "/points/R_4: no crossing", "L = 8: 1 to 1"}},
+      {"FssCrossingInOneSizeOnly", [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4"] = {0.1, 0.5, 0.9, 0, 0.1, 0.2};
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5", {"summary.h5", "no crossing", "1 of the 2 sizes"}},
       {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
       {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
+      // ---- thicken export
+      {"ExportOvitoPrefixEmpty", shared_runs(), "export ovito {s}/good.h5 -o ''", {"-o ''", "must end in a file name"}},
+      {"ExportOvitoPrefixIsAFolder", shared_runs(), "export ovito {s}/good.h5 -o {d}/", {"-o", "must end in a file name"}},
+      {"ExportOvitoOutputIsTheInput", copy_of(good_h5(), "run.h5.dump"), "export ovito {d}/run.h5.dump -o {d}/run.h5",
+       {"-o", "run.h5.dump", "is also an input"}},
+      {"ExportOvitoSlabWidthInf", shared_runs(), "export ovito {s}/good.h5 --slab-width inf -o {d}/f",
+       {"--slab-width inf", "finite number > 0"}},
+      {"ExportLammpsFolderEmpty", scene({}), "export lammps {d}/scene.toml -o ''", {"-o", "empty folder name"}},
+      {"ExportLammpsFolderIsAFile", files({{"scene.toml", scene_text()}, {"afile", "x"}}),
+       "export lammps {d}/scene.toml -o {d}/afile", {"afile", "cannot create the folder"}},
       // ---- thicken pack
+      {"PackSeedNegative", nothing(), "pack --N 100 --seed -1 -o {d}/out.data", {"--seed", "must be a whole number >= 0, got '-1'"}},
+      {"PackOutputIsADevice", nothing(), "pack --N 100 -o /dev/null", {"-o /dev/null", "is not a regular file"}},
       {"PackPhiNan", nothing(), "pack --N 100 --phi nan -o {d}/out.data", {"--phi", "got nan"}},
       {"PackPhiAboveRandomClosePacking", nothing(), "pack --N 100 --phi 0.7 -o {d}/out.data", {"--phi", "got 0.7"}},
       {"PackNZero", nothing(), "pack --N 0 -o {d}/out.data", {"--N", "got 0"}},
@@ -510,6 +798,8 @@ TEST_P(BadInput, ExitsWith2NamingTheKeyAndWritesNothing) {
   // One clear line: no HDF5 error stack, no CLI11 help text.
   EXPECT_EQ(r.out.find("HDF5-DIAG"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("o_flags"), std::string::npos) << r.out;
+  // One line of reasonable length, whatever the input echoed (a 1 MB key is clipped).
+  EXPECT_LT(r.out.size(), 2048u) << r.out.substr(0, 4096);
   EXPECT_EQ(snapshot(d), before) << "the case's folder changed: an output was created or overwritten";
 }
 

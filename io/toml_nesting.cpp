@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/errors.hpp"
+#include "io/scene_keys.hpp"  // one_line: where may hold a --set text with its newlines
 
 namespace thicken::io {
 
@@ -40,9 +41,9 @@ void check_toml_nesting(std::string_view text, const std::string& where) {
   std::size_t parts = 1, line = 1;
   auto deeper = [&](std::size_t depth) {
     if (depth > kMaxTomlNesting)
-      throw InputError(fmt::format("{}:{}: nesting: a table header, dotted key, array or inline table nested more than {} "
-                                   "levels deep (thicken's files nest 3)",
-                                   where, line, kMaxTomlNesting));
+      throw InputError(one_line(fmt::format("{}:{}: nesting: a table header, dotted key, array or inline table nested "
+                                            "more than {} levels deep (thicken's files nest 3)",
+                                            where, line, kMaxTomlNesting)));
   };
   const auto top = [&] { return open.empty() ? '\0' : open.back(); };
   for (std::size_t i = 0; i < text.size(); ++i) {

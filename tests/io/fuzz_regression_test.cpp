@@ -48,6 +48,15 @@ TEST(FuzzRegression, ControlCharactersInSceneInputStayOnOneLine) {
                          "\"a\\x0ab\" is not one of");
 }
 
+// A --set text with a newline and a value nested too deep for toml++ used to echo the newline in
+// the nesting refusal (found by fuzz_scene; tests/fuzz/corpus/scene/set-newline-nesting.toml).
+TEST(FuzzRegression, ATooDeepSetValueWithANewlineStaysOnOneLine) {
+  expect_one_line_naming(input_error_of([] {
+                           thicken::io::load_scene("", {"system.N=" + std::string(70, '[') + "\nx"});
+                         }),
+                         "nested more than");
+}
+
 // L = 1e10 at the default phi used to give llround(1e30 particles), a negative N.
 // A --set string of invalid UTF-8 used to be accepted, then written into a resolved scene that
 // TOML could not read again.

@@ -320,6 +320,13 @@ int sweep_command(const SweepOptions& opt) {
   const io::SweepSpec spec = io::read_sweep(opt.file);
   io::check_path_text(spec.output, opt.file + ": output");
   const std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
+  // checkpoint_every reaches the points as --set output.checkpoint_every: counted in their steps as
+  // the scene's own strains are (io/scene_resolve.cpp).
+  for (const auto& p : points)
+    if (const Physics ph = make_physics(p.scene); !(spec.checkpoint_every / ph.strain_per_step() <= Physics::kMaxSteps))
+      throw InputError(fmt::format("{}: checkpoint_every: {:g} is {:.3g} steps of point {}, more than 2^53, which the step "
+                                   "counter and the clock cannot count exactly",
+                                   opt.file, spec.checkpoint_every, spec.checkpoint_every / ph.strain_per_step(), p.name));
   // The points this call runs: all, or the one of --point.
   std::vector<std::size_t> selected;
   if (!opt.point.empty())

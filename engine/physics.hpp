@@ -56,6 +56,9 @@ struct Physics {
   double contact_point_flow_rate() const { return contact_point_flow ? rate : 0.0; }
   // Strain per step; without shear, strain-valued scene keys are read as times.
   double strain_per_step() const { return rate > 0 ? rate * dt : dt; }
+  // The most steps a strain may span: the step counter is 64 bits and the clock step * dt a double,
+  // which counts whole steps exactly up to 2^53.
+  static constexpr double kMaxSteps = 9007199254740992.0;
   // The steps that cover a strain (a time without shear): the last one may end just past it.
   std::uint64_t steps_of(double strain) const {
     return static_cast<std::uint64_t>(std::ceil(strain / strain_per_step() - 1e-9));

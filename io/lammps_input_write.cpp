@@ -117,7 +117,7 @@ LammpsInput make_lammps_input(const Scene& s, const Physics& ph, const LammpsExp
   LammpsInput in;
   in.differences = lammps_differences(s, ph);
   in.dt = ph.dt;
-  in.steps = static_cast<std::uint64_t>(std::ceil(s.run.strain / ph.strain_per_step() - 1e-9));
+  in.steps = ph.steps_of(s.run.strain);
   in.sample_every = steps_of(s.output.sample_every, ph);
   in.dump_every = steps_of(s.analysis.sample_every, ph);
   // fix ave/time needs its sampling period to divide the sample's length.

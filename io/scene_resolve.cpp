@@ -252,15 +252,19 @@ void check_step_counts(const Scene& s, const Checker& c) {
   } catch (const InputError&) {
     return;  // refused when the run makes its physics, with that reason
   }
-  const double per_step = ph.strain_per_step(), max_steps = 9007199254740992.0;  // 2^53
+  const double per_step = ph.strain_per_step();
   const std::pair<const char*, double> spans[] = {{"run.strain", s.run.strain},
                                                   {"output.sample_every", s.output.sample_every},
                                                   {"output.checkpoint_every", s.output.checkpoint_every},
                                                   {"output.trajectory_every", s.output.trajectory_every},
                                                   {"analysis.sample_every", s.analysis.sample_every},
                                                   {"run.check_window", s.run.check_dt ? s.run.check_window : 0.0}};
+  if (ph.steps_of(s.run.strain) < 1)
+    c.fail("run.strain", fmt::format("{:g} is less than one step of dt {:.4g}{} (strain {:.3g} a step): nothing would run",
+                                     s.run.strain, ph.dt, ph.rate > 0 ? fmt::format(" at rate {:g}", ph.rate) : "",
+                                     per_step));
   for (const auto& [key, span] : spans)
-    if (!(span / per_step <= max_steps))
+    if (!(span / per_step <= Physics::kMaxSteps))
       c.fail(key, fmt::format("{:g} is {:.3g} steps of dt {:.4g}{}: more than 2^53, which the step counter and the "
                               "clock cannot count exactly",
                               span, span / per_step, ph.dt, ph.rate > 0 ? fmt::format(" at rate {:g}", ph.rate) : ""));

@@ -47,7 +47,7 @@ int main(int argc, char** argv) try {
 
   // One sample every sample_every of strain: the mean stress of its steps (stress_every = 1).
   const double per_step = ph.strain_per_step();
-  const auto steps = static_cast<std::uint64_t>(std::ceil(scene.run.strain / per_step - 1e-9));
+  const std::uint64_t steps = ph.steps_of(scene.run.strain);
   const auto every = std::max<std::uint64_t>(1, std::llround(scene.output.sample_every / per_step));
   StressByTerm acc;
   int in_sample = 0;

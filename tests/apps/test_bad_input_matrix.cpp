@@ -695,6 +695,10 @@ std::vector<Case> cases() {
          fs::create_directories(d / "pts/summary.csv");
        },
        "sweep {d}/sweep.toml --summary", {"sweep.toml: output", "summary.csv: is a folder"}},
+      {"SweepCheckpointEveryOverflowsTheStepCount", sweep(sweep_head + "checkpoint_every = 1e300\n[grid]\n\"flow.rate\" = [5]\n"),
+       SWEEP, {"sweep.toml: checkpoint_every", "steps of point rate-5", "more than 2^53"}},
+      {"SweepRateGivesNotOneStep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1e300]\n"), SWEEP,
+       {"sweep.toml", "point rate-1e+300", "run.strain", "less than one step"}},
       {"SweepTableHeaderTooDeep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1]\n[" + dotted(70000) + "]\n"), SWEEP,
        {"sweep.toml:4:", "nesting", "more than 64 levels"}},
       {"SweepHugeKey", sweep(sweep_head + std::string(1 << 20, 'j') + " = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,

@@ -259,6 +259,11 @@ int run_command(const RunOptions& opt) {
                                  "hold the run it belongs to (missing, another run's, or cut short by a crash), so "
                                  "there is nothing to compute the averages from: run again without --restart",
                                  opt.restart, sim.steps(), scene.output.file));
+  if (saved && !resume)  // said, since the averages then leave out what came before the checkpoint
+    std::fprintf(stderr, "thicken: warning: %s does not hold the run of %s (missing, another run's, or damaged): a "
+                         "new output starts at the checkpoint (strain %.4g), and its averages hold only the samples "
+                         "from there on\n",
+                 scene.output.file.c_str(), opt.restart.c_str(), sim.strain());
   const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
   const analysis::AnalysisOptions aopt = analysis_options(scene);
 

@@ -17,11 +17,6 @@ namespace thicken::io {
 
 namespace {
 
-void cut_all(const h5::Group& g, const std::vector<std::string>& names, std::size_t rows) {
-  for (const auto& name : names)
-    if (g.exists(name)) g.open_dataset(name).truncate(rows);
-}
-
 // cluster_sizes holds (sample, size, count) rows: keep those of samples before `samples`.
 void cut_sizes(const h5::Group& g, std::size_t samples) {
   if (!g.exists("cluster_sizes")) return;
@@ -34,6 +29,37 @@ void cut_sizes(const h5::Group& g, std::size_t samples) {
 
 const std::vector<std::string> kKGroupSets = {"percolating", "percolating_axes", "percolating_slab", "percolating_wrap",
                                               "n_kparticles", "n_clusters", "P", "P_k", "S", "S_max", "largest"};
+
+// Every dataset of the output that grows by a row a sample, a snapshot or a frame, with the rows
+// the checkpoint recorded for its part (those that exist): what a resume cuts back to, and what the
+// output must hold to be continued. k<K> groups (and kcore<K>) are also given to `group`.
+void each_row_dataset(const h5::File& f, const RunProgress& p,
+                      const std::function<void(const h5::Group&, const std::string&, std::size_t)>& visit,
+                      const std::function<void(const h5::Group&, std::size_t)>& group = {}) {
+  const auto all = [&](const h5::Group& g, const std::vector<std::string>& names, std::int64_t rows) {
+    for (const auto& name : names)
+      if (g.exists(name)) visit(g, name, static_cast<std::size_t>(rows));
+  };
+  if (f.exists("timeseries")) {
+    const auto ts = f.open_group("timeseries");
+    all(ts, ts.children(), p.timeseries_rows);
+  }
+  if (f.exists("analysis")) {
+    const auto an = f.open_group("analysis");
+    all(an, {"strain", "time", "n_contacts", "mean_degree"}, p.analysis_rows);
+    for (const auto& name : an.children()) {
+      if (!name.starts_with("k")) continue;  // k<K> and kcore<K>
+      const auto g = an.open_group(name);
+      all(g, kKGroupSets, p.analysis_rows);
+      if (group) group(g, static_cast<std::size_t>(p.analysis_rows));
+    }
+  }
+  // The trajectory's elements (H5MD: value, step and time each).
+  for (const char* element : {"particles/all/position", "particles/all/velocity", "particles/all/image",
+                              "particles/all/virial", "particles/all/box/edges", "observables/strain",
+                              "observables/le_offset"})
+    if (f.exists(element)) all(f.open_group(element), {"value", "step", "time"}, p.trajectory_rows);
+}
 
 }  // namespace
 
@@ -112,12 +138,16 @@ bool output_continues(const std::string& path, const RunProgress& p) {
     const auto strain = f.read<double>("timeseries/strain");
     const auto rows = static_cast<std::size_t>(p.timeseries_rows);
     if (strain.size() < rows) return false;
-    // The analysis and the trajectory hold at least the checkpoint's rows too (a file cut short
-    // by a crash or a disk is not continued).
+    // Every part holds at least the checkpoint's rows (a file cut short by a crash or a disk is
+    // not continued), and the analysis and trajectory it recorded are there.
+    bool whole = true;
+    each_row_dataset(f, p, [&](const h5::Group& g, const std::string& name, std::size_t want) {
+      whole = whole && g.open_dataset(name).rows() >= want;
+    });
     for (const auto& [name, want] : {std::pair{"analysis/strain", p.analysis_rows},
                                      std::pair{"particles/all/position/value", p.trajectory_rows}})
-      if (want > 0 && (!f.exists(name) || f.open_dataset(name).rows() < static_cast<std::size_t>(want))) return false;
-    return rows == 0 || strain[rows - 1] == p.last_strain;
+      whole = whole && (want == 0 || f.exists(name));
+    return whole && (rows == 0 || strain[rows - 1] == p.last_strain);
   } catch (const InputError&) {
     return false;
   }
@@ -125,27 +155,9 @@ bool output_continues(const std::string& path, const RunProgress& p) {
 
 h5::File reopen_output(const std::string& path, const RunProgress& p) {
   h5::File f = h5::File::open_rw(path);
-  auto ts = f.open_group("timeseries");
-  cut_all(ts, ts.children(), static_cast<std::size_t>(p.timeseries_rows));
-  if (f.exists("analysis")) {
-    auto an = f.open_group("analysis");
-    const auto rows = static_cast<std::size_t>(p.analysis_rows);
-    cut_all(an, {"strain", "time", "n_contacts", "mean_degree"}, rows);
-    for (const auto& name : an.children()) {
-      if (!name.starts_with("k")) continue;  // k<K> and kcore<K>
-      auto g = an.open_group(name);
-      cut_all(g, kKGroupSets, rows);
-      cut_sizes(g, rows);
-    }
-  }
-  // The trajectory's elements (H5MD: value, step and time each).
-  for (const char* element : {"particles/all/position", "particles/all/velocity", "particles/all/image",
-                              "particles/all/virial", "particles/all/box/edges", "observables/strain",
-                              "observables/le_offset"}) {
-    if (!f.exists(element)) continue;
-    auto g = f.open_group(element);
-    cut_all(g, {"value", "step", "time"}, static_cast<std::size_t>(p.trajectory_rows));
-  }
+  each_row_dataset(
+      f, p, [](const h5::Group& g, const std::string& name, std::size_t rows) { g.open_dataset(name).truncate(rows); },
+      cut_sizes);
   f.remove("summary");  // written at the end of the run, from everything
   f.remove("spectrum");
   f.flush();

@@ -589,6 +589,16 @@ std::vector<Case> cases() {
          f.close();
        },
        "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5", {"run.h5.ckpt", "does not hold the run it belongs to"}},
+      {"RestartIntoAnOutputWhoseTimeSeriesWasCut",
+       [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "run.h5");
+         fs::copy_file(good_ckpt(), d / "run.h5.ckpt");
+         auto f = thicken::io::h5::File::open_rw((d / "run.h5").string());
+         f.open_group("timeseries").open_dataset("eta_r").truncate(1);
+         f.close();
+       },
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5", {"run.h5.ckpt", "does not hold the run it belongs to"}},
       {"RestartIntoItsOutputChangesSampleEvery",
        [](const fs::path& d) {
          make_shared_runs();

@@ -60,8 +60,8 @@ TEST(Resume, KilledRepeatedlyAndRestartedEqualsAnUninterruptedRun) {
   testing::expect_same_results(whole.string(), part.string(), testing::kTimingAttributes);
 }
 
-// A checkpoint of a run whose output is gone starts a new output at the checkpoint; its first
-// sample is exact too (the sample in progress is in the checkpoint).
+// A checkpoint of a run whose output is gone starts a new output at the checkpoint, with a warning;
+// its first sample is exact too (the sample in progress is in the checkpoint).
 TEST(Resume, RestartIntoANewFileContinuesTheSampleInProgress) {
   const std::string s = scene();
   const fs::path whole = tmp("whole2.h5"), part = tmp("part2.h5"), rest = tmp("rest2.h5");
@@ -69,8 +69,13 @@ TEST(Resume, RestartIntoANewFileContinuesTheSampleInProgress) {
   // 0.1013 is no multiple of sample_every: the checkpoint at the end falls inside a sample
   ASSERT_EQ(sh("run " + s + " --quiet --threads 1 --set run.strain=0.1013 --set output.checkpoint_every=0.1013 -o " +
                part.string()).code, 0);
-  ASSERT_EQ(sh("run " + s + " --quiet --threads 1 --set run.strain=0.3 --restart " + part.string() + ".ckpt -o " +
-               rest.string()).code, 0);
+  fs::remove(rest);
+  const auto r = sh("run " + s + " --quiet --threads 1 --set run.strain=0.3 --restart " + part.string() + ".ckpt -o " +
+                    rest.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  // Said, since its averages leave out the samples before the checkpoint.
+  EXPECT_NE(r.out.find("warning: " + rest.string() + " does not hold the run of " + part.string() + ".ckpt"),
+            std::string::npos) << r.out;
   const auto a = io::h5::File::open(whole.string()), b = io::h5::File::open(rest.string());
   const auto sa = a.read<double>("timeseries/stress"), sb = b.read<double>("timeseries/stress");
   ASSERT_GT(sb.size(), 6u);

@@ -589,6 +589,16 @@ std::vector<Case> cases() {
          f.close();
        },
        "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5", {"run.h5.ckpt", "does not hold the run it belongs to"}},
+      {"RestartIntoAnOutputWhoseTimeSeriesWasCut",
+       [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "run.h5");
+         fs::copy_file(good_ckpt(), d / "run.h5.ckpt");
+         auto f = thicken::io::h5::File::open_rw((d / "run.h5").string());
+         f.open_group("timeseries").open_dataset("eta_r").truncate(1);
+         f.close();
+       },
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5", {"run.h5.ckpt", "does not hold the run it belongs to"}},
       {"RestartIntoItsOutputChangesSampleEvery",
        [](const fs::path& d) {
          make_shared_runs();
@@ -695,6 +705,10 @@ std::vector<Case> cases() {
          fs::create_directories(d / "pts/summary.csv");
        },
        "sweep {d}/sweep.toml --summary", {"sweep.toml: output", "summary.csv: is a folder"}},
+      {"SweepCheckpointEveryOverflowsTheStepCount", sweep(sweep_head + "checkpoint_every = 1e300\n[grid]\n\"flow.rate\" = [5]\n"),
+       SWEEP, {"sweep.toml: checkpoint_every", "steps of point rate-5", "more than 2^53"}},
+      {"SweepRateGivesNotOneStep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1e300]\n"), SWEEP,
+       {"sweep.toml", "point rate-1e+300", "run.strain", "less than one step"}},
       {"SweepTableHeaderTooDeep", sweep(sweep_head + "[grid]\n\"flow.rate\" = [1]\n[" + dotted(70000) + "]\n"), SWEEP,
        {"sweep.toml:4:", "nesting", "more than 64 levels"}},
       {"SweepHugeKey", sweep(sweep_head + std::string(1 << 20, 'j') + " = 2\n[grid]\n\"flow.rate\" = [1]\n"), SWEEP,

@@ -273,7 +273,7 @@ int run_command(const RunOptions& opt) {
   io::RunOutput out = resume ? io::RunOutput(io::reopen_output(scene.output.file, progress_at_ckpt), scene, terms,
                                              omp_get_max_threads())
                              : io::RunOutput(scene.output.file, scene, terms, omp_get_max_threads());
-  const auto output_identity = io::file_identity(scene.output.file);  // checked at the end
+  const auto output_identity = out.file().identity();  // of the file opened, checked at the end
   std::optional<io::AnalysisOutput> aout;
   std::optional<analysis::AnalysisThread> worker;
   if (cad.analysis) {

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 #include <hdf5.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -553,6 +554,15 @@ File File::open_mode(const std::string& path, bool write) {
 void File::flush() {
   quiet();
   if (h_ && H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) fail_write("cannot flush");
+}
+
+std::pair<std::uint64_t, std::uint64_t> File::identity() const {
+  void* handle = nullptr;
+  struct stat st {};
+  if (!h_ || H5Fget_vfd_handle(id(), H5P_DEFAULT, &handle) < 0 || !handle ||
+      ::fstat(*static_cast<int*>(handle), &st) != 0)  // the default (sec2) driver's handle is an fd
+    return {0, 0};
+  return {static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
 }
 
 void File::close() {

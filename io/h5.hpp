@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace thicken::io::h5 {
@@ -189,6 +190,9 @@ class File : public Group {
   // and stays readable if this one is killed.
   void flush();
   void close();  // flushes; the File is empty afterwards
+  // The device and inode of the file this handle writes ({0, 0} if unknown): taken from the open
+  // descriptor, so that a file renamed over the path meanwhile is not mistaken for it.
+  std::pair<std::uint64_t, std::uint64_t> identity() const;
 
  private:
   using Group::Group;

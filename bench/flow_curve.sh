@@ -51,8 +51,9 @@ thicken_point() {  # variant rate [seed]: without a seed the scene's own (its no
     --set validation.lammps_rotation=$on --set validation.boundary_noise=$boundary \
     --set validation.one_body_stresslet=$on --set validation.unsymmetrised_xz=$on \
     --set validation.gap_clamp=$on --set validation.contact_point_flow=$on \
-    --set validation.friction_cap_with_dashpot=$on > "$file.txt" 2>&1
-  date -u +%FT%TZ > "$file.done"
+    --set validation.friction_cap_with_dashpot=$on > "$file.txt" 2>&1 ||
+    { echo "flow_curve.sh: thicken failed at $variant rate $rate (see $file.txt): not marked done" >&2; return 1; }
+  date -u +%FT%TZ > "$file.done"  # only a finished point
 }
 export -f thicken_point point_steps; export out build root STRAIN strain_min DELTA ETA0 K0 DAMPING
 for variant in ${VARIANTS:-model peer}; do

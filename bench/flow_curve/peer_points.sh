@@ -17,8 +17,9 @@ run_point() {
   [[ -s $base.done ]] && return 0
   lmp -in "$here/peer-flow.lmp" -var data "$peer/packed-1688.data" -var rate "$rate" -var k0 "${K0:-1e7}" -var eta0 "${ETA0:-1}" -var damping "${DAMPING:-0}" \
     -var dt "$dt" -var nsteps "$steps" -var thermo "$thermo" -var dumpevery "$dumpevery" \
-    -var dump "$base.dump" -var newton "$newton" -var cut_inner "$cut_inner" -var seed 20231 -log "$base.log" -screen none
-  date -u +%FT%TZ > "$base.done"
+    -var dump "$base.dump" -var newton "$newton" -var cut_inner "$cut_inner" -var seed 20231 -log "$base.log" -screen none ||
+    { echo "peer_points.sh: lmp failed or was killed at rate $rate (see $base.log): not marked done" >&2; return 1; }
+  date -u +%FT%TZ > "$base.done"  # only a finished run: a killed one is run again
 }
 export -f run_point point_steps; export out here peer newton cut_inner STRAIN ETA0 K0 DAMPING
 printf '%s\n' $RATES_LIST | xargs -P "${JOBS:-2}" -I{} bash -c 'run_point {}'

@@ -80,7 +80,7 @@ void search_cells(const Snapshot& s, ContactGraph& g, CellListWorkspace& w) {
   // Pairs (p < q in cell order) found from the lower one, then scattered into CSR rows. The inner
   // loop writes every candidate and advances only on a contact (branch free); capacity is ensured
   // per run of cells, so it needs no checks either.
-  const double Lx = g.box.L[0], Ly = g.box.L[1], Lz = g.box.L[2], delta = g.box.le_offset;
+  const double Lx = g.box.L[0], Ly = g.box.L[1], Lz = g.box.L[2], delta = g.box.offset;
   const double *X = w.cx.data(), *Y = w.cy.data(), *Z = w.cz.data(), *R = w.cr.data();
   const std::int32_t* order = w.order.data();
   const std::int32_t* start = w.cell_start.data();

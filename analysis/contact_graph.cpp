@@ -45,14 +45,11 @@ namespace detail {
 void prepare(const Snapshot& s, ContactGraph& g) {
   validate_snapshot(s);
   const std::size_t n = s.size();
-  g.box = Box::of(s);
-  // Keep the offset in [0, Lx): the winding bookkeeping does not depend on it (winding.hpp), but
-  // the minimum image assumes |dr_x| < 2 Lx after the shift.
-  g.box.le_offset -= std::floor(g.box.le_offset / g.box.L[0]) * g.box.L[0];
+  g.box = box_of(s);
   g.x.assign(s.x.begin(), s.x.end());
   g.y.assign(s.y.begin(), s.y.end());
   g.z.assign(s.z.begin(), s.z.end());
-  for (std::size_t i = 0; i < n; ++i) wrap_position(g.x[i], g.y[i], g.z[i], g.box);
+  for (std::size_t i = 0; i < n; ++i) g.box.wrap_position(g.x[i], g.y[i], g.z[i]);
   g.offset.assign(n + 1, 0);
   g.neighbour.clear();
   g.shift.clear();

@@ -1,6 +1,7 @@
 #pragma once
-// Lees-Edwards geometry for the analyses (model.md §4): the minimum image of a separation and the
-// integer image shift it used, and the wrapping of a position into the primary box.
+// Lees-Edwards geometry for the analyses (model.md §4): the engine's box (engine/lees_edwards.hpp,
+// one minimum image and one wrap for both), built from a snapshot, and the integer image shift of a
+// contact.
 //
 // Image lattice. With the LE offset delta the periodic images of a point r are r + T(a, b, c) with
 //   T(a, b, c) = (a Lx + c delta, b Ly, c Lz),   a, b, c integers,
@@ -10,14 +11,21 @@
 #include <cstdint>
 
 #include "analysis/snapshot.hpp"
+#include "engine/lees_edwards.hpp"
 
 namespace thicken::analysis {
 
-struct Box {
-  double L[3] = {0, 0, 0};
-  double le_offset = 0.0;  // delta: x shift of the image above z + Lz
-  static Box of(const Snapshot& s) { return Box{{s.L[0], s.L[1], s.L[2]}, s.le_offset}; }
-};
+using Box = thicken::Box;
+
+// The snapshot's box, its offset brought into [0, Lx) (the minimum image assumes |dr_x| < 2 Lx after
+// the shift; the winding bookkeeping does not depend on it, winding.hpp).
+inline Box box_of(const Snapshot& s) {
+  Box b;
+  b.set_lengths(s.L[0], s.L[1], s.L[2]);
+  b.offset = s.le_offset - std::floor(s.le_offset / s.L[0]) * s.L[0];
+  if (b.offset >= s.L[0]) b.offset = 0.0;
+  return b;
+}
 
 // Image shift (a, b, c) of one contact: coordinates in the lattice T above. Contacts never span more
 // than one box crossing per axis, so 8 bits are plenty.
@@ -27,40 +35,13 @@ struct Shift {
   Shift operator-() const { return {std::int8_t(-a), std::int8_t(-b), std::int8_t(-c)}; }
 };
 
-// Minimum image of dr = r_j - r_i (model.md §4, LF-DEM periodizeDiff): first the z crossing, which
-// moves x by the offset, then x and y wrapped into [-L/2, L/2). On return (dx, dy, dz) is the
-// separation to the image r_j + T(s). Requires |dr_alpha| < L_alpha on entry (wrapped positions).
+// Minimum image of dr = r_j - r_i: on return (dx, dy, dz) is the separation to the image r_j + T(s).
+// Requires |dr_alpha| < L_alpha on entry (wrapped positions).
 inline void min_image(double& dx, double& dy, double& dz, const Box& box, Shift& s) {
-  s.c = 0;
-  if (dz > 0.5 * box.L[2]) {
-    dz -= box.L[2];
-    dx -= box.le_offset;
-    s.c = -1;
-  } else if (dz < -0.5 * box.L[2]) {
-    dz += box.L[2];
-    dx += box.le_offset;
-    s.c = 1;
-  }
-  const double fa = std::floor(dx / box.L[0] + 0.5);
-  dx -= fa * box.L[0];
-  s.a = static_cast<std::int8_t>(-fa);
-  const double fb = std::floor(dy / box.L[1] + 0.5);
-  dy -= fb * box.L[1];
-  s.b = static_cast<std::int8_t>(-fb);
-}
-
-// Wrap a position into [0, L) with the LE rule of model.md §4 (z first, moving x by the offset).
-// Snapshots should already be wrapped; this makes the analyses robust to dumps that are not.
-inline void wrap_position(double& x, double& y, double& z, const Box& box) {
-  const double fc = std::floor(z / box.L[2]);
-  z -= fc * box.L[2];
-  x -= fc * box.le_offset;
-  x -= std::floor(x / box.L[0]) * box.L[0];
-  y -= std::floor(y / box.L[1]) * box.L[1];
-  // floor() can leave exactly L after rounding of a tiny negative value
-  if (x >= box.L[0]) x = 0.0;
-  if (y >= box.L[1]) y = 0.0;
-  if (z >= box.L[2]) z = 0.0;
+  int a, b;
+  s.c = static_cast<std::int8_t>(box.minimum_image(dx, dy, dz, a, b));
+  s.a = static_cast<std::int8_t>(a);
+  s.b = static_cast<std::int8_t>(b);
 }
 
 }  // namespace thicken::analysis

@@ -56,7 +56,7 @@ Snapshot relaxed_configuration(std::size_t n, double L, double sigma, int steps,
       s.x[i] = g.x[i] + dt * fx[i];
       s.y[i] = g.y[i] + dt * fy[i];
       s.z[i] = g.z[i] + dt * fz[i];
-      wrap_position(s.x[i], s.y[i], s.z[i], Box::of(s));
+      box_of(s).wrap_position(s.x[i], s.y[i], s.z[i]);
     }
   }
   s.radius.clear();  // contacts at d = 1

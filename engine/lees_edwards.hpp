@@ -29,19 +29,30 @@ struct Box {
   // Minimum image of dr = x_j - x_i under LE (LF-DEM periodizeDiff). Returns s in {-1, 0, +1}: the
   // image of j used is s boxes up in z, and j's velocity there is v_j + s * rate * Lz x_hat.
   int minimum_image(double& dx, double& dy, double& dz) const {
-    int s = 0;
+    int a, b;
+    return minimum_image(dx, dy, dz, a, b);
+  }
+  // The same, also giving the image's place in the lattice: the separation returned is to
+  // x_j + a Lx x_hat + b Ly y_hat + c (offset x_hat + Lz z_hat), c the value returned. The lattice
+  // translations add, which is what lets the analyses' union-find carry image offsets (winding).
+  // Requires |dr| < L per axis on entry (wrapped positions).
+  int minimum_image(double& dx, double& dy, double& dz, int& a, int& b) const {
+    int c = 0;
     if (dz > 0.5 * L[2]) {
       dz -= L[2];
       dx -= offset;
-      s = -1;
+      c = -1;
     } else if (dz < -0.5 * L[2]) {
       dz += L[2];
       dx += offset;
-      s = 1;
+      c = 1;
     }
-    dx -= L[0] * std::nearbyint(dx * inv_L[0]);
-    dy -= L[1] * std::nearbyint(dy * inv_L[1]);
-    return s;
+    const double na = std::nearbyint(dx * inv_L[0]), nb = std::nearbyint(dy * inv_L[1]);
+    dx -= L[0] * na;
+    dy -= L[1] * nb;
+    a = -static_cast<int>(na);
+    b = -static_cast<int>(nb);
+    return c;
   }
 
   // The same minimum image written with selects instead of branches, so that pair loops over many
@@ -74,6 +85,23 @@ struct Box {
   static double floor_select(double v) {
     const double r = std::nearbyint(v);
     return r > v ? r - 1.0 : r;
+  }
+
+  // Wraps a position any number of boxes away into [0, L) by the same rule as wrap() (z first,
+  // moving x by the offset per crossing): for snapshots read from files, which need not be wrapped.
+  void wrap_position(double& x, double& y, double& z) const {
+    const double crossings = std::floor(z / L[2]);
+    z -= crossings * L[2];
+    x -= crossings * offset;
+    if (z < 0) {  // the quotient rounded up to an integer: one crossing fewer
+      z += L[2];
+      x += offset;
+    }
+    if (z >= L[2]) z = std::nextafter(L[2], 0.0);  // a tiny negative z rounded up: stay in this image
+    x -= L[0] * std::floor(x / L[0]);
+    y -= L[1] * std::floor(y / L[1]);
+    if (x >= L[0]) x -= L[0];
+    if (y >= L[1]) y -= L[1];
   }
 
   // Wraps a particle into [0, L) (LF-DEM periodize): crossing z shifts x by the offset and v_x by

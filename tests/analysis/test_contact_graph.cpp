@@ -51,7 +51,7 @@ TEST(ContactGraph, ShiftsAreConsistent) {
     for (std::int64_t e = g.offset[i]; e < g.offset[i + 1]; ++e) {
       const std::int32_t j = g.neighbour[e];
       const Shift sh = g.shift[e];
-      const double dx = g.x[j] + sh.a * g.box.L[0] + sh.c * g.box.le_offset - g.x[i];
+      const double dx = g.x[j] + sh.a * g.box.L[0] + sh.c * g.box.offset - g.x[i];
       const double dy = g.y[j] + sh.b * g.box.L[1] - g.y[i];
       const double dz = g.z[j] + sh.c * g.box.L[2] - g.z[i];
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);

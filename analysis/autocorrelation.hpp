@@ -35,7 +35,7 @@ struct AutocorrelationTime {
 // contact network, so their autocorrelation is summed at least over the network's own window (the
 // Sokal window of the mean degree, run_summary.cpp): a spiky series such as S_4 below the DST jump
 // (rare small clusters) otherwise closes its window on its fast noise and misses the slow switching
-// of the network it derives from (docs/numerics.md, bench/RESULTS.md "seed coverage").
+// of the network it derives from (docs/numerics.md, validation/RESULTS.md "seed coverage").
 AutocorrelationTime autocorrelation_time(std::span<const double> x, double c = kSokalWindow,
                                          std::int64_t min_window = 0);
 

@@ -4,7 +4,7 @@
 // error, each half's error from its own tau_int (autocorrelation.hpp). A stationary series exceeds
 // |z| = 2.576 in 1 % of runs. A series that still relaxes inside the averaging window does so more
 // often: below the DST jump eta_r, the contact network and the cluster figures drift down over 20
-// strain units in several seeds (bench/RESULTS.md, "Seed coverage"), and no error of a stationary
+// strain units in several seeds (validation/RESULTS.md, "Seed coverage"), and no error of a stationary
 // series covers the spread of such runs. Then the window's mean depends on where the window sits:
 // the error is raised to at least the difference of the halves (for a linear drift, the distance
 // from the window's mean to the run's latest state), and the estimate is not converged. On the 8

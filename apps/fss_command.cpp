@@ -35,7 +35,7 @@ std::vector<std::string> lines(const std::string& s) {
 
 // Points of one rate and size (seeds) as one: the weighted mean, with the larger of its propagated
 // error and the seeds' spread sd/sqrt(n), so that runs that each stayed in one state of an
-// intermittent point do not pass for a sharper point than they are (bench/RESULTS.md, seed coverage).
+// intermittent point do not pass for a sharper point than they are (validation/RESULTS.md, seed coverage).
 FssCurve combine_repeats(const FssCurve& c) {
   std::map<double, std::vector<std::size_t>> at;
   for (std::size_t i = 0; i < c.rho.size(); ++i) at[c.rho[i]].push_back(i);

@@ -114,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(
     Suite, ExtremeScene,
     ::testing::Values(
         // Softer, or faster at the same k0, or at the thermal scale of a soft contact: overlaps
-        // legitimately larger than the paper's, bounded by the guard. Measured (bench/extreme/
+        // legitimately larger than the paper's, bounded by the guard. Measured (validation/extreme/
         // results.md, strains 0.3-40): soft 0.024, fast 0.033, slow (thermal, sqrt(kT/k) = 0.01)
         // 0.024 here; the overdamped Brownian case has sqrt(kT/k) = 0.032.
         Case{"soft_k0_1e5", "--set contact.k0=1e5", true, kGuardOverlap},

@@ -2,7 +2,7 @@
 """The longer stiff and extreme scene suite (issue 5, section 3).
 
 Runs a longer version of each case of tests/apps/test_extreme_scenes.cpp from one base scene
-(bench/extreme/base.toml: N = 1000, phi = 0.5, rate 5, k0 = 1e7, mu = 1, kT = 1, lubrication on) with
+(validation/extreme/base.toml: N = 1000, phi = 0.5, rate 5, k0 = 1e7, mu = 1, kT = 1, lubrication on) with
 the overrides of the CASES table below, and checks that each case either
 
   * ran stably: exit 0, status "completed", no NaN or Inf in any stored time series, every stored
@@ -16,12 +16,12 @@ Anything else fails (exit 2 too, except with --integrator implicit/overdamped, w
 not have the scheme yet: an exit 2 whose message names the integrator is reported as 'not
 available'; an exit 2 for any other reason still fails).
 
-    /usr/bin/python3 bench/extreme_suite.py                 # full: about 5 minutes on 2 cores
-    /usr/bin/python3 bench/extreme_suite.py --quick         # N = 400 and short runs: 10-20 s
-    /usr/bin/python3 bench/extreme_suite.py --integrator implicit --out /tmp/implicit.md
+    /usr/bin/python3 validation/extreme_suite.py                 # full: about 5 minutes on 2 cores
+    /usr/bin/python3 validation/extreme_suite.py --quick         # N = 400 and short runs: 10-20 s
+    /usr/bin/python3 validation/extreme_suite.py --integrator implicit --out /tmp/implicit.md
 
-Writes a markdown table (default bench/extreme/results.md; --quick defaults to
-bench/extreme/results-quick.md), prints one line per case, and exits 1 if any case fails.
+Writes a markdown table (default validation/extreme/results.md; --quick defaults to
+validation/extreme/results-quick.md), prints one line per case, and exits 1 if any case fails.
 Run outputs (HDF5, stdout/stderr of each run) go to --workdir (default /tmp/thicken-extreme-suite),
 with a private copy of the binary (a rebuild during the suite does not mix binaries). Runs get
 OMP_WAIT_POLICY=passive unless --omp-wait-policy says otherwise: on a shared 2-core machine, one
@@ -44,7 +44,7 @@ import h5py
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BASE_SCENE = os.path.join(ROOT, "bench", "extreme", "base.toml")
+BASE_SCENE = os.path.join(ROOT, "validation", "extreme", "base.toml")
 OVERLAP_FILE = "@OVERLAP_FILE@"  # replaced by the data file written into the work directory
 MAX_OVERLAP = 0.25  # d: the blow-up guard (docs/numerics.md)
 PAPER_OVERLAP = 0.03  # d: the paper's "overlaps observed < 3 %" (model.md §0)
@@ -309,7 +309,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="N = 400 and runs about 10x shorter (10-20 s)")
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--out", default=None, help="markdown results (default bench/extreme/results.md, "
+    ap.add_argument("--out", default=None, help="markdown results (default validation/extreme/results.md, "
                     "or results-quick.md with --quick)")
     ap.add_argument("--integrator", default="verlet", choices=INTEGRATORS,
                     help="appends --set integrator.type=TYPE to every case")
@@ -324,7 +324,7 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated case names (default: all)")
     a = ap.parse_args()
     if a.out is None:
-        a.out = os.path.join(ROOT, "bench", "extreme", "results-quick.md" if a.quick else "results.md")
+        a.out = os.path.join(ROOT, "validation", "extreme", "results-quick.md" if a.quick else "results.md")
     if a.timeout is None:
         a.timeout = 120.0 if a.quick else 600.0
     os.makedirs(a.workdir, exist_ok=True)
@@ -359,7 +359,7 @@ def main():
                          text=True).stdout.strip()
     binrev = next((r["info"].get("version") for r in results if r["info"].get("version")), "")
     lines = ["# Extreme scene suite (issue 5 §3, long version)", "",
-             "Command: `/usr/bin/python3 bench/extreme_suite.py%s --threads %d --integrator %s%s`; "
+             "Command: `/usr/bin/python3 validation/extreme_suite.py%s --threads %d --integrator %s%s`; "
              "runs with OMP_WAIT_POLICY=%s. "
              % (" --quick" if a.quick else "", a.threads, a.integrator,
                 "".join(" --set " + x for x in a.set), a.env.get("OMP_WAIT_POLICY", "(unset)")),
@@ -371,9 +371,9 @@ def main():
              "Load average at start %.2f, at end %.2f (wall and cpu times, cpu = user + system of the run, "
              "are only comparable on an idle machine)."
              % (load0[0], load1[0]), "",
-             "Base scene `bench/extreme/base.toml` (N = 1000, phi = 0.5, rate 5, k0 = 1e7, mu = 1, kT = 1, "
+             "Base scene `validation/extreme/base.toml` (N = 1000, phi = 0.5, rate 5, k0 = 1e7, mu = 1, kT = 1, "
              "lubrication on, dt auto)%s; every case's overrides are in the `CASES` table of "
-             "`bench/extreme_suite.py` and listed below. " % (", with N = 400 (--quick)" if a.quick else ""),
+             "`validation/extreme_suite.py` and listed below. " % (", with N = 400 (--quick)" if a.quick else ""),
              "Pass: exit 0 with status completed, no NaN/Inf in any time series, stresses finite, "
              "max overlap below the case's bound (the paper's %g d unless the cases table says otherwise; "
              "the blow-up guard is %g d) and a finite kinetic temperature; or, for the cases that may stop, "

@@ -4,7 +4,7 @@
 # extra squeeze log (lubrication.squeeze_log) and the time step, one at a time on quick.toml, at
 # RATES (default "1 2 5"), STRAIN (4) strain units from the same packing, averages over strain > 1.
 # Prints a markdown table: variant, rate, eta_r +- error, contacts per particle, R_4.
-#   bench/model_choices.sh [OUT]     Env: BUILD (build), THREADS (2), RATES, STRAIN, VARIANTS
+#   validation/model_choices.sh [OUT]     Env: BUILD (build), THREADS (2), RATES, STRAIN, VARIANTS
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$(mkdir -p "${1:-model-choices}" && cd "${1:-model-choices}" && pwd)

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The flow curve of the peer scene (N = 1688 from scenes/peer/packed-1688.data), thicken and the
 # LAMMPS peer side by side: rates 0.5 .. 20, STRAIN (10) strain units each, averages over strain >
-# STRAIN_MIN (2), the same dt in both (bench/flow_curve/points.sh). thicken runs twice: as model.md
+# STRAIN_MIN (2), the same dt in both (validation/flow_curve/points.sh). thicken runs twice: as model.md
 # says ("model") and with the [validation] switches that reproduce the peer's artefacts ("peer";
 # docs/validation.md; VARIANTS=peer-newton-on: all but validation.boundary_noise, to set against
-# NEWTON=on). Prints the table of bench/flow_curve/table.py and writes OUT/flow_curve.png.
-#   bench/flow_curve.sh [OUT]          (default OUT = flow-curve)
+# NEWTON=on). Prints the table of validation/flow_curve/table.py and writes OUT/flow_curve.png.
+#   validation/flow_curve.sh [OUT]          (default OUT = flow-curve)
 # Env: RATES, STRAIN, STRAIN_MIN, JOBS (2: single-threaded points at a time), BUILD (build),
 #      VARIANTS ("model peer"), PEER (1; 0 = thicken only), NEWTON (off, as in.peer; "on" too:
 #      NEWTON="off on"), SEEDS (more noise seeds of thicken's points, e.g. "2 3 4 5": system.seed,

@@ -1,4 +1,4 @@
-# The flow curve's state points, shared by both engines' halves of bench/flow_curve.sh.
+# The flow curve's state points, shared by both engines' halves of validation/flow_curve.sh.
 # dt = 1e-5 sqrt(5/rate), capped at 2e-5: twice thicken's auto dt (work_precision: 2 % in eta_r at
 # 2 dt_auto, under the statistical error), the same steps per contact period at every rate.
 # DT_FACTOR (1) scales it: a smaller lubrication.delta stiffens the squeeze dashpots, and the

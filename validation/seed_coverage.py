@@ -13,8 +13,8 @@ mean reported error, and chi^2/dof of the seeds about their error-weighted mean 
 (scipy.stats.chi2). If the errors are right, the spread matches the mean error and chi^2/dof lies in
 the range (it does by chance in 95 % of such experiments; with few seeds the range is wide).
 
-    /usr/bin/python3 bench/seed_coverage.py --N 1688 --rate 5 --strain 40 --strain-min 5 --seeds 6 --jobs 2
-    /usr/bin/python3 bench/seed_coverage.py --N 200 --strain 1 --strain-min 0.2 --seeds 4   # seconds
+    /usr/bin/python3 validation/seed_coverage.py --N 1688 --rate 5 --strain 40 --strain-min 5 --seeds 6 --jobs 2
+    /usr/bin/python3 validation/seed_coverage.py --N 200 --strain 1 --strain-min 0.2 --seeds 4   # seconds
 
 Existing outputs in --dir are read, not rerun, with --reuse (so a long experiment can be extended by
 more seeds). Runs get OMP_WAIT_POLICY=passive (on a shared machine libgomp's spinning is much slower).

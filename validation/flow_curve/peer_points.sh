@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The LAMMPS half of bench/flow_curve.sh: one single-rank run per rate, JOBS at a time, into OUT.
+# The LAMMPS half of validation/flow_curve.sh: one single-rank run per rate, JOBS at a time, into OUT.
 # Each point: OUT/lammps-<newton>-r<rate>.{log,dump}. Env: RATES, STRAIN (10), NEWTON (off), JOBS (2),
 # DELTA (thicken's lubrication.delta, 1e-3: in.peer's cut_inner 1.0005 = 1 + DELTA a/d), ETA0 (1)
 # K0 (1e7) and DAMPING (0): the solvent viscosity, k = K0 rate and the contact dashpot's damping ratio.

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Crystalline order of thicken checkpoints: the fraction of solid-like particles and the mean local q6.
 
-    /usr/bin/python3 bench/order_q6.py RUN.h5.ckpt [...]
+    /usr/bin/python3 validation/order_q6.py RUN.h5.ckpt [...]
 
 Steinhardt's q6 per particle over its neighbours within 1.35 d, and ten Wolde-Frenkel's solid-like
 test: a bond is solid-like when the normalised q6 vectors of its two particles have a real dot

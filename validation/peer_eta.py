@@ -4,7 +4,7 @@
 in.peer prints `step time v_sxz` every 1000 steps; eta_r = sxz / (eta0 rate), solvent not included
 (as thicken reports it). The mean is over strain >= STRAIN_MIN, and its standard error comes from
 blocks of one strain unit, which are about independent at these rates.
-  bench/peer_eta.py LOG [RATE=5] [STRAIN_MIN=5]
+  validation/peer_eta.py LOG [RATE=5] [STRAIN_MIN=5]
 """
 import math
 import sys

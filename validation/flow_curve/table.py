@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""The flow-curve table and figure of bench/flow_curve.sh, from the runs it left in OUT.
+"""The flow-curve table and figure of validation/flow_curve.sh, from the runs it left in OUT.
 
-  /usr/bin/python3 bench/flow_curve/table.py OUT [--strain-min 2] [--png OUT/flow_curve.png]
+  /usr/bin/python3 validation/flow_curve/table.py OUT [--strain-min 2] [--png OUT/flow_curve.png]
 
 For each rate and engine: eta_r +- error over strain > strain_min, contacts per particle (the
 contact network's 2E/N, thicken analyze on both engines' snapshots) and R_4 +- error (slab

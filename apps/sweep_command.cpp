@@ -35,6 +35,7 @@
 #include "io/output_path.hpp"
 #include "io/resume.hpp"
 #include "io/sweep_file.hpp"
+#include "io/sweep_refine.hpp"
 #include "io/sweep_summary.hpp"
 #include "io/toml_nesting.hpp"
 #include "apps/sweep_slurm.hpp"
@@ -274,6 +275,20 @@ int dry_run(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, co
   }
   fs::remove_all(dir);
   std::printf("total %.4g particle-steps, %.4g left\n", total, left);
+  if (spec.refine) {  // the worst case: every interval of every series halved every round
+    std::vector<SweepPoint> listed;  // the listed points: the bound counts from them
+    double refined_known = 0;       // refined points the folder already gives, counted above
+    for (const auto& p : points)
+      if (p.depth == 0)
+        listed.push_back(p);
+      else
+        refined_known += particle_steps(p);
+    const io::RefineBound bound = io::refine_bound(spec, listed, particle_steps);
+    std::printf("refine: at most %zu points in all beyond the listed (%d rounds on %s by %s), at most %.4g "
+                "particle-steps more (each at its series' mean cost)\n",
+                bound.points, spec.refine->rounds, spec.refine->key.c_str(), spec.refine->by.c_str(), bound.cost);
+    left += std::max(0.0, bound.cost - refined_known);
+  }
   if (psps > 0)
     std::printf("calibration: %s at %.4g particle-steps/s (%d threads, %.0f steps): expected wall time %.3g s "
                 "(%.3g h) for what is left (%d points at a time)\n",
@@ -312,6 +327,36 @@ std::size_t point_index(const io::SweepSpec& spec, const std::vector<SweepPoint>
                                io::clip(which), points.size() - 1));
 }
 
+// [refine] (io/sweep_refine.hpp): adds the points of every round whose parents have all ended (done
+// or failed), so that a round's points, and their indices, depend only on the folder's files.
+void add_refinements(const io::SweepSpec& spec, std::vector<SweepPoint>& points) {
+  if (!spec.refine) return;
+  const auto by_of = [&](const SweepPoint& p) -> std::optional<double> {
+    const PointFiles f(spec.output, p.name);
+    if (state_of(f) != State::ok) return std::nullopt;
+    io::SweepRow row;
+    try {
+      row = io::read_point_row(p, f.h5, "ok");
+    } catch (const InputError&) {
+      return std::nullopt;  // unreadable: no value, as a failed point
+    }
+    std::string columns;
+    for (const auto& [name, v] : row.figures) {
+      if (name == spec.refine->by) return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+      columns += (columns.empty() ? "" : ", ") + name;
+    }
+    throw InputError(fmt::format("{}: refine.by: '{}' is not a column of the sweep's table (point {} has: {})",
+                                 spec.file, io::clip(spec.refine->by), p.name, columns));
+  };
+  for (;;) {
+    for (const auto& p : points)
+      if (const State st = state_of(PointFiles(spec.output, p.name)); st != State::ok && st != State::failed) return;
+    std::vector<SweepPoint> more = io::refined_points(spec, points, by_of);
+    if (more.empty()) return;
+    for (auto& p : more) points.push_back(std::move(p));
+  }
+}
+
 }  // namespace
 
 int sweep_command(const SweepOptions& opt) {
@@ -319,7 +364,8 @@ int sweep_command(const SweepOptions& opt) {
   io::check_toml_file_nesting(opt.file);  // before toml++ (io/toml_nesting.hpp)
   const io::SweepSpec spec = io::read_sweep(opt.file);
   io::check_path_text(spec.output, opt.file + ": output");
-  const std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
+  std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
+  add_refinements(spec, points);  // the [refine] rounds the folder's finished points already give
   // checkpoint_every reaches the points as --set output.checkpoint_every: counted in their steps as
   // the scene's own strains are (io/scene_resolve.cpp).
   for (const auto& p : points)
@@ -367,8 +413,10 @@ int sweep_command(const SweepOptions& opt) {
   const bool table = opt.point.empty();  // tasks of one array leave the table to --summary
   if (table && !opt.slurm.enabled) table_lock.emplace(spec.output + "/summary.h5", "sweep");
 
+  int skipped_ok = 0, skipped_failed = 0, failed = 0, finished = 0;
+  for (;;) {  // a round: the selected points, then those [refine] adds once they are known
+  const int failed_before = skipped_failed;
   std::vector<std::size_t> todo;
-  int skipped_ok = 0, skipped_failed = 0;
   for (const auto i : selected) {
     const PointFiles f(spec.output, points[i].name);
     const State st = state_of(f);
@@ -407,7 +455,7 @@ int sweep_command(const SweepOptions& opt) {
 
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
-  int failed = skipped_failed, finished = 0;
+  failed += skipped_failed - failed_before;
   double done_ps = 0;
   const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;
@@ -486,6 +534,22 @@ int sweep_command(const SweepOptions& opt) {
                    std::isnan(eta) ? "-" : fmt::format("at most {:.0f} s", eta).c_str());
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  const std::size_t known = points.size();
+  if (!opt.point.empty()) break;
+  add_refinements(spec, points);
+  if (points.size() == known) break;
+  selected.clear();
+  std::string added;
+  for (std::size_t i = known; i < points.size(); ++i) {
+    check_physics(points[i], PointFiles(spec.output, points[i].name));
+    selected.push_back(i);
+    added += " " + points[i].name;
+  }
+  if (table) write_table(spec, points);
+  if (!opt.quiet)
+    std::fprintf(stderr, "sweep %s: [refine] adds %zu points where %s changes by more than %g:%s\n", opt.file.c_str(),
+                 points.size() - known, spec.refine->by.c_str(), spec.refine->threshold, added.c_str());
   }
   if (table) write_table(spec, points);
   if (!opt.quiet)

@@ -68,6 +68,37 @@ std::vector<double> number_list(const toml::node& n, const std::string& file, co
   return values;
 }
 
+// [refine]: its key must be one the sweep varies, and a number, else the refinement has no series.
+SweepRefine read_refine(const toml::node* node, const SweepSpec& s, const std::string& path) {
+  const auto* t = node ? node->as_table() : nullptr;
+  if (!t) fail(path, "refine", "expected a table [refine] with key, by, threshold and rounds");
+  for (const auto& [k, _] : *t)
+    if (const std::string key(k.str()); key != "key" && key != "by" && key != "threshold" && key != "rounds")
+      fail(path, "refine." + key, "unknown key (known: key, by, threshold, rounds)");
+  SweepRefine r;
+  const auto* key = (*t)["key"].as_string();
+  if (!key) fail(path, "refine.key", "required: the [grid] or [zip] key to refine (a string, e.g. \"flow.rate\")");
+  r.key = key->get();
+  bool varied = false;
+  for (const auto* keys : {&s.grid, &s.zip})
+    for (const auto& [k, _] : *keys) varied = varied || k == r.key;
+  if (!varied) fail(path, "refine.key", fmt::format("'{}' is not a key of [grid] or [zip]", r.key));
+  const auto* by = (*t)["by"].as_string();
+  if (!by || by->get().empty())
+    fail(path, "refine.by", "required: the column of the sweep's table that decides (a string, e.g. \"R_4\")");
+  r.by = by->get();
+  const auto threshold = (*t)["threshold"].value<double>();
+  if (!threshold || !(*threshold > 0) || !std::isfinite(*threshold) || (*t)["threshold"].is_boolean())
+    fail(path, "refine.threshold", "required: the change of `by` between neighbours that gets a point between them (> 0)");
+  r.threshold = *threshold;
+  if (t->contains("rounds")) {
+    const auto* n = (*t)["rounds"].as_integer();
+    if (!n || n->get() < 1 || n->get() > 8) fail(path, "refine.rounds", "expected a whole number from 1 to 8");
+    r.rounds = static_cast<int>(n->get());
+  }
+  return r;
+}
+
 }  // namespace
 
 SweepSpec read_sweep(const std::string& path) {
@@ -85,11 +116,12 @@ SweepSpec read_sweep(const std::string& path) {
   SweepSpec s;
   s.file = path;
   const fs::path dir = fs::path(path).parent_path();
-  static const std::set<std::string> known = {"scene", "output", "jobs", "threads", "checkpoint_every", "set", "grid", "zip"};
+  static const std::set<std::string> known = {"scene",            "output", "jobs", "threads",
+                                              "checkpoint_every", "set",    "grid", "zip", "refine"};
   for (const auto& [k, node] : root)
     if (!known.count(std::string(k.str())))
       fail(path, std::string(k.str()),
-           "unknown key (known: scene, output, jobs, threads, checkpoint_every, [set], [grid], [zip])");
+           "unknown key (known: scene, output, jobs, threads, checkpoint_every, [set], [grid], [zip], [refine])");
   const auto* scene = root["scene"].as_string();
   if (!scene) fail(path, "scene", "required: the base scene file (a string)");
   s.scene = (dir / scene->get()).lexically_normal().string();
@@ -160,6 +192,7 @@ SweepSpec read_sweep(const std::string& path) {
     });
   if (s.grid.empty() && s.zip.empty())  // e.g. a [grid.flow] table with no keys
     fail(path, "grid", "required: a table [grid] (or [zip]) of scene keys, each a list of values");
+  if (root.contains("refine")) s.refine = read_refine(root.get("refine"), s, path);
   // Every point is a scene validated before the sweep starts: refuse a grid too large to list
   // (a typo such as 1000 values per key) quickly rather than expanding it for minutes.
   double points = s.zip.empty() ? 1 : double(s.zip.front().second.size());
@@ -170,35 +203,41 @@ SweepSpec read_sweep(const std::string& path) {
   return s;
 }
 
-std::vector<SweepPoint> expand_sweep(const SweepSpec& spec) {
+SweepPoint make_point(const SweepSpec& spec, const std::vector<std::pair<std::string, double>>& values) {
   // short names for the point names: the key's last part, unless two keys share it
   std::map<std::string, int> uses;
   for (const auto* keys : {&spec.zip, &spec.grid})
     for (const auto& [key, _] : *keys) ++uses[key.substr(key.rfind('.') + 1)];
-  auto add = [&](SweepPoint& p, const std::string& key, double v) {
+  SweepPoint p;
+  p.sets = spec.sets;
+  for (const auto& [key, v] : values) {
     p.values.emplace_back(key, v);
     p.sets.push_back(fmt::format("{}={:.17g}", key, v));
     const std::string shorter = key.substr(key.rfind('.') + 1);
     p.name += (p.name.empty() ? "" : "_") + (uses[shorter] > 1 ? key : shorter) + "-" + value_text(v);
-  };
+  }
+  try {
+    p.scene = load_scene(spec.scene, p.sets);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: point {}: {}", spec.file, p.name, e.what()));
+  }
+  return p;
+}
+
+std::vector<SweepPoint> expand_sweep(const SweepSpec& spec) {
   std::vector<SweepPoint> points;
   std::map<std::string, std::size_t> named;  // a name's first point, for the refusal of a second
   const std::size_t entries = spec.zip.empty() ? 1 : spec.zip.front().second.size();
   for (std::size_t e = 0; e < entries; ++e) {
     std::vector<std::size_t> idx(spec.grid.size(), 0);
     for (;;) {
-      SweepPoint p;
-      p.sets = spec.sets;
-      for (const auto& [key, values] : spec.zip) add(p, key, values[e]);
-      for (std::size_t g = 0; g < spec.grid.size(); ++g) add(p, spec.grid[g].first, spec.grid[g].second[idx[g]]);
+      std::vector<std::pair<std::string, double>> values;
+      for (const auto& [key, list] : spec.zip) values.emplace_back(key, list[e]);
+      for (std::size_t g = 0; g < spec.grid.size(); ++g) values.emplace_back(spec.grid[g].first, spec.grid[g].second[idx[g]]);
+      SweepPoint p = make_point(spec, values);
       if (const auto [it, fresh] = named.emplace(p.name, points.size()); !fresh)
         throw InputError(fmt::format("{}: point {}: has the name of point {}; every point needs a name of its own",
                                      spec.file, points.size(), it->second));
-      try {
-        p.scene = load_scene(spec.scene, p.sets);
-      } catch (const InputError& e) {
-        throw InputError(fmt::format("{}: point {}: {}", spec.file, p.name, e.what()));
-      }
       points.push_back(std::move(p));
       std::size_t g = spec.grid.size();  // odometer, last key fastest
       while (g > 0 && ++idx[g - 1] == spec.grid[g - 1].second.size()) idx[--g] = 0;

@@ -16,6 +16,12 @@
 //   [zip]                            # optional: lists of one length varied together (series of
 //   drag.eta0 = [1, 10]              # explicit points), each entry combined with every grid point;
 //   contact.k0 = [1e7, 1e8]          # [grid] may then be left out
+//   [refine]                         # optional (io/sweep_refine.hpp): more points where `by` changes
+//   key = "flow.rate"                # a [grid] or [zip] key
+//   by = "R_4"                       # a column of the sweep's table
+//   threshold = 0.2                  # neighbours whose `by` differs by more get a point between them
+//   rounds = 2                       # at most this many halvings of an interval
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +33,15 @@ namespace thicken::io {
 // The most points one sweep file may expand to (read_sweep refuses more).
 constexpr int kMaxSweepPoints = 10000;
 
+// [refine]: between two neighbouring points of a series (points that differ only in `key`) whose
+// `by` differs by more than `threshold`, a point at the middle of `key` (geometric for positive
+// values, else arithmetic), up to `rounds` levels deep.
+struct SweepRefine {
+  std::string key, by;
+  double threshold = 0.0;
+  int rounds = 1;
+};
+
 struct SweepSpec {
   std::string file;                  // the sweep file
   std::string scene;                 // base scene, resolved
@@ -36,6 +51,7 @@ struct SweepSpec {
   std::vector<std::string> sets;     // "table.key=value", in file order
   std::vector<std::pair<std::string, std::vector<double>>> grid;  // key, values; keys sorted
   std::vector<std::pair<std::string, std::vector<double>>> zip;   // key, values (one length); keys sorted
+  std::optional<SweepRefine> refine;
 };
 
 struct SweepPoint {
@@ -43,6 +59,7 @@ struct SweepPoint {
   std::vector<std::pair<std::string, double>> values; // the zip's then the grid's keys' values at this point
   std::vector<std::string> sets;                      // every override, fixed ones first
   Scene scene;                                        // resolved and validated
+  int depth = 0;                                      // 0: listed; d: refined from points of depth < d
 };
 
 // InputError naming the sweep file, the key and the reason for anything malformed.
@@ -52,5 +69,8 @@ SweepSpec read_sweep(const std::string& path);
 // whose scene is invalid, or two points with one name, is an InputError naming the sweep file and
 // the point.
 std::vector<SweepPoint> expand_sweep(const SweepSpec& spec);
+// The point with these values (the zip's then the grid's keys, as SweepPoint::values): its name,
+// overrides and validated scene, as expand_sweep makes them (InputError naming the point).
+SweepPoint make_point(const SweepSpec& spec, const std::vector<std::pair<std::string, double>>& values);
 
 }  // namespace thicken::io

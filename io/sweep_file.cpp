@@ -73,8 +73,9 @@ SweepRefine read_refine(const toml::node* node, const SweepSpec& s, const std::s
   const auto* t = node ? node->as_table() : nullptr;
   if (!t) fail(path, "refine", "expected a table [refine] with key, by, threshold and rounds");
   for (const auto& [k, _] : *t)
-    if (const std::string key(k.str()); key != "key" && key != "by" && key != "threshold" && key != "rounds")
-      fail(path, "refine." + key, "unknown key (known: key, by, threshold, rounds)");
+    if (const std::string key(k.str());
+        key != "key" && key != "by" && key != "threshold" && key != "rounds" && key != "per_round")
+      fail(path, "refine." + key, "unknown key (known: key, by, threshold, rounds, per_round)");
   SweepRefine r;
   const auto* key = (*t)["key"].as_string();
   if (!key) fail(path, "refine.key", "required: the [grid] or [zip] key to refine (a string, e.g. \"flow.rate\")");
@@ -95,6 +96,11 @@ SweepRefine read_refine(const toml::node* node, const SweepSpec& s, const std::s
     const auto* n = (*t)["rounds"].as_integer();
     if (!n || n->get() < 1 || n->get() > 8) fail(path, "refine.rounds", "expected a whole number from 1 to 8");
     r.rounds = static_cast<int>(n->get());
+  }
+  if (t->contains("per_round")) {
+    const auto* n = (*t)["per_round"].as_integer();
+    if (!n || n->get() < 1 || n->get() > 1000) fail(path, "refine.per_round", "expected a whole number from 1 to 1000");
+    r.per_round = static_cast<int>(n->get());
   }
   return r;
 }

@@ -21,6 +21,7 @@
 //   by = "R_4"                       # a column of the sweep's table
 //   threshold = 0.2                  # neighbours whose `by` differs by more get a point between them
 //   rounds = 2                       # at most this many halvings of an interval
+//   per_round = 2                    # optional: at most this many new points per series and round
 #include <optional>
 #include <string>
 #include <utility>
@@ -35,11 +36,13 @@ constexpr int kMaxSweepPoints = 10000;
 
 // [refine]: between two neighbouring points of a series (points that differ only in `key`) whose
 // `by` differs by more than `threshold`, a point at the middle of `key` (geometric for positive
-// values, else arithmetic), up to `rounds` levels deep.
+// values, else arithmetic), up to `rounds` levels deep; with `per_round`, only that many per series
+// and round, those of the largest change.
 struct SweepRefine {
   std::string key, by;
   double threshold = 0.0;
   int rounds = 1;
+  int per_round = 0;  // 0: every interval above the threshold
 };
 
 struct SweepSpec {

@@ -53,20 +53,26 @@ std::vector<SweepPoint> refined_points(const SweepSpec& spec, const std::vector<
   std::set<std::string> names;
   for (const auto& p : points) names.insert(p.name);
   std::vector<SweepPoint> added;
-  for (const auto& [_, members] : series_of(points, r.key))
+  for (const auto& [_, members] : series_of(points, r.key)) {
+    std::vector<std::pair<double, std::size_t>> jumps;  // |change|, interval; the largest first
     for (std::size_t i = 0; i + 1 < members.size(); ++i) {
+      if (std::max(members[i]->depth, members[i + 1]->depth) + 1 > r.rounds) continue;
+      const auto a = by_of(*members[i]), b = by_of(*members[i + 1]);
+      if (a && b && std::abs(*a - *b) > r.threshold) jumps.emplace_back(std::abs(*a - *b), i);
+    }
+    std::stable_sort(jumps.begin(), jumps.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    if (r.per_round > 0 && jumps.size() > std::size_t(r.per_round)) jumps.resize(r.per_round);
+    std::sort(jumps.begin(), jumps.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+    for (const auto& [_, i] : jumps) {
       const SweepPoint &lo = *members[i], &hi = *members[i + 1];
-      const int depth = std::max(lo.depth, hi.depth) + 1;
-      if (depth > r.rounds) continue;
-      const auto a = by_of(lo), b = by_of(hi);
-      if (!a || !b || !(std::abs(*a - *b) > r.threshold)) continue;
       Values values = lo.values;
       for (auto& [k, v] : values)
         if (k == r.key) v = refine_middle(value_of(lo, r.key), value_of(hi, r.key));
       SweepPoint p = make_point(spec, values);
-      p.depth = depth;
+      p.depth = std::max(lo.depth, hi.depth) + 1;
       if (names.insert(p.name).second) added.push_back(std::move(p));
     }
+  }
   return added;
 }
 
@@ -76,7 +82,8 @@ RefineBound refine_bound(const SweepSpec& spec, const std::vector<SweepPoint>& l
   if (!spec.refine) return b;
   for (const auto& [_, members] : series_of(listed, spec.refine->key)) {
     if (members.size() < 2) continue;
-    const std::size_t n = (members.size() - 1) * ((std::size_t{1} << spec.refine->rounds) - 1);
+    std::size_t n = (members.size() - 1) * ((std::size_t{1} << spec.refine->rounds) - 1);
+    if (spec.refine->per_round > 0) n = std::min(n, std::size_t(spec.refine->per_round) * spec.refine->rounds);
     double mean = 0;
     for (const auto* p : members) mean += cost(*p) / double(members.size());
     b.points += n;

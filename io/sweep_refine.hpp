@@ -26,7 +26,7 @@ std::vector<SweepPoint> refined_points(const SweepSpec& spec, const std::vector<
 double refine_middle(double a, double b);
 
 // The most points refinement can add to the listed ones, (n - 1)(2^rounds - 1) per series of n
-// points, and their cost, each at the mean `cost` of its series' points.
+// points (at most per_round x rounds), and their cost, each at the mean `cost` of its series' points.
 struct RefineBound {
   std::size_t points = 0;
   double cost = 0.0;

@@ -85,6 +85,20 @@ TEST_F(SweepRefineTest, OnlyTheIntervalsWhereTheFigureJumpsAreHalvedUpToTheRound
   EXPECT_EQ(refine_bound(s, expand_sweep(s), [](const SweepPoint&) { return 1.0; }).points, 2u * 4u * 3u);
 }
 
+// per_round: of three intervals above the threshold only the two of the largest change get a point.
+TEST_F(SweepRefineTest, PerRoundKeepsTheLargestChanges) {
+  const SweepSpec s = spec("[grid]\nflow.rate = [1, 2, 4, 8]\n"
+                           "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.1\nrounds = 3\nper_round = 2\n");
+  const std::map<double, double> r4 = {{1, 0.0}, {2, 0.2}, {4, 0.7}, {8, 1.0}};  // changes 0.2, 0.5, 0.3
+  const auto more = refined_points(s, expand_sweep(s), [&](const SweepPoint& p) {
+    return std::optional<double>(r4.at(rate_of(p)));
+  });
+  ASSERT_EQ(more.size(), 2u);
+  EXPECT_EQ(rate_of(more[0]), 2.83);  // between 2 and 4, then between 4 and 8, in rate order
+  EXPECT_EQ(rate_of(more[1]), 5.66);
+  EXPECT_EQ(refine_bound(s, expand_sweep(s), [](const SweepPoint&) { return 1.0; }).points, 6u);  // 2 x 3 rounds
+}
+
 TEST_F(SweepRefineTest, UnfinishedNeighboursAreNotRefined) {
   const SweepSpec s = spec("[grid]\nflow.rate = [1, 4]\n[refine]\nkey = \"flow.rate\"\nby = \"eta_r\"\nthreshold = 1\n");
   const auto points = expand_sweep(s);

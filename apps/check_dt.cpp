@@ -1,6 +1,5 @@
 #include "apps/check_dt.hpp"
 
-#include <cmath>
 #include <vector>
 
 #include "analysis/mean_error.hpp"
@@ -14,7 +13,7 @@ namespace {
 void run_window(Simulation sim, double dt, double window, int stress_every, double& mean, double& error) {
   if (dt != sim.dt()) sim.set_time_step(dt);
   const Physics& ph = sim.physics();
-  const auto steps = static_cast<std::uint64_t>(std::ceil(window / ph.strain_per_step()));
+  const std::uint64_t steps = ph.steps_of(window);
   std::vector<double> eta;
   for (std::uint64_t k = 1; k <= steps; ++k) {
     const bool want = k % stress_every == 0;

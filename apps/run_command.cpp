@@ -43,16 +43,13 @@ struct Cadence {
 };
 
 Cadence make_cadence(const Scene& s, const Physics& ph) {
-  const double per_step = ph.strain_per_step();
   Cadence c;
   c.total = ph.steps_of(s.run.strain);
-  c.sample = std::max<std::uint64_t>(1, std::llround(s.output.sample_every / per_step));
+  c.sample = ph.steps_between(s.output.sample_every);
   c.stress = std::max(1, s.output.stress_every);
-  if (s.output.trajectory_every > 0)
-    c.trajectory = std::max<std::uint64_t>(1, std::llround(s.output.trajectory_every / per_step));
-  if (s.output.checkpoint_every > 0)
-    c.checkpoint = std::max<std::uint64_t>(1, std::llround(s.output.checkpoint_every / per_step));
-  if (s.analysis.enabled) c.analysis = std::max<std::uint64_t>(1, std::llround(s.analysis.sample_every / per_step));
+  if (s.output.trajectory_every > 0) c.trajectory = ph.steps_between(s.output.trajectory_every);
+  if (s.output.checkpoint_every > 0) c.checkpoint = ph.steps_between(s.output.checkpoint_every);
+  if (s.analysis.enabled) c.analysis = ph.steps_between(s.analysis.sample_every);
   return c;
 }
 

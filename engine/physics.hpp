@@ -65,6 +65,11 @@ struct Physics {
   std::uint64_t steps_of(double strain) const {
     return static_cast<std::uint64_t>(std::ceil(strain / strain_per_step() - 1e-9));
   }
+  // The steps between two events `interval` apart (output.sample_every, ...): the nearest whole
+  // number, at least one.
+  std::uint64_t steps_between(double interval) const {
+    return std::max<std::uint64_t>(1, std::llround(interval / strain_per_step()));
+  }
   // eta_r = sigma_xz / (eta0 rate), without the solvent's 1; NaN without shear or solvent.
   double eta_r(double sigma_xz) const { return rate > 0 && eta0 > 0 ? sigma_xz / (eta0 * rate) : NAN; }
 };

@@ -17,11 +17,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Steps per strain unit, or per time unit without shear (thicken's cadence, apps/run_command.cpp).
-std::uint64_t steps_of(double strain, const Physics& ph) {
-  return std::max<std::uint64_t>(1, std::llround(strain / ph.strain_per_step()));
-}
-
 // LAMMPS' RanMars takes seeds in (0, 9e8]; each rank adds its number to it.
 long lammps_seed(std::uint64_t seed) { return 1 + static_cast<long>(seed % 899999000ULL); }
 
@@ -118,8 +113,8 @@ LammpsInput make_lammps_input(const Scene& s, const Physics& ph, const LammpsExp
   in.differences = lammps_differences(s, ph);
   in.dt = ph.dt;
   in.steps = ph.steps_of(s.run.strain);
-  in.sample_every = steps_of(s.output.sample_every, ph);
-  in.dump_every = steps_of(s.analysis.sample_every, ph);
+  in.sample_every = ph.steps_between(s.output.sample_every);  // thicken's own cadence (run/cadence.cpp)
+  in.dump_every = ph.steps_between(s.analysis.sample_every);
   // fix ave/time needs its sampling period to divide the sample's length.
   auto stress_every = static_cast<std::uint64_t>(std::max(1, s.output.stress_every));
   while (in.sample_every % stress_every != 0) --stress_every;

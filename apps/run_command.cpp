@@ -16,7 +16,6 @@
 #include "analysis/mean_error.hpp"
 #include "analysis/run_summary.hpp"
 #include "analysis/welch.hpp"
-#include "apps/check_dt.hpp"
 #include "apps/engine_snapshot.hpp"
 #include "apps/initial_state.hpp"
 #include "apps/progress.hpp"
@@ -31,6 +30,7 @@
 #include "io/trajectory.hpp"
 #include "io/version.hpp"
 #include "io/scene.hpp"
+#include "run/check_dt.hpp"
 
 namespace thicken::app {
 
@@ -436,13 +436,13 @@ int run_command(const RunOptions& opt) {
   out.summary().set_attr("stopped_on", code == 0 ? stopped_on : std::string("failure"));
   out.summary().set_attr("strain_simulated", sim.strain());
   out.summary().set_attr("target_error", scene.run.target_error);
-  std::optional<DtCheck> dtc;
+  std::optional<run::DtCheck> dtc;
   if (scene.run.check_dt && code == 0 && ser.by_time) {
     out.summary().set_attr("check_dt_status", std::string("skipped: eta_r is undefined at rate 0"));
   } else if (scene.run.check_dt && code == 0) {
     if (!opt.quiet) std::fprintf(stderr, "check_dt: rerunning %g strain at dt and dt/2\n", scene.run.check_window);
     try {
-      dtc = check_time_step(sim, scene.run.check_window, std::max(1, scene.output.stress_every));
+      dtc = run::check_time_step(sim, scene.run.check_window, std::max(1, scene.output.stress_every));
     } catch (const NumericalError& e) {
       out.summary().set_attr("check_dt_status", std::string("numerical failure: ") + e.what());
     }

@@ -1,6 +1,7 @@
 # cmake --install: the libraries as the package thicken (find_package(thicken) gives thicken::engine,
-# thicken::analysis, thicken::io), their headers under include/thicken/{engine,analysis,io}, the
-# thicken executable and the plotting script of `thicken plot`.
+# thicken::analysis, thicken::io, thicken::run), their headers under
+# include/thicken/{engine,analysis,io,run}, the thicken executable and the plotting script of
+# `thicken plot`.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -9,7 +10,7 @@ set(THICKEN_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/thicken)
 set(THICKEN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/thicken)
 
 # The same names inside this build as for a user of the package.
-foreach(lib engine analysis io)
+foreach(lib engine analysis io run)
   add_library(thicken::${lib} ALIAS thicken_${lib})
   set_target_properties(thicken_${lib} PROPERTIES EXPORT_NAME ${lib})
   # Headers are included as "engine/x.hpp": the include root is the folder above engine/.
@@ -18,7 +19,7 @@ foreach(lib engine analysis io)
   install(FILES ${headers} DESTINATION ${THICKEN_INSTALL_INCLUDEDIR}/${lib})
 endforeach()
 
-install(TARGETS thicken_engine thicken_analysis thicken_io EXPORT thickenTargets
+install(TARGETS thicken_engine thicken_analysis thicken_io thicken_run EXPORT thickenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS thicken RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT thickenTargets NAMESPACE thicken:: DESTINATION ${THICKEN_INSTALL_CMAKEDIR})

@@ -1,0 +1,42 @@
+#pragma once
+// The run's time series as its averages see it: one value of each figure per sample, and the
+// averaging window, the samples past run.strain_min (a time without shear).
+#include <cstdint>
+#include <vector>
+
+#include "io/resume.hpp"
+#include "io/run_output.hpp"
+
+namespace thicken::run {
+
+class Series : public io::SeriesRows {
+ public:
+  Series(bool by_time, double strain_min) : by_time_(by_time), strain_min_(strain_min) {}
+
+  void add(const io::TimeSample& s);
+  // The samples before a checkpoint, read back from the output the run continues (io/resume.hpp).
+  void resume(io::SeriesRows rows);
+
+  // The values of v (one per sample) in the averaging window.
+  std::vector<double> late(const std::vector<double>& v) const;
+  std::size_t size() const { return strain.size(); }
+  double last_strain() const { return strain.empty() ? 0.0 : strain.back(); }
+  double max_overlap() const;
+  // The running mean of eta_r over the window for the progress line: NaN before its first sample
+  // and without shear.
+  double running_eta_r() const;
+
+  bool by_time() const { return by_time_; }  // rate 0: strain_min is a time
+  double strain_min() const { return strain_min_; }
+  const char* axis() const { return by_time_ ? "time" : "strain"; }
+
+ private:
+  void count_in_window(double strain, double eta_r);
+
+  bool by_time_;
+  double strain_min_;
+  double eta_sum_ = 0;
+  std::int64_t eta_count_ = 0;
+};
+
+}  // namespace thicken::run

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "apps/initial_state.hpp"
 #include "engine/errors.hpp"
 #include "engine/physics.hpp"
 #include "io/lammps_data.hpp"
@@ -13,6 +12,7 @@
 #include "io/output_lock.hpp"
 #include "io/output_path.hpp"
 #include "io/scene.hpp"
+#include "run/initial_state.hpp"
 
 namespace thicken::app {
 
@@ -23,7 +23,7 @@ int export_lammps_command(const ExportLammpsOptions& opt) {
   files.scene_label = opt.scene;
   // Everything that can refuse the scene runs before the folder is touched.
   const io::LammpsInput in = io::make_lammps_input(scene, ph, files);
-  const InitialState init = make_initial_state(scene);
+  const InitialState init = run::make_initial_state(scene);
 
   namespace fs = std::filesystem;
   if (opt.dir.empty()) throw InputError("-o: an empty folder name (give the folder for in.lammps and initial.data)");

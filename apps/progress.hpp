@@ -1,5 +1,6 @@
 #pragma once
-// The progress line on stderr: one updating line on a terminal, plain periodic lines otherwise.
+// The progress line on stderr: one updating line on a terminal, plain periodic lines otherwise; as
+// an observer of a run, updated every 256 steps.
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,9 +8,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "run/run.hpp"
+
 namespace thicken::app {
 
-class Progress {
+class Progress : public run::Observer {
  public:
   Progress(bool quiet, double every_s)
       : quiet_(quiet), tty_(isatty(2)), every_(tty_ ? every_s : std::max(every_s, 10.0)),
@@ -34,6 +37,14 @@ class Progress {
   void finish() {
     if (!quiet_ && tty_) std::fprintf(stderr, "\n");
   }
+
+  void progressed(const run::Run& r, std::uint64_t k) override {
+    if ((k & 255) != 0) return;
+    const std::uint64_t start = r.first_step(), total = r.cadence().total;
+    update(r.sim().strain(), r.sim().physics().rate, r.series().running_eta_r(),
+           (k - start) / std::max(elapsed(), 1e-9), double(k - start) / std::max<std::uint64_t>(total - start, 1));
+  }
+  void finished() override { finish(); }
 
  private:
   static double seconds_since(std::chrono::steady_clock::time_point t) {

@@ -1,4 +1,4 @@
-#include "apps/initial_state.hpp"
+#include "run/initial_state.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include "engine/packing.hpp"
 #include "io/lammps_data.hpp"
 
-namespace thicken::app {
+namespace thicken::run {
 
 InitialState make_initial_state(const Scene& scene) {
   InitialState st;
@@ -36,4 +36,4 @@ InitialState make_initial_state(const Scene& scene) {
   return st;  // velocities start on the imposed flow, as for a packing
 }
 
-}  // namespace thicken::app
+}  // namespace thicken::run

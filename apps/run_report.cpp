@@ -1,0 +1,127 @@
+#include "apps/run_report.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "run/averages.hpp"
+
+namespace thicken::app {
+
+namespace {
+
+using analysis::MeanEstimate;
+
+void print_estimate(const char* name, const MeanEstimate& e, const char* note = "") {
+  if (e.n == 0)  // the summary's first line says why
+    std::printf("  %-17s -\n", name);
+  else
+    std::printf("  %-17s %.5g +- %.2g%s%s\n", name, e.mean, e.error, note, e.converged ? "" : "  (not converged: run longer)");
+}
+
+void print_k(const analysis::KSummary& k) {
+  std::printf("  k = %d: R %.3g +- %.2g   P %.4g +- %.2g   S %.4g +- %.2g   S_max %.4g +- %.2g\n", k.k, k.R.mean,
+              k.R.error, k.P.mean, k.P.error, k.S.mean, k.S.error, k.S_max.mean, k.S_max.error);
+  // The caveats of the errors (in /analysis/k<K> too), on screen: "+- 0" from a few snapshots means
+  // nothing by itself.
+  for (const auto* e : {&k.R, &k.P, &k.S, &k.S_max}) {
+    const bool capped = e->method.find("capped") != std::string::npos;
+    const bool under = e->method.find("likely underestimated") != std::string::npos;
+    const bool unconverged = e->method.find("not converged") != std::string::npos;
+    if (capped || under || unconverged) {
+      std::printf("          errors: %s%s%s (%lld snapshots): likely underestimated, analyse more snapshots\n",
+                  capped ? "block capped at n/5" : "", capped && (under || unconverged) ? ", " : "",
+                  unconverged ? "not converged" : under ? "block shorter than tau_int" : "",
+                  static_cast<long long>(e->n));
+      break;
+    }
+  }
+}
+
+// The averages of the time series: eta_r (sigma_xz at rate 0), max overlap, contacts.
+void print_series(const run::SceneRun& r) {
+  const run::Series& ser = r.series();
+  const Scene& scene = r.scene();
+  const double smin = scene.run.strain_min;
+  const std::size_t used = ser.late(ser.strain).size();
+  if (used == 0)
+    std::printf("summary: %s  (no sample with %s > run.strain_min = %g: no averages; run longer than strain_min)\n",
+                scene.output.file.c_str(), ser.axis(), smin);
+  else
+    std::printf("summary: %s  (averages over %zu samples with %s > %g)\n", scene.output.file.c_str(), used, ser.axis(),
+                smin);
+  if (ser.by_time()) std::printf("  %-17s %s\n", "eta_r", run::kEtaRUndefined);
+  // at rate 0 the shear stress itself, averaged over time
+  const MeanEstimate e = ser.by_time() ? run::estimate(ser, ser.sxz) : run::estimate(ser, ser.eta_r, true);
+  print_estimate(ser.by_time() ? "sigma_xz" : "eta_r", e,
+                 ser.by_time() ? "  (averaged over time)" : "  (solvent 1 not included)");
+  if (e.n > 0 && !ser.by_time()) {
+    const double offset = run::eta_r_total_offset(r.sim().physics(), scene.system.phi);
+    std::printf("  %-17s %.5g +- %.2g  (with the solvent's 1 and Einstein's 2.5 phi = %.3g: as a rheometer)\n",
+                "eta_r total", e.mean + offset, e.error, offset - 1);
+  }
+  if (e.n > 0) std::printf("  %-17s %s\n", "error method", e.method.c_str());
+  std::printf("  %-17s %.4g d\n", "max overlap", ser.max_overlap());
+  if (const MeanEstimate c = run::estimate(ser, ser.contacts); c.n > 0)
+    std::printf("  %-17s %.4g\n", "contacts/particle", c.mean);
+  else
+    std::printf("  %-17s -\n", "contacts/particle");
+}
+
+}  // namespace
+
+int report_run(const run::SceneRun& r) {
+  const Scene& scene = r.scene();
+  const run::Series& ser = r.series();
+  const Simulation& sim = r.sim();
+  const Physics& ph = sim.physics();
+  if (r.run().ending() == run::Ending::numerical_failure) {
+    std::fprintf(stderr, "thicken: %s\n", r.status().c_str());
+    std::fprintf(stderr, "thicken: the output %s holds the %zu samples written before the failure\n",
+                 scene.output.file.c_str(), ser.size());
+    return 3;
+  }
+  print_series(r);
+  if (const auto& asum = r.clusters()) {
+    if (asum->n_samples == 0)
+      std::printf("  %-17s no analysed snapshot with %s > %g: no cluster averages\n", "clusters", ser.axis(),
+                  scene.run.strain_min);
+    for (const auto& k : asum->kneighbour) print_k(k);
+    const auto st = *r.analysis_stats();
+    std::printf("  %-17s %lld snapshots, %.3g s of analysis, engine waited %lld times (%.3g s)\n", "analysis",
+                static_cast<long long>(st.processed), st.work_seconds, static_cast<long long>(st.waits),
+                st.wait_seconds);
+  }
+  if (const auto& dtc = r.dt_check())
+    std::printf("  %-17s eta_r %.5g +- %.2g at dt, %.5g +- %.2g at dt/2 over %g strain: difference %.3g +- %.2g\n",
+                "dt check", dtc->eta_dt, dtc->err_dt, dtc->eta_half, dtc->err_half, dtc->window, dtc->difference(),
+                std::hypot(dtc->err_dt, dtc->err_half));
+  if (const SolverStats sv = sim.solver_stats(); sv.solves > 0) {
+    if (ph.direct_solver)
+      std::printf("  %-17s %lld sparse LDLT solves\n", "solver", static_cast<long long>(sv.solves));
+    else
+      std::printf("  %-17s %lld CG solves, %.1f iterations on average (max %d), residual <= %.2g\n", "solver",
+                  static_cast<long long>(sv.solves), double(sv.iterations) / double(sv.solves), sv.max_iterations,
+                  sv.max_error);
+  }
+  if (r.run().stopped_on() == "target_error")
+    std::printf("  %-17s relative error of eta_r <= run.target_error = %g at strain %.4g (of %g)\n", "stopped on",
+                scene.run.target_error, sim.strain(), scene.run.strain);
+  const std::uint64_t start = r.run().first_step(), done = r.run().last_step();
+  if (done == start && r.restarted()) {  // a restart with nothing left: say so rather than 0 particle-steps/s
+    std::printf("  %-17s nothing to run: the checkpoint is at step %llu, run.strain = %g needs %llu (raise "
+                "run.strain to continue)\n",
+                "wall time", static_cast<unsigned long long>(start), scene.run.strain,
+                static_cast<unsigned long long>(r.run().cadence().total));
+    return 0;
+  }
+  std::printf("  %-17s %.3f s  (%llu steps, dt %.4g, %lld pair-list builds)\n", "wall time", r.wall_s(),
+              static_cast<unsigned long long>(done), ph.dt, static_cast<long long>(sim.pairs().builds));
+  std::printf("  %-17s %.4g particle-steps/s  (%d threads)\n", "throughput", r.particle_steps_per_s(),
+              omp_get_max_threads());
+  return 0;
+}
+
+}  // namespace thicken::app

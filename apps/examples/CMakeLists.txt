@@ -12,4 +12,4 @@ endif()
 find_package(thicken 0.1 REQUIRED)
 
 add_executable(shear_in_code shear_in_code.cpp)
-target_link_libraries(shear_in_code PRIVATE thicken::engine thicken::analysis thicken::io)
+target_link_libraries(shear_in_code PRIVATE thicken::run thicken::engine thicken::analysis thicken::io)

@@ -1,14 +1,13 @@
-// thicken as a library: a scene built in code, a short sheared run driven step by step through the
-// engine, its relative viscosity from the stress (averaged as `thicken run` averages it) and the
-// contact network of the final state analysed by thicken::analysis.
+// thicken as a library: a scene built in code, a short sheared run through the run loop of
+// thicken::run (the one `thicken run` uses), its relative viscosity from the stress series (averaged
+// as `thicken run` averages it) and the contact network of the final state analysed by
+// thicken::analysis.
 //
 //   shear_in_code [SCENE.toml]
 //
 // With SCENE.toml it also writes the scene it ran (io::scene_to_toml), so that `thicken run
 // SCENE.toml` can run the same system: both start from the same packing and step the same way, so
 // both give the same eta_r (tests/install/test_install.sh).
-#include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -20,6 +19,8 @@
 #include "engine/packing.hpp"
 #include "engine/simulation.hpp"
 #include "io/scene.hpp"
+#include "run/initial_state.hpp"
+#include "run/run.hpp"
 
 using namespace thicken;
 
@@ -38,30 +39,16 @@ int main(int argc, char** argv) try {
   scene.output.sample_every = 0.01;
   scene.analysis.sample_every = 0.1;
 
-  const Packing pk = make_packing(scene.system.N, scene.system.L, scene.system.seed);
-  InitialState init;
-  init.L[0] = init.L[1] = init.L[2] = pk.L;
-  init.x = pk.x, init.y = pk.y, init.z = pk.z;  // velocities start on the imposed flow
-  Simulation sim(scene, init);
+  // The scene's packing (system.init = "pack"), velocities on the imposed flow.
+  Simulation sim(scene, run::make_initial_state(scene));
   const Physics& ph = sim.physics();
 
   // One sample every sample_every of strain: the mean stress of its steps (stress_every = 1).
-  const double per_step = ph.strain_per_step();
-  const std::uint64_t steps = ph.steps_of(scene.run.strain);
-  const auto every = std::max<std::uint64_t>(1, std::llround(scene.output.sample_every / per_step));
-  StressByTerm acc;
-  int in_sample = 0;
-  std::vector<double> eta_r;  // samples past strain_min
-  for (std::uint64_t k = 1; k <= steps; ++k) {
-    sim.step(true, &acc);
-    ++in_sample;
-    if (k % every != 0) continue;
-    acc.scale(1.0 / in_sample);
-    if (sim.strain() > scene.run.strain_min) eta_r.push_back(ph.eta_r(acc.total()[XZ]));
-    acc = StressByTerm{};
-    in_sample = 0;
-  }
-  const analysis::MeanEstimate eta = analysis::estimate_mean(eta_r);
+  run::Run r(sim, run::make_cadence(scene, ph), scene.run.strain_min);
+  r.advance();
+  if (r.failed()) throw NumericalError(r.failure());
+  const analysis::MeanEstimate eta = analysis::estimate_mean(r.series().late(r.series().eta_r));
+  const std::uint64_t steps = r.last_step();
 
   // The final state as a plain snapshot (positions in tag order); without contacts given, the
   // analysis finds the touching pairs itself, which must be the engine's contacts.
@@ -99,4 +86,7 @@ int main(int argc, char** argv) try {
 } catch (const InputError& e) {
   std::fprintf(stderr, "shear_in_code: %s\n", e.what());
   return 2;
+} catch (const NumericalError& e) {
+  std::fprintf(stderr, "shear_in_code: numerical failure: %s\n", e.what());
+  return 3;
 }

@@ -6,7 +6,8 @@ set(LIBS_engine thicken_engine thicken_analysis)  # analysis: the error of a mea
 set(LIBS_io thicken_io thicken_engine)
 set(LIBS_analysis thicken_analysis)
 set(LIBS_apps thicken_io thicken_engine thicken_analysis)
-foreach(area engine io analysis apps)
+set(LIBS_run thicken_run)
+foreach(area engine io analysis run apps)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(TEST_SOURCES)
     add_executable(test_${area} ${TEST_SOURCES})
@@ -16,10 +17,12 @@ foreach(area engine io analysis apps)
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()
 endforeach()
-# The command-line tests run the thicken executable.
-if(TARGET test_apps)
-  add_dependencies(test_apps thicken)
-endif()
+# The command-line tests run the thicken executable (the run loop's compare with it).
+foreach(area apps run)
+  if(TARGET test_${area})
+    add_dependencies(test_${area} thicken)
+  endif()
+endforeach()
 # Eigen's AVX-512 reductions, inlined here, trip GCC 12's false maybe-uninitialized warning inside
 # GCC's own intrinsics headers (_mm512_undefined_*).
 set_source_files_properties(engine/test_dissipative.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

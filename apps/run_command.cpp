@@ -46,15 +46,16 @@ int run_command(const RunOptions& opt) {
   if (!opt.quiet)
     std::fprintf(stderr, "thicken run %s -> %s: N %zu, L %.4g, rate %.4g, k %.4g, dt %.4g, %llu steps, %d threads\n",
                  opt.scene.c_str(), scene.output.file.c_str(), sim.particles().size(), sim.box().L[0],
-                 sim.physics().rate, sim.physics().kn, sim.dt(), static_cast<unsigned long long>(r.run().cadence().total),
-                 omp_get_max_threads());
+                 sim.physics().rate, sim.physics().kn, sim.dt(),
+                 static_cast<unsigned long long>(r.run().cadence().total), omp_get_max_threads());
   r.advance({&progress});
   if (r.run().ending() == run::Ending::output_failure) {  // exit 1: the input was fine
     const run::Series& ser = r.series();
     std::fprintf(stderr, "thicken: error: %s\n", r.run().failure().c_str());
     std::fprintf(stderr, "thicken: the output %s holds what was flushed before the failure (up to %zu samples, "
                  "strain %.4g)%s\n", scene.output.file.c_str(), ser.size(), ser.last_strain(),
-                 r.run().cadence().checkpoint ? "; its last checkpoint is whole: free space and run again with --restart" : "");
+                 r.run().cadence().checkpoint ? "; its last checkpoint is whole: free space and run again with --restart"
+                                              : "");
     return 1;
   }
   r.write_summary();

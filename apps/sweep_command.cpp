@@ -37,6 +37,7 @@
 #include "io/sweep_file.hpp"
 #include "io/sweep_summary.hpp"
 #include "io/toml_nesting.hpp"
+#include "run/run_files.hpp"
 #include "apps/sweep_slurm.hpp"
 
 namespace thicken::app {
@@ -50,7 +51,7 @@ using io::SweepPoint;
 struct PointFiles {
   std::string h5, ckpt, log, done, failed, running;
   PointFiles(const std::string& dir, const std::string& name)
-      : h5(dir + "/" + name + ".h5"), ckpt(h5 + ".ckpt"), log(dir + "/" + name + ".log"),
+      : h5(dir + "/" + name + ".h5"), ckpt(run::checkpoint_of(h5)), log(dir + "/" + name + ".log"),
         done(dir + "/" + name + ".done"), failed(dir + "/" + name + ".failed"),
         running(dir + "/" + name + ".running") {}
 };

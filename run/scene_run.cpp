@@ -107,13 +107,15 @@ void SceneRun::finish() {
     sum.set_attr("analysis_wait_s", st.wait_seconds);
     sum.set_attr("analysis_work_s", st.work_seconds);
   }
-  write_sxz_spectrum(out_, series(), s.analysis.welch_segment, start_.cadence.sample * sim().physics().strain_per_step());
+  const double sample_interval = start_.cadence.sample * sim().physics().strain_per_step();
+  write_sxz_spectrum(out_, series(), s.analysis.welch_segment, sample_interval);
   out_.flush();
   if (io::file_identity(s.output.file) != identity_)
     throw IoError(fmt::format("{}: the output was removed or replaced by another program while the run wrote it: what "
                               "the run wrote is not there{}",
                               s.output.file,
-                              start_.cadence.checkpoint ? "; its last checkpoint is whole: run again with --restart" : ""));
+                              start_.cadence.checkpoint ? "; its last checkpoint is whole: run again with --restart"
+                                                        : ""));
 }
 
 std::optional<analysis::HandoffStats> SceneRun::analysis_stats() const {

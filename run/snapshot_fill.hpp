@@ -1,7 +1,7 @@
 #pragma once
 // How the engine's state becomes the analyses' plain snapshot (positions in tag order, box, and
-// with_contacts the contact list): given to the observers that need one by whoever drives the run
-// (`thicken run`: apps/engine_snapshot.cpp, which knows the contact law).
+// with_contacts the contact list), given to the observers that need one by whoever drives the run
+// (`thicken run`: fill_snapshot of apps/engine_snapshot.cpp).
 #include "analysis/snapshot.hpp"
 #include "engine/simulation.hpp"
 

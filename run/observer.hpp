@@ -19,7 +19,8 @@ class Observer {
   virtual bool needs_virials(std::uint64_t /*k*/) const { return false; }
   // The engine's state after step k.
   virtual void stepped(const Run& /*run*/, std::uint64_t /*k*/) {}
-  // A sample of the time series, closed by the step just made and already in run.series().
+  // A sample of the time series, closed by the step just made (run.series() takes it after the
+  // observers, so that a failed write leaves it out of what the run says it wrote).
   virtual void sampled(const Run& /*run*/, const io::TimeSample& /*s*/) {}
   // Step k is done: its sample, stop rules and checkpoint too.
   virtual void progressed(const Run& /*run*/, std::uint64_t /*k*/) {}

@@ -17,7 +17,7 @@ foreach(area engine io analysis run apps)
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()
 endforeach()
-# The command-line tests run the thicken executable (the run loop's compare with it).
+# The command-line tests run the thicken executable; the run library's tests compare with it.
 foreach(area apps run)
   if(TARGET test_${area})
     add_dependencies(test_${area} thicken)

@@ -9,11 +9,12 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "engine/fast_log.hpp"
-#include "engine/pair_compact.hpp"
 #include "engine/contact_dashpot.hpp"
+#include "engine/lubrication_law.hpp"
+#include "engine/pair_compact.hpp"
 #include "engine/pair_noise.hpp"
 #include "engine/row_expand.hpp"
+#include "engine/vec3.hpp"
 
 namespace thicken {
 
@@ -30,16 +31,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   chunks_.resize(nchunks);
   const Physics ph = phys_;
   const Box box = box_in;
-  const double a = ph.radius, inv_a = 1.0 / ph.radius;
+  const double a = ph.radius;
   const double jump = box.velocity_jump();
-  const double cut2 = ph.cutoff * ph.cutoff;
   const double noise_scale = Noise ? std::sqrt(2 * ph.kT / ph.dt) : 0.0;
   const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
-  const double c_squeeze = ph.c_squeeze, c_squeeze_log = ph.squeeze_log ? ph.c_squeeze * 0.9 : 0.0;
-  const double c_shear = ph.c_shear, c_pump = ph.c_pump, delta = ph.lub_delta;
-  const double spin_shift_a = a * ph.lammps_spin_shift;
-  const double gap_shift = ph.lub_gap_shift(), cp_flow = ph.contact_point_flow_rate();
   const double c_dash = ph.c_dash;
+  const LubricationLaw lub_law(ph);
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -87,9 +84,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
-                                                    pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, inv_a, jump, cut2, noise_scale, \
-                                                    sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
-                                                    c_pump, delta, spin_shift_a, gap_shift, cp_flow, c_dash, n, ph, pair_virial)
+                                                    pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, jump, noise_scale, \
+                                                    sqrt_c_shear, sqrt_c_pump, c_dash, lub_law, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -181,43 +177,21 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
         if constexpr (Contact) b.vn[m] = vn;
         double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
-        if constexpr (Lub) {
-          // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1; LAMMPS' clamp under
-          // validation.gap_clamp).
-          const double xi = lubrication_xi(-overlap * inv_a, gap_shift, delta);
-          // Listed pairs beyond the cutoff (the skin) give exactly zero: every coefficient times 0.
-          const double live = r2 < cut2 ? 1.0 : 0.0;
-          const double X = live / xi;
-          // log(1/xi) for xi < 1, else 0 (log of 1 is exactly 0): no branch, so the loop vectorises
-          const double Lg = live * (0.0 - log_branch_free(std::min(xi, 1.0)));
-          const double a_sq = c_squeeze * X + c_squeeze_log * Lg;
-          const double a_sh = c_shear * Lg;
-          const double a_pu = c_pump * Lg;
-          // Validation only, else 0 (docs/validation.md). LAMMPS' rotation reference: the pair modes
-          // see the spin sum less rate (Lz - 1) in y, so the tangential velocity gains
-          // a (rate (Lz - 1) y) x n. LAMMPS' contact-point flow: du gains overlap rate n_z x.
-          const double fl = cp_flow * overlap * nz;
-          const double lvn = vn + fl * nx;
-          const double lutx = (utx + fl * (1.0 - nx * nx)) + spin_shift_a * nz, luty = uty - fl * (nx * ny);
-          const double lutz = (utz - fl * (nx * nz)) - spin_shift_a * nx;
-          fx = a_sq * lvn * nx + a_sh * lutx;
-          fy = a_sq * lvn * ny + a_sh * luty;
-          fz = a_sq * lvn * nz + a_sh * lutz;
-          const double shx = a_sh * lutx, shy = a_sh * luty, shz = a_sh * lutz;
-          const double tx = a * (ny * shz - nz * shy), ty = a * (nz * shx - nx * shz), tz = a * (nx * shy - ny * shx);
-          // pump torque -c_p (I - nn)(w_i - w_j) on i, the opposite on j
-          const double ox = wix - wx[j], oy = wiy - wy[j], oz = wiz - wz[j];
-          const double on = ox * nx + oy * ny + oz * nz;
-          const double px = a_pu * (ox - on * nx), py = a_pu * (oy - on * ny), pz = a_pu * (oz - on * nz);
-          tix = tx - px, tiy = ty - py, tiz = tz - pz;
-          tjx = tx + px, tjy = ty + py, tjz = tz + pz;
+        if constexpr (Lub) {  // lubrication (§1.1) and its noise (§1.5)
+          const Vec3 n{nx, ny, nz};
+          const LubricationResistance c = lub_law.resistance(r2, overlap);
+          const LubricationForce l =
+              lub_law.force(c, overlap, vn, {utx, uty, utz}, n, {wix - wx[j], wiy - wy[j], wiz - wz[j]});
+          fx = l.f.x, fy = l.f.y, fz = l.f.z;
+          tix = l.ti.x, tiy = l.ti.y, tiz = l.ti.z;
+          tjx = l.tj.x, tjy = l.tj.y, tjz = l.tj.z;
           if constexpr (Stress) b.lfx[m] = fx, b.lfy[m] = fy, b.lfz[m] = fz;
           if constexpr (Noise) {
             double g[7];
             get_g(m, g);
             // The contact dashpot's noise rides on the squeeze mode's (FDT for both).
-            const double a_n = a_sq + dashpot_in_contact(overlap, c_dash);
-            const PairNoise k = pair_noise(g, b.sgn[m], noise_scale, a_n, Lg, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
+            const double a_n = c.squeeze + dashpot_in_contact(overlap, c_dash);
+            const PairNoise k = pair_noise(g, b.sgn[m], noise_scale, a_n, c.log, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
             fx += k.bx, fy += k.by, fz += k.bz;
             tix = (tix + k.nbx) + k.qx, tiy = (tiy + k.nby) + k.qy, tiz = (tiz + k.nbz) + k.qz;
             tjx = (tjx + k.nbx) - k.qx, tjy = (tjy + k.nby) - k.qy, tjz = (tjz + k.nbz) - k.qz;

@@ -1,6 +1,6 @@
 #pragma once
 // The model's constants derived once from a scene (model.md §1, §5), in reduced units m = d = kT = 1
-// unless the scene says otherwise. Pair kernels read only this struct.
+// unless the scene says otherwise. The pair laws (engine/*_law.hpp) take their constants from it.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -39,7 +39,7 @@ struct Physics {
   // LAMMPS peer artefacts, for validation only (ValidationParams, docs/validation.md)
   double lammps_spin_shift = 0.0;  // rate (Lz - 1): taken off the pair's spin sum (y) in the lubrication modes
   bool boundary_noise = false, one_body_stresslet = false, unsymmetrised_xz = false;
-  bool gap_clamp = false;           // LAMMPS' clamp of the lubrication gap (lubrication_xi)
+  bool gap_clamp = false;           // LAMMPS' clamp of the lubrication gap (lubrication_law.hpp)
   bool contact_point_flow = false;  // LAMMPS' contact-point flow: the pair modes see du + overlap rate n_z x
   bool cap_with_dashpot = false;    // LAMMPS' Coulomb cap on the whole normal force, dashpot included
   // integration
@@ -68,11 +68,6 @@ struct Physics {
   // eta_r = sigma_xz / (eta0 rate), without the solvent's 1; NaN without shear or solvent.
   double eta_r(double sigma_xz) const { return rate > 0 && eta0 > 0 ? sigma_xz / (eta0 * rate) : NAN; }
 };
-
-// The scaled gap at which the lubrication resistances are evaluated: model.md's max(xi, 0) + delta
-// (shift = delta), or LAMMPS' clamp max(xi, delta) (shift = 0, validation.gap_clamp). One expression
-// for both, bit for bit max(xi, 0) + delta when shift = delta.
-inline double lubrication_xi(double xi, double shift, double delta) { return std::max(xi + shift, delta); }
 
 // Derives the constants; throws InputError for inconsistent combinations.
 Physics make_physics(const Scene& scene);

@@ -1,7 +1,7 @@
 #pragma once
 // The resistance matrix of the dissipative forces, R (6N x 6N, symmetric positive semi-definite):
-// pairwise regularised lubrication (model.md §1.1, exactly the coefficients of the force pass) plus
-// the diagonal Stokes drag. The lubrication forces are linear in the velocities V = (v_i, w_i), so
+// pairwise regularised lubrication (model.md §1.1: the force pass's LubricationLaw, differentiated)
+// plus the diagonal Stokes drag. The lubrication forces are linear in the velocities V = (v_i, w_i), so
 //   F_lub(V') = F_lub(V) - R_lub (V' - V)
 // for any two velocity fields at the same positions; the implicit and overdamped integrators rely on
 // that identity. Unknowns are ordered 6 i + (vx vy vz wx wy wz) in storage order.
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/lees_edwards.hpp"
+#include "engine/lubrication_law.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/particles.hpp"
 #include "engine/physics.hpp"
@@ -22,7 +23,7 @@ using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 class ResistanceMatrix {
  public:
-  explicit ResistanceMatrix(const Physics& phys) : ph_(phys) {}
+  explicit ResistanceMatrix(const Physics& phys) : ph_(phys), lub_(phys) {}
 
   // A = diag_t (translational diagonal) + diag_r (rotational) + scale * R_lub at the current
   // positions. The sparsity pattern (one 6x6 block per list pair and per particle) is rebuilt only
@@ -43,16 +44,21 @@ class ResistanceMatrix {
   void pair_coefficients(const Particles& p, const Box& box, const PairList& list);
 
   Physics ph_;
+  LubricationLaw lub_;
   SparseRowMatrix a_;
   std::int64_t pattern_builds_ = -1;  // list.builds the pattern belongs to
   std::size_t pattern_pairs_ = 0;
   // Per particle, its blocks in ascending column order: the neighbour's index and which pair it is
   // (pair q, with the particle as first member: +q+1; as second: -(q+1); the diagonal block: 0).
   std::vector<std::int32_t> block_start_, block_col_, block_pair_;
-  // Per pair: unit vector n from first to second, the squeeze, shear and pump coefficients (zero
-  // beyond the lubrication cutoff) and the distance r.
-  static constexpr int kCoef = 7;
-  std::vector<double> coef_;  // kCoef per pair
+  // Per pair: unit vector n from first to second, its resistances (zero beyond the lubrication
+  // cutoff) and the distance r.
+  struct PairCoefficients {
+    Vec3 n;
+    LubricationResistance resistance;
+    double r;
+  };
+  std::vector<PairCoefficients> coef_;
 };
 
 }  // namespace thicken

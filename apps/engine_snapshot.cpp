@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "engine/contact_law.hpp"
+#include "engine/friction_law.hpp"
+
 namespace thicken::app {
 
 void fill_snapshot(const Simulation& sim, analysis::Snapshot& out, bool with_contacts) {
@@ -22,6 +25,8 @@ void fill_snapshot(const Simulation& sim, analysis::Snapshot& out, bool with_con
   }
   out.contacts.clear();
   if (!with_contacts) return;
+  const ContactLaw contact_law(ph);
+  const FrictionLaw friction_law(ph);
   for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
     for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
       const std::int32_t j = list.col[q];
@@ -29,8 +34,8 @@ void fill_snapshot(const Simulation& sim, analysis::Snapshot& out, bool with_con
       box.minimum_image(dx, dy, dz);
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
       if (r >= 2 * ph.radius) continue;
-      const double ft = ph.kt * std::sqrt(list.hx[q] * list.hx[q] + list.hy[q] * list.hy[q] + list.hz[q] * list.hz[q]);
-      out.contacts.push_back({p.tag[i], p.tag[j], ph.kn * (2 * ph.radius - r), ft});
+      const double ft = friction_law.force_magnitude({list.hx[q], list.hy[q], list.hz[q]});
+      out.contacts.push_back({p.tag[i], p.tag[j], contact_law.spring(2 * ph.radius - r), ft});
     }
 }
 

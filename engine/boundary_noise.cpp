@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/contact_dashpot.hpp"
+#include "engine/contact_law.hpp"
 #include "engine/lubrication_law.hpp"
 #include "engine/pair_noise.hpp"
 
@@ -13,8 +13,9 @@ std::int64_t BoundaryNoise::apply(Particles& p, const Box& box, const PairList& 
   const double a = ph.radius;
   const double noise_scale = std::sqrt(2 * ph.kT / ph.dt);
   const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
-  // The pass's law (pair_forces.cpp), so that its draw is rebuilt exactly.
+  // The pass's laws (pair_forces.cpp), so that its draw is rebuilt exactly.
   const LubricationLaw lub_law(ph);
+  const ContactLaw contact_law(ph);
   std::int64_t crossed = 0;
   const auto n = static_cast<std::int64_t>(p.size());
   for (std::int64_t i = 0; i < n; ++i)
@@ -30,7 +31,7 @@ std::int64_t BoundaryNoise::apply(Particles& p, const Box& box, const PairList& 
       const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
       const double overlap = 2 * a - r;
       const LubricationResistance c = lub_law.resistance(r2, overlap);
-      const double a_sq = c.squeeze + dashpot_in_contact(overlap, ph.c_dash);
+      const double a_sq = c.squeeze + contact_law.dashpot(overlap);
       const double Lg = c.log;
       const std::uint64_t key = list.noise_key[q];
       const double sgn = list.noise_flip[q] ? -noise_scale : noise_scale;

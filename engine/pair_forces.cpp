@@ -9,7 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "engine/contact_dashpot.hpp"
+#include "engine/contact_law.hpp"
+#include "engine/friction_law.hpp"
 #include "engine/lubrication_law.hpp"
 #include "engine/pair_compact.hpp"
 #include "engine/pair_noise.hpp"
@@ -33,10 +34,12 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const Box box = box_in;
   const double a = ph.radius;
   const double jump = box.velocity_jump();
+  // The pair laws, evaluated per pair below (this loop does the geometry, the sums and the virials).
+  const LubricationLaw lub_law(ph);
+  const ContactLaw contact_law(ph);
+  const FrictionLaw friction_law(ph);
   const double noise_scale = Noise ? std::sqrt(2 * ph.kT / ph.dt) : 0.0;
   const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
-  const double c_dash = ph.c_dash;
-  const LubricationLaw lub_law(ph);
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -85,7 +88,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
                                                     pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, jump, noise_scale, \
-                                                    sqrt_c_shear, sqrt_c_pump, c_dash, lub_law, n, ph, pair_virial)
+                                                    sqrt_c_shear, sqrt_c_pump, lub_law, contact_law, friction_law, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -190,7 +193,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
             double g[7];
             get_g(m, g);
             // The contact dashpot's noise rides on the squeeze mode's (FDT for both).
-            const double a_n = c.squeeze + dashpot_in_contact(overlap, c_dash);
+            const double a_n = c.squeeze + contact_law.dashpot(overlap);
             const PairNoise k = pair_noise(g, b.sgn[m], noise_scale, a_n, c.log, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
             fx += k.bx, fy += k.by, fz += k.bz;
             tix = (tix + k.nbx) + k.qx, tiy = (tiy + k.nby) + k.qy, tiz = (tiz + k.nbz) + k.qz;
@@ -225,43 +228,28 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           for (std::int32_t k = 0; k < np; ++k) b.touch[k] = 0;
         for (std::int32_t t = 0; t < nc; ++t) {
           const std::int32_t m = b.cm[t], q = q0 + m;
-          const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m], overlap = b.overlap[m];
-          const double fn = ph.kn * overlap;  // Hookean repulsion (§1.2); friction's cap sees this part only
-          const double fc = c_dash * b.vn[m] - fn;  // with the normal dashpot (exactly -fn without one)
-          const double cx = fc * nx, cy = fc * ny, cz = fc * nz;
-          double fx = cx, fy = cy, fz = cz;
+          const Vec3 n{b.nx[m], b.ny[m], b.nz[m]};
+          const double overlap = b.overlap[m];
+          const ContactNormal normal = contact_law.normal(overlap, b.vn[m]);  // §1.2; friction §1.3
+          const Vec3 fc = normal.along_n * n;
+          Vec3 f = fc;
           if (overlap > part.max_overlap) {
             part.max_overlap = overlap;
             part.worst_i = tag[ci[m]];
             part.worst_j = tag[cj[m]];
           }
-          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.dx[m], b.dy[m], b.dz[m], cx, cy, cz);
+          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.dx[m], b.dy[m], b.dz[m], fc.x, fc.y, fc.z);
           if constexpr (Friction) {
             b.touch[m] = 1;
-            // Cundall-Strack spring: increment, project onto the tangent plane, cap (§1.3).
-            double hx = hxs[q] + b.utx[m] * spring_dt;
-            double hy = hys[q] + b.uty[m] * spring_dt;
-            double hz = hzs[q] + b.utz[m] * spring_dt;
-            const double hn = hx * nx + hy * ny + hz * nz;
-            hx -= hn * nx, hy -= hn * ny, hz -= hn * nz;
-            double ftx = ph.kt * hx, fty = ph.kt * hy, ftz = ph.kt * hz;
-            const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-            // Coulomb on the spring force (model.md §1.3), or on |spring + dashpot| as LAMMPS' gran/hooke
-            // (validation.friction_cap_with_dashpot): the same bits without a dashpot, |-fn| = fn.
-            const double cap_t = ph.mu * (ph.cap_with_dashpot ? std::abs(fc) : fn);
-            if (ft2 > cap_t * cap_t) {  // slip: the stored spring sits on the Coulomb cone
-              const double scale = cap_t / std::sqrt(ft2);
-              hx *= scale, hy *= scale, hz *= scale;
-              ftx *= scale, fty *= scale, ftz *= scale;
-            }
-            hxs[q] = hx, hys[q] = hy, hzs[q] = hz;
-            fx += ftx, fy += fty, fz += ftz;
-            const double tx = a * (ny * ftz - nz * fty), ty = a * (nz * ftx - nx * ftz), tz = a * (nx * fty - ny * ftx);
-            b.tix[m] = tx + b.tix[m], b.tiy[m] = ty + b.tiy[m], b.tiz[m] = tz + b.tiz[m];
-            b.tjx[m] = tx + b.tjx[m], b.tjy[m] = ty + b.tjy[m], b.tjz[m] = tz + b.tjz[m];
-            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.dx[m], b.dy[m], b.dz[m], ftx, fty, ftz);
+            Vec3 spring{hxs[q], hys[q], hzs[q]};
+            const FrictionForce ft = friction_law.advance(spring, {b.utx[m], b.uty[m], b.utz[m]}, spring_dt, n, normal);
+            hxs[q] = spring.x, hys[q] = spring.y, hzs[q] = spring.z;
+            f = f + ft.f;
+            b.tix[m] = ft.torque.x + b.tix[m], b.tiy[m] = ft.torque.y + b.tiy[m], b.tiz[m] = ft.torque.z + b.tiz[m];
+            b.tjx[m] = ft.torque.x + b.tjx[m], b.tjy[m] = ft.torque.y + b.tjy[m], b.tjz[m] = ft.torque.z + b.tjz[m];
+            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.dx[m], b.dy[m], b.dz[m], ft.f.x, ft.f.y, ft.f.z);
           }
-          b.fx[m] = fx + b.fx[m], b.fy[m] = fy + b.fy[m], b.fz[m] = fz + b.fz[m];
+          b.fx[m] = f.x + b.fx[m], b.fy[m] = f.y + b.fy[m], b.fz[m] = f.z + b.fz[m];
         }
         if constexpr (Friction) {  // springs die when the contact opens (a few pairs per step)
           std::uint8_t* __restrict held = list.spring.data() + q0;

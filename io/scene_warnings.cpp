@@ -17,7 +17,7 @@ std::vector<std::string> scene_warnings(const Scene& s) {
     w.push_back(
         "thermal.lubrication_noise = false with lubrication and kT > 0 breaks fluctuation-dissipation (FDT): "
         "the lubrication modes are damped without their noise");
-  // The contact dashpot's noise is drawn with the lubrication's pair noise (engine/contact_dashpot.hpp).
+  // The contact dashpot's noise is drawn with the lubrication's pair noise (engine/contact_law.hpp).
   if (s.contact.enabled && s.contact.damping_ratio > 0 && s.thermal.kT > 0 &&
       !(lubricated && s.thermal.lubrication_noise))
     w.push_back(

@@ -5,17 +5,17 @@
 #include "engine/contact_law.hpp"
 #include "engine/lubrication_law.hpp"
 #include "engine/pair_noise.hpp"
+#include "engine/vec3.hpp"
 
 namespace thicken {
 
 std::int64_t BoundaryNoise::apply(Particles& p, const Box& box, const PairList& list, std::uint64_t step) const {
   const Physics& ph = phys_;
   const double a = ph.radius;
-  const double noise_scale = std::sqrt(2 * ph.kT / ph.dt);
-  const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
   // The pass's laws (pair_forces.cpp), so that its draw is rebuilt exactly.
   const LubricationLaw lub_law(ph);
   const ContactLaw contact_law(ph);
+  const PairNoiseLaw noise_law(ph);
   std::int64_t crossed = 0;
   const auto n = static_cast<std::int64_t>(p.size());
   for (std::int64_t i = 0; i < n; ++i)
@@ -28,23 +28,22 @@ std::int64_t BoundaryNoise::apply(Particles& p, const Box& box, const PairList& 
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (!lub_law.acts(r2)) continue;
       const double r = std::sqrt(r2), inv_r = 1.0 / r;
-      const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
+      const Vec3 nv{dx * inv_r, dy * inv_r, dz * inv_r};
       const double overlap = 2 * a - r;
       const LubricationResistance c = lub_law.resistance(r2, overlap);
-      const double a_sq = c.squeeze + contact_law.dashpot(overlap);
-      const double Lg = c.log;
+      const double dashpot = contact_law.dashpot(overlap);
       const std::uint64_t key = list.noise_key[q];
-      const double sgn = list.noise_flip[q] ? -noise_scale : noise_scale;
+      const double sgn = noise_law.signed_scale(list.noise_flip[q]);
       double g[8], h[8];
       pass_.unit8(step, static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), g);
       mirror_.unit8(step, static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key), h);
-      const PairNoise was = pair_noise(g, sgn, noise_scale, a_sq, Lg, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
-      const PairNoise own = pair_noise(h, sgn, noise_scale, a_sq, Lg, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
+      const PairNoise was = noise_law.force(g, sgn, c, dashpot, nv);
+      const PairNoise own = noise_law.force(h, sgn, c, dashpot, nv);
       // j had -b and torque nb - q from the pass; it gets -b' and nb' - q' instead.
-      p.fx[j] += was.bx - own.bx, p.fy[j] += was.by - own.by, p.fz[j] += was.bz - own.bz;
-      p.tx[j] += (own.nbx - own.qx) - (was.nbx - was.qx);
-      p.ty[j] += (own.nby - own.qy) - (was.nby - was.qy);
-      p.tz[j] += (own.nbz - own.qz) - (was.nbz - was.qz);
+      p.fx[j] += was.b.x - own.b.x, p.fy[j] += was.b.y - own.b.y, p.fz[j] += was.b.z - own.b.z;
+      p.tx[j] += (own.nb.x - own.q.x) - (was.nb.x - was.q.x);
+      p.ty[j] += (own.nb.y - own.q.y) - (was.nb.y - was.q.y);
+      p.tz[j] += (own.nb.z - own.q.z) - (was.nb.z - was.q.z);
       ++crossed;
     }
   return crossed;

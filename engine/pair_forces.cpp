@@ -38,8 +38,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const LubricationLaw lub_law(ph);
   const ContactLaw contact_law(ph);
   const FrictionLaw friction_law(ph);
-  const double noise_scale = Noise ? std::sqrt(2 * ph.kT / ph.dt) : 0.0;
-  const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
+  const PairNoiseLaw noise_law(ph);
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -87,8 +86,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
-                                                    pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, jump, noise_scale, \
-                                                    sqrt_c_shear, sqrt_c_pump, lub_law, contact_law, friction_law, n, ph, pair_virial)
+                                                    pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, jump, lub_law, \
+                                                    contact_law, friction_law, noise_law, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -131,16 +130,14 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
       // The pair noise's random numbers (§1.5), before the pair loop which projects them: one Philox4x32
       // call per pair, batched and vectorised, for the uniform numbers; the Gaussian ones
-      // (two calls) drawn per pair into g0 .. g6. The same physical noise whichever particle is i:
-      // the normal term flips with n by itself, the tangential and pump vectors (built from g, not n)
-      // need the sign, kept in sgn with the amplitude.
+      // (two calls) drawn per pair into g0 .. g6; the amplitude with the sign seen from i in sgn.
       const bool gaussian = noise_.gaussian();
       if constexpr (Noise) {
         // The counter word of a pair (lower tag << 32 | higher tag) and the sign seen from i, both
         // kept in the list since its build.
         const std::uint64_t* __restrict ctr = noise_key + q0;
         const std::uint8_t* __restrict flip = noise_flip + q0;
-        for (std::int32_t m = 0; m < np; ++m) b.sgn[m] = flip[m] ? -noise_scale : noise_scale;  // vectorised
+        for (std::int32_t m = 0; m < np; ++m) b.sgn[m] = noise_law.signed_scale(flip[m]);  // vectorised
         if (gaussian) {
           for (std::int32_t m = 0; m < np; ++m) {
             double g[8];
@@ -192,13 +189,11 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           if constexpr (Noise) {
             double g[7];
             get_g(m, g);
-            // The contact dashpot's noise rides on the squeeze mode's (FDT for both).
-            const double a_n = c.squeeze + contact_law.dashpot(overlap);
-            const PairNoise k = pair_noise(g, b.sgn[m], noise_scale, a_n, c.log, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
-            fx += k.bx, fy += k.by, fz += k.bz;
-            tix = (tix + k.nbx) + k.qx, tiy = (tiy + k.nby) + k.qy, tiz = (tiz + k.nbz) + k.qz;
-            tjx = (tjx + k.nbx) - k.qx, tjy = (tjy + k.nby) - k.qy, tjz = (tjz + k.nbz) - k.qz;
-            if constexpr (Stress) b.bx[m] = k.bx, b.by[m] = k.by, b.bz[m] = k.bz;
+            const PairNoise k = noise_law.force(g, b.sgn[m], c, contact_law.dashpot(overlap), n);
+            fx += k.b.x, fy += k.b.y, fz += k.b.z;
+            tix = (tix + k.nb.x) + k.q.x, tiy = (tiy + k.nb.y) + k.q.y, tiz = (tiz + k.nb.z) + k.q.z;
+            tjx = (tjx + k.nb.x) - k.q.x, tjy = (tjy + k.nb.y) - k.q.y, tjz = (tjz + k.nb.z) - k.q.z;
+            if constexpr (Stress) b.bx[m] = k.b.x, b.by[m] = k.b.y, b.bz[m] = k.b.z;
           }
         }
         b.fx[m] = fx, b.fy[m] = fy, b.fz[m] = fz;

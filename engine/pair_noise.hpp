@@ -4,33 +4,46 @@
 // which must rebuild the pass's numbers exactly.
 #include <cmath>
 
+#include "engine/lubrication_law.hpp"
+#include "engine/physics.hpp"
+#include "engine/vec3.hpp"
+
 namespace thicken {
 
 struct PairNoise {
-  double bx, by, bz;     // force on i (j gets -b)
-  double nbx, nby, nbz;  // torque of the tangential force, on i and on j alike
-  double qx, qy, qz;     // pump torque, +q on i and -q on j
+  Vec3 b;   // force on i (j gets -b)
+  Vec3 nb;  // torque of the tangential force, on i and on j alike
+  Vec3 q;   // pump torque, +q on i and -q on j
 };
 
-// Amplitude sqrt(2 kT A / dt) per mode, FDT mode by mode: noise_scale = sqrt(2 kT / dt), sgn the
-// same with the sign the pair's tag order gives, a_sq and Lg the squeeze and log coefficients of
-// the pair's gap. The tangential and pump vectors are three numbers each projected onto the plane
-// normal to n.
-inline __attribute__((always_inline)) PairNoise pair_noise(const double* g, double sgn, double noise_scale, double a_sq,
-                                                           double Lg, double sqrt_c_shear, double sqrt_c_pump, double nx,
-                                                           double ny, double nz, double a) {
-  PairNoise k;
-  const double sqrt_l = std::sqrt(Lg);
-  const double bn = noise_scale * std::sqrt(a_sq) * g[0];
-  const double bt = sgn * sqrt_c_shear * sqrt_l;
-  const double gn = g[1] * nx + g[2] * ny + g[3] * nz;
-  const double btx = bt * (g[1] - gn * nx), bty = bt * (g[2] - gn * ny), btz = bt * (g[3] - gn * nz);
-  k.bx = bn * nx + btx, k.by = bn * ny + bty, k.bz = bn * nz + btz;
-  k.nbx = a * (ny * btz - nz * bty), k.nby = a * (nz * btx - nx * btz), k.nbz = a * (nx * bty - ny * btx);
-  const double bp = sgn * sqrt_c_pump * sqrt_l;
-  const double gp = g[4] * nx + g[5] * ny + g[6] * nz;
-  k.qx = bp * (g[4] - gp * nx), k.qy = bp * (g[5] - gp * ny), k.qz = bp * (g[6] - gp * nz);
-  return k;
-}
+class PairNoiseLaw {
+ public:
+  explicit PairNoiseLaw(const Physics& ph)
+      : scale_(std::sqrt(2 * ph.kT / ph.dt)),
+        sqrt_c_shear_(std::sqrt(ph.c_shear)),
+        sqrt_c_pump_(std::sqrt(ph.c_pump)),
+        a_(ph.radius) {}
+
+  // The amplitude scale sqrt(2 kT / dt) with the sign the pair's tag order gives (flip: i has the
+  // higher tag). The same physical noise whichever particle is i: the normal term flips with n by
+  // itself, the tangential and pump vectors (built from g, not n) need the sign.
+  inline __attribute__((always_inline)) double signed_scale(bool flip) const { return flip ? -scale_ : scale_; }
+
+  // Amplitude sqrt(2 kT A / dt) per mode, FDT mode by mode, with the resistances c of the pair's gap
+  // and, in the squeeze mode, the contact dashpot's (contact_law.hpp). sgn = signed_scale(flip).
+  // The tangential and pump vectors are three numbers each projected onto the plane normal to n.
+  inline __attribute__((always_inline)) PairNoise force(const double* g, double sgn, const LubricationResistance& c,
+                                                       double dashpot, Vec3 n) const {
+    const double sqrt_l = std::sqrt(c.log);
+    const double bn = scale_ * std::sqrt(c.squeeze + dashpot) * g[0];
+    const double bt = sgn * sqrt_c_shear_ * sqrt_l;
+    const Vec3 t = bt * tangential({g[1], g[2], g[3]}, n);
+    const double bp = sgn * sqrt_c_pump_ * sqrt_l;
+    return {bn * n + t, surface_torque(a_, n, t), bp * tangential({g[4], g[5], g[6]}, n)};
+  }
+
+ private:
+  double scale_, sqrt_c_shear_, sqrt_c_pump_, a_;
+};
 
 }  // namespace thicken

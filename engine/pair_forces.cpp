@@ -9,11 +9,13 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "engine/fast_log.hpp"
+#include "engine/contact_law.hpp"
+#include "engine/friction_law.hpp"
+#include "engine/lubrication_law.hpp"
 #include "engine/pair_compact.hpp"
-#include "engine/contact_dashpot.hpp"
 #include "engine/pair_noise.hpp"
 #include "engine/row_expand.hpp"
+#include "engine/vec3.hpp"
 
 namespace thicken {
 
@@ -30,16 +32,13 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   chunks_.resize(nchunks);
   const Physics ph = phys_;
   const Box box = box_in;
-  const double a = ph.radius, inv_a = 1.0 / ph.radius;
+  const double a = ph.radius;
   const double jump = box.velocity_jump();
-  const double cut2 = ph.cutoff * ph.cutoff;
-  const double noise_scale = Noise ? std::sqrt(2 * ph.kT / ph.dt) : 0.0;
-  const double sqrt_c_shear = std::sqrt(ph.c_shear), sqrt_c_pump = std::sqrt(ph.c_pump);
-  const double c_squeeze = ph.c_squeeze, c_squeeze_log = ph.squeeze_log ? ph.c_squeeze * 0.9 : 0.0;
-  const double c_shear = ph.c_shear, c_pump = ph.c_pump, delta = ph.lub_delta;
-  const double spin_shift_a = a * ph.lammps_spin_shift;
-  const double gap_shift = ph.lub_gap_shift(), cp_flow = ph.contact_point_flow_rate();
-  const double c_dash = ph.c_dash;
+  // The pair laws, evaluated per pair below (this loop does the geometry, the sums and the virials).
+  const LubricationLaw lub_law(ph);
+  const ContactLaw contact_law(ph);
+  const FrictionLaw friction_law(ph);
+  const PairNoiseLaw noise_law(ph);
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -87,9 +86,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
-                                                    pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, inv_a, jump, cut2, noise_scale, \
-                                                    sqrt_c_shear, sqrt_c_pump, c_squeeze, c_squeeze_log, c_shear, \
-                                                    c_pump, delta, spin_shift_a, gap_shift, cp_flow, c_dash, n, ph, pair_virial)
+                                                    pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, jump, lub_law, \
+                                                    contact_law, friction_law, noise_law, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -132,16 +130,14 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
 
       // The pair noise's random numbers (§1.5), before the pair loop which projects them: one Philox4x32
       // call per pair, batched and vectorised, for the uniform numbers; the Gaussian ones
-      // (two calls) drawn per pair into g0 .. g6. The same physical noise whichever particle is i:
-      // the normal term flips with n by itself, the tangential and pump vectors (built from g, not n)
-      // need the sign, kept in sgn with the amplitude.
+      // (two calls) drawn per pair into g0 .. g6; the amplitude with the sign seen from i in sgn.
       const bool gaussian = noise_.gaussian();
       if constexpr (Noise) {
         // The counter word of a pair (lower tag << 32 | higher tag) and the sign seen from i, both
         // kept in the list since its build.
         const std::uint64_t* __restrict ctr = noise_key + q0;
         const std::uint8_t* __restrict flip = noise_flip + q0;
-        for (std::int32_t m = 0; m < np; ++m) b.sgn[m] = flip[m] ? -noise_scale : noise_scale;  // vectorised
+        for (std::int32_t m = 0; m < np; ++m) b.sgn[m] = noise_law.signed_scale(flip[m]);  // vectorised
         if (gaussian) {
           for (std::int32_t m = 0; m < np; ++m) {
             double g[8];
@@ -181,47 +177,23 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
         if constexpr (Contact) b.vn[m] = vn;
         double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
-        if constexpr (Lub) {
-          // Regularised lubrication, coefficients at max(xi, 0) + delta (§1.1; LAMMPS' clamp under
-          // validation.gap_clamp).
-          const double xi = lubrication_xi(-overlap * inv_a, gap_shift, delta);
-          // Listed pairs beyond the cutoff (the skin) give exactly zero: every coefficient times 0.
-          const double live = r2 < cut2 ? 1.0 : 0.0;
-          const double X = live / xi;
-          // log(1/xi) for xi < 1, else 0 (log of 1 is exactly 0): no branch, so the loop vectorises
-          const double Lg = live * (0.0 - log_branch_free(std::min(xi, 1.0)));
-          const double a_sq = c_squeeze * X + c_squeeze_log * Lg;
-          const double a_sh = c_shear * Lg;
-          const double a_pu = c_pump * Lg;
-          // Validation only, else 0 (docs/validation.md). LAMMPS' rotation reference: the pair modes
-          // see the spin sum less rate (Lz - 1) in y, so the tangential velocity gains
-          // a (rate (Lz - 1) y) x n. LAMMPS' contact-point flow: du gains overlap rate n_z x.
-          const double fl = cp_flow * overlap * nz;
-          const double lvn = vn + fl * nx;
-          const double lutx = (utx + fl * (1.0 - nx * nx)) + spin_shift_a * nz, luty = uty - fl * (nx * ny);
-          const double lutz = (utz - fl * (nx * nz)) - spin_shift_a * nx;
-          fx = a_sq * lvn * nx + a_sh * lutx;
-          fy = a_sq * lvn * ny + a_sh * luty;
-          fz = a_sq * lvn * nz + a_sh * lutz;
-          const double shx = a_sh * lutx, shy = a_sh * luty, shz = a_sh * lutz;
-          const double tx = a * (ny * shz - nz * shy), ty = a * (nz * shx - nx * shz), tz = a * (nx * shy - ny * shx);
-          // pump torque -c_p (I - nn)(w_i - w_j) on i, the opposite on j
-          const double ox = wix - wx[j], oy = wiy - wy[j], oz = wiz - wz[j];
-          const double on = ox * nx + oy * ny + oz * nz;
-          const double px = a_pu * (ox - on * nx), py = a_pu * (oy - on * ny), pz = a_pu * (oz - on * nz);
-          tix = tx - px, tiy = ty - py, tiz = tz - pz;
-          tjx = tx + px, tjy = ty + py, tjz = tz + pz;
+        if constexpr (Lub) {  // lubrication (§1.1) and its noise (§1.5)
+          const Vec3 n{nx, ny, nz};
+          const LubricationResistance c = lub_law.resistance(r2, overlap);
+          const LubricationForce l =
+              lub_law.force(c, overlap, vn, {utx, uty, utz}, n, {wix - wx[j], wiy - wy[j], wiz - wz[j]});
+          fx = l.f.x, fy = l.f.y, fz = l.f.z;
+          tix = l.ti.x, tiy = l.ti.y, tiz = l.ti.z;
+          tjx = l.tj.x, tjy = l.tj.y, tjz = l.tj.z;
           if constexpr (Stress) b.lfx[m] = fx, b.lfy[m] = fy, b.lfz[m] = fz;
           if constexpr (Noise) {
             double g[7];
             get_g(m, g);
-            // The contact dashpot's noise rides on the squeeze mode's (FDT for both).
-            const double a_n = a_sq + dashpot_in_contact(overlap, c_dash);
-            const PairNoise k = pair_noise(g, b.sgn[m], noise_scale, a_n, Lg, sqrt_c_shear, sqrt_c_pump, nx, ny, nz, a);
-            fx += k.bx, fy += k.by, fz += k.bz;
-            tix = (tix + k.nbx) + k.qx, tiy = (tiy + k.nby) + k.qy, tiz = (tiz + k.nbz) + k.qz;
-            tjx = (tjx + k.nbx) - k.qx, tjy = (tjy + k.nby) - k.qy, tjz = (tjz + k.nbz) - k.qz;
-            if constexpr (Stress) b.bx[m] = k.bx, b.by[m] = k.by, b.bz[m] = k.bz;
+            const PairNoise k = noise_law.force(g, b.sgn[m], c, contact_law.dashpot(overlap), n);
+            fx += k.b.x, fy += k.b.y, fz += k.b.z;
+            tix = (tix + k.nb.x) + k.q.x, tiy = (tiy + k.nb.y) + k.q.y, tiz = (tiz + k.nb.z) + k.q.z;
+            tjx = (tjx + k.nb.x) - k.q.x, tjy = (tjy + k.nb.y) - k.q.y, tjz = (tjz + k.nb.z) - k.q.z;
+            if constexpr (Stress) b.bx[m] = k.b.x, b.by[m] = k.b.y, b.bz[m] = k.b.z;
           }
         }
         b.fx[m] = fx, b.fy[m] = fy, b.fz[m] = fz;
@@ -251,43 +223,28 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           for (std::int32_t k = 0; k < np; ++k) b.touch[k] = 0;
         for (std::int32_t t = 0; t < nc; ++t) {
           const std::int32_t m = b.cm[t], q = q0 + m;
-          const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m], overlap = b.overlap[m];
-          const double fn = ph.kn * overlap;  // Hookean repulsion (§1.2); friction's cap sees this part only
-          const double fc = c_dash * b.vn[m] - fn;  // with the normal dashpot (exactly -fn without one)
-          const double cx = fc * nx, cy = fc * ny, cz = fc * nz;
-          double fx = cx, fy = cy, fz = cz;
+          const Vec3 n{b.nx[m], b.ny[m], b.nz[m]};
+          const double overlap = b.overlap[m];
+          const ContactNormal normal = contact_law.normal(overlap, b.vn[m]);  // §1.2; friction §1.3
+          const Vec3 fc = normal.along_n * n;
+          Vec3 f = fc;
           if (overlap > part.max_overlap) {
             part.max_overlap = overlap;
             part.worst_i = tag[ci[m]];
             part.worst_j = tag[cj[m]];
           }
-          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.dx[m], b.dy[m], b.dz[m], cx, cy, cz);
+          if constexpr (Stress) add_virial(part.virial.term[CONTACT], b.dx[m], b.dy[m], b.dz[m], fc.x, fc.y, fc.z);
           if constexpr (Friction) {
             b.touch[m] = 1;
-            // Cundall-Strack spring: increment, project onto the tangent plane, cap (§1.3).
-            double hx = hxs[q] + b.utx[m] * spring_dt;
-            double hy = hys[q] + b.uty[m] * spring_dt;
-            double hz = hzs[q] + b.utz[m] * spring_dt;
-            const double hn = hx * nx + hy * ny + hz * nz;
-            hx -= hn * nx, hy -= hn * ny, hz -= hn * nz;
-            double ftx = ph.kt * hx, fty = ph.kt * hy, ftz = ph.kt * hz;
-            const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-            // Coulomb on the spring force (model.md §1.3), or on |spring + dashpot| as LAMMPS' gran/hooke
-            // (validation.friction_cap_with_dashpot): the same bits without a dashpot, |-fn| = fn.
-            const double cap_t = ph.mu * (ph.cap_with_dashpot ? std::abs(fc) : fn);
-            if (ft2 > cap_t * cap_t) {  // slip: the stored spring sits on the Coulomb cone
-              const double scale = cap_t / std::sqrt(ft2);
-              hx *= scale, hy *= scale, hz *= scale;
-              ftx *= scale, fty *= scale, ftz *= scale;
-            }
-            hxs[q] = hx, hys[q] = hy, hzs[q] = hz;
-            fx += ftx, fy += fty, fz += ftz;
-            const double tx = a * (ny * ftz - nz * fty), ty = a * (nz * ftx - nx * ftz), tz = a * (nx * fty - ny * ftx);
-            b.tix[m] = tx + b.tix[m], b.tiy[m] = ty + b.tiy[m], b.tiz[m] = tz + b.tiz[m];
-            b.tjx[m] = tx + b.tjx[m], b.tjy[m] = ty + b.tjy[m], b.tjz[m] = tz + b.tjz[m];
-            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.dx[m], b.dy[m], b.dz[m], ftx, fty, ftz);
+            Vec3 spring{hxs[q], hys[q], hzs[q]};
+            const FrictionForce ft = friction_law.advance(spring, {b.utx[m], b.uty[m], b.utz[m]}, spring_dt, n, normal);
+            hxs[q] = spring.x, hys[q] = spring.y, hzs[q] = spring.z;
+            f = f + ft.f;
+            b.tix[m] = ft.torque.x + b.tix[m], b.tiy[m] = ft.torque.y + b.tiy[m], b.tiz[m] = ft.torque.z + b.tiz[m];
+            b.tjx[m] = ft.torque.x + b.tjx[m], b.tjy[m] = ft.torque.y + b.tjy[m], b.tjz[m] = ft.torque.z + b.tjz[m];
+            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.dx[m], b.dy[m], b.dz[m], ft.f.x, ft.f.y, ft.f.z);
           }
-          b.fx[m] = fx + b.fx[m], b.fy[m] = fy + b.fy[m], b.fz[m] = fz + b.fz[m];
+          b.fx[m] = f.x + b.fx[m], b.fy[m] = f.y + b.fy[m], b.fz[m] = f.z + b.fz[m];
         }
         if constexpr (Friction) {  // springs die when the contact opens (a few pairs per step)
           std::uint8_t* __restrict held = list.spring.data() + q0;

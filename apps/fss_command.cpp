@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "analysis/fss.hpp"
+#include "analysis/repeats.hpp"
 #include "engine/errors.hpp"
 #include "io/h5.hpp"
 #include "io/output_lock.hpp"
@@ -33,29 +34,17 @@ std::vector<std::string> lines(const std::string& s) {
   return out;
 }
 
-// Points of one rate and size (seeds) as one: the weighted mean, with the larger of its propagated
-// error and the seeds' spread sd/sqrt(n), so that runs that each stayed in one state of an
-// intermittent point do not pass for a sharper point than they are (bench/RESULTS.md, seed coverage).
+// Points of one rate and size (seeds) as one, by the one rule of analysis/repeats.hpp.
 FssCurve combine_repeats(const FssCurve& c) {
   std::map<double, std::vector<std::size_t>> at;
   for (std::size_t i = 0; i < c.rho.size(); ++i) at[c.rho[i]].push_back(i);
   FssCurve out;
   out.L = c.L;
   for (const auto& [rho, idx] : at) {
-    double sw = 0, swx = 0;
-    for (const auto i : idx) {
-      const double w = 1.0 / (c.dA[i] * c.dA[i]);
-      sw += w, swx += w * c.A[i];
-    }
-    const double mean = swx / sw;
-    double err = std::sqrt(1.0 / sw);
-    if (idx.size() > 1) {
-      double s2 = 0, m = 0;
-      for (const auto i : idx) m += c.A[i] / double(idx.size());
-      for (const auto i : idx) s2 += (c.A[i] - m) * (c.A[i] - m);
-      err = std::max(err, std::sqrt(s2 / double(idx.size() - 1) / double(idx.size())));
-    }
-    out.rho.push_back(rho), out.A.push_back(mean), out.dA.push_back(err);
+    std::vector<double> A, dA;
+    for (const auto i : idx) A.push_back(c.A[i]), dA.push_back(c.dA[i]);
+    const analysis::Estimate e = analysis::combine_repeats(A, dA);
+    out.rho.push_back(rho), out.A.push_back(e.mean), out.dA.push_back(e.error);
   }
   return out;
 }

@@ -223,7 +223,8 @@ void write_table(const io::SweepSpec& spec, const std::vector<SweepPoint>& point
       rows.push_back(io::read_point_row(p, "", "unreadable"));
     }
   }
-  io::write_sweep_table(rows, spec.output + "/summary.csv", spec.output + "/summary.h5");
+  io::write_sweep_table(rows, spec.output + "/summary.csv", spec.output + "/summary.h5",
+                        spec.output + "/summary-combined.csv");
 }
 
 Settings settings(const io::SweepSpec& spec) {
@@ -344,7 +345,8 @@ int sweep_command(const SweepOptions& opt) {
     fs::create_directories(spec.output, ec);
     if (ec)
       throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
-    for (const char* table : {"/summary.h5", "/summary.csv"}) io::check_output_path(spec.output + table, opt.file + ": output");
+    for (const char* table : {"/summary.h5", "/summary.csv", "/summary-combined.csv"})
+      io::check_output_path(spec.output + table, opt.file + ": output");
   }
   Settings s = settings(spec);
   if (!opt.point.empty()) s.jobs = 1;

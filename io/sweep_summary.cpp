@@ -9,18 +9,20 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 #include "engine/errors.hpp"
 #include "io/h5.hpp"
 #include "io/replace_file.hpp"
+#include "io/sweep_combined.hpp"
 
 namespace thicken::io {
 
 namespace {
 
-void figure(SweepRow& r, const h5::Group& g, const std::string& attr, const std::string& column) {
-  r.figures.emplace_back(column, g.has_attr(attr) ? g.attr_double(attr) : std::nan(""));
+void figure(Figures& r, const h5::Group& g, const std::string& attr, const std::string& column) {
+  r.emplace_back(column, g.has_attr(attr) ? g.attr_double(attr) : std::nan(""));
 }
 
 // sd / |mean| of sigma_xz over the samples past strain_min: how strongly the stress fluctuates.
@@ -48,14 +50,9 @@ double number(const std::string& text) {
 
 }  // namespace
 
-SweepRow read_point_row(const SweepPoint& p, const std::string& output, const std::string& status) {
-  SweepRow r;
-  r.name = p.name;
-  r.status = status;
-  r.values = p.values;
-  if (output.empty()) return r;  // a point without results
-  const h5::File f = h5::File::open(output);  // InputError when it is missing or damaged
-  if (!f.exists("summary")) return r;
+Figures read_run_figures(const h5::File& f) {
+  Figures r;
+  if (!f.exists("summary")) return {};
   const auto s = f.open_group("summary");
   for (const char* name : {"eta_r", "eta_r_total", "sigma_xz", "mean_contacts", "N1", "N2"}) {
     figure(r, s, std::string(name) + "_mean", name);
@@ -63,8 +60,11 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   }
   figure(r, s, "eta_r_n_eff", "eta_r_n_eff");
   figure(r, s, "eta_r_converged", "eta_r_converged");
-  r.figures.emplace_back("sigma_xz_rel_fluctuation",
-                         relative_fluctuation(f, s.has_attr("strain_min") ? s.attr_double("strain_min") : 0.0));
+  // an analyze output has no stress series
+  r.emplace_back("sigma_xz_rel_fluctuation",
+                 f.exists("timeseries/stress")
+                     ? relative_fluctuation(f, s.has_attr("strain_min") ? s.attr_double("strain_min") : 0.0)
+                     : std::nan(""));
   figure(r, s, "max_overlap", "max_overlap");  // the run's largest, in d: the paper keeps it under 3 %
   if (f.exists("analysis")) {
     const auto an = f.open_group("analysis");
@@ -83,73 +83,133 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   figure(r, s, "N", "N");
   // the box edge, for finite-size scaling (scene_flat stores every key as text)
   const auto params = f.open_group("parameters");
-  r.figures.emplace_back("L", params.has_attr("system.L") ? number(params.attr_string("system.L")) : std::nan(""));
+  r.emplace_back("L", params.has_attr("system.L") ? number(params.attr_string("system.L")) : std::nan(""));
   figure(r, s, "dt", "dt");
+  return r;
+}
+
+SweepRow read_point_row(const SweepPoint& p, const std::string& output, const std::string& status) {
+  SweepRow r;
+  r.name = p.name;
+  r.status = status;
+  r.values = p.values;
+  if (output.empty()) return r;  // a point without results
+  const h5::File f = h5::File::open(output);  // InputError when it is missing or damaged
+  if (!f.exists("summary")) return r;
+  r.figures = read_run_figures(f);
+  const auto s = f.open_group("summary");
   if (s.has_attr("stopped_on")) r.stopped_on = s.attr_string("stopped_on");
   if (s.has_attr("status") && s.attr_string("status") != "completed") r.status = "failed";
   return r;
 }
 
-void write_sweep_table(const std::vector<SweepRow>& rows, const std::string& csv, const std::string& h5) {
-  std::vector<std::string> keys, columns;
-  for (const auto& r : rows) {
-    for (const auto& [k, _] : r.values)
-      if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
-    for (const auto& [c, _] : r.figures)
-      if (std::find(columns.begin(), columns.end(), c) == columns.end()) columns.push_back(c);
+namespace {
+
+// Column names in first-appearance order over the rows.
+template <class Row, class Get>
+std::vector<std::string> union_of(const std::vector<Row>& rows, Get get) {
+  std::vector<std::string> names;
+  for (const auto& r : rows)
+    for (const auto& [c, _] : get(r))
+      if (std::find(names.begin(), names.end(), c) == names.end()) names.push_back(c);
+  return names;
+}
+
+double value(const Figures& v, const std::string& k) {
+  for (const auto& [name, x] : v)
+    if (name == k) return x;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string cell(double x) { return std::isnan(x) ? std::string() : fmt::format("{:.17g}", x); }
+
+std::string joined(const std::vector<std::string>& parts, const char* sep) { return fmt::format("{}", fmt::join(parts, sep)); }
+
+// Whole or not at all: a temporary file renamed over the table.
+void write_csv(const std::string& path, const std::vector<std::vector<std::string>>& lines) {
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp);
+  for (const auto& l : lines) out << joined(l, ",") << "\n";
+  out.close();
+  if (const auto ec = replace_file(tmp, path))
+    throw IoError(fmt::format("{}: cannot write the table: {}", path, ec.message()));
+}
+
+void write_columns(h5::Group& g, const std::vector<std::string>& names, const std::function<double(std::size_t, const std::string&)>& at,
+                   std::size_t rows) {
+  for (const auto& c : names) {
+    std::vector<double> col;
+    for (std::size_t i = 0; i < rows; ++i) col.push_back(at(i, c));
+    g.create_dataset<double>(c).append(col);
   }
-  auto value = [](const std::vector<std::pair<std::string, double>>& v, const std::string& k) {
-    for (const auto& [name, x] : v)
-      if (name == k) return x;
-    return std::numeric_limits<double>::quiet_NaN();
-  };
+}
+
+}  // namespace
+
+void write_sweep_table(const std::vector<SweepRow>& rows, const std::string& csv, const std::string& h5,
+                       const std::string& combined_csv) {
+  const auto keys = union_of(rows, [](const SweepRow& r) -> const Figures& { return r.values; });
+  const auto columns = union_of(rows, [](const SweepRow& r) -> const Figures& { return r.figures; });
+  const auto combined = combine_seeds(rows);
+  const auto ckeys = union_of(combined, [](const CombinedRow& r) -> const Figures& { return r.values; });
+  const auto ccolumns = union_of(combined, [](const CombinedRow& r) -> const Figures& { return r.figures; });
   {
-    const std::string tmp = csv + ".tmp";
-    std::ofstream out(tmp);
-    out << "point";
-    for (const auto& k : keys) out << "," << k;
-    out << ",status,stopped_on";
-    for (const auto& c : columns) out << "," << c;
-    out << "\n";
+    std::vector<std::vector<std::string>> lines{{"point"}};
+    lines[0].insert(lines[0].end(), keys.begin(), keys.end());
+    lines[0].insert(lines[0].end(), {"status", "stopped_on"});
+    lines[0].insert(lines[0].end(), columns.begin(), columns.end());
     for (const auto& r : rows) {
-      out << r.name;
-      for (const auto& k : keys) out << "," << fmt::format("{:.17g}", value(r.values, k));
-      out << "," << r.status << "," << r.stopped_on;
-      for (const auto& c : columns) {
-        const double x = value(r.figures, c);
-        out << "," << (std::isnan(x) ? std::string() : fmt::format("{:.17g}", x));
-      }
-      out << "\n";
+      auto& l = lines.emplace_back(std::vector<std::string>{r.name});
+      for (const auto& k : keys) l.push_back(fmt::format("{:.17g}", value(r.values, k)));
+      l.insert(l.end(), {r.status, r.stopped_on});
+      for (const auto& c : columns) l.push_back(cell(value(r.figures, c)));
     }
-    out.close();
-    if (const auto ec = replace_file(tmp, csv))
-      throw IoError(fmt::format("{}: cannot write the table: {}", csv, ec.message()));
+    write_csv(csv, lines);
+  }
+  if (!combined_csv.empty()) {
+    std::vector<std::vector<std::string>> lines{{"points"}};
+    lines[0].insert(lines[0].end(), ckeys.begin(), ckeys.end());
+    lines[0].push_back("seeds");
+    lines[0].insert(lines[0].end(), ccolumns.begin(), ccolumns.end());
+    for (const auto& r : combined) {
+      auto& l = lines.emplace_back(std::vector<std::string>{joined(r.points, " ")});
+      for (const auto& k : ckeys) l.push_back(fmt::format("{:.17g}", value(r.values, k)));
+      l.push_back(std::to_string(r.seeds));
+      for (const auto& c : ccolumns) l.push_back(cell(value(r.figures, c)));
+    }
+    write_csv(combined_csv, lines);
   }
   const std::string tmp = h5 + ".tmp";
   {
     h5::File f = h5::File::create(tmp);
     auto g = f.group("points");
-    std::string names, statuses, stops;
+    std::vector<std::string> names, statuses, stops;
     for (const auto& r : rows) {
-      names += (names.empty() ? "" : "\n") + r.name;
-      statuses += (statuses.empty() ? "" : "\n") + r.status;
-      stops += (stops.empty() ? "" : "\n") + (r.stopped_on.empty() ? std::string("-") : r.stopped_on);
+      names.push_back(r.name), statuses.push_back(r.status);
+      stops.push_back(r.stopped_on.empty() ? std::string("-") : r.stopped_on);
     }
-    g.set_attr("name", names);
-    g.set_attr("status", statuses);
-    g.set_attr("stopped_on", stops);
+    g.set_attr("name", joined(names, "\n"));
+    g.set_attr("status", joined(statuses, "\n"));
+    g.set_attr("stopped_on", joined(stops, "\n"));
     g.set_attr("rows", static_cast<std::int64_t>(rows.size()));
-    g.set_attr("grid_keys", fmt::format("{}", fmt::join(keys, " ")));
-    for (const auto& k : keys) {
-      std::vector<double> col;
-      for (const auto& r : rows) col.push_back(value(r.values, k));
-      g.create_dataset<double>(k).append(col);
-    }
-    for (const auto& c : columns) {
-      std::vector<double> col;
-      for (const auto& r : rows) col.push_back(value(r.figures, c));
-      g.create_dataset<double>(c).append(col);
-    }
+    g.set_attr("grid_keys", joined(keys, " "));
+    write_columns(g, keys, [&](std::size_t i, const std::string& k) { return value(rows[i].values, k); }, rows.size());
+    write_columns(g, columns, [&](std::size_t i, const std::string& c) { return value(rows[i].figures, c); }, rows.size());
+    auto c = f.group("combined");
+    std::vector<std::string> points;
+    std::vector<std::int64_t> seeds;
+    for (const auto& r : combined) points.push_back(joined(r.points, " ")), seeds.push_back(r.seeds);
+    c.set_attr("points", joined(points, "\n"));
+    c.set_attr("rows", static_cast<std::int64_t>(combined.size()));
+    c.set_attr("grid_keys", joined(ckeys, " "));
+    c.set_attr("seed_key", kSeedKey);
+    c.set_attr("definition", "points that differ only in the seed key as one row: each figure with an _error "
+                             "combined by analysis/repeats.hpp (weighted mean, error at least the seeds' spread)");
+    write_columns(c, ckeys, [&](std::size_t i, const std::string& k) { return value(combined[i].values, k); },
+                  combined.size());
+    c.create_dataset<std::int64_t>("seeds").append(seeds);
+    write_columns(c, ccolumns, [&](std::size_t i, const std::string& k) { return value(combined[i].figures, k); },
+                  combined.size());
     f.close();
   }
   if (const auto ec = replace_file(tmp, h5))

@@ -5,13 +5,16 @@
 
 FOLDER is a sweep's output folder (summary.h5 and the points' files). Writes into OUTDIR (default
 FOLDER/figures):
-  fig1a_flow_curve      eta_r(rate) with error bars, one curve per size (points of one rate and
-                        size, e.g. seeds, combined: weighted mean, error at least their spread)
+  fig1a_flow_curve      eta_r(rate) with error bars, one curve per size (and per value of any other
+                        key the sweep varies); the seeds of a point as one, from the table's
+                        /combined (thicken sweep combines them: weighted mean, error at least
+                        their spread)
   fig1b_stress_strain   sigma_xz / rate against strain, several rates (the largest size)
   fig2_rk_strain        R_k against strain for every k, over sigma_xz/<sigma_xz> (one point: --point,
                         default the rate nearest the critical one, else the middle rate)
   fig3_R                R_k against rate per size, and its collapse (with fss-k<K>.json of `thicken fss`)
-  fig4_P_S_Smax         P, S, S_max against rate per size, and their collapses (same)
+  fig4_P_S_Smax         P, S, S_max against rate per size, and their collapses (same); both combined
+                        over seeds as fig1a
   figS1_eta_sigma       the paper's SI Fig. S1: eta_r against sigma_xz, one series per (eta0, k0)
                         and size, R_k below
   figS2_eta_X           the paper's SI Fig. S2: eta_r against X = (sigma_xz / eta0) sqrt(m / k),
@@ -25,8 +28,10 @@ FOLDER/figures):
                         `thicken export ovito` into fig5_frame.dump and fig5_frame.bonds.dump, which
                         OVITO opens too.
 Each figure has a caption line: the data's source, N, the rates and the averaging window.
-Prints one line per figure written. Exit 2 when FOLDER holds no sweep summary; a point whose file
-cannot be read (truncated, damaged) is named on stderr and left out of every figure.
+Prints one line per figure written. Exit 2 when FOLDER holds no sweep summary (or one without
+/combined, from an older thicken: `thicken sweep SWEEP.toml --summary` rewrites it); a point whose
+file cannot be read (truncated, damaged) is named on stderr and left out of every figure, the other
+seeds of its state point with it.
 """
 import argparse
 import json
@@ -37,28 +42,32 @@ import h5py
 import numpy as np
 
 
-def load_table(folder):
+def load_table(folder, group="points"):
     path = os.path.join(folder, "summary.h5")
     if not os.path.isfile(path):
         print(f"thicken plot: {path}: not found: not a sweep folder (thicken sweep writes summary.h5)", file=sys.stderr)
         sys.exit(2)
     try:
         f = h5py.File(path, "r")
-        g = f["points"]
+        g = f[group]
     except (OSError, KeyError) as e:
-        print(f"thicken plot: {path}: not a sweep summary ({e})", file=sys.stderr)
+        hint = " (written by an older thicken: thicken sweep SWEEP.toml --summary rewrites it)" if group == "combined" else ""
+        print(f"thicken plot: {path}: not a sweep summary ({e}){hint}", file=sys.stderr)
         sys.exit(2)
+    names = "name" if group == "points" else "points"
     try:
         t = {k: g[k][:] for k in g}
-        t["name"] = np.array(g.attrs["name"].split("\n"))
-        t["status"] = np.array(g.attrs["status"].split("\n"))
+        t[names] = np.array(g.attrs[names].split("\n")) if g.attrs["rows"] else np.array([], dtype=str)
+        if group == "points":
+            t["status"] = np.array(g.attrs["status"].split("\n"))
     except (OSError, KeyError, ValueError) as e:
-        print(f"thicken plot: {path}: /points: not a readable sweep summary ({e})", file=sys.stderr)
+        print(f"thicken plot: {path}: /{group}: not a readable sweep summary ({e})", file=sys.stderr)
         sys.exit(2)
     for k, v in t.items():
-        if len(v) != len(t["name"]):
-            print(f"thicken plot: {path}: /points/{k}: {len(v)} values for {len(t['name'])} points", file=sys.stderr)
+        if len(v) != len(t[names]):
+            print(f"thicken plot: {path}: /{group}/{k}: {len(v)} values for {len(t[names])} rows", file=sys.stderr)
             sys.exit(2)
+    t["grid_keys"] = str(g.attrs.get("grid_keys", "")).split()
     return t
 
 
@@ -88,30 +97,37 @@ def leave_out_unreadable(folder, t):
     for i in np.flatnonzero(t["status"] == "ok"):
         why = readable(folder, t["name"][i])
         if why:
-            print(f"thicken plot: warning: point {t['name'][i]}: cannot be read, left out of every figure ({why})",
-                  file=sys.stderr)
+            print(f"thicken plot: warning: point {t['name'][i]}: cannot be read, left out of every figure, the other "
+                  f"seeds of its state point with it ({why})", file=sys.stderr)
             t["status"][i] = "unreadable"
 
 
-def combined(t, idx, rate_key, col):
-    """Rates of the points idx and col averaged over the points that share a rate (seeds): the
-    weighted mean, with the larger of its propagated error and the seeds' spread sd/sqrt(n), so
-    that runs that each saw one state of an intermittent point do not claim too small an error."""
-    rates = t[rate_key][idx]
-    out = []
-    for r in sorted(set(rates)):
-        sel = idx[rates == r]
-        v, e = t[col][sel], t[col + "_error"][sel] if col + "_error" in t else np.zeros(len(sel))
-        if len(sel) == 1:
-            out.append((r, v[0], e[0]))
-            continue
-        spread = np.std(v, ddof=1) / np.sqrt(len(sel))
-        if np.any(e <= 0):  # e.g. R = 0 in every run: a plain mean
-            out.append((r, np.mean(v), spread))
-            continue
-        w = 1 / e**2
-        out.append((r, np.sum(w * v) / np.sum(w), max(np.sqrt(1 / np.sum(w)), spread)))
-    return np.array(out).T if out else np.zeros((3, 0))
+def seed_curves(c, rate_key, unreadable):
+    """The combined table's rows (the seeds of a point as one) as curves against the rate: one per
+    size and per value of every other key the sweep varies, each (L, label, rows in rate order).
+    Rows without a finished seed, or with a seed whose file cannot be read, are left out."""
+    use = c["seeds"] > 0
+    for j, members in enumerate(c["points"]):
+        if unreadable & set(members.split()):
+            use[j] = False
+    others = [k for k in c["grid_keys"] if k not in (rate_key, "system.N")]
+    keys = sorted({(c["L"][j] if "L" in c else None, tuple(c[k][j] for k in others)) for j in np.flatnonzero(use)},
+                  key=lambda x: (x[0] is None, x[0] or 0, x[1]))
+    for L, rest in keys:
+        sel = use.copy()
+        if L is not None:
+            sel &= c["L"] == L
+        for k, v in zip(others, rest):
+            sel &= c[k] == v
+        order = np.argsort(c[rate_key][sel])
+        text = ", ".join(f"{k.split('.')[-1]} {v:g}" for k, v in zip(others, rest))
+        yield L, text, np.flatnonzero(sel)[order]
+
+
+def curve(c, idx, rate_key, col):
+    """Rates, values and errors of a series' rows (no error column: errors 0)."""
+    e = c[col + "_error"][idx] if col + "_error" in c else np.zeros(len(idx))
+    return c[rate_key][idx], c[col][idx], e
 
 
 def by_size(t, rate_key):
@@ -142,6 +158,8 @@ def main():
             sys.exit(2)
     groups = list(by_size(t, a.rate_key))
     largest = groups[-1][1] if groups else []
+    c = load_table(a.folder, "combined")
+    curves = list(seed_curves(c, a.rate_key, {n for n, st in zip(t["name"], t["status"]) if st == "unreadable"}))
     # The points asked for, before any figure is written.
     finished = {t["name"][i] for i in np.flatnonzero(t["status"] == "ok")}
     for option, name, among in (("--point", a.point, {t["name"][i] for i in largest}), ("--frame-point", a.frame_point, finished)):
@@ -191,14 +209,14 @@ def main():
             print(p)
         plt.close(fig)
 
-    def label(L):
-        return f"L = {L:.3g}" if L is not None else "all"
+    def label(L, text=""):
+        return ", ".join(p for p in (f"L = {L:.3g}" if L is not None else "all", text) if p)
 
     # Fig. 1a
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for L, idx in groups:
-        r, v, e = combined(t, idx, a.rate_key, "eta_r")
-        ax.errorbar(r, v, yerr=e, marker="o", capsize=3, label=label(L))
+    for L, text, idx in curves:
+        r, v, e = curve(c, idx, a.rate_key, "eta_r")
+        ax.errorbar(r, v, yerr=e, marker="o", capsize=3, label=label(L, text))
     ax.set_xscale("log"), ax.set_yscale("log")
     ax.set_xlabel("shear rate"), ax.set_ylabel("eta_r (particle stress)")
     ax.legend(), ax.set_title("flow curve")
@@ -246,19 +264,20 @@ def main():
             save(fig, "fig2_rk_strain")
 
     def collapse_panel(ax, col, a_exp, ylabel):
-        for L, idx in groups:
-            r, v, e = combined(t, idx, a.rate_key, col)
+        for L, text, idx in curves:
+            r, v, e = curve(c, idx, a.rate_key, col)
             x = (r - fss["rate_c"]) * L ** (1 / fss["nu"])
-            ax.errorbar(x, v * L ** (-a_exp), yerr=e * L ** (-a_exp), marker="o", ls="", capsize=2, label=label(L))
+            ax.errorbar(x, v * L ** (-a_exp), yerr=e * L ** (-a_exp), marker="o", ls="", capsize=2,
+                        label=label(L, text))
         ax.set_xlabel("(rate - rate_c) L^(1/nu)"), ax.set_ylabel(ylabel)
 
     # Fig. 3
     col = f"R_{a.k}"
     ncol = 2 if fss else 1
     fig, axs = plt.subplots(1, ncol, figsize=(5.5 * ncol, 4.2), squeeze=False)
-    for L, idx in groups:
-        r, v, e = combined(t, idx, a.rate_key, col)
-        axs[0, 0].errorbar(r, v, yerr=e, marker="o", capsize=2, label=label(L))
+    for L, text, idx in curves:
+        r, v, e = curve(c, idx, a.rate_key, col)
+        axs[0, 0].errorbar(r, v, yerr=e, marker="o", capsize=2, label=label(L, text))
     axs[0, 0].set_xlabel("shear rate"), axs[0, 0].set_ylabel(col), axs[0, 0].legend()
     if fss:
         collapse_panel(axs[0, 1], col, 0.0, col)
@@ -269,15 +288,15 @@ def main():
     # Fig. 4
     quantities = [(f"P_{a.k}", "a_P_"), (f"S_{a.k}", "a_S_"), (f"S_max_{a.k}", "a_S_max_")]
     fig, axs = plt.subplots(ncol, 3, figsize=(14, 4 * ncol), squeeze=False)
-    for c, (q, key) in enumerate(quantities):
-        if q not in t:
+    for n, (q, key) in enumerate(quantities):
+        if q not in c:
             continue
-        for L, idx in groups:
-            r, v, e = combined(t, idx, a.rate_key, q)
-            axs[0, c].errorbar(r, v, yerr=e, marker="o", capsize=2, label=label(L))
-        axs[0, c].set_xlabel("shear rate"), axs[0, c].set_ylabel(q)
+        for L, text, idx in curves:
+            r, v, e = curve(c, idx, a.rate_key, q)
+            axs[0, n].errorbar(r, v, yerr=e, marker="o", capsize=2, label=label(L, text))
+        axs[0, n].set_xlabel("shear rate"), axs[0, n].set_ylabel(q)
         if fss:
-            collapse_panel(axs[1, c], q, fss[key], f"{q} L^(-{fss[key]:.3g})")
+            collapse_panel(axs[1, n], q, fss[key], f"{q} L^(-{fss[key]:.3g})")
     axs[0, 0].legend()
     fig.tight_layout()
     save(fig, "fig4_P_S_Smax")

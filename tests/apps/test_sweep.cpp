@@ -1,16 +1,20 @@
 // thicken sweep (apps/sweep_command.cpp, io/sweep_file.hpp): a 4-point sweep killed at several
 // moments and resumed ends with the same point files, bit for bit, and the same table as one that
 // ran straight through; finished points are skipped, a failed point is reported and not retried
-// unless asked, a physics change is refused naming the key, bad sweep files name file and key.
+// unless asked, a physics change is refused naming the key, bad sweep files name file and key; the
+// seeds of a point combined into one row.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "analysis/repeats.hpp"
+#include "io/h5.hpp"
 #include "tests/apps/h5_compare.hpp"
 #include "tests/apps/run_thicken.hpp"
 #include "tests/apps/sweep_table.hpp"
@@ -34,6 +38,7 @@ std::string sweep_file(const std::string& name, const std::string& folder, const
 }
 
 const char* kGrid = "flow.rate = [1, 5]\nsystem.seed = [1, 2]\n";
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 const char* kPoints[] = {"rate-1_seed-1", "rate-1_seed-2", "rate-5_seed-1", "rate-5_seed-2"};
 using testing::table_without_timings;
 
@@ -118,6 +123,44 @@ TEST(Sweep, AnUnreadablePointIsNamedAndTheRestIsPlottedAndTabulated) {
   const std::string rows((std::istreambuf_iterator<char>(csv)), {});
   EXPECT_NE(rows.find("rate-5,5,unreadable"), std::string::npos) << rows;
   EXPECT_NE(rows.find("rate-1,1,ok"), std::string::npos) << rows;
+}
+
+// The seeds of a point as one row (/combined of summary.h5, summary-combined.csv), by the one rule of
+// analysis/repeats.hpp.
+TEST(Sweep, TheCombinedTableCombinesTheSeedsByOneRule) {
+  const fs::path d = tmp("combined");
+  fs::remove_all(d);
+  ASSERT_EQ(sh("sweep " + sweep_file("combined.toml", d.string(), kGrid, "", 0.3) + " --quiet").code, 0);
+  const auto f = io::h5::File::open((d / "summary.h5").string());
+  const auto points = f.open_group("points"), combined = f.open_group("combined");
+  EXPECT_EQ(combined.attr_string("grid_keys"), "flow.rate");
+  EXPECT_EQ(combined.attr_string("points"), "rate-1_seed-1 rate-1_seed-2\nrate-5_seed-1 rate-5_seed-2");
+  EXPECT_EQ(combined.read<double>("flow.rate"), (std::vector<double>{1, 5}));
+  EXPECT_EQ(combined.read<std::int64_t>("seeds"), (std::vector<std::int64_t>{2, 2}));
+  EXPECT_FALSE(combined.exists("system.seed"));
+  EXPECT_FALSE(combined.exists("wall_s"));  // one run's bookkeeping stays in /points
+  EXPECT_EQ(combined.read<double>("N"), (std::vector<double>{300, 300}));
+  int checked = 0;
+  for (const auto& c : points.children()) {
+    if (!points.exists(c + "_error")) continue;
+    const auto v = points.read<double>(c), e = points.read<double>(c + "_error");  // rows: rate 1 seeds 1, 2; rate 5
+    const auto cv = combined.read<double>(c), ce = combined.read<double>(c + "_error");
+    for (std::size_t row = 0; row < 2; ++row) {
+      const std::vector<double> vs = {v[2 * row], v[2 * row + 1]}, es = {e[2 * row], e[2 * row + 1]};
+      const analysis::Estimate want = analysis::combine_repeats(vs, es);
+      EXPECT_TRUE(same(cv[row], want.mean)) << c << " row " << row << ": " << cv[row] << " " << want.mean;
+      EXPECT_TRUE(same(ce[row], want.error)) << c << " row " << row << ": " << ce[row] << " " << want.error;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 10) << "eta_r, sigma_xz, N1, N2, mean_contacts, R_k, P_k, ...";
+  std::ifstream csv(d / "summary-combined.csv");
+  std::string header, row1, row2, more;
+  std::getline(csv, header), std::getline(csv, row1), std::getline(csv, row2);
+  EXPECT_EQ(header.rfind("points,flow.rate,seeds,eta_r,eta_r_error,", 0), 0u) << header;
+  EXPECT_EQ(row1.rfind("rate-1_seed-1 rate-1_seed-2,1,2,", 0), 0u) << row1;
+  EXPECT_EQ(row2.rfind("rate-5_seed-1 rate-5_seed-2,5,2,", 0), 0u) << row2;
+  EXPECT_FALSE(std::getline(csv, more));
 }
 
 TEST(Sweep, AFailedPointIsReportedAndNotRetriedUnlessAsked) {

@@ -8,16 +8,20 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "analysis/analyzer.hpp"
 #include "analysis/json.hpp"
+#include "analysis/mean_error.hpp"
 #include "analysis/run_summary.hpp"
+#include "apps/peer_eta.hpp"
 #include "engine/errors.hpp"
 #include "io/analysis_output.hpp"
 #include "io/h5.hpp"
 #include "io/lammps_dump.hpp"
 #include "io/output_lock.hpp"
 #include "io/output_path.hpp"
+#include "io/summary_estimate.hpp"
 #include "io/trajectory.hpp"
 
 namespace thicken::app {
@@ -70,8 +74,20 @@ int analyze_command(const AnalyzeOptions& opt) {
     throw InputError(fmt::format("thicken analyze: {}: for LAMMPS dumps only; thicken outputs carry their own strain "
                                  "and time",
                                  opt.rate_given ? "--rate" : "--dt"));
+  if (!opt.stress_log.empty() && !(opt.rate_given && opt.rate > 0))
+    throw InputError("thicken analyze: --stress-log: needs --rate > 0 and --dt (strain = rate * time, eta_r = sxz / "
+                     "(eta0 rate))");
+  if (opt.eta0_given && opt.stress_log.empty())
+    throw InputError("thicken analyze: --eta0: only with --stress-log (the peer's eta_r = sxz / (eta0 rate))");
+  if (!(opt.eta0 > 0 && std::isfinite(opt.eta0)))
+    throw InputError(fmt::format("thicken analyze: --eta0: must be a finite viscosity > 0, got {}", opt.eta0));
   io::check_output_path(opt.output, "-o");
-  io::check_not_an_input(opt.output, "-o", opt.files);
+  std::vector<std::string> inputs = opt.files;
+  if (!opt.stress_log.empty()) inputs.push_back(opt.stress_log);
+  io::check_not_an_input(opt.output, "-o", inputs);
+  std::optional<PeerEta> peer;
+  if (!opt.stress_log.empty())
+    peer = peer_eta(opt.stress_log, opt.rate, opt.dt, opt.eta0, opt.strain_min, opt.strain_min_given);
   // Read every input before creating the output: a bad file must not clobber anything.
   std::vector<analysis::Snapshot> frames;
   std::vector<std::string> origin;  // "file, frame k" of each frame, for messages
@@ -120,6 +136,17 @@ int analyze_command(const AnalyzeOptions& opt) {
   io::AnalysisOutput aout(out, ao);
   for (const auto& r : results) aout.append(r);
   aout.write_summary(summary);
+  // The frames' contacts per particle (2E/N) in /summary, where thicken run keeps its own.
+  std::vector<double> degree;
+  for (const auto& r : results)
+    if (r.strain > so.strain_min) degree.push_back(r.mean_degree);
+  auto sum = out.group("summary");
+  io::write_summary_estimate(sum, "mean_contacts", analysis::estimate_mean(degree));
+  sum.set_attr("N", static_cast<std::int64_t>(frames.front().size()));
+  sum.set_attr("strain_min", so.strain_min);
+  sum.set_attr("averages_over", peer ? "frames (mean_contacts) and stress-log rows (eta_r) with strain > strain_min"
+                                     : "frames with strain > strain_min");
+  if (peer) write_peer_eta(out, *peer);
   out.flush();
 
   if (opt.json) {
@@ -132,6 +159,10 @@ int analyze_command(const AnalyzeOptions& opt) {
   else
     std::printf("analyze: %zu frames -> %s  (averages over all frames; --strain-min to drop the early ones)\n",
                 frames.size(), opt.output.c_str());
+  if (peer)
+    std::printf("  eta_r %.5g +- %.2g  (%s: %lld rows with strain > %g; solvent 1 not included)%s\n", peer->mean.mean,
+                peer->mean.error, peer->log.c_str(), static_cast<long long>(peer->mean.n), peer->strain_min,
+                peer->mean.converged ? "" : "  (not converged: run longer)");
   std::printf("  %3s %16s %18s %18s %18s\n", "k", "R", "P", "S", "S_max");
   for (const auto& k : summary.kneighbour)
     std::printf("  %3d %8.3g +- %-5.2g %9.4g +- %-6.2g %9.4g +- %-6.2g %9.4g +- %-6.2g\n", k.k, k.R.mean, k.R.error,

@@ -63,6 +63,9 @@ int main(int argc, char** argv) {
                                                                            "(default: every frame)");
   auto* an_dt = an_cmd->add_option("--dt", an.dt, "LAMMPS dumps: time step, so that strain = rate * timestep * dt");
   auto* an_rate = an_cmd->add_option("--rate", an.rate, "LAMMPS dumps: shear rate");
+  an_cmd->add_option("--stress-log", an.stress_log, "LAMMPS dumps: the run's log (thermo Step Time v_sxz): its eta_r "
+                                                    "into /summary")->check(CLI::ExistingFile);
+  auto* an_eta0 = an_cmd->add_option("--eta0", an.eta0, "--stress-log: eta_r = sxz / (eta0 rate)")->capture_default_str();
   an_cmd->add_flag("--json", an.json, "print per-frame and per-run figures as JSON on stdout");
   thicken::app::PackOptions pk;
   auto* pack_cmd = app.add_subcommand("pack", "an overlap-free random packing as a LAMMPS data file");
@@ -125,7 +128,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return thicken::app::run_command(run);
     if (*an_cmd) {
       an.strain_min_given = an_strain_min->count() > 0;
-      an.dt_given = an_dt->count() > 0, an.rate_given = an_rate->count() > 0;
+      an.dt_given = an_dt->count() > 0, an.rate_given = an_rate->count() > 0, an.eta0_given = an_eta0->count() > 0;
       return thicken::app::analyze_command(an);
     }
     if (*pack_cmd) return thicken::app::pack_command(pk);

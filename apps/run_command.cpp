@@ -28,6 +28,7 @@
 #include "io/output_path.hpp"
 #include "io/resume.hpp"
 #include "io/run_output.hpp"
+#include "io/summary_estimate.hpp"
 #include "io/trajectory.hpp"
 #include "io/version.hpp"
 #include "io/scene.hpp"
@@ -105,15 +106,7 @@ void write_summary(io::RunOutput& out, const Series& ser, double strain_min, dou
                    const SolverStats& solver, std::int64_t list_builds, double phi) {
   auto sum = out.summary();
   auto put = [&](const std::string& name, const std::vector<double>& v, bool is_eta_r = false) {
-    const MeanEstimate e = estimate(ser, v, strain_min, is_eta_r);  // 0 and a reason, never a nan
-    sum.set_attr(name + "_mean", e.mean);
-    sum.set_attr(name + "_error", e.error);
-    sum.set_attr(name + "_samples", e.n);
-    sum.set_attr(name + "_block", e.block);
-    sum.set_attr(name + "_tau_int", e.tau_int);
-    sum.set_attr(name + "_n_eff", e.n_eff);
-    sum.set_attr(name + "_converged", static_cast<std::int64_t>(e.converged));
-    sum.set_attr(name + "_method", e.method);
+    io::write_summary_estimate(sum, name, estimate(ser, v, strain_min, is_eta_r));  // 0 and a reason, never a nan
   };
   put("eta_r", ser.eta_r, true);
   // The whole relative viscosity a rheometer sees: the solvent's 1 and, unless the validation

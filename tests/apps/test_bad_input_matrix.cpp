@@ -266,6 +266,15 @@ auto truncated(std::size_t keep) {
 const std::string RUN = "run {d}/scene.toml -o {d}/out.h5 ";
 const std::string RESTART = "run {s}/scene.toml -o {d}/out.h5 --restart ";
 const std::string ANALYZE_TO = " -o {d}/out.h5";
+const std::string STRESS_LOG = "analyze {d}/in.dump --dt 0.01 --rate 2 --stress-log {d}/log.lammps -o {d}/out.h5";
+
+// A LAMMPS log with a thermo block of `header` (rows every 10 steps at dt 0.01, strain to 0.4 at
+// rate 2) ended by `end`; `third` is the second row's sxz.
+std::string log_text(const std::string& header = "Step Time v_sxz", const std::string& end = "Loop time",
+                     const std::string& third = "7.5") {
+  return "LAMMPS (29 Sep 2021 - Update 2)\n" + header + " \n       0            0    401.02 \n      10          0.1    " +
+         third + "\n      20          0.2    9.25\n" + (end.empty() ? "" : end + " of 1.5 on 1 procs for 20 steps\n");
+}
 
 std::vector<Case> cases() {
   const std::string sweep_head = "scene = \"scene.toml\"\n";
@@ -451,6 +460,27 @@ std::vector<Case> cases() {
        {"-o", "nodir", "does not exist"}},
       {"AnalyzeOutputFolderIsAFile", files({{"in.dump", dump_text()}, {"afile", "x"}}),
        "analyze {d}/in.dump -o {d}/afile/out.h5", {"-o", "afile", "is not a folder"}},
+      // ---- the LAMMPS peer's log (thicken analyze --stress-log)
+      {"StressLogWithoutItsThermoBlock", files({{"in.dump", dump_text()}, {"log.lammps", log_text("Step Temp E_pair")}}),
+       STRESS_LOG, {"log.lammps", "no thermo block 'Step Time v_sxz'", "thermo_style custom step time v_sxz"}},
+      {"StressLogUnfinished", files({{"in.dump", dump_text()}, {"log.lammps", log_text("Step Time v_sxz", "")}}),
+       STRESS_LOG, {"log.lammps", "without LAMMPS' 'Loop time' line", "did not finish"}},
+      {"StressLogRowNotANumber", files({{"in.dump", dump_text()}, {"log.lammps", log_text("Step Time v_sxz", "Loop time", "x1")}}),
+       STRESS_LOG, {"log.lammps:4:", "cannot read 'x1' as a number (v_sxz)"}},
+      {"StressLogTwoRuns", files({{"in.dump", dump_text()}, {"log.lammps", log_text() + log_text()}}), STRESS_LOG,
+       {"log.lammps:", "a second thermo block", "one run per log"}},
+      {"StressLogOfAnotherTimeStep", files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}),
+       "analyze {d}/in.dump --dt 0.02 --rate 2 --stress-log {d}/log.lammps" + ANALYZE_TO,
+       {"log.lammps", "step 10 is at time 0.1", "--dt 0.02 puts it at 0.2"}},
+      {"StressLogStrainMinKeepsNoRow", files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}),
+       STRESS_LOG + " --strain-min 5", {"log.lammps", "--strain-min 5 keeps no row", "strain 0 to 0.4"}},
+      {"StressLogMissing", file("in.dump", dump_text()), STRESS_LOG, {"--stress-log", "log.lammps"}},
+      {"StressLogWithoutRate", files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}),
+       "analyze {d}/in.dump --stress-log {d}/log.lammps" + ANALYZE_TO, {"--stress-log", "needs --rate > 0"}},
+      {"Eta0WithoutStressLog", file("in.dump", dump_text()), "analyze {d}/in.dump --eta0 2" + ANALYZE_TO,
+       {"--eta0", "only with --stress-log"}},
+      {"Eta0Zero", files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}), STRESS_LOG + " --eta0 0",
+       {"--eta0", "finite viscosity > 0, got 0"}},
       // ---- HDF5 trajectory (thicken analyze)
       {"TrajectoryAbsent", copy_of(shared() / "notraj.h5", "run.h5"), "analyze {d}/run.h5" + ANALYZE_TO,
        {"run.h5", "/particles/all/position/value", "no trajectory in this file"}},

@@ -15,6 +15,7 @@
 #include "apps/sweep_command.hpp"
 #include "apps/fss_command.hpp"
 #include "apps/plot_command.hpp"
+#include "apps/summary_command.hpp"
 #include "engine/errors.hpp"
 #include "io/message_text.hpp"
 #include "io/version.hpp"
@@ -100,6 +101,10 @@ int main(int argc, char** argv) {
   fss_cmd->add_option("--k", fo.k, "k of the k-neighbour clusters")->capture_default_str()->check(CLI::Range(1, 12));
   fss_cmd->add_option("--rate-key", fo.rate_key, "the grid key of the control parameter")->capture_default_str();
   fss_cmd->add_option("--bootstrap", fo.bootstrap, "refits for the errors")->capture_default_str()->check(CLI::Range(0, 100000));
+  thicken::app::SummaryCommandOptions so;
+  auto* summary_cmd = app.add_subcommand("summary", "eta_r, contacts and R_k of a run, or of runs of one point combined");
+  summary_cmd->add_option("files", so.files, "outputs of thicken run or analyze")->required()->check(CLI::ExistingFile);
+  summary_cmd->add_flag("--json", so.json, "as JSON on stdout");
   std::string plot_folder;
   std::vector<std::string> plot_args;
   auto* plot_cmd = app.add_subcommand("plot", "the paper's figures of a sweep folder (PNG; --pdf also PDF)");
@@ -111,9 +116,9 @@ int main(int argc, char** argv) {
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.
   const std::string first = argc > 1 ? argv[1] : "";
   if (!first.empty() && first[0] != '-' &&
-      !std::set<std::string>{"run", "analyze", "pack", "sweep", "fss", "plot", "export"}.count(first)) {
-    std::fprintf(stderr, "thicken: error: unknown command '%s' (commands: run, analyze, pack, sweep, fss, plot, export; "
-                         "thicken --help)\n", thicken::io::clip(first).c_str());
+      !std::set<std::string>{"run", "analyze", "pack", "sweep", "fss", "summary", "plot", "export"}.count(first)) {
+    std::fprintf(stderr, "thicken: error: unknown command '%s' (commands: run, analyze, pack, sweep, fss, summary, plot, "
+                         "export; thicken --help)\n", thicken::io::clip(first).c_str());
     return 2;
   }
   try {
@@ -134,6 +139,7 @@ int main(int argc, char** argv) {
     if (*pack_cmd) return thicken::app::pack_command(pk);
     if (*sweep_cmd) return thicken::app::sweep_command(sw);
     if (*fss_cmd) return thicken::app::fss_command(fo);
+    if (*summary_cmd) return thicken::app::summary_command(so);
     if (export_cmds->chosen()) return export_cmds->run();
     if (*plot_cmd) {
       for (const auto& e : plot_cmd->remaining()) plot_args.push_back(e);

@@ -793,6 +793,17 @@ std::vector<Case> cases() {
        "fss {d}/summary.h5", {"summary.h5", "no crossing", "1 of the 2 sizes"}},
       {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
       {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
+      // ---- thicken summary
+      {"SummaryMissing", nothing(), "summary {d}/none.h5", {"none.h5"}},
+      {"SummaryGarbage", file("run.h5", garbage(true)), "summary {d}/run.h5", {"run.h5", "HDF5 file"}},
+      {"SummaryOfASweepTable", [](const fs::path& d) { write_summary(d / "summary.h5", fss_columns(), 6); },
+       "summary {d}/summary.h5", {"summary.h5", "/summary: none", "not the output of thicken run or thicken analyze"}},
+      {"SummaryOfTwoPoints", [](const fs::path& d) {
+         make_shared_runs();
+         fs::copy_file(good_h5(), d / "a.h5"), fs::copy_file(good_h5(), d / "b.h5");
+         h5_set_string_attr(d / "b.h5", "parameters", "flow.rate", "6");
+       },
+       "summary {d}/a.h5 {d}/b.h5", {"b.h5", "/parameters flow.rate: 6", "a.h5 has 5", "not runs of one point"}},
       // ---- thicken export
       {"ExportOvitoPrefixEmpty", shared_runs(), "export ovito {s}/good.h5 -o ''", {"-o ''", "must end in a file name"}},
       {"ExportOvitoPrefixIsAFolder", shared_runs(), "export ovito {s}/good.h5 -o {d}/", {"-o", "must end in a file name"}},

@@ -1,12 +1,14 @@
 // thicken analyze DUMP --stress-log LOG (apps/peer_eta.hpp) on a synthetic LAMMPS dump and log: the
 // peer's eta_r series is sxz / (eta0 rate) row by row, its /summary mean and error are thicken run's
-// estimator (analysis::estimate_mean) over strain > strain_min, and the frames' contacts go beside it.
+// estimator (analysis::estimate_mean) over strain > strain_min, the frames' contacts go beside it,
+// and `thicken summary` reads them back as it reads a thicken run.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include "analysis/mean_error.hpp"
@@ -20,6 +22,13 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path tmp(const std::string& name) { return testing::scratch_path("thicken-test-stress-log", name); }
+
+double json_number(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":([-0-9.eE+]+)");
+  std::smatch m;
+  if (!std::regex_search(json, m, re)) ADD_FAILURE() << key << " not in " << json;
+  return m.size() > 1 ? std::stod(m[1]) : NAN;
+}
 
 TEST(StressLog, ThePeersEtaRIsWrittenWhereThickenRunKeepsItsOwn) {
   // 5^3 spheres 0.98 apart in a box of 4.9: every one touches its 6 neighbours (2E/N = 6). Frames at
@@ -76,6 +85,16 @@ TEST(StressLog, ThePeersEtaRIsWrittenWhereThickenRunKeepsItsOwn) {
   // the frames' contacts per particle past strain 1: frames 2, 4, 6, each 6
   EXPECT_DOUBLE_EQ(sum.attr_double("mean_contacts_mean"), 6.0);
   EXPECT_EQ(sum.attr_int64("mean_contacts_samples"), 3);
+
+  // One reader for both engines: thicken summary gives the same numbers.
+  const auto s = testing::sh("summary --json " + out.string());
+  ASSERT_EQ(s.code, 0) << s.out;
+  const std::string combined = s.out.substr(s.out.find("\"combined\""));
+  EXPECT_EQ(json_number(combined, "eta_r"), expected.mean) << s.out;
+  EXPECT_EQ(json_number(combined, "eta_r_error"), expected.error) << s.out;
+  EXPECT_EQ(json_number(combined, "mean_contacts"), 6.0) << s.out;
+  EXPECT_EQ(json_number(combined, "runs"), 1) << s.out;
+  EXPECT_NE(s.out.find("\"R_4\":"), std::string::npos) << s.out;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <regex>
 #include <string>
 
 #include "analysis/repeats.hpp"
@@ -126,8 +127,8 @@ TEST(Sweep, AnUnreadablePointIsNamedAndTheRestIsPlottedAndTabulated) {
 }
 
 // The seeds of a point as one row (/combined of summary.h5, summary-combined.csv), by the one rule of
-// analysis/repeats.hpp.
-TEST(Sweep, TheCombinedTableCombinesTheSeedsByOneRule) {
+// analysis/repeats.hpp; `thicken summary` of the two seeds' files gives the same numbers.
+TEST(Sweep, TheCombinedTableAndThickenSummaryCombineTheSeedsByOneRule) {
   const fs::path d = tmp("combined");
   fs::remove_all(d);
   ASSERT_EQ(sh("sweep " + sweep_file("combined.toml", d.string(), kGrid, "", 0.3) + " --quiet").code, 0);
@@ -161,6 +162,26 @@ TEST(Sweep, TheCombinedTableCombinesTheSeedsByOneRule) {
   EXPECT_EQ(row1.rfind("rate-1_seed-1 rate-1_seed-2,1,2,", 0), 0u) << row1;
   EXPECT_EQ(row2.rfind("rate-5_seed-1 rate-5_seed-2,5,2,", 0), 0u) << row2;
   EXPECT_FALSE(std::getline(csv, more));
+
+  // thicken summary of the two files of rate 5: the same combination as the table's row.
+  const auto s = sh("summary --json " + (d / "rate-5_seed-1.h5").string() + " " + (d / "rate-5_seed-2.h5").string());
+  ASSERT_EQ(s.code, 0) << s.out;
+  const std::string c = s.out.substr(s.out.find("\"combined\""));
+  for (const std::string q : {"eta_r", "eta_r_error", "mean_contacts", "mean_contacts_error", "R_4", "R_4_error"}) {
+    const std::regex re("\"" + q + "\":([-0-9.eE+]+|null)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(c, m, re)) << q << " in " << s.out;
+    EXPECT_TRUE(same(m[1] == "null" ? NAN : std::stod(m[1]), combined.read<double>(q)[1])) << q << "\n" << s.out;
+  }
+  EXPECT_NE(s.out.find("\"runs\":2"), std::string::npos) << s.out;
+  // Without --json, one line per run and the combination.
+  const auto text = sh("summary " + (d / "rate-5_seed-1.h5").string() + " " + (d / "rate-5_seed-2.h5").string());
+  EXPECT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("combined, 2 runs"), std::string::npos) << text.out;
+  // Two rates are not one point.
+  const auto two = sh("summary " + (d / "rate-1_seed-1.h5").string() + " " + (d / "rate-5_seed-1.h5").string());
+  EXPECT_EQ(two.code, 2) << two.out;
+  EXPECT_NE(two.out.find("flow.rate"), std::string::npos) << two.out;
 }
 
 TEST(Sweep, AFailedPointIsReportedAndNotRetriedUnlessAsked) {

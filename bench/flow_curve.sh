@@ -9,10 +9,11 @@
 # Env: RATES, STRAIN, STRAIN_MIN, JOBS (2: single-threaded points at a time), BUILD (build),
 #      VARIANTS ("model peer"), PEER (1; 0 = thicken only), NEWTON (off, as in.peer; "on" too:
 #      NEWTON="off on"), SEEDS (more noise seeds of thicken's points, e.g. "2 3 4 5": system.seed,
-#      the same packing), DELTA (lubrication.delta of every point, 1e-3; the peer's cut_inner follows:
-#      1 + DELTA/2), ETA0 (drag.eta0, 1), K0 (contact.k0, 1e7) and DAMPING (contact.damping_ratio, 0;
-#      gran/hooke's gamma_n = 2 DAMPING sqrt(2 kn) in the peer) of both engines. Finished points
-#      are kept and skipped, so an interrupted call resumes.
+#      the same packing; combined by thicken summary), DELTA (lubrication.delta of every point,
+#      1e-3; the peer's cut_inner follows: 1 + DELTA/2), ETA0 (drag.eta0, 1; the peer's eta_r =
+#      sxz / (ETA0 rate)), K0 (contact.k0, 1e7) and DAMPING (contact.damping_ratio, 0; gran/hooke's
+#      gamma_n = 2 DAMPING sqrt(2 kn) in the peer) of both engines. Finished points are kept and
+#      skipped, so an interrupted call resumes.
 # Cost on 2 cores: thicken about 5 minutes per variant, LAMMPS about an hour.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -28,11 +29,13 @@ if [[ ${PEER:-1} == 1 ]]; then
   command -v lmp >/dev/null || { echo "flow_curve.sh: no lmp: apt-get install lammps openmpi-bin" >&2; exit 2; }
   for newton in ${NEWTON:-off}; do
     NEWTON=$newton RATES="$RATES_LIST" "$here/flow_curve/peer_points.sh" "$out"
-    for rate in $RATES_LIST; do  # the peer's contact network, by thicken analyze of its dump
+    for rate in $RATES_LIST; do  # the peer's contact network and eta_r: thicken analyze of its dump and log
       base=$out/lammps-$newton-r$rate
-      [[ -s $base.h5 || ! -s $base.dump ]] && continue
+      # a finished run only (its log ends with 'Loop time'); analysed at every call (seconds)
+      [[ -s $base.done ]] || continue
       read -r dt _ < <(point_steps "$rate")
-      "$build/thicken" analyze "$base.dump" --rate "$rate" --dt "$dt" --strain-min "$strain_min" -o "$base.h5" >/dev/null
+      "$build/thicken" analyze "$base.dump" --rate "$rate" --dt "$dt" --strain-min "$strain_min" \
+        --stress-log "$base.log" --eta0 "${ETA0:-1}" -o "$base.h5" >/dev/null
     done
   done
 fi
@@ -62,4 +65,4 @@ for variant in ${VARIANTS:-model peer}; do
     printf '%s\n' $RATES_LIST | xargs -P "${JOBS:-2}" -I{} bash -c "thicken_point $variant {} $seed"
   done
 done
-/usr/bin/python3 "$here/flow_curve/table.py" "$out" --strain-min "$strain_min" --png "$out/flow_curve.png"
+/usr/bin/python3 "$here/flow_curve/table.py" "$out" --thicken "$build/thicken" --png "$out/flow_curve.png"

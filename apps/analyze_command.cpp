@@ -143,9 +143,12 @@ int analyze_command(const AnalyzeOptions& opt) {
   auto sum = out.group("summary");
   io::write_summary_estimate(sum, "mean_contacts", analysis::estimate_mean(degree));
   sum.set_attr("N", static_cast<std::int64_t>(frames.front().size()));
-  sum.set_attr("strain_min", so.strain_min);
-  sum.set_attr("averages_over", peer ? "frames (mean_contacts) and stress-log rows (eta_r) with strain > strain_min"
-                                     : "frames with strain > strain_min");
+  // Without --strain-min nothing is dropped: strain_min is then the lowest strain (not the number
+  // just below it that the selection uses).
+  const double lowest = peer ? std::min(lo, peer->strain.front()) : lo;
+  sum.set_attr("strain_min", opt.strain_min_given ? opt.strain_min : lowest);
+  const std::string what = peer ? "frames (mean_contacts) and stress-log rows (eta_r)" : "frames";
+  sum.set_attr("averages_over", opt.strain_min_given ? what + " with strain > strain_min" : "all " + what + " (no --strain-min)");
   if (peer) write_peer_eta(out, *peer);
   out.flush();
 
@@ -160,8 +163,9 @@ int analyze_command(const AnalyzeOptions& opt) {
     std::printf("analyze: %zu frames -> %s  (averages over all frames; --strain-min to drop the early ones)\n",
                 frames.size(), opt.output.c_str());
   if (peer)
-    std::printf("  eta_r %.5g +- %.2g  (%s: %lld rows with strain > %g; solvent 1 not included)%s\n", peer->mean.mean,
-                peer->mean.error, peer->log.c_str(), static_cast<long long>(peer->mean.n), peer->strain_min,
+    std::printf("  eta_r %.5g +- %.2g  (%s: %lld rows%s; solvent 1 not included)%s\n", peer->mean.mean, peer->mean.error,
+                peer->log.c_str(), static_cast<long long>(peer->mean.n),
+                opt.strain_min_given ? fmt::format(" with strain > {:g}", opt.strain_min).c_str() : "",
                 peer->mean.converged ? "" : "  (not converged: run longer)");
   std::printf("  %3s %16s %18s %18s %18s\n", "k", "R", "P", "S", "S_max");
   for (const auto& k : summary.kneighbour)

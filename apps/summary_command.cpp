@@ -116,7 +116,7 @@ int summary_command(const SummaryCommandOptions& opt) {
     std::cout << "\n";
     return 0;
   }
-  for (const auto& r : runs) print_line(fmt::format("{} (strain > {:g})", r.file, r.strain_min), r.figures, columns);
+  for (const auto& r : runs) print_line(fmt::format("{} (strain_min {:g})", r.file, r.strain_min), r.figures, columns);
   if (runs.size() > 1)
     print_line(fmt::format("combined, {} runs (weighted mean, error at least their spread)", runs.size()), combined,
                columns);

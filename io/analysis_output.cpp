@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "io/summary_estimate.hpp"
+
 namespace thicken::io {
 
 AnalysisOutput::AnalysisOutput(h5::File& file, const analysis::AnalysisOptions& options)
@@ -73,15 +75,8 @@ void AnalysisOutput::append(const analysis::SampleResult& r) {
 }
 
 namespace {
-void put(h5::Group& g, const std::string& name, const analysis::Estimate& e) {
-  g.set_attr(name + "_mean", e.mean);
-  g.set_attr(name + "_error", e.error);
-  g.set_attr(name + "_samples", e.n);
-  g.set_attr(name + "_block", e.block);
-  g.set_attr(name + "_method", e.method);
-}
 void put_k(h5::Group& g, const analysis::KSummary& s) {
-  s.for_each_estimate([&](const char* name, const analysis::Estimate& e) { put(g, name, e); });
+  s.for_each_estimate([&](const char* name, const analysis::Estimate& e) { write_estimate(g, name, e); });
 }
 // A group without samples to average still gets every attribute (readers index them by name):
 // counts of 0, means and errors of 0, and the method saying why.
@@ -89,7 +84,7 @@ void put_no_samples(h5::Group& g) {
   analysis::KSummary().for_each_estimate([&](const char* name, const analysis::Estimate&) {
     analysis::Estimate e;
     e.method = "no samples after strain_min: no average";
-    put(g, name, e);
+    write_estimate(g, name, e);
   });
 }
 }  // namespace

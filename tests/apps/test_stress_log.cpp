@@ -8,12 +8,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "analysis/mean_error.hpp"
 #include "io/h5.hpp"
 #include "io/lammps_dump.hpp"
+#include "json_field.hpp"
 #include "run_thicken.hpp"
 
 namespace thicken {
@@ -22,13 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path tmp(const std::string& name) { return testing::scratch_path("thicken-test-stress-log", name); }
-
-double json_number(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":([-0-9.eE+]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) ADD_FAILURE() << key << " not in " << json;
-  return m.size() > 1 ? std::stod(m[1]) : NAN;
-}
 
 TEST(StressLog, ThePeersEtaRIsWrittenWhereThickenRunKeepsItsOwn) {
   // 5^3 spheres 0.98 apart in a box of 4.9: every one touches its 6 neighbours (2E/N = 6). Frames at
@@ -89,11 +82,11 @@ TEST(StressLog, ThePeersEtaRIsWrittenWhereThickenRunKeepsItsOwn) {
   // One reader for both engines: thicken summary gives the same numbers.
   const auto s = testing::sh("summary --json " + out.string());
   ASSERT_EQ(s.code, 0) << s.out;
-  const std::string combined = s.out.substr(s.out.find("\"combined\""));
-  EXPECT_EQ(json_number(combined, "eta_r"), expected.mean) << s.out;
-  EXPECT_EQ(json_number(combined, "eta_r_error"), expected.error) << s.out;
-  EXPECT_EQ(json_number(combined, "mean_contacts"), 6.0) << s.out;
-  EXPECT_EQ(json_number(combined, "runs"), 1) << s.out;
+  using testing::json_field;
+  EXPECT_EQ(json_field(s.out, "eta_r", "\"combined\""), expected.mean) << s.out;
+  EXPECT_EQ(json_field(s.out, "eta_r_error", "\"combined\""), expected.error) << s.out;
+  EXPECT_EQ(json_field(s.out, "mean_contacts", "\"combined\""), 6.0) << s.out;
+  EXPECT_EQ(json_field(s.out, "runs", "\"combined\""), 1) << s.out;
   EXPECT_NE(s.out.find("\"R_4\":"), std::string::npos) << s.out;
 }
 

@@ -11,12 +11,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <regex>
 #include <string>
 
 #include "analysis/repeats.hpp"
 #include "io/h5.hpp"
 #include "tests/apps/h5_compare.hpp"
+#include "tests/apps/json_field.hpp"
 #include "tests/apps/run_thicken.hpp"
 #include "tests/apps/sweep_table.hpp"
 
@@ -166,13 +166,8 @@ TEST(Sweep, TheCombinedTableAndThickenSummaryCombineTheSeedsByOneRule) {
   // thicken summary of the two files of rate 5: the same combination as the table's row.
   const auto s = sh("summary --json " + (d / "rate-5_seed-1.h5").string() + " " + (d / "rate-5_seed-2.h5").string());
   ASSERT_EQ(s.code, 0) << s.out;
-  const std::string c = s.out.substr(s.out.find("\"combined\""));
-  for (const std::string q : {"eta_r", "eta_r_error", "mean_contacts", "mean_contacts_error", "R_4", "R_4_error"}) {
-    const std::regex re("\"" + q + "\":([-0-9.eE+]+|null)");
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(c, m, re)) << q << " in " << s.out;
-    EXPECT_TRUE(same(m[1] == "null" ? NAN : std::stod(m[1]), combined.read<double>(q)[1])) << q << "\n" << s.out;
-  }
+  for (const std::string q : {"eta_r", "eta_r_error", "mean_contacts", "mean_contacts_error", "R_4", "R_4_error"})
+    EXPECT_TRUE(same(testing::json_field(s.out, q, "\"combined\""), combined.read<double>(q)[1])) << q << "\n" << s.out;
   EXPECT_NE(s.out.find("\"runs\":2"), std::string::npos) << s.out;
   // Without --json, one line per run and the combination.
   const auto text = sh("summary " + (d / "rate-5_seed-1.h5").string() + " " + (d / "rate-5_seed-2.h5").string());

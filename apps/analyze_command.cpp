@@ -148,7 +148,8 @@ int analyze_command(const AnalyzeOptions& opt) {
   const double lowest = peer ? std::min(lo, peer->strain.front()) : lo;
   sum.set_attr("strain_min", opt.strain_min_given ? opt.strain_min : lowest);
   const std::string what = peer ? "frames (mean_contacts) and stress-log rows (eta_r)" : "frames";
-  sum.set_attr("averages_over", opt.strain_min_given ? what + " with strain > strain_min" : "all " + what + " (no --strain-min)");
+  sum.set_attr("averages_over",
+               opt.strain_min_given ? what + " with strain > strain_min" : "all " + what + " (no --strain-min)");
   if (peer) write_peer_eta(out, *peer);
   out.flush();
 

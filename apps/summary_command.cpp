@@ -58,7 +58,8 @@ void check_one_point(const io::h5::File& first, const std::string& first_name, c
   for (const auto& k : b.attr_names()) keys.push_back(k);
   for (const auto& k : keys) {
     if (!is_point_key(k)) continue;
-    const std::string va = a.has_attr(k) ? a.attr_string(k) : "(none)", vb = b.has_attr(k) ? b.attr_string(k) : "(none)";
+    const std::string va = a.has_attr(k) ? a.attr_string(k) : "(none)";
+    const std::string vb = b.has_attr(k) ? b.attr_string(k) : "(none)";
     if (va != vb)
       throw InputError(fmt::format("{}: /parameters {}: {}, but {} has {}: not runs of one point (which may differ in "
                                    "{} only)",
@@ -74,7 +75,8 @@ std::string text(const io::Figures& f, const std::string& c) {
 
 void print_line(const std::string& what, const io::Figures& f, const std::vector<std::string>& columns) {
   std::string line = what + ":";
-  for (const auto& c : columns) line += fmt::format("  {} {}", c == "mean_contacts" ? "contacts/particle" : c, text(f, c));
+  for (const auto& c : columns)
+    line += fmt::format("  {} {}", c == "mean_contacts" ? "contacts/particle" : c, text(f, c));
   std::printf("%s\n", line.c_str());
 }
 
@@ -118,8 +120,7 @@ int summary_command(const SummaryCommandOptions& opt) {
   }
   for (const auto& r : runs) print_line(fmt::format("{} (strain_min {:g})", r.file, r.strain_min), r.figures, columns);
   if (runs.size() > 1)
-    print_line(fmt::format("combined, {} runs (weighted mean, error at least their spread)", runs.size()), combined,
-               columns);
+    print_line(fmt::format("combined, {} runs (as a sweep combines its seeds)", runs.size()), combined, columns);
   return 0;
 }
 

@@ -123,7 +123,9 @@ double value(const Figures& v, const std::string& k) {
 
 std::string cell(double x) { return std::isnan(x) ? std::string() : fmt::format("{:.17g}", x); }
 
-std::string joined(const std::vector<std::string>& parts, const char* sep) { return fmt::format("{}", fmt::join(parts, sep)); }
+std::string joined(const std::vector<std::string>& parts, const char* sep) {
+  return fmt::format("{}", fmt::join(parts, sep));
+}
 
 // Whole or not at all: a temporary file renamed over the table.
 void write_csv(const std::string& path, const std::vector<std::vector<std::string>>& lines) {
@@ -135,8 +137,9 @@ void write_csv(const std::string& path, const std::vector<std::vector<std::strin
     throw IoError(fmt::format("{}: cannot write the table: {}", path, ec.message()));
 }
 
-void write_columns(h5::Group& g, const std::vector<std::string>& names, const std::function<double(std::size_t, const std::string&)>& at,
-                   std::size_t rows) {
+// One dataset per name, at(row, name) for each of the rows.
+void write_columns(h5::Group& g, const std::vector<std::string>& names,
+                   const std::function<double(std::size_t, const std::string&)>& at, std::size_t rows) {
   for (const auto& c : names) {
     std::vector<double> col;
     for (std::size_t i = 0; i < rows; ++i) col.push_back(at(i, c));
@@ -194,7 +197,8 @@ void write_sweep_table(const std::vector<SweepRow>& rows, const std::string& csv
     g.set_attr("rows", static_cast<std::int64_t>(rows.size()));
     g.set_attr("grid_keys", joined(keys, " "));
     write_columns(g, keys, [&](std::size_t i, const std::string& k) { return value(rows[i].values, k); }, rows.size());
-    write_columns(g, columns, [&](std::size_t i, const std::string& c) { return value(rows[i].figures, c); }, rows.size());
+    write_columns(g, columns, [&](std::size_t i, const std::string& c) { return value(rows[i].figures, c); },
+                  rows.size());
     auto c = f.group("combined");
     std::vector<std::string> points;
     std::vector<std::int64_t> seeds;

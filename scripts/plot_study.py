@@ -51,13 +51,14 @@ def load_table(folder, group="points"):
         f = h5py.File(path, "r")
         g = f[group]
     except (OSError, KeyError) as e:
-        hint = " (written by an older thicken: thicken sweep SWEEP.toml --summary rewrites it)" if group == "combined" else ""
+        hint = (" (written by an older thicken: thicken sweep SWEEP.toml --summary rewrites it)"
+                if group == "combined" else "")
         print(f"thicken plot: {path}: not a sweep summary ({e}){hint}", file=sys.stderr)
         sys.exit(2)
     names = "name" if group == "points" else "points"
     try:
         t = {k: g[k][:] for k in g}
-        t[names] = np.array(g.attrs[names].split("\n")) if g.attrs["rows"] else np.array([], dtype=str)
+        t[names] = np.array(g.attrs[names].split("\n") if g.attrs[names] else [], dtype=str)  # "": no rows
         if group == "points":
             t["status"] = np.array(g.attrs["status"].split("\n"))
     except (OSError, KeyError, ValueError) as e:

@@ -6,6 +6,7 @@
 
 #include "analysis/welch.hpp"
 #include "io/analysis_output.hpp"
+#include "io/summary_estimate.hpp"
 #include "run/averages.hpp"
 
 namespace thicken::run {
@@ -15,15 +16,7 @@ void write_series_summary(io::RunOutput& out, const Series& ser, const Simulatio
   const Physics& ph = sim.physics();
   auto sum = out.summary();
   auto put = [&](const std::string& name, const std::vector<double>& v, bool is_eta_r = false) {
-    const analysis::MeanEstimate e = estimate(ser, v, is_eta_r);
-    sum.set_attr(name + "_mean", e.mean);
-    sum.set_attr(name + "_error", e.error);
-    sum.set_attr(name + "_samples", e.n);
-    sum.set_attr(name + "_block", e.block);
-    sum.set_attr(name + "_tau_int", e.tau_int);
-    sum.set_attr(name + "_n_eff", e.n_eff);
-    sum.set_attr(name + "_converged", static_cast<std::int64_t>(e.converged));
-    sum.set_attr(name + "_method", e.method);
+    io::write_summary_estimate(sum, name, estimate(ser, v, is_eta_r));
   };
   put("eta_r", ser.eta_r, true);
   // The whole relative viscosity a rheometer sees: the solvent's 1 and, unless the validation

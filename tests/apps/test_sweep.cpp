@@ -1,17 +1,22 @@
 // thicken sweep (apps/sweep_command.cpp, io/sweep_file.hpp): a 4-point sweep killed at several
 // moments and resumed ends with the same point files, bit for bit, and the same table as one that
 // ran straight through; finished points are skipped, a failed point is reported and not retried
-// unless asked, a physics change is refused naming the key, bad sweep files name file and key.
+// unless asked, a physics change is refused naming the key, bad sweep files name file and key; the
+// seeds of a point combined into one row.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "analysis/repeats.hpp"
+#include "io/h5.hpp"
 #include "tests/apps/h5_compare.hpp"
+#include "tests/apps/json_field.hpp"
 #include "tests/apps/run_thicken.hpp"
 #include "tests/apps/sweep_table.hpp"
 
@@ -34,6 +39,7 @@ std::string sweep_file(const std::string& name, const std::string& folder, const
 }
 
 const char* kGrid = "flow.rate = [1, 5]\nsystem.seed = [1, 2]\n";
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 const char* kPoints[] = {"rate-1_seed-1", "rate-1_seed-2", "rate-5_seed-1", "rate-5_seed-2"};
 using testing::table_without_timings;
 
@@ -118,6 +124,59 @@ TEST(Sweep, AnUnreadablePointIsNamedAndTheRestIsPlottedAndTabulated) {
   const std::string rows((std::istreambuf_iterator<char>(csv)), {});
   EXPECT_NE(rows.find("rate-5,5,unreadable"), std::string::npos) << rows;
   EXPECT_NE(rows.find("rate-1,1,ok"), std::string::npos) << rows;
+}
+
+// The seeds of a point as one row (/combined of summary.h5, summary-combined.csv), by the one rule of
+// analysis/repeats.hpp; `thicken summary` of the two seeds' files gives the same numbers.
+TEST(Sweep, TheCombinedTableAndThickenSummaryCombineTheSeedsByOneRule) {
+  const fs::path d = tmp("combined");
+  fs::remove_all(d);
+  ASSERT_EQ(sh("sweep " + sweep_file("combined.toml", d.string(), kGrid, "", 0.3) + " --quiet").code, 0);
+  const auto f = io::h5::File::open((d / "summary.h5").string());
+  const auto points = f.open_group("points"), combined = f.open_group("combined");
+  EXPECT_EQ(combined.attr_string("grid_keys"), "flow.rate");
+  EXPECT_EQ(combined.attr_string("points"), "rate-1_seed-1 rate-1_seed-2\nrate-5_seed-1 rate-5_seed-2");
+  EXPECT_EQ(combined.read<double>("flow.rate"), (std::vector<double>{1, 5}));
+  EXPECT_EQ(combined.read<std::int64_t>("seeds"), (std::vector<std::int64_t>{2, 2}));
+  EXPECT_FALSE(combined.exists("system.seed"));
+  EXPECT_FALSE(combined.exists("wall_s"));  // one run's bookkeeping stays in /points
+  EXPECT_EQ(combined.read<double>("N"), (std::vector<double>{300, 300}));
+  int checked = 0;
+  for (const auto& c : points.children()) {
+    if (!points.exists(c + "_error")) continue;
+    const auto v = points.read<double>(c), e = points.read<double>(c + "_error");  // rows: rate 1 seeds 1, 2; rate 5
+    const auto cv = combined.read<double>(c), ce = combined.read<double>(c + "_error");
+    for (std::size_t row = 0; row < 2; ++row) {
+      const std::vector<double> vs = {v[2 * row], v[2 * row + 1]}, es = {e[2 * row], e[2 * row + 1]};
+      const analysis::Estimate want = analysis::combine_repeats(vs, es);
+      EXPECT_TRUE(same(cv[row], want.mean)) << c << " row " << row << ": " << cv[row] << " " << want.mean;
+      EXPECT_TRUE(same(ce[row], want.error)) << c << " row " << row << ": " << ce[row] << " " << want.error;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 10) << "eta_r, sigma_xz, N1, N2, mean_contacts, R_k, P_k, ...";
+  std::ifstream csv(d / "summary-combined.csv");
+  std::string header, row1, row2, more;
+  std::getline(csv, header), std::getline(csv, row1), std::getline(csv, row2);
+  EXPECT_EQ(header.rfind("points,flow.rate,seeds,eta_r,eta_r_error,", 0), 0u) << header;
+  EXPECT_EQ(row1.rfind("rate-1_seed-1 rate-1_seed-2,1,2,", 0), 0u) << row1;
+  EXPECT_EQ(row2.rfind("rate-5_seed-1 rate-5_seed-2,5,2,", 0), 0u) << row2;
+  EXPECT_FALSE(std::getline(csv, more));
+
+  // thicken summary of the two files of rate 5: the same combination as the table's row.
+  const auto s = sh("summary --json " + (d / "rate-5_seed-1.h5").string() + " " + (d / "rate-5_seed-2.h5").string());
+  ASSERT_EQ(s.code, 0) << s.out;
+  for (const std::string q : {"eta_r", "eta_r_error", "mean_contacts", "mean_contacts_error", "R_4", "R_4_error"})
+    EXPECT_TRUE(same(testing::json_field(s.out, q, "\"combined\""), combined.read<double>(q)[1])) << q << "\n" << s.out;
+  EXPECT_NE(s.out.find("\"runs\":2"), std::string::npos) << s.out;
+  // Without --json, one line per run and the combination.
+  const auto text = sh("summary " + (d / "rate-5_seed-1.h5").string() + " " + (d / "rate-5_seed-2.h5").string());
+  EXPECT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("combined, 2 runs"), std::string::npos) << text.out;
+  // Two rates are not one point.
+  const auto two = sh("summary " + (d / "rate-1_seed-1.h5").string() + " " + (d / "rate-5_seed-1.h5").string());
+  EXPECT_EQ(two.code, 2) << two.out;
+  EXPECT_NE(two.out.find("flow.rate"), std::string::npos) << two.out;
 }
 
 TEST(Sweep, AFailedPointIsReportedAndNotRetriedUnlessAsked) {

@@ -3,8 +3,7 @@
 namespace thicken::analysis {
 
 AnalysisThread::AnalysisThread(AnalysisOptions options, std::size_t capacity)
-    : analyzer_(std::move(options)),
-      h_(capacity, [this](Snapshot& s) { return analyzer_.analyze(s); }) {}
+    : analyzer_(std::move(options)), h_(capacity, [this](Snapshot& s) { return analyzer_.analyze(s); }) {}
 
 Snapshot AnalysisThread::spare() {
   if (auto s = h_.take_spare()) {

@@ -12,8 +12,7 @@ namespace thicken::analysis {
 Criterion parse_criterion(std::string_view s) {
   if (s == "slab") return Criterion::slab;
   if (s == "wrap") return Criterion::wrap;
-  throw std::invalid_argument("analysis.criterion must be \"slab\" or \"wrap\", not \"" +
-                              std::string(s) + "\"");
+  throw std::invalid_argument("analysis.criterion must be \"slab\" or \"wrap\", not \"" + std::string(s) + "\"");
 }
 
 const char* to_string(Criterion c) { return c == Criterion::slab ? "slab" : "wrap"; }
@@ -85,8 +84,7 @@ void Analyzer::fill_k(const ClusterSet& cs, KResult& r) {
     r.wrap_rank = std::max<int>(r.wrap_rank, cs.wrap_rank[c]);
     perc_[c] = chosen == 7 ? 1 : 0;
   }
-  cluster_statistics(cs.size, perc_, static_cast<std::int64_t>(graph_.size()), cs.n_members, r,
-                     hist_);
+  cluster_statistics(cs.size, perc_, static_cast<std::int64_t>(graph_.size()), cs.n_members, r, hist_);
 }
 
 }  // namespace thicken::analysis

@@ -18,8 +18,8 @@ namespace thicken::analysis {
 
 // Mirrors the scene's [analysis] table (conventions.md): k, slab_width, criterion, kcore.
 struct AnalysisOptions {
-  std::vector<int> k = {2, 3, 4, 5, 6};  // any k >= 0
-  double slab_width = 0.45;              // paper: slabs thinner than 0.45 d
+  std::vector<int> k = {2, 3, 4, 5, 6};   // any k >= 0
+  double slab_width = 0.45;               // paper: slabs thinner than 0.45 d
   Criterion criterion = Criterion::slab;  // which test defines R_k, P, S (both are always reported)
   bool kcore = false;                     // also the k-core statistics (Sedes et al. 2022)
 };

@@ -15,8 +15,8 @@
 namespace thicken::analysis {
 
 struct BlockingLevel {
-  std::int64_t n = 0;      // blocks at this level
-  double error = 0.0;      // naive standard error of the mean from these blocks
+  std::int64_t n = 0;           // blocks at this level
+  double error = 0.0;           // naive standard error of the mean from these blocks
   double error_of_error = 0.0;  // error / sqrt(2 (n - 1))
 };
 

@@ -32,7 +32,7 @@ namespace thicken::analysis {
 inline constexpr double kBlockPerTau = 10.0;  // automatic block length in units of tau_int
 
 struct BootstrapOptions {
-  std::int64_t block = 0;       // samples per block; 0 = automatic (above)
+  std::int64_t block = 0;  // samples per block; 0 = automatic (above)
   int resamples = 1000;
   std::uint64_t seed = 20221001;  // fixed: errors are reproducible
   // The series derives from a reference series (the cluster figures from the contact network):
@@ -42,11 +42,11 @@ struct BootstrapOptions {
 };
 
 struct BootstrapResult {
-  double mean = 0.0;        // of the original series
-  double error = 0.0;       // standard deviation of the resampled means, bias-corrected, raised by the drift check
+  double mean = 0.0;   // of the original series
+  double error = 0.0;  // standard deviation of the resampled means, bias-corrected, raised by the drift check
   double stationary_error = 0.0;  // the same before the drift check
-  double raw_error = 0.0;   // the same without the correction
-  double correction = 1.0;  // error / raw_error
+  double raw_error = 0.0;         // the same without the correction
+  double correction = 1.0;        // error / raw_error
   std::int64_t n = 0;
   std::int64_t block = 0;
   int resamples = 0;

@@ -4,9 +4,8 @@
 
 namespace thicken::analysis {
 
-void cluster_statistics(std::span<const std::int64_t> sizes, std::span<const std::uint8_t> perc,
-                        std::int64_t N, std::int64_t n_members, KResult& r,
-                        std::vector<std::int64_t>& count) {
+void cluster_statistics(std::span<const std::int64_t> sizes, std::span<const std::uint8_t> perc, std::int64_t N,
+                        std::int64_t n_members, KResult& r, std::vector<std::int64_t>& count) {
   r.n_kparticles = n_members;
   r.n_clusters = static_cast<std::int64_t>(sizes.size());
   r.n_percolating_clusters = 0;

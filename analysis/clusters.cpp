@@ -31,8 +31,7 @@ void label_clusters(std::size_t n, Member member, ImageUnionFind& uf, ClusterSet
 
 }  // namespace
 
-void find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member, ClusterSet& out,
-                   ImageUnionFind& uf) {
+void find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member, ClusterSet& out, ImageUnionFind& uf) {
   const std::size_t n = g.size();
   uf.reset(n);
   // Every contact appears in both rows; take it once, from the lower index.
@@ -40,11 +39,11 @@ void find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member, 
     if (!member[i]) continue;
     for (std::int64_t e = g.offset[i], end = g.offset[i + 1]; e < end; ++e) {
       const std::int32_t j = g.neighbour[e];
-      if (static_cast<std::size_t>(j) > i && member[j])
-        uf.link(static_cast<std::int32_t>(i), j, g.shift[e]);
+      if (static_cast<std::size_t>(j) > i && member[j]) uf.link(static_cast<std::int32_t>(i), j, g.shift[e]);
     }
   }
-  label_clusters(n, [&](std::size_t i) { return member[i] != 0; }, uf, out);
+  label_clusters(
+      n, [&](std::size_t i) { return member[i] != 0; }, uf, out);
 }
 
 ClusterSet find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member) {
@@ -54,9 +53,8 @@ ClusterSet find_clusters(const ContactGraph& g, std::span<const std::uint8_t> me
   return cs;
 }
 
-void find_nested_clusters(const ContactGraph& g, std::span<const std::int32_t> level,
-                          std::span<const int> ks, NestedClustersWorkspace& w,
-                          const std::function<void(int, const ClusterSet&)>& visit) {
+void find_nested_clusters(const ContactGraph& g, std::span<const std::int32_t> level, std::span<const int> ks,
+                          NestedClustersWorkspace& w, const std::function<void(int, const ClusterSet&)>& visit) {
   const std::size_t n = g.size();
   std::int32_t maxkey = 0;
   for (const std::int32_t l : level) maxkey = std::max(maxkey, l);
@@ -93,7 +91,8 @@ void find_nested_clusters(const ContactGraph& g, std::span<const std::int32_t> l
       const PairEntry& pe = w.edges[linked];
       w.uf.link(pe.i, pe.j, pe.s);
     }
-    label_clusters(n, [&](std::size_t i) { return level[i] >= k; }, w.uf, w.clusters);
+    label_clusters(
+        n, [&](std::size_t i) { return level[i] >= k; }, w.uf, w.clusters);
     visit(k, w.clusters);
   }
 }

@@ -13,8 +13,8 @@
 namespace thicken::analysis {
 
 struct ClusterSet {
-  std::vector<std::int32_t> label;     // per particle: cluster id, or -1 for non-members
-  std::vector<std::int64_t> size;      // per cluster
+  std::vector<std::int32_t> label;      // per particle: cluster id, or -1 for non-members
+  std::vector<std::int64_t> size;       // per cluster
   std::vector<std::uint8_t> wrap_axes;  // per cluster: bit alpha = wraps along axis alpha
   std::vector<std::uint8_t> wrap_rank;  // per cluster: dimension of its loop lattice (0..3)
   std::int64_t n_members = 0;
@@ -23,8 +23,7 @@ struct ClusterSet {
 
 // Cluster ids are numbered in order of each cluster's lowest particle index (deterministic).
 // The simple form: one union-find pass over the contacts between members.
-void find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member, ClusterSet& out,
-                   ImageUnionFind& uf);
+void find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member, ClusterSet& out, ImageUnionFind& uf);
 ClusterSet find_clusters(const ContactGraph& g, std::span<const std::uint8_t> member);
 
 // Several k at once when membership is nested in k: member(k) = {i : level[i] >= k} (level = the
@@ -40,8 +39,7 @@ struct NestedClustersWorkspace {
   std::vector<PairEntry> edges;
   std::vector<int> ks;
 };
-void find_nested_clusters(const ContactGraph& g, std::span<const std::int32_t> level,
-                          std::span<const int> ks, NestedClustersWorkspace& work,
-                          const std::function<void(int, const ClusterSet&)>& visit);
+void find_nested_clusters(const ContactGraph& g, std::span<const std::int32_t> level, std::span<const int> ks,
+                          NestedClustersWorkspace& work, const std::function<void(int, const ClusterSet&)>& visit);
 
 }  // namespace thicken::analysis

@@ -13,31 +13,25 @@ namespace thicken::analysis {
 
 void validate_snapshot(const Snapshot& s) {
   const std::size_t n = s.x.size();
-  if (s.y.size() != n || s.z.size() != n)
-    throw std::invalid_argument("snapshot: x, y and z have different lengths");
+  if (s.y.size() != n || s.z.size() != n) throw std::invalid_argument("snapshot: x, y and z have different lengths");
   if (!s.radius.empty() && s.radius.size() != n)
-    throw std::invalid_argument("snapshot: radius has " + std::to_string(s.radius.size()) +
-                                " entries for " + std::to_string(n) + " particles");
+    throw std::invalid_argument("snapshot: radius has " + std::to_string(s.radius.size()) + " entries for " +
+                                std::to_string(n) + " particles");
   for (int a = 0; a < 3; ++a)
     if (!(s.L[a] > 0.0) || !std::isfinite(s.L[a]))
       throw std::invalid_argument("snapshot: box edge L[" + std::to_string(a) + "] must be > 0");
-  if (!std::isfinite(s.le_offset))
-    throw std::invalid_argument("snapshot: Lees-Edwards offset is not finite");
-  if (n > static_cast<std::size_t>(INT32_MAX))
-    throw std::invalid_argument("snapshot: too many particles");
+  if (!std::isfinite(s.le_offset)) throw std::invalid_argument("snapshot: Lees-Edwards offset is not finite");
+  if (n > static_cast<std::size_t>(INT32_MAX)) throw std::invalid_argument("snapshot: too many particles");
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.z[i]))
-      throw std::invalid_argument("snapshot: position of particle " + std::to_string(i) +
-                                  " is not finite");
+      throw std::invalid_argument("snapshot: position of particle " + std::to_string(i) + " is not finite");
   for (std::size_t i = 0; i < s.radius.size(); ++i)
     if (!(s.radius[i] >= 0.0) || !std::isfinite(s.radius[i]))
-      throw std::invalid_argument("snapshot: radius of particle " + std::to_string(i) +
-                                  " must be finite and >= 0");
+      throw std::invalid_argument("snapshot: radius of particle " + std::to_string(i) + " must be finite and >= 0");
   for (const Contact& c : s.contacts)
-    if (c.i < 0 || c.j < 0 || static_cast<std::size_t>(c.i) >= n ||
-        static_cast<std::size_t>(c.j) >= n || c.i == c.j)
-      throw std::invalid_argument("snapshot: contact (" + std::to_string(c.i) + ", " +
-                                  std::to_string(c.j) + ") is not a pair of distinct particles");
+    if (c.i < 0 || c.j < 0 || static_cast<std::size_t>(c.i) >= n || static_cast<std::size_t>(c.j) >= n || c.i == c.j)
+      throw std::invalid_argument("snapshot: contact (" + std::to_string(c.i) + ", " + std::to_string(c.j) +
+                                  ") is not a pair of distinct particles");
 }
 
 namespace detail {

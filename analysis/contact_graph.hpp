@@ -14,7 +14,7 @@ struct ContactGraph {
   // Row i is neighbour[offset[i] .. offset[i+1]); shift[e] is the image of neighbour[e] that touches
   // i: the contact partner sits at r_j + T(shift) (lees_edwards.hpp). Each contact appears twice,
   // once per end, with opposite shifts.
-  std::vector<std::int64_t> offset;    // size N + 1
+  std::vector<std::int64_t> offset;     // size N + 1
   std::vector<std::int32_t> neighbour;  // size 2 E
   std::vector<Shift> shift;             // size 2 E
   // Positions wrapped into the primary box (the slab criterion bins these), and the box with the
@@ -24,9 +24,7 @@ struct ContactGraph {
 
   std::size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t n_contacts() const { return neighbour.size() / 2; }
-  std::int32_t degree(std::size_t i) const {
-    return static_cast<std::int32_t>(offset[i + 1] - offset[i]);
-  }
+  std::int32_t degree(std::size_t i) const { return static_cast<std::int32_t>(offset[i + 1] - offset[i]); }
   std::span<const std::int32_t> row(std::size_t i) const {
     return {neighbour.data() + offset[i], neighbour.data() + offset[i + 1]};
   }

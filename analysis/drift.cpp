@@ -13,9 +13,10 @@ double DriftCheck::systematic() const { return std::abs(second - first); }
 
 std::string DriftCheck::note() const {
   if (!drifting) return "";
-  return fmt::format("not converged: drifts (the halves' means {:.4g} and {:.4g} differ by {:.3g} standard errors; "
-                     "error at least their difference): run longer or raise run.strain_min",
-                     first, second, z);
+  return fmt::format(
+      "not converged: drifts (the halves' means {:.4g} and {:.4g} differ by {:.3g} standard errors; "
+      "error at least their difference): run longer or raise run.strain_min",
+      first, second, z);
 }
 
 DriftCheck split_half_drift(std::span<const double> x, std::int64_t min_window) {

@@ -17,16 +17,16 @@
 
 namespace thicken::analysis {
 
-inline constexpr double kDriftZ = 2.576;             // two-sided 99 % of a normal difference
+inline constexpr double kDriftZ = 2.576;              // two-sided 99 % of a normal difference
 inline constexpr std::int64_t kDriftMinSamples = 40;  // shorter series are not checked
 
 struct DriftCheck {
-  bool checked = false;   // the series was long enough
+  bool checked = false;              // the series was long enough
   double first = 0.0, second = 0.0;  // means of the two halves
-  double z = 0.0;         // |second - first| over its standard error (inf: both halves flat, unequal)
-  bool drifting = false;  // z > kDriftZ
-  double systematic() const;  // the difference of the halves' means
-  std::string note() const;   // "" unless drifting
+  double z = 0.0;                    // |second - first| over its standard error (inf: both halves flat, unequal)
+  bool drifting = false;             // z > kDriftZ
+  double systematic() const;         // the difference of the halves' means
+  std::string note() const;          // "" unless drifting
 };
 
 // min_window: the halves' autocorrelation windows close no earlier (BootstrapOptions::reference).

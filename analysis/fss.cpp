@@ -105,8 +105,10 @@ std::vector<double> nelder_mead(const std::function<double(const std::vector<dou
     if (fr < fv[0]) {
       const auto e = along(-2.0);
       const double fe = f(e);
-      if (fe < fr) v[n] = e, fv[n] = fe;
-      else v[n] = r, fv[n] = fr;
+      if (fe < fr)
+        v[n] = e, fv[n] = fe;
+      else
+        v[n] = r, fv[n] = fr;
     } else if (fr < fv[n - 1]) {
       v[n] = r, fv[n] = fr;
     } else {

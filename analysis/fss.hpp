@@ -16,12 +16,12 @@
 namespace thicken::analysis {
 
 struct FssCurve {
-  double L = 0;                        // system size (box edge)
-  std::vector<double> rho, A, dA;      // control parameter, observable, its standard error
+  double L = 0;                    // system size (box edge)
+  std::vector<double> rho, A, dA;  // control parameter, observable, its standard error
 };
 
 struct FssParams {
-  double rho_c = 0, nu = 1, a = 0;     // a: the exponent ratio of y = L^(-a) A
+  double rho_c = 0, nu = 1, a = 0;  // a: the exponent ratio of y = L^(-a) A
 };
 
 struct FssOptions {
@@ -32,8 +32,8 @@ struct FssOptions {
 };
 
 struct FssResult {
-  FssParams p, error;  // the optimum and bootstrap standard errors (0 for fixed parameters)
-  double quality = 0;  // Q at the optimum
+  FssParams p, error;       // the optimum and bootstrap standard errors (0 for fixed parameters)
+  double quality = 0;       // Q at the optimum
   std::int64_t points = 0;  // points that entered Q
   bool converged = false;
 };

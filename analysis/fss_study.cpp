@@ -45,12 +45,13 @@ std::string fit_refusal(const FssResult& fr, const std::vector<FssCurve>& R) {
   const bool pinned = std::isfinite(fr.error.rho_c) && fr.error.rho_c <= hi - lo && std::isfinite(fr.error.nu) &&
                       fr.error.nu <= std::abs(fr.p.nu);
   if (inside && nu_ok && pinned) return "";
-  return fmt::format("the collapse gives rate_c {:.4g} +- {:.2g} and nu {:.4g} +- {:.2g} (quality {:.3g}) for rates "
-                     "{:.4g} to {:.4g}: {}; nothing written",
-                     fr.p.rho_c, fr.error.rho_c, fr.p.nu, fr.error.nu, fr.quality, lo, hi,
-                     !inside ? "rate_c is outside the rates"
-                     : !nu_ok ? "nu is not a positive number"
-                              : "the errors are larger than the values they qualify");
+  return fmt::format(
+      "the collapse gives rate_c {:.4g} +- {:.2g} and nu {:.4g} +- {:.2g} (quality {:.3g}) for rates "
+      "{:.4g} to {:.4g}: {}; nothing written",
+      fr.p.rho_c, fr.error.rho_c, fr.p.nu, fr.error.nu, fr.quality, lo, hi,
+      !inside  ? "rate_c is outside the rates"
+      : !nu_ok ? "nu is not a positive number"
+               : "the errors are larger than the values they qualify");
 }
 
 // The exponent ratio * nu (or 1 / (ratio nu) for sigma), its error from both relative errors.
@@ -96,9 +97,10 @@ std::string crossing_refusal(const std::vector<FssCurve>& R) {
     ranges += fmt::format("{}L = {:.4g}: {:.3g} to {:.3g}", ranges.empty() ? "" : ", ", c.L, *lo, *hi);
   }
   if (crossing >= 2) return "";
-  return fmt::format("no crossing: {} of the {} sizes takes values on both sides of 1/2 ({}), so the rates do not "
-                     "bracket a transition and there is no rate_c to fit; nothing written",
-                     crossing, R.size(), ranges);
+  return fmt::format(
+      "no crossing: {} of the {} sizes takes values on both sides of 1/2 ({}), so the rates do not "
+      "bracket a transition and there is no rate_c to fit; nothing written",
+      crossing, R.size(), ranges);
 }
 
 // P L^(beta/nu), S L^(-gamma/nu), S_max L^(-d_f) at rate_c and nu: y = L^(-a) A gives a = -beta/nu,
@@ -145,9 +147,10 @@ FssStudy study_fss(const std::vector<FssCurve>& R, std::vector<FssRatio> ratios,
     a.fit.error.a = spread(q + 2);
     if (!std::isfinite(a.fit.p.a) || !std::isfinite(a.fit.error.a)) {
       st.refused_column = a.column;
-      st.refusal = fmt::format("its collapse at rate_c {:.4g}, nu {:.4g} gives no finite {} ({} +- {}); nothing "
-                               "written",
-                               fr.p.rho_c, fr.p.nu, a.name, a.fit.p.a, a.fit.error.a);
+      st.refusal = fmt::format(
+          "its collapse at rate_c {:.4g}, nu {:.4g} gives no finite {} ({} +- {}); nothing "
+          "written",
+          fr.p.rho_c, fr.p.nu, a.name, a.fit.p.a, a.fit.error.a);
       return st;
     }
   }

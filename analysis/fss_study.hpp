@@ -28,7 +28,7 @@ struct FssRatio {
   std::string name;    // "beta/nu", "gamma/nu", "1/(sigma nu)"
   double sign = 1;     // the ratio is sign * a
   std::vector<FssCurve> data;
-  FssResult fit;       // a, with its bootstrap error
+  FssResult fit;  // a, with its bootstrap error
 };
 
 // P, S and S_max in that order (the study's exponents depend on it), without data.

@@ -25,11 +25,11 @@ namespace thicken::analysis {
 struct HandoffStats {
   std::int64_t pushed = 0;
   std::int64_t processed = 0;
-  std::int64_t waits = 0;        // pushes that found the queue full
-  double wait_seconds = 0.0;     // total time the producer spent blocked
+  std::int64_t waits = 0;     // pushes that found the queue full
+  double wait_seconds = 0.0;  // total time the producer spent blocked
   double max_wait_seconds = 0.0;
-  double work_seconds = 0.0;     // time the worker spent in the callable
-  std::size_t max_depth = 0;     // most items queued at once
+  double work_seconds = 0.0;  // time the worker spent in the callable
+  std::size_t max_depth = 0;  // most items queued at once
 };
 
 template <class Item, class Result>

@@ -82,9 +82,7 @@ class ImageUnionFind {
 
   std::int64_t size_of_root(std::int32_t r) const { return size_[r]; }
   // Wrap flags (bit per axis) and rank of the loops of the cluster rooted at r.
-  std::uint8_t axes_of_root(std::int32_t r) const {
-    return wid_[r] < 0 ? 0 : windings_[wid_[r]].axes();
-  }
+  std::uint8_t axes_of_root(std::int32_t r) const { return wid_[r] < 0 ? 0 : windings_[wid_[r]].axes(); }
   int rank_of_root(std::int32_t r) const { return wid_[r] < 0 ? 0 : windings_[wid_[r]].rank(); }
 
  private:

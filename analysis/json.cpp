@@ -13,13 +13,27 @@ std::string JsonWriter::escape(std::string_view s) {
   for (const char ch : s) {
     const unsigned char c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
       default:
         if (c < 0x20)
           out += fmt::format("\\u{:04x}", c);
@@ -132,8 +146,7 @@ void write_json(JsonWriter& w, const KResult& r) {
   w.field("largest", r.largest);
   // histogram as [[size, count], ...]
   w.key("cluster_sizes").begin_array();
-  for (const SizeCount& sc : r.cluster_sizes)
-    w.begin_array().value(sc.size).value(sc.count).end_array();
+  for (const SizeCount& sc : r.cluster_sizes) w.begin_array().value(sc.size).value(sc.count).end_array();
   w.end_array();
   w.key("percolating_sizes").begin_array();
   for (const std::int64_t s : r.percolating_sizes) w.value(s);
@@ -218,9 +231,8 @@ void write_json(JsonWriter& w, const AnalysisOptions& o) {
   w.end_object();
 }
 
-void write_analysis_json(std::ostream& os, std::span<const std::string> sources,
-                         const AnalysisOptions& options, std::span<const SampleResult> frames,
-                         const RunSummary& summary) {
+void write_analysis_json(std::ostream& os, std::span<const std::string> sources, const AnalysisOptions& options,
+                         std::span<const SampleResult> frames, const RunSummary& summary) {
   JsonWriter w(os);
   w.begin_object();
   w.key("sources").begin_array();

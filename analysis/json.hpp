@@ -55,8 +55,7 @@ void write_json(JsonWriter& w, const Spectrum& s);
 void write_json(JsonWriter& w, const AnalysisOptions& o);
 
 // {"sources": [...], "options": {...}, "frames": [...], "summary": {...}} and a final newline.
-void write_analysis_json(std::ostream& os, std::span<const std::string> sources,
-                         const AnalysisOptions& options, std::span<const SampleResult> frames,
-                         const RunSummary& summary);
+void write_analysis_json(std::ostream& os, std::span<const std::string> sources, const AnalysisOptions& options,
+                         std::span<const SampleResult> frames, const RunSummary& summary);
 
 }  // namespace thicken::analysis

@@ -42,9 +42,10 @@ MeanEstimate estimate_mean(std::span<const double> x) {
   e.n_eff = a.n_eff();
   const std::string note = convergence_note(a);
   e.converged = note.empty();
-  e.method = fmt::format("autocorrelation time (Sokal window c = {:g}, W = {} samples, Wolff bias correction): "
-                         "tau_int {:.3g} samples, n_eff {:.3g}, error uncertain by {:.0f} %",
-                         kSokalWindow, a.window, a.tau_int, e.n_eff, 100.0 * a.relative_error());
+  e.method = fmt::format(
+      "autocorrelation time (Sokal window c = {:g}, W = {} samples, Wolff bias correction): "
+      "tau_int {:.3g} samples, n_eff {:.3g}, error uncertain by {:.0f} %",
+      kSokalWindow, a.window, a.tau_int, e.n_eff, 100.0 * a.relative_error());
   if (!e.converged) e.method += "; " + note;
   const DriftCheck d = split_half_drift(x);
   if (d.drifting) {

@@ -49,8 +49,8 @@ Estimate combine_repeats(std::span<const double> values, std::span<const double>
   }
   out.mean = mean;
   out.error = std::max(propagated, spread);
-  out.method = fmt::format("{} of {} runs, error {}", weighted ? "weighted mean" : "plain mean (an error of 0)", v.size(),
-                           spread > propagated ? "the runs' spread sd/sqrt(n)" : "propagated");
+  out.method = fmt::format("{} of {} runs, error {}", weighted ? "weighted mean" : "plain mean (an error of 0)",
+                           v.size(), spread > propagated ? "the runs' spread sd/sqrt(n)" : "propagated");
   return out;
 }
 

@@ -25,18 +25,18 @@ struct KResult {
   std::int64_t n_clusters = 0;
   std::int64_t n_percolating_clusters = 0;
   std::int64_t n_percolating_particles = 0;
-  bool percolating = false;                       // R_k at this sample
-  std::array<bool, 3> percolating_axes{};         // some cluster percolates along x, y, z
+  bool percolating = false;                // R_k at this sample
+  std::array<bool, 3> percolating_axes{};  // some cluster percolates along x, y, z
   // Both criteria, whichever is chosen above, so that they can be compared on the same run.
   bool percolating_slab = false, percolating_wrap = false;
   std::array<bool, 3> slab_axes{}, wrap_axes{};
-  int wrap_rank = 0;     // largest loop-lattice dimension among clusters (winding.hpp)
-  double P = 0.0;        // n_percolating_particles / N      (the paper's Methods definition)
-  double P_k = 0.0;      // n_percolating_particles / n_kparticles (its Fig. 4 caption); 0 if none
-  double S = 0.0;        // sum_s s^2 n_s over non-percolating clusters, n_s = count / N
-  std::int64_t S_max = 0;    // largest non-percolating cluster (0 if none)
-  std::int64_t largest = 0;  // largest cluster of all
-  std::vector<SizeCount> cluster_sizes;       // histogram of all clusters, ascending size
+  int wrap_rank = 0;                     // largest loop-lattice dimension among clusters (winding.hpp)
+  double P = 0.0;                        // n_percolating_particles / N      (the paper's Methods definition)
+  double P_k = 0.0;                      // n_percolating_particles / n_kparticles (its Fig. 4 caption); 0 if none
+  double S = 0.0;                        // sum_s s^2 n_s over non-percolating clusters, n_s = count / N
+  std::int64_t S_max = 0;                // largest non-percolating cluster (0 if none)
+  std::int64_t largest = 0;              // largest cluster of all
+  std::vector<SizeCount> cluster_sizes;  // histogram of all clusters, ascending size
   std::vector<std::int64_t> percolating_sizes;  // sizes of the percolating clusters
 };
 
@@ -44,7 +44,7 @@ struct SampleResult {
   double strain = 0.0, time = 0.0;
   std::int64_t n_particles = 0;
   std::int64_t n_contacts = 0;
-  double mean_degree = 0.0;     // 2 E / N
+  double mean_degree = 0.0;         // 2 E / N
   std::vector<KResult> kneighbour;  // one per requested k, in the order of AnalysisOptions::k
   std::vector<KResult> kcore;       // same k, k-core membership; empty unless enabled
 };
@@ -52,9 +52,9 @@ struct SampleResult {
 // A run average with its standard error and how it was obtained.
 struct Estimate {
   double mean = 0.0, error = 0.0;
-  std::int64_t n = 0;         // samples used
-  std::int64_t block = 0;     // block length in samples (bootstrap)
-  std::string method;         // e.g. "circular block bootstrap, 1000 resamples, block 12"
+  std::int64_t n = 0;      // samples used
+  std::int64_t block = 0;  // block length in samples (bootstrap)
+  std::string method;      // e.g. "circular block bootstrap, 1000 resamples, block 12"
 };
 
 struct KSummary {

@@ -21,8 +21,7 @@ Estimate estimate(const std::vector<double>& series, const BootstrapOptions& bo)
 }
 
 std::vector<KSummary> summarize_set(const std::vector<const SampleResult*>& used,
-                                    std::vector<KResult> SampleResult::*set,
-                                    const BootstrapOptions& bo) {
+                                    std::vector<KResult> SampleResult::*set, const BootstrapOptions& bo) {
   std::vector<KSummary> out;
   if (used.empty()) return out;
   const std::size_t nk = (used.front()->*set).size();
@@ -61,15 +60,15 @@ RunSummary summarize(std::span<const SampleResult> samples, const SummaryOptions
   std::vector<const SampleResult*> used;
   for (const SampleResult& s : samples)
     if (at(s) > o.strain_min) used.push_back(&s);
-  std::stable_sort(used.begin(), used.end(), [&](const SampleResult* a, const SampleResult* b) { return at(*a) < at(*b); });
+  std::stable_sort(used.begin(), used.end(),
+                   [&](const SampleResult* a, const SampleResult* b) { return at(*a) < at(*b); });
   rs.n_samples = static_cast<std::int64_t>(used.size());
   BootstrapOptions bo;
   bo.resamples = o.resamples;
   bo.seed = o.seed;
   if (o.block_strain > 0 && used.size() >= 2) {
     std::vector<double> steps;
-    for (std::size_t i = 1; i < used.size(); ++i)
-      steps.push_back(at(*used[i]) - at(*used[i - 1]));
+    for (std::size_t i = 1; i < used.size(); ++i) steps.push_back(at(*used[i]) - at(*used[i - 1]));
     std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
     const double step = steps[steps.size() / 2];
     bo.block = step > 0 ? std::max<std::int64_t>(1, std::llround(o.block_strain / step)) : 1;

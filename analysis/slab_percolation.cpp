@@ -31,8 +31,7 @@ void build_slab_index(const ContactGraph& g, double w, SlabIndex& out) {
   }
 }
 
-void slab_percolation(const ClusterSet& cs, const SlabIndex& sl, std::vector<std::uint8_t>& axes,
-                      SlabWorkspace& w) {
+void slab_percolation(const ClusterSet& cs, const SlabIndex& sl, std::vector<std::uint8_t>& axes, SlabWorkspace& w) {
   const std::size_t nc = cs.n_clusters();
   axes.assign(nc, 0);
   const std::int64_t need = std::min({sl.n[0], sl.n[1], sl.n[2]});

@@ -23,8 +23,8 @@ Spectrum welch(std::span<const double> x, double fs, const WelchOptions& o) {
   const int m = n < static_cast<std::size_t>(o.segment) ? static_cast<int>(n) : o.segment;
   const int overlap = o.overlap < 0 ? m / 2 : o.overlap;
   if (overlap >= m)
-    throw std::invalid_argument("welch: overlap " + std::to_string(overlap) +
-                                " must be smaller than the segment " + std::to_string(m));
+    throw std::invalid_argument("welch: overlap " + std::to_string(overlap) + " must be smaller than the segment " +
+                                std::to_string(m));
   const int step = m - overlap;
   const std::size_t nseg = (n - overlap) / step;
   const int nf = m / 2 + 1;

@@ -54,12 +54,10 @@ class Winding {
 
  private:
   static bool cross_is_zero(const Image& p, const Image& q) {
-    return p[1] * q[2] - p[2] * q[1] == 0 && p[2] * q[0] - p[0] * q[2] == 0 &&
-           p[0] * q[1] - p[1] * q[0] == 0;
+    return p[1] * q[2] - p[2] * q[1] == 0 && p[2] * q[0] - p[0] * q[2] == 0 && p[0] * q[1] - p[1] * q[0] == 0;
   }
   static std::int64_t det(const Image& p, const Image& q, const Image& r) {
-    return p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
-           p[2] * (q[0] * r[1] - q[1] * r[0]);
+    return p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) + p[2] * (q[0] * r[1] - q[1] * r[0]);
   }
   std::array<Image, 3> v_{};
   int rank_ = 0;

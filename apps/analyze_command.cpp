@@ -57,7 +57,8 @@ int analyze_command(const AnalyzeOptions& opt) {
   // The contact counts as the scene's analysis.k takes them (kissing number 12), each once.
   for (std::size_t i = 0; i < opt.k.size(); ++i) {
     if (opt.k[i] < 1 || opt.k[i] > 12)
-      throw InputError(fmt::format("thicken analyze: --k: entries must be contact counts from 1 to 12, got {}", opt.k[i]));
+      throw InputError(
+          fmt::format("thicken analyze: --k: entries must be contact counts from 1 to 12, got {}", opt.k[i]));
     for (std::size_t j = 0; j < i; ++j)
       if (opt.k[i] == opt.k[j]) throw InputError(fmt::format("thicken analyze: --k: {} is listed twice", opt.k[i]));
   }
@@ -71,12 +72,14 @@ int analyze_command(const AnalyzeOptions& opt) {
   if (opt.rate_given && !opt.dt_given)
     throw InputError("thicken analyze: --rate: needs --dt too (a dump's strain = rate * timestep * dt)");
   if ((opt.dt_given || opt.rate_given) && std::all_of(opt.files.begin(), opt.files.end(), is_hdf5))
-    throw InputError(fmt::format("thicken analyze: {}: for LAMMPS dumps only; thicken outputs carry their own strain "
-                                 "and time",
-                                 opt.rate_given ? "--rate" : "--dt"));
+    throw InputError(
+        fmt::format("thicken analyze: {}: for LAMMPS dumps only; thicken outputs carry their own strain "
+                    "and time",
+                    opt.rate_given ? "--rate" : "--dt"));
   if (!opt.stress_log.empty() && !(opt.rate_given && opt.rate > 0))
-    throw InputError("thicken analyze: --stress-log: needs --rate > 0 and --dt (strain = rate * time, eta_r = sxz / "
-                     "(eta0 rate))");
+    throw InputError(
+        "thicken analyze: --stress-log: needs --rate > 0 and --dt (strain = rate * time, eta_r = sxz / "
+        "(eta0 rate))");
   if (opt.eta0_given && opt.stress_log.empty())
     throw InputError("thicken analyze: --eta0: only with --stress-log (the peer's eta_r = sxz / (eta0 rate))");
   if (!(opt.eta0 > 0 && std::isfinite(opt.eta0)))
@@ -121,12 +124,13 @@ int analyze_command(const AnalyzeOptions& opt) {
   for (const auto& f : frames) lo = std::min(lo, f.strain), hi = std::max(hi, f.strain);
   if (!opt.strain_min_given) so.strain_min = std::nextafter(lo, -INFINITY);  // every frame
   if (opt.strain_min_given && !(hi > opt.strain_min))
-    throw InputError(fmt::format("thicken analyze: --strain-min {:g} keeps no frame: the {} frames have strain {:g} to "
-                                 "{:g}{}; lower --strain-min",
-                                 opt.strain_min, frames.size(), lo, hi,
-                                 opt.rate > 0 && opt.dt > 0 ? ""
-                                                            : " (a LAMMPS dump's strain is its box tilt unless "
-                                                              "--rate and --dt are given)"));
+    throw InputError(
+        fmt::format("thicken analyze: --strain-min {:g} keeps no frame: the {} frames have strain {:g} to "
+                    "{:g}{}; lower --strain-min",
+                    opt.strain_min, frames.size(), lo, hi,
+                    opt.rate > 0 && opt.dt > 0 ? ""
+                                               : " (a LAMMPS dump's strain is its box tilt unless "
+                                                 "--rate and --dt are given)"));
   so.criterion = ao.criterion;
   const analysis::RunSummary summary = analysis::summarize(results, so);
 
@@ -164,8 +168,8 @@ int analyze_command(const AnalyzeOptions& opt) {
     std::printf("analyze: %zu frames -> %s  (averages over all frames; --strain-min to drop the early ones)\n",
                 frames.size(), opt.output.c_str());
   if (peer)
-    std::printf("  eta_r %.5g +- %.2g  (%s: %lld rows%s; solvent 1 not included)%s\n", peer->mean.mean, peer->mean.error,
-                peer->log.c_str(), static_cast<long long>(peer->mean.n),
+    std::printf("  eta_r %.5g +- %.2g  (%s: %lld rows%s; solvent 1 not included)%s\n", peer->mean.mean,
+                peer->mean.error, peer->log.c_str(), static_cast<long long>(peer->mean.n),
                 opt.strain_min_given ? fmt::format(" with strain > {:g}", opt.strain_min).c_str() : "",
                 peer->mean.converged ? "" : "  (not converged: run longer)");
   std::printf("  %3s %16s %18s %18s %18s\n", "k", "R", "P", "S", "S_max");

@@ -13,7 +13,7 @@ struct AnalyzeOptions {
   bool kcore = false;
   double strain_min = 0.0;
   bool strain_min_given = false;  // not given: every frame is averaged (frame 0 of a dump has strain 0)
-  double dt = 0.0, rate = 0.0;  // for LAMMPS dumps: strain = rate * timestep * dt
+  double dt = 0.0, rate = 0.0;    // for LAMMPS dumps: strain = rate * timestep * dt
   bool dt_given = false, rate_given = false;
   std::string stress_log;  // the LAMMPS peer's thermo log (apps/peer_eta.hpp): its eta_r into /summary
   double eta0 = 1.0;       // with stress_log: eta_r = sxz / (eta0 rate)

@@ -35,7 +35,8 @@ int export_lammps_command(const ExportLammpsOptions& opt) {
   const fs::path dir(opt.dir);
   for (const auto& name : {files.data, std::string("in.lammps")}) io::check_output_path((dir / name).string(), "-o");
   // Never files another command is writing.
-  const io::OutputLock data_lock((dir / files.data).string(), "export"), input_lock((dir / "in.lammps").string(), "export");
+  const io::OutputLock data_lock((dir / files.data).string(), "export"),
+      input_lock((dir / "in.lammps").string(), "export");
   // The start thicken's run takes: positions of the packing or data file, velocities on the flow.
   io::LammpsVelocities v;
   const std::size_t n = init.x.size();
@@ -58,10 +59,11 @@ int export_lammps_command(const ExportLammpsOptions& opt) {
 
 int export_ovito_command(const OvitoFrameOptions& opt) {
   const OvitoFrameWritten w = write_ovito_frame(opt);
-  std::printf("export ovito: %s frame %lld (strain %.4g): N %zu, %zu contacts, %zu %d-neighbour particles in %zu "
-              "clusters%s\n  particles: %s\n  contacts:  %s (dump local: batom1 batom2 k_bond)\n",
-              opt.file.c_str(), static_cast<long long>(opt.frame), w.strain, w.particles, w.contacts, w.members, opt.k,
-              w.clusters, w.percolating ? ", one percolating" : "", w.atoms.c_str(), w.bonds.c_str());
+  std::printf(
+      "export ovito: %s frame %lld (strain %.4g): N %zu, %zu contacts, %zu %d-neighbour particles in %zu "
+      "clusters%s\n  particles: %s\n  contacts:  %s (dump local: batom1 batom2 k_bond)\n",
+      opt.file.c_str(), static_cast<long long>(opt.frame), w.strain, w.particles, w.contacts, w.members, opt.k,
+      w.clusters, w.percolating ? ", one percolating" : "", w.atoms.c_str(), w.bonds.c_str());
   return 0;
 }
 
@@ -81,8 +83,9 @@ void ExportCommands::add_lammps() {
 }
 
 void ExportCommands::add_ovito() {
-  auto* c = parent_->add_subcommand("ovito", "one trajectory frame as LAMMPS dumps for OVITO: particles with "
-                                             "degree, k-cluster and stress, contacts as bonds (docs/export.md)");
+  auto* c = parent_->add_subcommand("ovito",
+                                    "one trajectory frame as LAMMPS dumps for OVITO: particles with "
+                                    "degree, k-cluster and stress, contacts as bonds (docs/export.md)");
   c->add_option("file", ovito_.file, "thicken HDF5 output with a trajectory")->required();
   c->add_option("--frame", ovito_.frame, "frame index (negative: from the end)")->capture_default_str();
   c->add_option("--k", ovito_.k, "clusters of particles with at least k contacts")->capture_default_str();

@@ -34,13 +34,15 @@ std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary,
                              const std::string& column) {
   for (const auto& c : {rate_key, std::string("L"), column, column + "_error"})
     if (!g.exists(c))
-      throw InputError(fmt::format("{}: /points/{}: no such column (a sweep summary of k-neighbour runs over {} and "
-                                   "system sizes)",
-                                   summary, c, rate_key));
+      throw InputError(
+          fmt::format("{}: /points/{}: no such column (a sweep summary of k-neighbour runs over {} and "
+                      "system sizes)",
+                      summary, c, rate_key));
   const auto rate = g.read<double>(rate_key), L = g.read<double>("L");
   const auto A = g.read<double>(column), dA = g.read<double>(column + "_error");
   // A summary written by hand or damaged: every column one value per point, finite rates and sizes.
-  for (const auto& [name, v] : {std::pair{std::string("L"), &L}, std::pair{column, &A}, std::pair{column + "_error", &dA}})
+  for (const auto& [name, v] :
+       {std::pair{std::string("L"), &L}, std::pair{column, &A}, std::pair{column + "_error", &dA}})
     if (v->size() != rate.size())
       throw InputError(fmt::format("{}: /points/{}: {} values, but /points/{} has {} (one per point)", summary, name,
                                    v->size(), rate_key, rate.size()));
@@ -59,9 +61,10 @@ std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary,
 void write_json(const std::string& json, const FssCommandOptions& opt, const analysis::FssStudy& st) {
   const io::OutputLock lock(json, "fss");
   std::ofstream out(json + ".tmp");
-  out << fmt::format("{{\"k\": {}, \"rate_key\": \"{}\", \"rate_c\": {:.17g}, \"rate_c_error\": {:.17g}, "
-                     "\"nu\": {:.17g}, \"nu_error\": {:.17g}, \"quality_R\": {:.17g}",
-                     opt.k, opt.rate_key, st.R.p.rho_c, st.R.error.rho_c, st.R.p.nu, st.R.error.nu, st.R.quality);
+  out << fmt::format(
+      "{{\"k\": {}, \"rate_key\": \"{}\", \"rate_c\": {:.17g}, \"rate_c_error\": {:.17g}, "
+      "\"nu\": {:.17g}, \"nu_error\": {:.17g}, \"quality_R\": {:.17g}",
+      opt.k, opt.rate_key, st.R.p.rho_c, st.R.error.rho_c, st.R.p.nu, st.R.error.nu, st.R.quality);
   for (const auto& a : st.ratios)
     out << fmt::format(", \"a_{}\": {:.17g}, \"a_{}_error\": {:.17g}, \"quality_{}\": {:.17g}", a.column, a.fit.p.a,
                        a.column, a.fit.error.a, a.column, a.fit.quality);
@@ -105,7 +108,8 @@ void print_study(const FssCommandOptions& opt, const analysis::FssStudy& st, con
 
 int fss_command(const FssCommandOptions& opt) {
   const io::h5::File f = io::h5::File::open(opt.summary);
-  if (!f.exists("points")) throw InputError(fmt::format("{}: /points: not a sweep summary (thicken sweep writes one)", opt.summary));
+  if (!f.exists("points"))
+    throw InputError(fmt::format("{}: /points: not a sweep summary (thicken sweep writes one)", opt.summary));
   const auto g = f.open_group("points");
   const std::string k = std::to_string(opt.k);
   const auto R = curves(g, opt.summary, opt.rate_key, "R_" + k);
@@ -118,7 +122,8 @@ int fss_command(const FssCommandOptions& opt) {
     throw InputError(fmt::format("{}: /points/{}{}: {}", opt.summary, st.refused_column, k, st.refusal));
 
   // Everything is known: only now is the result written, and printed.
-  const std::string json = (std::filesystem::path(opt.summary).parent_path() / fmt::format("fss-k{}.json", opt.k)).string();
+  const std::string json =
+      (std::filesystem::path(opt.summary).parent_path() / fmt::format("fss-k{}.json", opt.k)).string();
   io::check_output_path(json, "fss: its result");
   io::check_not_an_input(json, "fss: its result", {opt.summary});
   write_json(json, opt, st);

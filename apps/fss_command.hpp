@@ -4,8 +4,8 @@
 namespace thicken::app {
 
 struct FssCommandOptions {
-  std::string summary;            // a sweep's summary.h5
-  int k = 4;                      // the k-neighbour clusters whose percolation is scaled
+  std::string summary;  // a sweep's summary.h5
+  int k = 4;            // the k-neighbour clusters whose percolation is scaled
   std::string rate_key = "flow.rate";
   int bootstrap = 100;
 };

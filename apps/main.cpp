@@ -1,6 +1,6 @@
 // thicken: the command line (conventions.md "Command line"); thin glue over engine/, io/, analysis/.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <charconv>
 #include <cstdio>
@@ -10,12 +10,12 @@
 
 #include "apps/analyze_command.hpp"
 #include "apps/export_command.hpp"
-#include "apps/pack_command.hpp"
-#include "apps/run_command.hpp"
-#include "apps/sweep_command.hpp"
 #include "apps/fss_command.hpp"
+#include "apps/pack_command.hpp"
 #include "apps/plot_command.hpp"
+#include "apps/run_command.hpp"
 #include "apps/summary_command.hpp"
+#include "apps/sweep_command.hpp"
 #include "engine/errors.hpp"
 #include "io/message_text.hpp"
 #include "io/version.hpp"
@@ -52,21 +52,27 @@ int main(int argc, char** argv) {
       ->check(whole_number(1));
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   thicken::app::AnalyzeOptions an;
-  auto* an_cmd = app.add_subcommand("analyze", "contact network, k-neighbour clusters and percolation of "
-                                               "thicken trajectories or LAMMPS text dumps");
+  auto* an_cmd = app.add_subcommand("analyze",
+                                    "contact network, k-neighbour clusters and percolation of "
+                                    "thicken trajectories or LAMMPS text dumps");
   an_cmd->add_option("files", an.files, "thicken HDF5 outputs with a trajectory, or LAMMPS dump files")->required();
   an_cmd->add_option("-o,--output", an.output, "HDF5 file for the results")->capture_default_str();
   an_cmd->add_option("--k", an.k, "k values (at least k contacts)")->delimiter(',')->capture_default_str();
   an_cmd->add_option("--slab-width", an.slab_width, "slab width of the percolation test (d)")->capture_default_str();
   an_cmd->add_option("--criterion", an.criterion, "slab or wrap")->check(CLI::IsMember({"slab", "wrap"}));
   an_cmd->add_flag("--kcore", an.kcore, "also k-cores (Sedes et al. 2022)");
-  auto* an_strain_min = an_cmd->add_option("--strain-min", an.strain_min, "average frames with strain above this "
-                                                                           "(default: every frame)");
+  auto* an_strain_min = an_cmd->add_option("--strain-min", an.strain_min,
+                                           "average frames with strain above this "
+                                           "(default: every frame)");
   auto* an_dt = an_cmd->add_option("--dt", an.dt, "LAMMPS dumps: time step, so that strain = rate * timestep * dt");
   auto* an_rate = an_cmd->add_option("--rate", an.rate, "LAMMPS dumps: shear rate");
-  an_cmd->add_option("--stress-log", an.stress_log, "LAMMPS dumps: the run's log (thermo Step Time v_sxz): its eta_r "
-                                                    "into /summary")->check(CLI::ExistingFile);
-  auto* an_eta0 = an_cmd->add_option("--eta0", an.eta0, "--stress-log: eta_r = sxz / (eta0 rate)")->capture_default_str();
+  an_cmd
+      ->add_option("--stress-log", an.stress_log,
+                   "LAMMPS dumps: the run's log (thermo Step Time v_sxz): its eta_r "
+                   "into /summary")
+      ->check(CLI::ExistingFile);
+  auto* an_eta0 =
+      an_cmd->add_option("--eta0", an.eta0, "--stress-log: eta_r = sxz / (eta0 rate)")->capture_default_str();
   an_cmd->add_flag("--json", an.json, "print per-frame and per-run figures as JSON on stdout");
   thicken::app::PackOptions pk;
   auto* pack_cmd = app.add_subcommand("pack", "an overlap-free random packing as a LAMMPS data file");
@@ -81,9 +87,10 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--status", sw.status, "what is done, running, interrupted, failed and left");
   sweep_cmd->add_flag("--retry-failed", sw.retry_failed, "run the points that failed before again");
   sweep_cmd->add_flag("--quiet", sw.quiet, "no progress lines");
-  sweep_cmd->add_flag("--summary", sw.summary, "write the table (summary.csv, summary.h5) from the folder; run nothing");
-  auto* point_opt =
-      sweep_cmd->add_option("--point", sw.point, "run only this point (its index in --status, or its name): a Slurm task");
+  sweep_cmd->add_flag("--summary", sw.summary,
+                      "write the table (summary.csv, summary.h5) from the folder; run nothing");
+  auto* point_opt = sweep_cmd->add_option("--point", sw.point,
+                                          "run only this point (its index in --status, or its name): a Slurm task");
   auto* slurm_flag = sweep_cmd->add_flag("--slurm", sw.slurm.enabled,
                                          "submit the points left as one Slurm job array (sbatch); with --dry-run "
                                          "write the scripts only");
@@ -92,17 +99,23 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--time", sw.slurm.time, "--slurm: each task's time limit (Slurm's format, e.g. 1-00:00:00)")
       ->needs(slurm_flag);
   sweep_cmd->add_option("--account", sw.slurm.account, "--slurm: the Slurm account")->needs(slurm_flag);
-  sweep_cmd->add_option("--sbatch", sw.slurm.sbatch, "--slurm: a further sbatch option, e.g. --sbatch=--qos=long (repeatable)")
+  sweep_cmd
+      ->add_option("--sbatch", sw.slurm.sbatch,
+                   "--slurm: a further sbatch option, e.g. --sbatch=--qos=long (repeatable)")
       ->allow_extra_args(false)
       ->needs(slurm_flag);
   thicken::app::FssCommandOptions fo;
-  auto* fss_cmd = app.add_subcommand("fss", "finite-size scaling of a sweep's percolation: rate_c, nu, beta, gamma, sigma");
+  auto* fss_cmd =
+      app.add_subcommand("fss", "finite-size scaling of a sweep's percolation: rate_c, nu, beta, gamma, sigma");
   fss_cmd->add_option("summary", fo.summary, "a sweep's summary.h5")->required()->check(CLI::ExistingFile);
   fss_cmd->add_option("--k", fo.k, "k of the k-neighbour clusters")->capture_default_str()->check(CLI::Range(1, 12));
   fss_cmd->add_option("--rate-key", fo.rate_key, "the grid key of the control parameter")->capture_default_str();
-  fss_cmd->add_option("--bootstrap", fo.bootstrap, "refits for the errors")->capture_default_str()->check(CLI::Range(0, 100000));
+  fss_cmd->add_option("--bootstrap", fo.bootstrap, "refits for the errors")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   thicken::app::SummaryCommandOptions so;
-  auto* summary_cmd = app.add_subcommand("summary", "eta_r, contacts and R_k of a run, or of runs of one point combined");
+  auto* summary_cmd =
+      app.add_subcommand("summary", "eta_r, contacts and R_k of a run, or of runs of one point combined");
   summary_cmd->add_option("files", so.files, "outputs of thicken run or analyze")->required()->check(CLI::ExistingFile);
   summary_cmd->add_flag("--json", so.json, "as JSON on stdout");
   std::string plot_folder;
@@ -117,8 +130,10 @@ int main(int argc, char** argv) {
   const std::string first = argc > 1 ? argv[1] : "";
   if (!first.empty() && first[0] != '-' &&
       !std::set<std::string>{"run", "analyze", "pack", "sweep", "fss", "summary", "plot", "export"}.count(first)) {
-    std::fprintf(stderr, "thicken: error: unknown command '%s' (commands: run, analyze, pack, sweep, fss, summary, plot, "
-                         "export; thicken --help)\n", thicken::io::clip(first).c_str());
+    std::fprintf(stderr,
+                 "thicken: error: unknown command '%s' (commands: run, analyze, pack, sweep, fss, summary, plot, "
+                 "export; thicken --help)\n",
+                 thicken::io::clip(first).c_str());
     return 2;
   }
   try {

@@ -56,10 +56,12 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   const bool has_v = f.velocity.size() == 3 * n, has_i = f.image.size() == 3 * n, has_w = f.virial.size() == 6 * n;
   // A particle in contact carries the contact's virial: six zeros there are data a disk lost.
   for (std::size_t i = 0; has_w && i < n; ++i)
-    if (g.degree(i) > 0 && std::all_of(f.virial.begin() + 6 * i, f.virial.begin() + 6 * i + 6, [](double c) { return c == 0; }))
-      throw InputError(fmt::format("{}: /particles/all/virial/value: --frame {}: particle {} touches {} others but its "
-                                   "virial is 0 (a damaged file?)",
-                                   o.file, o.frame, i, g.degree(i)));
+    if (g.degree(i) > 0 &&
+        std::all_of(f.virial.begin() + 6 * i, f.virial.begin() + 6 * i + 6, [](double c) { return c == 0; }))
+      throw InputError(
+          fmt::format("{}: /particles/all/virial/value: --frame {}: particle {} touches {} others but its "
+                      "virial is 0 (a damaged file?)",
+                      o.file, o.frame, i, g.degree(i)));
   for (int d = 0; d < 3; ++d) v[d].assign(n, 0.0), im[d].assign(n, 0.0);
   for (int c = 0; c < 6; ++c) w[c].assign(n, NAN);
   // The dump's box has the tilt in [-Lx/2, Lx/2) (io/lammps_dump_write.cpp): when that is
@@ -84,10 +86,10 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
     local_xz[i] = has_w ? f.virial[6 * i + 4] / volume : NAN;
   }
   const std::vector<io::DumpColumn> columns = {
-      {"vx", &v[0]},         {"vy", &v[1]},          {"vz", &v[2]},         {"ix", &im[0]},       {"iy", &im[1]},
-      {"iz", &im[2]},        {"degree", &degree},    {"cluster", &cluster}, {"percolating", &perc}, {"c_virial[1]", &w[0]},
-      {"c_virial[2]", &w[1]}, {"c_virial[3]", &w[2]}, {"c_virial[4]", &w[3]}, {"c_virial[5]", &w[4]},
-      {"c_virial[6]", &w[5]}, {"sigma_xz_local", &local_xz}};
+      {"vx", &v[0]},          {"vy", &v[1]},          {"vz", &v[2]},          {"ix", &im[0]},
+      {"iy", &im[1]},         {"iz", &im[2]},         {"degree", &degree},    {"cluster", &cluster},
+      {"percolating", &perc}, {"c_virial[1]", &w[0]}, {"c_virial[2]", &w[1]}, {"c_virial[3]", &w[2]},
+      {"c_virial[4]", &w[3]}, {"c_virial[5]", &w[4]}, {"c_virial[6]", &w[5]}, {"sigma_xz_local", &local_xz}};
   // Never files another command is writing.
   const io::OutputLock atoms_lock(out.atoms, "export"), bonds_lock(out.bonds, "export");
   std::vector<std::int64_t> ids(n);

@@ -29,9 +29,8 @@ int pack_command(const PackOptions& opt) {
   io::write_lammps_data(opt.output, p.x, p.y, p.z, box,
                         fmt::format("thicken pack: N {} phi {} seed {} (d = 1, m = 1)", opt.N, opt.phi, opt.seed));
   const double dmin = min_pair_distance(p.x, p.y, p.z, p.L, 1.0);
-  std::printf("pack: %lld spheres, L %.6g, phi %.6g, min centre distance %.6f d -> %s\n",
-              static_cast<long long>(opt.N), p.L, opt.N * 0.5235987755982988 / (p.L * p.L * p.L), dmin,
-              opt.output.c_str());
+  std::printf("pack: %lld spheres, L %.6g, phi %.6g, min centre distance %.6f d -> %s\n", static_cast<long long>(opt.N),
+              p.L, opt.N * 0.5235987755982988 / (p.L * p.L * p.L), dmin, opt.output.c_str());
   return 0;
 }
 

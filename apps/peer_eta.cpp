@@ -11,16 +11,18 @@
 
 namespace thicken::app {
 
-PeerEta peer_eta(const std::string& log, double rate, double dt, double eta0, double strain_min, bool strain_min_given) {
+PeerEta peer_eta(const std::string& log, double rate, double dt, double eta0, double strain_min,
+                 bool strain_min_given) {
   const io::StressLog s = io::read_stress_log(log);
   PeerEta p;
   p.log = log, p.rate = rate, p.eta0 = eta0;
   // LAMMPS prints Time with 8 significant digits: agreement to 1e-6 is agreement.
   for (std::size_t i = 0; i < s.step.size(); ++i)
     if (std::abs(s.time[i] - double(s.step[i]) * dt) > 1e-6 * std::abs(s.time[i]) + 1e-12)
-      throw InputError(fmt::format("{}: step {} is at time {:.8g}, but --dt {:g} puts it at {:.8g}: the log's time step "
-                                   "is not the dump's (another run, or the wrong --dt)",
-                                   log, s.step[i], s.time[i], dt, double(s.step[i]) * dt));
+      throw InputError(
+          fmt::format("{}: step {} is at time {:.8g}, but --dt {:g} puts it at {:.8g}: the log's time step "
+                      "is not the dump's (another run, or the wrong --dt)",
+                      log, s.step[i], s.time[i], dt, double(s.step[i]) * dt));
   std::vector<double> late;
   for (std::size_t i = 0; i < s.step.size(); ++i) {
     p.strain.push_back(rate * s.time[i]);
@@ -44,8 +46,8 @@ void write_peer_eta(io::h5::File& out, const PeerEta& p) {
   ts.create_dataset<double>("time").append(p.time);
   auto eta = ts.create_dataset<double>("eta_r");
   eta.append(p.eta_r);
-  eta.set_attr("definition", fmt::format("{} (the LAMMPS log's v_sxz, eta0 {:g}, rate {:g})", kEtaRDefinition, p.eta0,
-                                         p.rate));
+  eta.set_attr("definition",
+               fmt::format("{} (the LAMMPS log's v_sxz, eta0 {:g}, rate {:g})", kEtaRDefinition, p.eta0, p.rate));
   auto sum = out.group("summary");
   io::write_summary_estimate(sum, "eta_r", p.mean);
   sum.set_attr("eta_r_definition", kEtaRDefinition);

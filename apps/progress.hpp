@@ -15,8 +15,11 @@ namespace thicken::app {
 class Progress : public run::Observer {
  public:
   Progress(bool quiet, double every_s)
-      : quiet_(quiet), tty_(isatty(2)), every_(tty_ ? every_s : std::max(every_s, 10.0)),
-        start_(std::chrono::steady_clock::now()), last_(start_) {}
+      : quiet_(quiet),
+        tty_(isatty(2)),
+        every_(tty_ ? every_s : std::max(every_s, 10.0)),
+        start_(std::chrono::steady_clock::now()),
+        last_(start_) {}
 
   double elapsed() const { return seconds_since(start_); }
 

@@ -36,9 +36,10 @@ int run_command(const RunOptions& opt) {
   use_threads(opt.threads);
   run::RunStart start = run::start_run(scene, opt.restart);
   if (start.restarted() && !start.resumes_output)  // said, since the averages then leave out what came before
-    std::fprintf(stderr, "thicken: warning: %s does not hold the run of %s (missing, another run's, or damaged): a "
-                         "new output starts at the checkpoint (strain %.4g), and its averages hold only the samples "
-                         "from there on\n",
+    std::fprintf(stderr,
+                 "thicken: warning: %s does not hold the run of %s (missing, another run's, or damaged): a "
+                 "new output starts at the checkpoint (strain %.4g), and its averages hold only the samples "
+                 "from there on\n",
                  scene.output.file.c_str(), opt.restart.c_str(), start.sim.strain());
   run::SceneRun r(std::move(start), fill_snapshot);
   Progress progress(opt.quiet, scene.run.progress_every);
@@ -52,10 +53,12 @@ int run_command(const RunOptions& opt) {
   if (r.run().ending() == run::Ending::output_failure) {  // exit 1: the input was fine
     const run::Series& ser = r.series();
     std::fprintf(stderr, "thicken: error: %s\n", r.run().failure().c_str());
-    std::fprintf(stderr, "thicken: the output %s holds what was flushed before the failure (up to %zu samples, "
-                 "strain %.4g)%s\n", scene.output.file.c_str(), ser.size(), ser.last_strain(),
-                 r.run().cadence().checkpoint ? "; its last checkpoint is whole: free space and run again with --restart"
-                                              : "");
+    std::fprintf(
+        stderr,
+        "thicken: the output %s holds what was flushed before the failure (up to %zu samples, "
+        "strain %.4g)%s\n",
+        scene.output.file.c_str(), ser.size(), ser.last_strain(),
+        r.run().cadence().checkpoint ? "; its last checkpoint is whole: free space and run again with --restart" : "");
     return 1;
   }
   r.write_summary();

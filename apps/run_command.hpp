@@ -5,11 +5,11 @@
 namespace thicken::app {
 
 struct RunOptions {
-  std::string scene;                // path to the scene file
-  std::vector<std::string> sets;    // --set table.key=value
-  std::string output;               // -o: overrides output.file
-  std::string restart;              // --restart: continue from this checkpoint
-  int threads = 0;                  // 0 = OpenMP default
+  std::string scene;              // path to the scene file
+  std::vector<std::string> sets;  // --set table.key=value
+  std::string output;             // -o: overrides output.file
+  std::string restart;            // --restart: continue from this checkpoint
+  int threads = 0;                // 0 = OpenMP default
   bool quiet = false;
 };
 

@@ -18,7 +18,8 @@ void print_estimate(const char* name, const MeanEstimate& e, const char* note = 
   if (e.n == 0)  // the summary's first line says why
     std::printf("  %-17s -\n", name);
   else
-    std::printf("  %-17s %.5g +- %.2g%s%s\n", name, e.mean, e.error, note, e.converged ? "" : "  (not converged: run longer)");
+    std::printf("  %-17s %.5g +- %.2g%s%s\n", name, e.mean, e.error, note,
+                e.converged ? "" : "  (not converged: run longer)");
 }
 
 void print_k(const analysis::KSummary& k) {
@@ -33,7 +34,9 @@ void print_k(const analysis::KSummary& k) {
     if (capped || under || unconverged) {
       std::printf("          errors: %s%s%s (%lld snapshots): likely underestimated, analyse more snapshots\n",
                   capped ? "block capped at n/5" : "", capped && (under || unconverged) ? ", " : "",
-                  unconverged ? "not converged" : under ? "block shorter than tau_int" : "",
+                  unconverged ? "not converged"
+                  : under     ? "block shorter than tau_int"
+                              : "",
                   static_cast<long long>(e->n));
       break;
     }
@@ -111,10 +114,11 @@ int report_run(const run::SceneRun& r) {
                 scene.run.target_error, sim.strain(), scene.run.strain);
   const std::uint64_t start = r.run().first_step(), done = r.run().last_step();
   if (done == start && r.restarted()) {  // a restart with nothing left: say so rather than 0 particle-steps/s
-    std::printf("  %-17s nothing to run: the checkpoint is at step %llu, run.strain = %g needs %llu (raise "
-                "run.strain to continue)\n",
-                "wall time", static_cast<unsigned long long>(start), scene.run.strain,
-                static_cast<unsigned long long>(r.run().cadence().total));
+    std::printf(
+        "  %-17s nothing to run: the checkpoint is at step %llu, run.strain = %g needs %llu (raise "
+        "run.strain to continue)\n",
+        "wall time", static_cast<unsigned long long>(start), scene.run.strain,
+        static_cast<unsigned long long>(r.run().cadence().total));
     return 0;
   }
   std::printf("  %-17s %.3f s  (%llu steps, dt %.4g, %lld pair-list builds)\n", "wall time", r.wall_s(),

@@ -61,9 +61,10 @@ void check_one_point(const io::h5::File& first, const std::string& first_name, c
     const std::string va = a.has_attr(k) ? a.attr_string(k) : "(none)";
     const std::string vb = b.has_attr(k) ? b.attr_string(k) : "(none)";
     if (va != vb)
-      throw InputError(fmt::format("{}: /parameters {}: {}, but {} has {}: not runs of one point (which may differ in "
-                                   "{} only)",
-                                   name, k, vb, first_name, va, io::kSeedKey));
+      throw InputError(
+          fmt::format("{}: /parameters {}: {}, but {} has {}: not runs of one point (which may differ in "
+                      "{} only)",
+                      name, k, vb, first_name, va, io::kSeedKey));
   }
 }
 
@@ -93,9 +94,10 @@ int summary_command(const SummaryCommandOptions& opt) {
     files.push_back(io::h5::File::open(path));  // InputError naming it when it is not an HDF5 file
     const auto& f = files.back();
     if (!f.exists("summary") || !f.exists("parameters"))
-      throw InputError(fmt::format("{}: /summary: none: not the output of thicken run or thicken analyze (or a run "
-                                   "killed before its end)",
-                                   path));
+      throw InputError(
+          fmt::format("{}: /summary: none: not the output of thicken run or thicken analyze (or a run "
+                      "killed before its end)",
+                      path));
     if (files.size() > 1) check_one_point(files.front(), opt.files.front(), f, path);
     const auto s = f.open_group("summary");
     runs.push_back({path, s.has_attr("strain_min") ? s.attr_double("strain_min") : NAN, io::read_run_figures(f)});

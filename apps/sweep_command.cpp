@@ -14,10 +14,10 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <csignal>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -26,6 +26,7 @@
 #include <optional>
 #include <thread>
 
+#include "apps/sweep_slurm.hpp"
 #include "engine/errors.hpp"
 #include "engine/physics.hpp"
 #include "io/checkpoint.hpp"
@@ -39,7 +40,6 @@
 #include "io/sweep_summary.hpp"
 #include "io/toml_nesting.hpp"
 #include "run/run_files.hpp"
-#include "apps/sweep_slurm.hpp"
 
 namespace thicken::app {
 
@@ -52,19 +52,27 @@ using io::SweepPoint;
 struct PointFiles {
   std::string h5, ckpt, log, done, failed, running;
   PointFiles(const std::string& dir, const std::string& name)
-      : h5(dir + "/" + name + ".h5"), ckpt(run::checkpoint_of(h5)), log(dir + "/" + name + ".log"),
-        done(dir + "/" + name + ".done"), failed(dir + "/" + name + ".failed"),
+      : h5(dir + "/" + name + ".h5"),
+        ckpt(run::checkpoint_of(h5)),
+        log(dir + "/" + name + ".log"),
+        done(dir + "/" + name + ".done"),
+        failed(dir + "/" + name + ".failed"),
         running(dir + "/" + name + ".running") {}
 };
 
 enum class State { ok, failed, interrupted, fresh, running };
 const char* state_name(State s) {
   switch (s) {
-    case State::ok: return "ok";
-    case State::failed: return "failed";
-    case State::interrupted: return "interrupted";
-    case State::running: return "running";
-    default: return "not run";
+    case State::ok:
+      return "ok";
+    case State::failed:
+      return "failed";
+    case State::interrupted:
+      return "interrupted";
+    case State::running:
+      return "running";
+    default:
+      return "not run";
   }
 }
 
@@ -220,8 +228,10 @@ void write_table(const io::SweepSpec& spec, const std::vector<SweepPoint>& point
     try {
       rows.push_back(io::read_point_row(p, f.h5, "ok"));
     } catch (const InputError& e) {
-      std::fprintf(stderr, "sweep: warning: point %s is done but its output cannot be read, its row says "
-                           "\"unreadable\": %s\n", p.name.c_str(), io::short_message(e.what()).c_str());
+      std::fprintf(stderr,
+                   "sweep: warning: point %s is done but its output cannot be read, its row says "
+                   "\"unreadable\": %s\n",
+                   p.name.c_str(), io::short_message(e.what()).c_str());
       rows.push_back(io::read_point_row(p, "", "unreadable"));
     }
   }
@@ -241,8 +251,8 @@ Settings settings(const io::SweepSpec& spec) {
 }
 
 int dry_run(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, const Settings& s) {
-  std::printf("sweep %s: %zu points, %d at a time, %d threads each, base scene %s\n", spec.file.c_str(),
-              points.size(), s.jobs, s.threads, spec.scene.c_str());
+  std::printf("sweep %s: %zu points, %d at a time, %d threads each, base scene %s\n", spec.file.c_str(), points.size(),
+              s.jobs, s.threads, spec.scene.c_str());
   double total = 0, left = 0;
   for (const auto& p : points) {
     const PointFiles f(spec.output, p.name);
@@ -277,25 +287,26 @@ int dry_run(const io::SweepSpec& spec, const std::vector<SweepPoint>& points, co
   }
   fs::remove_all(dir);
   std::printf("total %.4g particle-steps, %.4g left\n", total, left);
-  if (spec.refine) {  // the worst case: every interval of every series halved every round
+  if (spec.refine) {                 // the worst case: every interval of every series halved every round
     std::vector<SweepPoint> listed;  // the listed points: the bound counts from them
-    double refined_known = 0;       // refined points the folder already gives, counted above
+    double refined_known = 0;        // refined points the folder already gives, counted above
     for (const auto& p : points)
       if (p.depth == 0)
         listed.push_back(p);
       else
         refined_known += particle_steps(p);
     const io::RefineBound bound = io::refine_bound(spec, listed, particle_steps);
-    std::printf("refine: at most %zu points in all beyond the listed (%d rounds on %s by %s), at most %.4g "
-                "particle-steps more (each at its series' mean cost)\n",
-                bound.points, spec.refine->rounds, spec.refine->key.c_str(), spec.refine->by.c_str(), bound.cost);
+    std::printf(
+        "refine: at most %zu points in all beyond the listed (%d rounds on %s by %s), at most %.4g "
+        "particle-steps more (each at its series' mean cost)\n",
+        bound.points, spec.refine->rounds, spec.refine->key.c_str(), spec.refine->by.c_str(), bound.cost);
     left += std::max(0.0, bound.cost - refined_known);
   }
   if (psps > 0)
-    std::printf("calibration: %s at %.4g particle-steps/s (%d threads, %.0f steps): expected wall time %.3g s "
-                "(%.3g h) for what is left (%d points at a time)\n",
-                p.name.c_str(), psps, s.threads, calibration_steps, left / psps / s.jobs, left / psps / s.jobs / 3600,
-                s.jobs);
+    std::printf(
+        "calibration: %s at %.4g particle-steps/s (%d threads, %.0f steps): expected wall time %.3g s "
+        "(%.3g h) for what is left (%d points at a time)\n",
+        p.name.c_str(), psps, s.threads, calibration_steps, left / psps / s.jobs, left / psps / s.jobs / 3600, s.jobs);
   else
     std::printf("calibration run failed (see a single `thicken run` of %s)\n", p.name.c_str());
   return 0;
@@ -372,9 +383,10 @@ int sweep_command(const SweepOptions& opt) {
   // the scene's own strains are (io/scene_resolve.cpp).
   for (const auto& p : points)
     if (const Physics ph = make_physics(p.scene); !(spec.checkpoint_every / ph.strain_per_step() <= Physics::kMaxSteps))
-      throw InputError(fmt::format("{}: checkpoint_every: {:g} is {:.3g} steps of point {}, more than 2^53, which the step "
-                                   "counter and the clock cannot count exactly",
-                                   opt.file, spec.checkpoint_every, spec.checkpoint_every / ph.strain_per_step(), p.name));
+      throw InputError(
+          fmt::format("{}: checkpoint_every: {:g} is {:.3g} steps of point {}, more than 2^53, which the step "
+                      "counter and the clock cannot count exactly",
+                      opt.file, spec.checkpoint_every, spec.checkpoint_every / ph.strain_per_step(), p.name));
   // The points this call runs: all, or the one of --point.
   std::vector<std::size_t> selected;
   if (!opt.point.empty())
@@ -383,15 +395,16 @@ int sweep_command(const SweepOptions& opt) {
     for (std::size_t i = 0; i < points.size(); ++i) selected.push_back(i);
   std::error_code ec;
   if (fs::exists(spec.output, ec) && !fs::is_directory(spec.output, ec))
-    throw InputError(fmt::format("{}: output: cannot create the folder '{}': a file of that name exists", opt.file,
-                                 spec.output));
+    throw InputError(
+        fmt::format("{}: output: cannot create the folder '{}': a file of that name exists", opt.file, spec.output));
   for (const auto i : selected) check_physics(points[i], PointFiles(spec.output, points[i].name));
   // --status and --dry-run only read the folder; everything else writes into it: made here, and
   // refused now (not as a point's failure) when it cannot be written.
   if (!opt.status && !(opt.dry_run && !opt.slurm.enabled)) {
     fs::create_directories(spec.output, ec);
     if (ec)
-      throw InputError(fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
+      throw InputError(
+          fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
     for (const char* table : {"/summary.h5", "/summary.csv", "/summary-combined.csv"})
       io::check_output_path(spec.output + table, opt.file + ": output");
   }
@@ -418,141 +431,143 @@ int sweep_command(const SweepOptions& opt) {
 
   int skipped_ok = 0, skipped_failed = 0, failed = 0, finished = 0;
   for (;;) {  // a round: the selected points, then those [refine] adds once they are known
-  const int failed_before = skipped_failed;
-  std::vector<std::size_t> todo;
-  for (const auto i : selected) {
-    const PointFiles f(spec.output, points[i].name);
-    const State st = state_of(f);
-    if (st == State::running) continue;  // --slurm only (refused above otherwise): a task of an earlier array
-    if (st == State::ok) {
-      ++skipped_ok;
-      continue;
+    const int failed_before = skipped_failed;
+    std::vector<std::size_t> todo;
+    for (const auto i : selected) {
+      const PointFiles f(spec.output, points[i].name);
+      const State st = state_of(f);
+      if (st == State::running) continue;  // --slurm only (refused above otherwise): a task of an earlier array
+      if (st == State::ok) {
+        ++skipped_ok;
+        continue;
+      }
+      if (st == State::failed && !opt.retry_failed) {
+        ++skipped_failed;
+        std::fprintf(stderr, "sweep: %s failed before, not retried (--retry-failed): %s", points[i].name.c_str(),
+                     last_lines(f.failed, 1).c_str());
+        continue;
+      }
+      if (st == State::failed) fs::remove(f.failed, ec);
+      todo.push_back(i);
     }
-    if (st == State::failed && !opt.retry_failed) {
-      ++skipped_failed;
-      std::fprintf(stderr, "sweep: %s failed before, not retried (--retry-failed): %s", points[i].name.c_str(),
-                   last_lines(f.failed, 1).c_str());
-      continue;
+    if (opt.slurm.enabled)
+      return submit_sweep(spec, points, todo, opt.slurm, s.exe, s.threads, opt.retry_failed, opt.dry_run);
+    if (!opt.quiet)
+      std::fprintf(stderr,
+                   "sweep %s: %zu points: %d done, %d failed before, %zu to run, %d at a time, %d threads each\n",
+                   opt.file.c_str(), selected.size(), skipped_ok, skipped_failed, todo.size(), s.jobs, s.threads);
+    // The ETA's bookkeeping, in particle-steps: what is left of each point when the sweep starts
+    // (a resumed point from its strain), and what has run since, a running point by its strain.
+    std::map<std::size_t, double> start_strain;
+    double left_ps = 0;
+    for (const auto i : todo) {
+      const PointFiles f(spec.output, points[i].name);
+      std::error_code ec;
+      const double s0 = fs::exists(f.ckpt, ec) ? strain_reached(f) : 0.0;  // without a checkpoint it starts over
+      start_strain[i] = std::isnan(s0) ? 0.0 : std::min(s0, points[i].scene.run.strain);
+      left_ps += particle_steps(points[i]) * (1 - start_strain[i] / points[i].scene.run.strain);
     }
-    if (st == State::failed) fs::remove(f.failed, ec);
-    todo.push_back(i);
-  }
-  if (opt.slurm.enabled) return submit_sweep(spec, points, todo, opt.slurm, s.exe, s.threads, opt.retry_failed, opt.dry_run);
-  if (!opt.quiet)
-    std::fprintf(stderr, "sweep %s: %zu points: %d done, %d failed before, %zu to run, %d at a time, %d threads each\n",
-                 opt.file.c_str(), selected.size(), skipped_ok, skipped_failed, todo.size(), s.jobs, s.threads);
-  // The ETA's bookkeeping, in particle-steps: what is left of each point when the sweep starts
-  // (a resumed point from its strain), and what has run since, a running point by its strain.
-  std::map<std::size_t, double> start_strain;
-  double left_ps = 0;
-  for (const auto i : todo) {
-    const PointFiles f(spec.output, points[i].name);
-    std::error_code ec;
-    const double s0 = fs::exists(f.ckpt, ec) ? strain_reached(f) : 0.0;  // without a checkpoint it starts over
-    start_strain[i] = std::isnan(s0) ? 0.0 : std::min(s0, points[i].scene.run.strain);
-    left_ps += particle_steps(points[i]) * (1 - start_strain[i] / points[i].scene.run.strain);
-  }
-  const auto ps_since_start = [&](std::size_t i, double strain) {
-    return particle_steps(points[i]) * std::max(0.0, strain - start_strain[i]) / points[i].scene.run.strain;
-  };
+    const auto ps_since_start = [&](std::size_t i, double strain) {
+      return particle_steps(points[i]) * std::max(0.0, strain - start_strain[i]) / points[i].scene.run.strain;
+    };
 
-  std::map<pid_t, std::size_t> running;
-  std::size_t next = 0;
-  failed += skipped_failed - failed_before;
-  double done_ps = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto last_report = t0;
-  std::signal(SIGTERM, on_terminate);
-  while (next < todo.size() || !running.empty()) {
-    if (g_terminate) {
-      for (const auto& [pid, i] : running) {
-        ::kill(pid, SIGTERM);
-        int status = 0;
-        ::waitpid(pid, &status, 0);
-        const PointFiles f(spec.output, points[i].name);
+    std::map<pid_t, std::size_t> running;
+    std::size_t next = 0;
+    failed += skipped_failed - failed_before;
+    double done_ps = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto last_report = t0;
+    std::signal(SIGTERM, on_terminate);
+    while (next < todo.size() || !running.empty()) {
+      if (g_terminate) {
+        for (const auto& [pid, i] : running) {
+          ::kill(pid, SIGTERM);
+          int status = 0;
+          ::waitpid(pid, &status, 0);
+          const PointFiles f(spec.output, points[i].name);
+          fs::remove(f.running, ec);
+          // A point that finished just before the signal (not reaped yet) is done, not interrupted:
+          // resumed, its restart would find nothing to run.
+          if (WIFEXITED(status) && WEXITSTATUS(status) == 0) std::ofstream(f.done) << "ok\n";
+        }
+        if (table) write_table(spec, points);
+        std::fprintf(stderr, "sweep %s: terminated (SIGTERM): %zu points left to resume from their checkpoints\n",
+                     opt.file.c_str(), running.size());
+        return 128 + SIGTERM;
+      }
+      while (next < todo.size() && static_cast<int>(running.size()) < s.jobs) {
+        const SweepPoint& p = points[todo[next]];
+        const PointFiles f(spec.output, p.name);
+        const bool restart = fs::exists(f.ckpt, ec);
+        const pid_t pid = spawn(run_args(spec, p, f, s, restart), f.log);
+        std::ofstream(f.running) << pid << " " << host_name() << "\n";
+        running[pid] = todo[next++];
+        if (!opt.quiet) std::fprintf(stderr, "sweep: %s %s\n", restart ? "resuming" : "starting", p.name.c_str());
+      }
+      int status = 0;
+      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+      if (pid > 0 && running.count(pid)) {
+        const std::size_t running_index = running[pid];
+        const SweepPoint& p = points[running_index];
+        const PointFiles f(spec.output, p.name);
+        running.erase(pid);
         fs::remove(f.running, ec);
-        // A point that finished just before the signal (not reaped yet) is done, not interrupted:
-        // resumed, its restart would find nothing to run.
-        if (WIFEXITED(status) && WEXITSTATUS(status) == 0) std::ofstream(f.done) << "ok\n";
+        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        if (code == 0) {
+          std::ofstream(f.done) << "ok\n";
+          ++finished;
+          done_ps += ps_since_start(running_index, p.scene.run.strain);
+          if (!opt.quiet) std::fprintf(stderr, "sweep: %s done\n", p.name.c_str());
+        } else if (code == 3 || code == 2 || code == 1) {
+          std::ofstream(f.failed) << "exit " << code << ": " << last_lines(f.log, 3);
+          ++failed;
+          std::fprintf(stderr, "sweep: %s failed (exit %d), see %s:\n%s", p.name.c_str(), code, f.log.c_str(),
+                       last_lines(f.log, 3).c_str());
+        } else {
+          std::fprintf(stderr, "sweep: %s stopped by signal (code %d): left to resume from its checkpoint\n",
+                       p.name.c_str(), code);
+        }
+        if (table) write_table(spec, points);
+        continue;
       }
-      if (table) write_table(spec, points);
-      std::fprintf(stderr, "sweep %s: terminated (SIGTERM): %zu points left to resume from their checkpoints\n",
-                   opt.file.c_str(), running.size());
-      return 128 + SIGTERM;
-    }
-    while (next < todo.size() && static_cast<int>(running.size()) < s.jobs) {
-      const SweepPoint& p = points[todo[next]];
-      const PointFiles f(spec.output, p.name);
-      const bool restart = fs::exists(f.ckpt, ec);
-      const pid_t pid = spawn(run_args(spec, p, f, s, restart), f.log);
-      std::ofstream(f.running) << pid << " " << host_name() << "\n";
-      running[pid] = todo[next++];
-      if (!opt.quiet)
-        std::fprintf(stderr, "sweep: %s %s\n", restart ? "resuming" : "starting", p.name.c_str());
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-    if (pid > 0 && running.count(pid)) {
-      const std::size_t running_index = running[pid];
-      const SweepPoint& p = points[running_index];
-      const PointFiles f(spec.output, p.name);
-      running.erase(pid);
-      fs::remove(f.running, ec);
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      if (code == 0) {
-        std::ofstream(f.done) << "ok\n";
-        ++finished;
-        done_ps += ps_since_start(running_index, p.scene.run.strain);
-        if (!opt.quiet) std::fprintf(stderr, "sweep: %s done\n", p.name.c_str());
-      } else if (code == 3 || code == 2 || code == 1) {
-        std::ofstream(f.failed) << "exit " << code << ": " << last_lines(f.log, 3);
-        ++failed;
-        std::fprintf(stderr, "sweep: %s failed (exit %d), see %s:\n%s", p.name.c_str(), code, f.log.c_str(),
-                     last_lines(f.log, 3).c_str());
-      } else {
-        std::fprintf(stderr, "sweep: %s stopped by signal (code %d): left to resume from its checkpoint\n",
-                     p.name.c_str(), code);
+      const auto now = std::chrono::steady_clock::now();
+      if (!opt.quiet && std::chrono::duration<double>(now - last_report).count() > 10) {
+        last_report = now;
+        const double elapsed = std::chrono::duration<double>(now - t0).count();
+        std::string run_list;
+        double progress_ps = done_ps;
+        for (const auto& [_, i] : running) {
+          const PointFiles f(spec.output, points[i].name);
+          const double strain = strain_reached(f);
+          if (!std::isnan(strain)) progress_ps += ps_since_start(i, strain);
+          run_list += fmt::format(" {} (strain {} of {:g})", points[i].name,
+                                  std::isnan(strain) ? std::string("?") : fmt::format("{:.3g}", strain),
+                                  points[i].scene.run.strain);
+        }
+        // At most: a point with run.target_error may stop before its run.strain.
+        const double eta =
+            progress_ps > 0 ? std::max(0.0, left_ps - progress_ps) * elapsed / progress_ps : std::nan("");
+        std::fprintf(stderr, "sweep: %d done, %zu running:%s; %zu left, %d failed; ETA %s\n", skipped_ok + finished,
+                     running.size(), run_list.c_str(), todo.size() - next, failed,
+                     std::isnan(eta) ? "-" : fmt::format("at most {:.0f} s", eta).c_str());
       }
-      if (table) write_table(spec, points);
-      continue;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    const auto now = std::chrono::steady_clock::now();
-    if (!opt.quiet && std::chrono::duration<double>(now - last_report).count() > 10) {
-      last_report = now;
-      const double elapsed = std::chrono::duration<double>(now - t0).count();
-      std::string run_list;
-      double progress_ps = done_ps;
-      for (const auto& [_, i] : running) {
-        const PointFiles f(spec.output, points[i].name);
-        const double strain = strain_reached(f);
-        if (!std::isnan(strain)) progress_ps += ps_since_start(i, strain);
-        run_list += fmt::format(" {} (strain {} of {:g})", points[i].name,
-                                std::isnan(strain) ? std::string("?") : fmt::format("{:.3g}", strain),
-                                points[i].scene.run.strain);
-      }
-      // At most: a point with run.target_error may stop before its run.strain.
-      const double eta = progress_ps > 0 ? std::max(0.0, left_ps - progress_ps) * elapsed / progress_ps : std::nan("");
-      std::fprintf(stderr, "sweep: %d done, %zu running:%s; %zu left, %d failed; ETA %s\n", skipped_ok + finished,
-                   running.size(), run_list.c_str(), todo.size() - next, failed,
-                   std::isnan(eta) ? "-" : fmt::format("at most {:.0f} s", eta).c_str());
+    const std::size_t known = points.size();
+    if (!opt.point.empty()) break;
+    add_refinements(spec, points);
+    if (points.size() == known) break;
+    selected.clear();
+    std::string added;
+    for (std::size_t i = known; i < points.size(); ++i) {
+      check_physics(points[i], PointFiles(spec.output, points[i].name));
+      selected.push_back(i);
+      added += " " + points[i].name;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  const std::size_t known = points.size();
-  if (!opt.point.empty()) break;
-  add_refinements(spec, points);
-  if (points.size() == known) break;
-  selected.clear();
-  std::string added;
-  for (std::size_t i = known; i < points.size(); ++i) {
-    check_physics(points[i], PointFiles(spec.output, points[i].name));
-    selected.push_back(i);
-    added += " " + points[i].name;
-  }
-  if (table) write_table(spec, points);
-  if (!opt.quiet)
-    std::fprintf(stderr, "sweep %s: [refine] adds %zu points where %s changes by more than %g:%s\n", opt.file.c_str(),
-                 points.size() - known, spec.refine->by.c_str(), spec.refine->threshold, added.c_str());
+    if (table) write_table(spec, points);
+    if (!opt.quiet)
+      std::fprintf(stderr, "sweep %s: [refine] adds %zu points where %s changes by more than %g:%s\n", opt.file.c_str(),
+                   points.size() - known, spec.refine->by.c_str(), spec.refine->threshold, added.c_str());
   }
   if (table) write_table(spec, points);
   if (!opt.quiet)

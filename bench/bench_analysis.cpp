@@ -43,8 +43,7 @@ Snapshot relaxed_configuration(std::size_t n, double L, double sigma, int steps,
       for (std::int64_t e = g.offset[i]; e < g.offset[i + 1]; ++e) {
         const std::int32_t j = g.neighbour[e];
         const Shift sh = g.shift[e];
-        const double dx = g.x[j] + sh.a * L - g.x[i], dy = g.y[j] + sh.b * L - g.y[i],
-                     dz = g.z[j] + sh.c * L - g.z[i];
+        const double dx = g.x[j] + sh.a * L - g.x[i], dy = g.y[j] + sh.b * L - g.y[i], dz = g.z[j] + sh.c * L - g.z[i];
         const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
         const double f = r > 0 ? (sigma - r) / r : 0.0;  // pushes i away from j
         fx[i] -= f * dx;
@@ -68,9 +67,7 @@ Snapshot relaxed_configuration(std::size_t n, double L, double sigma, int steps,
 Snapshot sorted_by_cell(const Snapshot& s) {
   std::vector<std::size_t> idx(s.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  auto key = [&](std::size_t i) {
-    return (int(s.z[i]) * 64 + int(s.y[i])) * 64 + int(s.x[i]);
-  };
+  auto key = [&](std::size_t i) { return (int(s.z[i]) * 64 + int(s.y[i])) * 64 + int(s.x[i]); };
   std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return key(a) < key(b); });
   Snapshot t = s;
   for (std::size_t i = 0; i < idx.size(); ++i) {
@@ -86,8 +83,7 @@ Snapshot sorted_by_cell(const Snapshot& s) {
 // clusters percolate and 5-neighbour ones do not: near the paper's threshold).
 const Snapshot& paper_snapshot(int which = 0) {
   static const Snapshot dense = sorted_by_cell(relaxed_configuration(45563, 34.92, 1.0, 300, 0.2));
-  static const Snapshot threshold =
-      sorted_by_cell(relaxed_configuration(45563, 34.92, 1.0018, 300, 0.2));
+  static const Snapshot threshold = sorted_by_cell(relaxed_configuration(45563, 34.92, 1.0018, 300, 0.2));
   return which == 0 ? dense : threshold;
 }
 

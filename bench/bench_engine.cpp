@@ -145,7 +145,7 @@ void BM_ReadJ(benchmark::State& state) {
   const Particles& p = sim.particles();
   const std::int32_t* col = sim.pairs().col.data();
   const auto np = static_cast<std::int64_t>(sim.pairs().pairs()) / 8 * 8;
-  const double* src[9] = {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(),
+  const double* src[9] = {p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
                           p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data()};
   const bool gather = state.range(0) == 0;
   __m512d sum = _mm512_setzero_pd();
@@ -153,11 +153,13 @@ void BM_ReadJ(benchmark::State& state) {
     for (std::int64_t m = 0; m < np; m += 8) {
       if (gather) {
         const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(col + m));
-        for (const double* a : src) sum = _mm512_add_pd(sum, _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, j, a, 8));
+        for (const double* a : src)
+          sum = _mm512_add_pd(sum, _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, j, a, 8));
       } else {
         const std::int32_t* j = col + m;
         for (const double* a : src)
-          sum = _mm512_add_pd(sum, _mm512_set_pd(a[j[7]], a[j[6]], a[j[5]], a[j[4]], a[j[3]], a[j[2]], a[j[1]], a[j[0]]));
+          sum =
+              _mm512_add_pd(sum, _mm512_set_pd(a[j[7]], a[j[6]], a[j[5]], a[j[4]], a[j[3]], a[j[2]], a[j[1]], a[j[0]]));
       }
     }
   }

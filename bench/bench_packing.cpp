@@ -55,10 +55,14 @@ int main(int argc, char** argv) {
   std::uint64_t extra_seed = 1;
   for (int i = 1; i < argc; ++i) {
     std::string v;
-    if (take(argv[i], "--packing_n=", v)) extra_n = std::atoll(v.c_str());
-    else if (take(argv[i], "--packing_phi=", v)) extra_phi = std::atof(v.c_str());
-    else if (take(argv[i], "--packing_seed=", v)) extra_seed = std::strtoull(v.c_str(), nullptr, 10);
-    else rest.push_back(argv[i]);
+    if (take(argv[i], "--packing_n=", v))
+      extra_n = std::atoll(v.c_str());
+    else if (take(argv[i], "--packing_phi=", v))
+      extra_phi = std::atof(v.c_str());
+    else if (take(argv[i], "--packing_seed=", v))
+      extra_seed = std::strtoull(v.c_str(), nullptr, 10);
+    else
+      rest.push_back(argv[i]);
   }
   if (extra_n > 0) {
     const std::string name = "BM_Packing/N:" + std::to_string(extra_n) + "/phi:" + std::to_string(extra_phi);

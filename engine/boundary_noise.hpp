@@ -17,7 +17,9 @@ namespace thicken {
 class BoundaryNoise {
  public:
   BoundaryNoise(const Physics& phys, std::uint64_t seed)
-      : phys_(phys), pass_(seed, NoiseConsumer::pair, phys.gaussian_noise), mirror_(seed, NoiseConsumer::pair_mirror, phys.gaussian_noise) {}
+      : phys_(phys),
+        pass_(seed, NoiseConsumer::pair, phys.gaussian_noise),
+        mirror_(seed, NoiseConsumer::pair_mirror, phys.gaussian_noise) {}
 
   // Adds to p.f, p.t what turns the pass's step-`step` noise on j into an independent draw, for
   // every listed lubricated pair whose minimum image crosses a face of the box. Returns how many.

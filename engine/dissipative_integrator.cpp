@@ -30,8 +30,7 @@ DissipativeIntegrator::DissipativeIntegrator(const Physics& phys, std::uint64_t 
   if (ph_.direct_solver) ldlt_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
 }
 
-DissipativeIntegrator::DissipativeIntegrator(const DissipativeIntegrator& o)
-    : DissipativeIntegrator(o.ph_, o.seed_) {
+DissipativeIntegrator::DissipativeIntegrator(const DissipativeIntegrator& o) : DissipativeIntegrator(o.ph_, o.seed_) {
   previous_ = o.previous_;
   stats_ = o.stats_;
 }
@@ -79,9 +78,10 @@ const Eigen::VectorXd& DissipativeIntegrator::solve(const Particles& p, const Bo
     }
     ldlt_->factorize(Eigen::SparseMatrix<double>(a));
     if (ldlt_->info() != Eigen::Success)
-      throw NumericalError(fmt::format("step {}: the resistance matrix is not positive definite (LDLT failed); "
-                                       "check drag.eta0 > 0",
-                                       step));
+      throw NumericalError(
+          fmt::format("step {}: the resistance matrix is not positive definite (LDLT failed); "
+                      "check drag.eta0 > 0",
+                      step));
   } else {
     cg_.compute(a);
   }
@@ -122,10 +122,11 @@ void DissipativeIntegrator::run_solver(std::uint64_t step, Eigen::VectorXd& x) {
   stats_.max_iterations = std::max<int>(stats_.max_iterations, int(cg_.iterations()));
   stats_.max_error = std::max(stats_.max_error, cg_.error());
   if (cg_.info() != Eigen::Success || !x.allFinite())
-    throw NumericalError(fmt::format("step {}: conjugate gradient did not reach integrator.tolerance {:.3g} in "
-                                     "{} iterations (residual {:.3g}); raise integrator.max_iterations or "
-                                     "reduce integrator.dt (now {:.3g})",
-                                     step, ph_.tolerance, cg_.iterations(), cg_.error(), ph_.dt));
+    throw NumericalError(
+        fmt::format("step {}: conjugate gradient did not reach integrator.tolerance {:.3g} in "
+                    "{} iterations (residual {:.3g}); raise integrator.max_iterations or "
+                    "reduce integrator.dt (now {:.3g})",
+                    step, ph_.tolerance, cg_.iterations(), cg_.error(), ph_.dt));
 }
 
 double DissipativeIntegrator::move(Particles& p, const Box& box, const Eigen::VectorXd& dv) {

@@ -78,7 +78,7 @@ class DissipativeIntegrator {
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
   std::int64_t ldlt_pattern_ = -1;
   Eigen::VectorXd b_, dv_, ub_, guess_;  // ub_: the Brownian velocity (solve_brownian)
-  std::vector<double> previous_;  // last dV in tag order: the warm start
+  std::vector<double> previous_;         // last dV in tag order: the warm start
   bool finite_ = true;
   SolverStats stats_;
 };

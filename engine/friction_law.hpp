@@ -24,7 +24,7 @@ class FrictionLaw {
   // One step of a contact's spring s: s += ut dt (ut the tangential relative surface velocity),
   // projected onto the tangent plane of n, then capped; returns its force, s updated in place.
   inline __attribute__((always_inline)) FrictionForce advance(Vec3& s, Vec3 ut, double dt, Vec3 n,
-                                                             const ContactNormal& normal) const {
+                                                              const ContactNormal& normal) const {
     s = tangential(s + dt * ut, n);
     Vec3 f = kt_ * s;
     const double f2 = dot(f, f);

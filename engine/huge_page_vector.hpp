@@ -36,7 +36,9 @@ struct HugePageAllocator {
       unmap_huge_pages(p, bytes);
   }
   template <class U>
-  bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+  bool operator==(const HugePageAllocator<U>&) const noexcept {
+    return true;
+  }
 };
 
 template <class T>

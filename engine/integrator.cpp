@@ -26,7 +26,8 @@ void VerletIntegrator::prepare(std::int64_t n, bool kinetic, int max_threads) {
 
 VerletIntegrator::ChunkResult VerletIntegrator::combined() const {
   ChunkResult out;
-  for (const auto& r : thread_results_) out.max_d2 = std::max(out.max_d2, r.max_d2), out.finite = out.finite && r.finite;
+  for (const auto& r : thread_results_)
+    out.max_d2 = std::max(out.max_d2, r.max_d2), out.finite = out.finite && r.finite;
   return out;
 }
 
@@ -57,7 +58,8 @@ void VerletIntegrator::advance_chunks(int t, Particles& p, const Box& box, std::
     const std::int64_t begin = ch * kChunk, end = std::min(n, (ch + 1) * kChunk);
     if (ch + 1 < ch_end) {  // the next chunk's lines, for writing: other threads' passes read them last step
       const std::int64_t next_end = std::min(n, (ch + 2) * kChunk);
-      for (double* a : {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data()})
+      for (double* a : {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(),
+                        p.wy.data(), p.wz.data()})
         for (std::int64_t k = end; k < next_end; k += 8) __builtin_prefetch(a + k, 1, 3);
     }
     const std::int32_t len = static_cast<std::int32_t>(end - begin);
@@ -73,19 +75,20 @@ void VerletIntegrator::advance_chunks(int t, Particles& p, const Box& box, std::
         }
       } else {
         std::uint64_t ctr[kChunk], w[2][kChunk];
-        for (std::int32_t l = 0; l < len; ++l) ctr[l] = std::uint64_t(static_cast<std::uint32_t>(p.tag[begin + l])) << 32;
+        for (std::int32_t l = 0; l < len; ++l)
+          ctr[l] = std::uint64_t(static_cast<std::uint32_t>(p.tag[begin + l])) << 32;
         noise_.words128_batch(step, ctr, len, w[0], w[1]);
         for (std::int32_t l = 0; l < len; ++l)  // vectorised
           for (int k = 0; k < 6; ++k) g[k][l] = ThermalNoise::uniform16(w[k / 4][l], k % 4);
       }
     }
     alignas(64) double ku[3][kChunk], d2[kChunk], check[kChunk];
-    double* __restrict px = p.x.data() + begin, *__restrict py = p.y.data() + begin, *__restrict pz = p.z.data() + begin;
-    double* __restrict pvx = p.vx.data() + begin, *__restrict pvy = p.vy.data() + begin, *__restrict pvz = p.vz.data() + begin;
-    double* __restrict pwx = p.wx.data() + begin, *__restrict pwy = p.wy.data() + begin, *__restrict pwz = p.wz.data() + begin;
-    double* __restrict pdx = p.dx.data() + begin, *__restrict pdy = p.dy.data() + begin, *__restrict pdz = p.dz.data() + begin;
-    const double* __restrict fx = p.fx.data() + begin, *__restrict fy = p.fy.data() + begin, *__restrict fz = p.fz.data() + begin;
-    const double* __restrict tx = p.tx.data() + begin, *__restrict ty = p.ty.data() + begin, *__restrict tz = p.tz.data() + begin;
+    double* __restrict px = p.x.data() + begin, * __restrict py = p.y.data() + begin, * __restrict pz = p.z.data() + begin;
+    double* __restrict pvx = p.vx.data() + begin, * __restrict pvy = p.vy.data() + begin, * __restrict pvz = p.vz.data() + begin;
+    double* __restrict pwx = p.wx.data() + begin, * __restrict pwy = p.wy.data() + begin, * __restrict pwz = p.wz.data() + begin;
+    double* __restrict pdx = p.dx.data() + begin, * __restrict pdy = p.dy.data() + begin, * __restrict pdz = p.dz.data() + begin;
+    const double* __restrict fx = p.fx.data() + begin, * __restrict fy = p.fy.data() + begin, * __restrict fz = p.fz.data() + begin;
+    const double* __restrict tx = p.tx.data() + begin, * __restrict ty = p.ty.data() + begin, * __restrict tz = p.tz.data() + begin;
 #pragma GCC ivdep
     for (std::int32_t l = 0; l < len; ++l) {  // vectorised
       // B (closing the previous step)

@@ -7,8 +7,8 @@ namespace thicken {
 
 struct Box {
   double L[3] = {1, 1, 1};
-  double offset = 0.0;  // LE offset in [0, Lx)
-  double rate = 0.0;    // shear rate; the velocity jump across z is rate * Lz
+  double offset = 0.0;          // LE offset in [0, Lx)
+  double rate = 0.0;            // shear rate; the velocity jump across z is rate * Lz
   double inv_L[3] = {1, 1, 1};  // kept by set_lengths: pair loops multiply, never divide
 
   void set_lengths(double lx, double ly, double lz) {

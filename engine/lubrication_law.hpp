@@ -66,8 +66,8 @@ class LubricationLaw {
 
   // Forces and torques of the pair at overlap d - r, with vn and ut as in force_on_i and the spin
   // difference w_i - w_j (the pump's torque -c_p (I - nn)(w_i - w_j) on i, the opposite on j).
-  inline __attribute__((always_inline)) LubricationForce force(const LubricationResistance& c, double overlap, double vn,
-                                                              Vec3 ut, Vec3 n, Vec3 spin_difference) const {
+  inline __attribute__((always_inline)) LubricationForce force(const LubricationResistance& c, double overlap,
+                                                               double vn, Vec3 ut, Vec3 n, Vec3 spin_difference) const {
     // Validation only, else 0 (docs/validation.md). LAMMPS' rotation reference: the pair modes
     // see the spin sum less rate (Lz - 1) in y, so the tangential velocity gains
     // a (rate (Lz - 1) y) x n. LAMMPS' contact-point flow: du gains overlap rate n_z x.

@@ -33,8 +33,7 @@ constexpr double kSkin = 0.25;
 // FIRE constants of Bitzek et al., except dt_max: with m = 1, k = 1 the stiffest modes of a crowded
 // start (omega ~ 5) are only stable for dt < 0.4, but those modes die out early and FIRE halves dt
 // whenever the motion goes uphill; dt_max = 0.5 saved ~20 % of the iterations at phi = 0.60.
-constexpr double kDtStart = 0.05, kDtMax = 0.5, kFInc = 1.1, kFDec = 0.5, kAlphaStart = 0.1,
-                 kFAlpha = 0.99;
+constexpr double kDtStart = 0.05, kDtMax = 0.5, kFInc = 1.1, kFDec = 0.5, kAlphaStart = 0.1, kFAlpha = 0.99;
 constexpr int kNMin = 5;
 // Stall detection: if the worst true overlap has not dropped by kImprove within kWindow iterations,
 // the inflation is too large for this phi (the inflated system is jammed): shrink it.
@@ -145,8 +144,16 @@ void wrap_positions(std::vector<double>& r, double L, double inv_L, int threads)
 class Relaxation {
  public:
   Relaxation(std::int64_t n, double L, double list_cutoff, int threads)
-      : n_(n), L_(L), inv_L_(1.0 / L), rlist_(list_cutoff), threads_(threads),
-        cells_(n, L, list_cutoff), r_(3 * n), v_(3 * n, 0.0), f_(3 * n, 0.0), id_(n),
+      : n_(n),
+        L_(L),
+        inv_L_(1.0 / L),
+        rlist_(list_cutoff),
+        threads_(threads),
+        cells_(n, L, list_cutoff),
+        r_(3 * n),
+        v_(3 * n, 0.0),
+        f_(3 * n, 0.0),
+        id_(n),
         chunks_((n + kChunk - 1) / kChunk) {}
 
   std::vector<double>& positions() { return r_; }
@@ -283,7 +290,7 @@ class Relaxation {
 
   struct Sums {
     double power = 0.0, f2 = 0.0, v2 = 0.0;  // F.v, |F|^2, |v|^2 over all particles
-    double min_r2 = 0.0;                      // smallest squared distance over the listed pairs
+    double min_r2 = 0.0;                     // smallest squared distance over the listed pairs
   };
 
   // Harmonic repulsion (dc - r) along the line of centres for every listed pair with r < dc.
@@ -420,7 +427,8 @@ int resolve_threads(int threads) { return threads > 0 ? threads : std::max(1, om
 }  // namespace
 
 double packing_box_length(std::int64_t N, double phi) {
-  if (N < 1 || !(phi > 0.0)) throw InputError(fmt::format("packing: need N >= 1 and phi > 0 (got N = {}, phi = {})", N, phi));
+  if (N < 1 || !(phi > 0.0))
+    throw InputError(fmt::format("packing: need N >= 1 and phi > 0 (got N = {}, phi = {})", N, phi));
   return std::cbrt(static_cast<double>(N) * std::numbers::pi / (6.0 * phi));
 }
 
@@ -429,15 +437,14 @@ Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const Packing
   return make_packing(N, L, seed, opts, report);
 }
 
-Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const PackingOptions& opts,
-                     PackingReport& report) {
+Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const PackingOptions& opts, PackingReport& report) {
   if (N < 1 || N > std::numeric_limits<std::int32_t>::max())
     throw InputError(fmt::format("packing: N = {} out of range [1, 2^31)", N));
   if (!(L > 0.0) || !std::isfinite(L)) throw InputError(fmt::format("packing: box edge L = {} must be > 0", L));
   const double phi = static_cast<double>(N) * std::numbers::pi / 6.0 / (L * L * L);
   if (phi > kRandomClosePacking)
-    throw InputError(fmt::format("packing: phi = {:.4f} is above random close packing ({}); choose phi <= 0.60",
-                                 phi, kRandomClosePacking));
+    throw InputError(fmt::format("packing: phi = {:.4f} is above random close packing ({}); choose phi <= 0.60", phi,
+                                 kRandomClosePacking));
   const double tol = opts.min_distance_tolerance;
   if (!(tol > 0.0 && tol <= 0.1))
     throw InputError(fmt::format("packing: min_distance_tolerance = {} must be in (0, 0.1]", tol));
@@ -447,13 +454,13 @@ Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const Packing
     throw InputError("packing: max_iterations must be >= 1 and threads >= 0");
   // Minimum image must pick the only interacting copy: L > 2 x (interaction range).
   if (L < 2.0 * (1.0 + opts.inflate))
-    throw InputError(fmt::format("packing: box edge L = {} is smaller than twice the inflated diameter {}",
-                                 L, 2.0 * (1.0 + opts.inflate)));
+    throw InputError(fmt::format("packing: box edge L = {} is smaller than twice the inflated diameter {}", L,
+                                 2.0 * (1.0 + opts.inflate)));
   // At most one thread per kParticlesPerThread: below that, the two barriers per FIRE iteration
   // cost more than the work once the machine is loaded (N = 13500 ran 3x slower on 2 threads than
   // on 1 with other jobs running). Safe: the result does not depend on the thread count.
-  const int threads = static_cast<int>(std::min<std::int64_t>(
-      resolve_threads(opts.threads), (N + kParticlesPerThread - 1) / kParticlesPerThread));
+  const int threads = static_cast<int>(
+      std::min<std::int64_t>(resolve_threads(opts.threads), (N + kParticlesPerThread - 1) / kParticlesPerThread));
 
   double inflate = opts.inflate;
   double dc = 1.0 + inflate;
@@ -488,10 +495,10 @@ Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const Packing
     if (overlap <= target) break;
     if (it >= opts.max_iterations) {
       const double lower = std::min(phi - 0.02, 0.60);
-      throw InputError(fmt::format(
-          "packing: phi = {:.4f} did not converge in {} FIRE iterations (max overlap {:.2e} d, "
-          "tolerance {:.1e} d); try a lower phi such as {:.2f} or a larger max_iterations",
-          phi, opts.max_iterations, overlap, tol, lower));
+      throw InputError(
+          fmt::format("packing: phi = {:.4f} did not converge in {} FIRE iterations (max overlap {:.2e} d, "
+                      "tolerance {:.1e} d); try a lower phi such as {:.2f} or a larger max_iterations",
+                      phi, opts.max_iterations, overlap, tol, lower));
     }
     if (overlap < kImprove * best) {
       best = overlap;
@@ -530,8 +537,8 @@ Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const Packing
   return out;
 }
 
-double min_pair_distance(const std::vector<double>& x, const std::vector<double>& y,
-                         const std::vector<double>& z, double L, double cutoff, int threads) {
+double min_pair_distance(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z,
+                         double L, double cutoff, int threads) {
   const auto n = static_cast<std::int64_t>(x.size());
   if (y.size() != x.size() || z.size() != x.size() || !(L > 0.0) || !(cutoff > 0.0))
     throw InputError("min_pair_distance: x, y, z must have equal sizes, L and cutoff must be > 0");

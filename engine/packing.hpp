@@ -23,10 +23,10 @@ struct PackingOptions {
 
 // What the relaxation did; for logs and benchmarks.
 struct PackingReport {
-  std::int64_t iterations = 0;      // FIRE iterations (force evaluations - 1)
-  std::int64_t list_builds = 0;     // neighbour-list rebuilds (each re-sorts into cell order)
-  double final_inflate = 0.0;       // inflation in use at convergence (shrinks when it stalls)
-  double min_distance = 0.0;        // min_pair_distance of the result, cutoff 1 + inflate
+  std::int64_t iterations = 0;   // FIRE iterations (force evaluations - 1)
+  std::int64_t list_builds = 0;  // neighbour-list rebuilds (each re-sorts into cell order)
+  double final_inflate = 0.0;    // inflation in use at convergence (shrinks when it stalls)
+  double min_distance = 0.0;     // min_pair_distance of the result, cutoff 1 + inflate
 };
 
 // Random packing of N unit-diameter spheres in a periodic cube of edge L (phi = N pi/6 / L^3),
@@ -35,16 +35,14 @@ struct PackingReport {
 // Throws InputError for N < 1, phi > 0.64 (random close packing), a box smaller than 2 (1 + inflate)
 // or bad options, and when the relaxation does not converge (naming phi and a lower one to try).
 Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const PackingOptions& = {});
-Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const PackingOptions& opts,
-                     PackingReport& report);
+Packing make_packing(std::int64_t N, double L, std::uint64_t seed, const PackingOptions& opts, PackingReport& report);
 
 // Box edge giving volume fraction phi for N unit spheres: L = (N pi / (6 phi))^(1/3).
 double packing_box_length(std::int64_t N, double phi);
 
 // Smallest periodic (minimum-image) centre distance, exact when it is below `cutoff` (cell list,
 // O(N)); returns `cutoff` when no pair is closer. For checking packings and imported configurations.
-double min_pair_distance(const std::vector<double>& x, const std::vector<double>& y,
-                         const std::vector<double>& z, double L, double cutoff = 1.0,
-                         int threads = 0);
+double min_pair_distance(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z,
+                         double L, double cutoff = 1.0, int threads = 0);
 
 }  // namespace thicken

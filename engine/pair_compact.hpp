@@ -19,7 +19,8 @@ inline std::int32_t indices_of_positive(const double* __restrict v, std::int32_t
   for (std::int32_t m0 = 0; m0 < count; m0 += 8) {
     const std::int32_t left = count - m0;
     const __mmask8 live = left >= 8 ? 0xFF : static_cast<__mmask8>((1u << left) - 1);
-    const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, _mm512_maskz_loadu_pd(live, v + m0), _mm512_setzero_pd(), _CMP_GT_OQ);
+    const __mmask8 keep =
+        _mm512_mask_cmp_pd_mask(live, _mm512_maskz_loadu_pd(live, v + m0), _mm512_setzero_pd(), _CMP_GT_OQ);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + kept),
                         _mm256_maskz_compress_epi32(keep, _mm256_add_epi32(iota, _mm256_set1_epi32(m0))));
     kept += __builtin_popcount(keep);

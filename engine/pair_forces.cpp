@@ -20,7 +20,7 @@
 namespace thicken {
 
 namespace {
-constexpr int kLanes = 8;                // partial virial sums per chunk: one AVX-512 register of doubles
+constexpr int kLanes = 8;  // partial virial sums per chunk: one AVX-512 register of doubles
 }  // namespace
 
 template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
@@ -68,7 +68,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   // fixed before the region so that every thread reads the same boundaries.
   pass_split_.plan(nthreads, nchunks, [&](std::int64_t c) { return std::int64_t(row[std::min(n, c * kChunkRows)]); });
   pass_bounds_.assign(nthreads + 1, static_cast<std::int32_t>(n));
-  int team = 1;  // threads the region really ran with
+  int team = 1;                                   // threads the region really ran with
   prepare_gather(n, list.after_count, nthreads);  // the gather runs in the same region, after a barrier
   const std::int32_t* __restrict pair_row = list.pair_row.data();
   if (Noise && list.noise_key.size() != list.pairs())
@@ -85,9 +85,9 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   }
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
-#pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, \
-                                                    pair_row, noise_key, noise_flip, giver_lo, after_lo, after_slot, box, a, jump, lub_law, \
-                                                    contact_law, friction_law, noise_law, n, ph, pair_virial)
+#pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(                                               \
+    x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, pair_row, noise_key, noise_flip, giver_lo, \
+    after_lo, after_slot, box, a, jump, lub_law, contact_law, friction_law, noise_law, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -142,7 +142,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           for (std::int32_t m = 0; m < np; ++m) {
             double g[8];
             noise_.unit8(step, static_cast<std::uint32_t>(ctr[m] >> 32), static_cast<std::uint32_t>(ctr[m]), g);
-            b.g0[m] = g[0], b.g1[m] = g[1], b.g2[m] = g[2], b.g3[m] = g[3], b.g4[m] = g[4], b.g5[m] = g[5], b.g6[m] = g[6];
+            b.g0[m] = g[0], b.g1[m] = g[1], b.g2[m] = g[2], b.g3[m] = g[3], b.g4[m] = g[4], b.g5[m] = g[5],
+            b.g6[m] = g[6];
           }
         } else {
           noise_.words128_batch(step, ctr, np, b.w0, b.w1);
@@ -154,58 +155,59 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
       // the torques on i and j. Instantiated once per source of the noise's unit-variance numbers
       // g0 .. g6 (get_g), so that each loop vectorises.
       const auto pair_loop = [&](auto get_g) __attribute__((always_inline)) {
-#pragma GCC ivdep  // the scratch arrays never overlap
-      for (std::int32_t m = 0; m < np; ++m) {  // vectorised
-        const std::int32_t j = cj[m];
-        double dx = x[j] - b.xi[m], dy = y[j] - b.yi[m], dz = z[j] - b.zi[m];
-        const double s = box.minimum_image_select(dx, dy, dz);
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if constexpr (Stress) b.dx[m] = dx, b.dy[m] = dy, b.dz[m] = dz;  // for the virials
-        const double r = std::sqrt(r2), inv_r = 1.0 / r;
-        const double vix = b.vix[m], viy = b.viy[m], viz = b.viz[m], wix = b.wix[m], wiy = b.wiy[m], wiz = b.wiz[m];
-        const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
-        // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
-        const double dvx = vx[j] - vix + s * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
-        const double sx = wix + wx[j], sy = wiy + wy[j], sz = wiz + wz[j];
-        const double vn = dvx * nx + dvy * ny + dvz * nz;
-        // du = dv - a (w_i + w_j) x n; its tangential part
-        const double utx = dvx - a * (sy * nz - sz * ny) - vn * nx;
-        const double uty = dvy - a * (sz * nx - sx * nz) - vn * ny;
-        const double utz = dvz - a * (sx * ny - sy * nx) - vn * nz;
-        const double overlap = 2 * a - r;
-        b.nx[m] = nx, b.ny[m] = ny, b.nz[m] = nz, b.overlap[m] = overlap;
-        if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
-        if constexpr (Contact) b.vn[m] = vn;
-        double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
-        if constexpr (Lub) {  // lubrication (§1.1) and its noise (§1.5)
-          const Vec3 n{nx, ny, nz};
-          const LubricationResistance c = lub_law.resistance(r2, overlap);
-          const LubricationForce l =
-              lub_law.force(c, overlap, vn, {utx, uty, utz}, n, {wix - wx[j], wiy - wy[j], wiz - wz[j]});
-          fx = l.f.x, fy = l.f.y, fz = l.f.z;
-          tix = l.ti.x, tiy = l.ti.y, tiz = l.ti.z;
-          tjx = l.tj.x, tjy = l.tj.y, tjz = l.tj.z;
-          if constexpr (Stress) b.lfx[m] = fx, b.lfy[m] = fy, b.lfz[m] = fz;
-          if constexpr (Noise) {
-            double g[7];
-            get_g(m, g);
-            const PairNoise k = noise_law.force(g, b.sgn[m], c, contact_law.dashpot(overlap), n);
-            fx += k.b.x, fy += k.b.y, fz += k.b.z;
-            tix = (tix + k.nb.x) + k.q.x, tiy = (tiy + k.nb.y) + k.q.y, tiz = (tiz + k.nb.z) + k.q.z;
-            tjx = (tjx + k.nb.x) - k.q.x, tjy = (tjy + k.nb.y) - k.q.y, tjz = (tjz + k.nb.z) - k.q.z;
-            if constexpr (Stress) b.bx[m] = k.b.x, b.by[m] = k.b.y, b.bz[m] = k.b.z;
+#pragma GCC ivdep                                // the scratch arrays never overlap
+        for (std::int32_t m = 0; m < np; ++m) {  // vectorised
+          const std::int32_t j = cj[m];
+          double dx = x[j] - b.xi[m], dy = y[j] - b.yi[m], dz = z[j] - b.zi[m];
+          const double s = box.minimum_image_select(dx, dy, dz);
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if constexpr (Stress) b.dx[m] = dx, b.dy[m] = dy, b.dz[m] = dz;  // for the virials
+          const double r = std::sqrt(r2), inv_r = 1.0 / r;
+          const double vix = b.vix[m], viy = b.viy[m], viz = b.viz[m], wix = b.wix[m], wiy = b.wiy[m], wiz = b.wiz[m];
+          const double nx = dx * inv_r, ny = dy * inv_r, nz = dz * inv_r;
+          // Relative velocity of j's surface point with respect to i's, image jump included (§1, §4).
+          const double dvx = vx[j] - vix + s * jump, dvy = vy[j] - viy, dvz = vz[j] - viz;
+          const double sx = wix + wx[j], sy = wiy + wy[j], sz = wiz + wz[j];
+          const double vn = dvx * nx + dvy * ny + dvz * nz;
+          // du = dv - a (w_i + w_j) x n; its tangential part
+          const double utx = dvx - a * (sy * nz - sz * ny) - vn * nx;
+          const double uty = dvy - a * (sz * nx - sx * nz) - vn * ny;
+          const double utz = dvz - a * (sx * ny - sy * nx) - vn * nz;
+          const double overlap = 2 * a - r;
+          b.nx[m] = nx, b.ny[m] = ny, b.nz[m] = nz, b.overlap[m] = overlap;
+          if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
+          if constexpr (Contact) b.vn[m] = vn;
+          double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
+          if constexpr (Lub) {  // lubrication (§1.1) and its noise (§1.5)
+            const Vec3 n{nx, ny, nz};
+            const LubricationResistance c = lub_law.resistance(r2, overlap);
+            const LubricationForce l =
+                lub_law.force(c, overlap, vn, {utx, uty, utz}, n, {wix - wx[j], wiy - wy[j], wiz - wz[j]});
+            fx = l.f.x, fy = l.f.y, fz = l.f.z;
+            tix = l.ti.x, tiy = l.ti.y, tiz = l.ti.z;
+            tjx = l.tj.x, tjy = l.tj.y, tjz = l.tj.z;
+            if constexpr (Stress) b.lfx[m] = fx, b.lfy[m] = fy, b.lfz[m] = fz;
+            if constexpr (Noise) {
+              double g[7];
+              get_g(m, g);
+              const PairNoise k = noise_law.force(g, b.sgn[m], c, contact_law.dashpot(overlap), n);
+              fx += k.b.x, fy += k.b.y, fz += k.b.z;
+              tix = (tix + k.nb.x) + k.q.x, tiy = (tiy + k.nb.y) + k.q.y, tiz = (tiz + k.nb.z) + k.q.z;
+              tjx = (tjx + k.nb.x) - k.q.x, tjy = (tjy + k.nb.y) - k.q.y, tjz = (tjz + k.nb.z) - k.q.z;
+              if constexpr (Stress) b.bx[m] = k.b.x, b.by[m] = k.b.y, b.bz[m] = k.b.z;
+            }
           }
+          b.fx[m] = fx, b.fy[m] = fy, b.fz[m] = fz;
+          b.tix[m] = tix, b.tiy[m] = tiy, b.tiz[m] = tiz;
+          b.tjx[m] = tjx, b.tjy[m] = tjy, b.tjz[m] = tjz;
         }
-        b.fx[m] = fx, b.fy[m] = fy, b.fz[m] = fz;
-        b.tix[m] = tix, b.tiy[m] = tiy, b.tiz[m] = tiz;
-        b.tjx[m] = tjx, b.tjy[m] = tjy, b.tjz[m] = tjz;
-      }
       };
       if constexpr (!Noise) {
         pair_loop([](std::int32_t, double*) {});
       } else if (gaussian) {
         pair_loop([&](std::int32_t m, double* g) __attribute__((always_inline)) {
-          g[0] = b.g0[m], g[1] = b.g1[m], g[2] = b.g2[m], g[3] = b.g3[m], g[4] = b.g4[m], g[5] = b.g5[m], g[6] = b.g6[m];
+          g[0] = b.g0[m], g[1] = b.g1[m], g[2] = b.g2[m], g[3] = b.g3[m], g[4] = b.g4[m], g[5] = b.g5[m],
+          g[6] = b.g6[m];
         });
       } else {
         pair_loop([&](std::int32_t m, double* g) __attribute__((always_inline)) {
@@ -242,7 +244,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
             f = f + ft.f;
             b.tix[m] = ft.torque.x + b.tix[m], b.tiy[m] = ft.torque.y + b.tiy[m], b.tiz[m] = ft.torque.z + b.tiz[m];
             b.tjx[m] = ft.torque.x + b.tjx[m], b.tjy[m] = ft.torque.y + b.tjy[m], b.tjz[m] = ft.torque.z + b.tjz[m];
-            if constexpr (Stress) add_virial(part.virial.term[FRICTION], b.dx[m], b.dy[m], b.dz[m], ft.f.x, ft.f.y, ft.f.z);
+            if constexpr (Stress)
+              add_virial(part.virial.term[FRICTION], b.dx[m], b.dy[m], b.dz[m], ft.f.x, ft.f.y, ft.f.z);
           }
           b.fx[m] = f.x + b.fx[m], b.fy[m] = f.y + b.fy[m], b.fz[m] = f.z + b.fz[m];
         }
@@ -325,8 +328,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
         // operations as a scalar loop, so every instruction set gives the same bits.
         typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
         Lanes acc[12] = {};  // [term * 6 + component]
-        const auto sym = [](Lanes* s, Lanes dx, Lanes dy, Lanes dz, Lanes fx, Lanes fy, Lanes fz)
-            __attribute__((always_inline)) {
+        const auto sym =
+            [](Lanes * s, Lanes dx, Lanes dy, Lanes dz, Lanes fx, Lanes fy, Lanes fz) __attribute__((always_inline)) {
           s[XX] += dx * fx, s[YY] += dy * fy, s[ZZ] += dz * fz;
           s[XY] += 0.5 * (dx * fy + dy * fx);
           s[XZ] += 0.5 * (dx * fz + dz * fx);
@@ -396,7 +399,6 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   pass_bounds_.resize(team + 1);
   pass_bounds_[team] = static_cast<std::int32_t>(n);
 }
-
 
 void PairForces::prepare_gather(std::int64_t n, std::int32_t after_count, int nthreads) {
   if (static_cast<int>(received_.size()) < nthreads)
@@ -472,24 +474,26 @@ void PairForces::gather(Particles& p, const PairList& list) {
   gather_own(p, list, omp_get_thread_num());
 }
 
-PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list, std::uint64_t step,
-                                    double spring_dt, bool want_stress, bool noise, PassPrologue* prologue) {
+PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt,
+                                    bool want_stress, bool noise, PassPrologue* prologue) {
   passed_ = true;
   const bool c = phys_.contact, f = phys_.friction, l = phys_.lubrication, ln = phys_.lubrication_noise && noise;
   // Five flags -> 32 instantiations, selected by a switch on the bit pattern.
   const int code = (c ? 16 : 0) | (f ? 8 : 0) | (l ? 4 : 0) | (ln ? 2 : 0) | (want_stress ? 1 : 0);
   switch (code) {
-#define THICKEN_CASE(k)                                                                                \
-  case k:                                                                                              \
-    pass<bool((k) & 16), bool((k) & 8), bool((k) & 4), bool((k) & 2), bool((k) & 1)>(p, box, list, step, \
-                                                                                      spring_dt, prologue); \
+#define THICKEN_CASE(k)                                                                                              \
+  case k:                                                                                                            \
+    pass<bool((k)&16), bool((k)&8), bool((k)&4), bool((k)&2), bool((k)&1)>(p, box, list, step, spring_dt, prologue); \
     break;
+    // One case per combination, six to a line.
+    // clang-format off
     THICKEN_CASE(0) THICKEN_CASE(1) THICKEN_CASE(2) THICKEN_CASE(3) THICKEN_CASE(4) THICKEN_CASE(5)
     THICKEN_CASE(6) THICKEN_CASE(7) THICKEN_CASE(8) THICKEN_CASE(9) THICKEN_CASE(10) THICKEN_CASE(11)
     THICKEN_CASE(12) THICKEN_CASE(13) THICKEN_CASE(14) THICKEN_CASE(15) THICKEN_CASE(16) THICKEN_CASE(17)
     THICKEN_CASE(18) THICKEN_CASE(19) THICKEN_CASE(20) THICKEN_CASE(21) THICKEN_CASE(22) THICKEN_CASE(23)
     THICKEN_CASE(24) THICKEN_CASE(25) THICKEN_CASE(26) THICKEN_CASE(27) THICKEN_CASE(28) THICKEN_CASE(29)
     THICKEN_CASE(30) THICKEN_CASE(31)
+    // clang-format on
 #undef THICKEN_CASE
   }
   PairForceResult out;

@@ -18,12 +18,12 @@
 namespace thicken {
 
 struct PairForceResult {
-  StressByTerm virial;          // sum over pairs of sym(dr (x) F_i) per term (not divided by V)
-  std::int64_t contacts = 0;    // pairs with r < d
-  double max_overlap = 0.0;     // max (d - r) over contacts
+  StressByTerm virial;                      // sum over pairs of sym(dr (x) F_i) per term (not divided by V)
+  std::int64_t contacts = 0;                // pairs with r < d
+  double max_overlap = 0.0;                 // max (d - r) over contacts
   std::int32_t worst_i = -1, worst_j = -1;  // tags of the most overlapping pair
-  bool finite = true;           // false if any force came out NaN or Inf
-  bool computed = true;         // false when the prologue stopped the pass (p.f untouched)
+  bool finite = true;                       // false if any force came out NaN or Inf
+  bool computed = true;                     // false when the prologue stopped the pass (p.f untouched)
 };
 
 // Work that the pass's parallel region runs on each thread before the pass, on the chunks that
@@ -40,7 +40,8 @@ class PassPrologue {
 
 class PairForces {
  public:
-  PairForces(const Physics& phys, std::uint64_t seed) : phys_(phys), noise_(seed, NoiseConsumer::pair, phys.gaussian_noise) {}
+  PairForces(const Physics& phys, std::uint64_t seed)
+      : phys_(phys), noise_(seed, NoiseConsumer::pair, phys.gaussian_noise) {}
 
   // Forces and torques of all pair terms into p.f*, p.t*. spring_dt is the time over which the
   // tangential springs are advanced (dt in a step, 0 for the initial evaluation). With want_stress
@@ -78,14 +79,14 @@ class PairForces {
   struct Scratch {
     static constexpr int kDoubles = 43;
     struct View {
-      std::int32_t* cm;            // pair m of contact t
-      std::uint8_t* touch;         // pair m is in contact (its spring survives)
-      double *dx, *dy, *dz;        // minimum image (stored only for the virials)
-      double *xi, *yi, *zi;        // position of pair m's first particle
-      double *nx, *ny, *nz, *overlap, *utx, *uty, *utz, *vn;  // vn: normal relative velocity (dashpot)
+      std::int32_t* cm;                                          // pair m of contact t
+      std::uint8_t* touch;                                       // pair m is in contact (its spring survives)
+      double *dx, *dy, *dz;                                      // minimum image (stored only for the virials)
+      double *xi, *yi, *zi;                                      // position of pair m's first particle
+      double *nx, *ny, *nz, *overlap, *utx, *uty, *utz, *vn;     // vn: normal relative velocity (dashpot)
       double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;  // force on i, torques on i and j
-      double *lfx, *lfy, *lfz, *bx, *by, *bz;                     // lubrication and noise forces (stress)
-      double *vix, *viy, *viz, *wix, *wiy, *wiz;  // velocity and spin of pair m's first particle
+      double *lfx, *lfy, *lfz, *bx, *by, *bz;                    // lubrication and noise forces (stress)
+      double *vix, *viy, *viz, *wix, *wiy, *wiz;                 // velocity and spin of pair m's first particle
       double *sgn, *g0, *g1, *g2, *g3, *g4, *g5, *g6;
       std::uint64_t *w0, *w1;  // the raw Philox words of pair m
     };
@@ -110,11 +111,10 @@ class PairForces {
       v.cm = idx.data();
       v.touch = flags.data();
       v.w0 = words.data(), v.w1 = v.w0 + cap;
-      double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.xi,  &v.yi,  &v.zi,  &v.nx,     &v.ny,   &v.nz,  &v.overlap, &v.utx,
-                          &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix,    &v.tiy,  &v.tiz, &v.tjx,     &v.tjy,
-                          &v.tjz, &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,     &v.bz,   &v.sgn,
-                          &v.g0,  &v.g1,  &v.g2,  &v.g3,  &v.g4,  &v.g5,     &v.g6,   &v.vix, &v.viy,     &v.viz,
-                          &v.wix, &v.wiy, &v.wiz, &v.vn};
+      double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.xi,  &v.yi,  &v.zi,  &v.nx,  &v.ny,  &v.nz,  &v.overlap, &v.utx,
+                          &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix, &v.tiy, &v.tiz, &v.tjx, &v.tjy,     &v.tjz,
+                          &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,  &v.bz,  &v.sgn, &v.g0,  &v.g1,  &v.g2,      &v.g3,
+                          &v.g4,  &v.g5,  &v.g6,  &v.vix, &v.viy, &v.viz, &v.wix, &v.wiy, &v.wiz, &v.vn};
       static_assert(sizeof(slots) / sizeof(slots[0]) == kDoubles);
       double* base = d.data();
       for (double** s : slots) *s = base, base += cap;
@@ -133,8 +133,8 @@ class PairForces {
   Physics phys_;
   ThermalNoise noise_;
   std::vector<ChunkPartial> chunks_;
-  std::vector<Scratch> scratch_;  // one per OpenMP thread
-  LoopSplit pass_split_;  // which chunks each thread runs in the pass
+  std::vector<Scratch> scratch_;           // one per OpenMP thread
+  LoopSplit pass_split_;                   // which chunks each thread runs in the pass
   std::vector<std::int32_t> pass_bounds_;  // first row of each thread in the last pass, then n
   // Per thread, 6 x n partial sums into the particles whose first giver is one of its rows; zero
   // between passes. One array each, so that the threads never write the same cache line.
@@ -145,7 +145,7 @@ class PairForces {
   std::vector<HugePageVector<std::int32_t>> pending_;  // per thread, its rows left for the gather
   std::vector<std::int64_t> pending_count_;
   SpinBarrier barrier_;  // the pass region's two meeting points (after the prologue, before the gather)
-  bool passed_ = true;  // whether the last pass ran (its prologue can stop it)
+  bool passed_ = true;   // whether the last pass ran (its prologue can stop it)
   bool want_pair_virials_ = false, have_pair_virials_ = false;
   std::vector<double> pair_virials_;
 };

@@ -27,7 +27,7 @@ struct PairList {
   HugePageVector<std::int32_t> giver_lo, giver_hi;
   HugePageVector<std::int32_t> after_lo, after_slot;
   std::int32_t after_count = 0;
-  HugePageVector<double> hx, hy, hz;   // tangential spring of j's contact point relative to i's (§1.3)
+  HugePageVector<double> hx, hy, hz;  // tangential spring of j's contact point relative to i's (§1.3)
   // Per pair, 6 doubles: the force and torque it puts on j, in one line for the gather, which reads
   // them pair by pair. Written by a pass only where another thread's row is j's first giver (of
   // those before j, or of those after it); the gather knows those pairs by their numbers (see
@@ -41,14 +41,15 @@ struct PairList {
   // instead of gathering both tags every step).
   HugePageVector<std::uint64_t> noise_key;
   HugePageVector<std::uint8_t> noise_flip;
-  double r_list = 0.0;              // pairs with r < r_list at build time
-  double built_strain = 0.0;        // strain at the last build (for the LE-aware criterion)
+  double r_list = 0.0;        // pairs with r < r_list at build time
+  double built_strain = 0.0;  // strain at the last build (for the LE-aware criterion)
   std::int64_t builds = 0;
 
   std::size_t pairs() const { return col.size(); }
 };
 
-// Fills list.pair_row, list.giver_lo, list.giver_hi and the after_ maps from the rows (after a build, or a restore of row/col).
+// Fills list.pair_row, list.giver_lo, list.giver_hi and the after_ maps from the rows (after a build, or a restore of
+// row/col).
 void set_row_maps(std::size_t n, PairList& list);
 // Fills list.noise_key, list.noise_flip from the rows and the particles' tags (likewise).
 void set_noise_keys(std::span<const std::int32_t> tag, PairList& list);

@@ -33,7 +33,7 @@ class PairNoiseLaw {
   // and, in the squeeze mode, the contact dashpot's (contact_law.hpp). sgn = signed_scale(flip).
   // The tangential and pump vectors are three numbers each projected onto the plane normal to n.
   inline __attribute__((always_inline)) PairNoise force(const double* g, double sgn, const LubricationResistance& c,
-                                                       double dashpot, Vec3 n) const {
+                                                        double dashpot, Vec3 n) const {
     const double sqrt_l = std::sqrt(c.log);
     const double bn = scale_ * std::sqrt(c.squeeze + dashpot) * g[0];
     const double bt = sgn * sqrt_c_shear_ * sqrt_l;

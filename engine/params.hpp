@@ -8,10 +8,10 @@
 namespace thicken {
 
 struct SystemParams {
-  std::int64_t N = 1688;   // number of particles; load_scene derives it from L and phi when only L is given
-  double L = 0.0;          // cubic box edge; 0 = derived from N and phi
-  double phi = 0.56;       // volume fraction N (pi/6) d^3 / L^3
-  std::uint64_t seed = 1;  // seeds the packing and the thermal noise
+  std::int64_t N = 1688;      // number of particles; load_scene derives it from L and phi when only L is given
+  double L = 0.0;             // cubic box edge; 0 = derived from N and phi
+  double phi = 0.56;          // volume fraction N (pi/6) d^3 / L^3
+  std::uint64_t seed = 1;     // seeds the packing and the thermal noise
   std::string init = "pack";  // "pack" or a path to a LAMMPS data file (atom_style sphere)
 };
 
@@ -32,22 +32,22 @@ struct ContactParams {
 
 struct LubricationParams {
   bool enabled = true;
-  double delta = 1e-3;    // regularisation delta_r: 1/xi -> 1/(xi + delta) (model.md 1.1)
-  double max_gap = 0.5;   // cutoff in reduced gap xi = h / a (r < 1.25 d)
-  bool log_terms = true;  // shear, coupling and pump modes (log(1/xi))
-  std::string pump = "jo";  // "jo" (c_p = a^3 L / 10), "lammps" (a^3 L / 40) or "none"
-  bool squeeze_log = false; // LAMMPS' extra (9/40) log(1/xi) in the squeeze mode
+  double delta = 1e-3;       // regularisation delta_r: 1/xi -> 1/(xi + delta) (model.md 1.1)
+  double max_gap = 0.5;      // cutoff in reduced gap xi = h / a (r < 1.25 d)
+  bool log_terms = true;     // shear, coupling and pump modes (log(1/xi))
+  std::string pump = "jo";   // "jo" (c_p = a^3 L / 10), "lammps" (a^3 L / 40) or "none"
+  bool squeeze_log = false;  // LAMMPS' extra (9/40) log(1/xi) in the squeeze mode
 };
 
 struct DragParams {
-  double eta0 = 1.0;               // solvent viscosity; zeta = 3 pi eta0 d
+  double eta0 = 1.0;              // solvent viscosity; zeta = 3 pi eta0 d
   std::string rotation = "flow";  // rotational drag towards Omega = (0, rate/2, 0) ("flow") or 0 ("zero")
 };
 
 struct ThermalParams {
-  double kT = 1.0;                 // 0 = athermal: no random numbers are drawn
-  bool lubrication_noise = true;   // pairwise noise on the lubrication modes: off breaks FDT (scene_warnings)
-  std::string noise = "uniform";   // "uniform" (variance-matched, as LAMMPS) or "gaussian"
+  double kT = 1.0;                // 0 = athermal: no random numbers are drawn
+  bool lubrication_noise = true;  // pairwise noise on the lubrication modes: off breaks FDT (scene_warnings)
+  std::string noise = "uniform";  // "uniform" (variance-matched, as LAMMPS) or "gaussian"
 };
 
 struct IntegratorParams {
@@ -56,15 +56,15 @@ struct IntegratorParams {
   double safety = 0.035;        // fraction of that time scale used as dt when dt = auto
   double skin = 0.05;           // Verlet-list skin in d (bench/RESULTS.md, skin: as fast as any of 0.03-0.15)
   // implicit and overdamped only
-  double theta = 1.0;           // implicit: weight of the new velocity in the dissipative forces (1 = backward Euler)
-  std::string solver = "cg";    // "cg" (Jacobi-preconditioned, warm-started) or "ldlt" (sparse Cholesky)
-  double tolerance = 1e-8;      // CG: relative residual |b - A x| / |b|
-  int max_iterations = 5000;    // CG: iterations before the step fails (exit 3)
+  double theta = 1.0;         // implicit: weight of the new velocity in the dissipative forces (1 = backward Euler)
+  std::string solver = "cg";  // "cg" (Jacobi-preconditioned, warm-started) or "ldlt" (sparse Cholesky)
+  double tolerance = 1e-8;    // CG: relative residual |b - A x| / |b|
+  int max_iterations = 5000;  // CG: iterations before the step fails (exit 3)
 };
 
 struct RunParams {
-  double strain = 2.0;      // total strain to simulate
-  double strain_min = 1.0;  // averages use samples with strain > strain_min
+  double strain = 2.0;          // total strain to simulate
+  double strain_min = 1.0;      // averages use samples with strain > strain_min
   double progress_every = 1.0;  // seconds between progress lines
   bool check_dt = false;        // after the run, rerun a window at dt and dt/2 from the final state
   double check_window = 0.5;    // strain (time without shear) of that window
@@ -76,10 +76,10 @@ struct RunParams {
 
 struct OutputParams {
   std::string file = "thicken.h5";
-  double sample_every = 0.01;      // strain between time-series samples
-  int stress_every = 1;            // steps between stress evaluations averaged into a sample
-  double checkpoint_every = 0.0;   // strain; 0 = none
-  double trajectory_every = 0.0;   // strain; 0 = no trajectory
+  double sample_every = 0.01;     // strain between time-series samples
+  int stress_every = 1;           // steps between stress evaluations averaged into a sample
+  double checkpoint_every = 0.0;  // strain; 0 = none
+  double trajectory_every = 0.0;  // strain; 0 = no trajectory
 };
 
 struct AnalysisParams {
@@ -96,11 +96,12 @@ struct AnalysisParams {
 // Switches that reproduce the LAMMPS peer's artefacts (docs/validation.md), for like-for-like
 // comparison only: each one departs from model.md, and the run says so (io::scene_warnings).
 struct ValidationParams {
-  bool lammps_rotation = false;     // rotation reference 0.5 rate Lz instead of 0.5 rate (pair_lubricate.cpp)
-  bool boundary_noise = false;      // pairs across a periodic face: independent noise on each sphere (pair brownian, newton off)
+  bool lammps_rotation = false;  // rotation reference 0.5 rate Lz instead of 0.5 rate (pair_lubricate.cpp)
+  bool boundary_noise =
+      false;  // pairs across a periodic face: independent noise on each sphere (pair brownian, newton off)
   bool one_body_stresslet = false;  // FLD's one-body stresslet RS0 E in the virial: + 2.5 phi in eta_r
   bool unsymmetrised_xz = false;    // xz = sum dx F_z as LAMMPS' pxz, not the symmetric part
-  bool gap_clamp = false;           // resistances at max(xi, delta) instead of max(xi, 0) + delta (pair_lubricate/brownian)
+  bool gap_clamp = false;  // resistances at max(xi, delta) instead of max(xi, 0) + delta (pair_lubricate/brownian)
   bool contact_point_flow = false;  // lubrication sees the imposed flow at the contact points, a n from each centre
   bool friction_cap_with_dashpot = false;  // Coulomb cap mu |spring + dashpot| (gran/hooke/history), not mu k overlap
 };
@@ -118,7 +119,7 @@ struct Scene {
   AnalysisParams analysis;
   ValidationParams validation;
   std::string source = "<defaults>";  // the file it came from, for error messages
-  std::vector<std::string> given;     // the keys the file or --set set (the others are defaults or derived), for messages
+  std::vector<std::string> given;  // the keys the file or --set set (the others are defaults or derived), for messages
 };
 
 }  // namespace thicken

@@ -14,9 +14,12 @@ namespace thicken {
 Physics make_physics(const Scene& s) {
   Physics p;
   const auto& in = s.integrator;
-  if (in.type == "verlet") p.scheme = Scheme::verlet;
-  else if (in.type == "implicit") p.scheme = Scheme::implicit;
-  else if (in.type == "overdamped") p.scheme = Scheme::overdamped;
+  if (in.type == "verlet")
+    p.scheme = Scheme::verlet;
+  else if (in.type == "implicit")
+    p.scheme = Scheme::implicit;
+  else if (in.type == "overdamped")
+    p.scheme = Scheme::overdamped;
   else
     throw InputError(fmt::format("{}: integrator.type: unknown '{}'; use \"verlet\", \"implicit\" or \"overdamped\"",
                                  s.source, in.type));
@@ -30,17 +33,20 @@ Physics make_physics(const Scene& s) {
   p.contact = s.contact.enabled;
   p.kn = s.contact.k > 0 ? s.contact.k : s.contact.k0 * s.flow.rate;
   if (p.contact && p.kn <= 0)
-    throw InputError(fmt::format("{}: contact.k0: the contact stiffness k = k0 * rate is {}; set contact.k > 0 "
-                                 "when flow.rate = 0",
-                                 s.source, p.kn));
+    throw InputError(
+        fmt::format("{}: contact.k0: the contact stiffness k = k0 * rate is {}; set contact.k > 0 "
+                    "when flow.rate = 0",
+                    s.source, p.kn));
   p.kt = s.contact.kt_ratio * p.kn;
   p.mu = s.contact.mu;
   // The dashpot's damping ratio is that of the pair's own spring (reduced mass m/2), so a collision's
   // restitution does not depend on k: a hard-contact limit exists (docs/science.md, "The contact dashpot").
   p.c_dash = p.contact ? 2 * s.contact.damping_ratio * std::sqrt(p.kn * p.mass / 2) : 0.0;
   if (p.c_dash > 0 && p.scheme != Scheme::verlet)
-    throw InputError(fmt::format("{}: contact.damping_ratio: the contact dashpot is integrated with "
-                                 "integrator.type = \"verlet\" only", s.source));
+    throw InputError(
+        fmt::format("{}: contact.damping_ratio: the contact dashpot is integrated with "
+                    "integrator.type = \"verlet\" only",
+                    s.source));
   p.friction = p.contact && p.mu > 0 && p.kt > 0;
 
   p.eta0 = s.drag.eta0;
@@ -86,9 +92,10 @@ Physics make_physics(const Scene& s) {
   p.gaussian_noise = s.thermal.noise == "gaussian";
 
   if (p.scheme == Scheme::overdamped && !(p.eta0 > 0))
-    throw InputError(fmt::format("{}: drag.eta0: overdamped integration needs a solvent (eta0 > 0) so that the "
-                                 "resistance matrix is positive definite",
-                                 s.source));
+    throw InputError(
+        fmt::format("{}: drag.eta0: overdamped integration needs a solvent (eta0 > 0) so that the "
+                    "resistance matrix is positive definite",
+                    s.source));
   p.skin = s.integrator.skin;
   p.cutoff = p.lubrication ? 2 * a + p.lub_max_gap * a : 2 * a;
   p.dt = s.integrator.dt > 0 ? s.integrator.dt : auto_time_step(p, s.integrator.safety);
@@ -100,7 +107,7 @@ Physics make_physics(const Scene& s) {
 namespace {
 constexpr double kNearContacts = 10.0;  // model.md §5: sum of C over 6-10 near-contacts
 constexpr double kContacts = 6.0;       // touching neighbours of one sphere, each with its dashpot
-}
+}  // namespace
 
 double auto_time_step(const Physics& p, double safety) {
   const double mu_m = p.mass / 2;

@@ -71,8 +71,8 @@ void ResistanceMatrix::pair_coefficients(const Particles& p, const Box& box, con
   }
 }
 
-void ResistanceMatrix::assemble(const Particles& p, const Box& box, const PairList& list, double diag_t,
-                                double diag_r, double scale) {
+void ResistanceMatrix::assemble(const Particles& p, const Box& box, const PairList& list, double diag_t, double diag_r,
+                                double scale) {
   const std::size_t n = p.size();
   if (pattern_builds_ != list.builds || pattern_pairs_ != list.pairs() || a_.rows() != 6 * std::int64_t(n))
     build_pattern(n, list);

@@ -28,8 +28,7 @@ class ResistanceMatrix {
   // A = diag_t (translational diagonal) + diag_r (rotational) + scale * R_lub at the current
   // positions. The sparsity pattern (one 6x6 block per list pair and per particle) is rebuilt only
   // when the pair list was rebuilt; values are refilled every call.
-  void assemble(const Particles& p, const Box& box, const PairList& list, double diag_t, double diag_r,
-                double scale);
+  void assemble(const Particles& p, const Box& box, const PairList& list, double diag_t, double diag_r, double scale);
 
   const SparseRowMatrix& matrix() const { return a_; }
 

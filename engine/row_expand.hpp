@@ -40,7 +40,8 @@ inline void expand_rows(const double* const (&src)[Arrays], const std::int32_t* 
       _mm256_store_si256(reinterpret_cast<__m256i*>(r), rows);  // row 0 in the lanes past count
       for (int a = 0; a < Arrays; ++a) {
         const double* v = src[a];
-        _mm512_storeu_pd(dst[a] + m0, _mm512_set_pd(v[r[7]], v[r[6]], v[r[5]], v[r[4]], v[r[3]], v[r[2]], v[r[1]], v[r[0]]));
+        _mm512_storeu_pd(dst[a] + m0,
+                         _mm512_set_pd(v[r[7]], v[r[6]], v[r[5]], v[r[4]], v[r[3]], v[r[2]], v[r[1]], v[r[0]]));
       }
     }
   }

@@ -30,9 +30,10 @@ Simulation::Simulation(const Scene& scene, const InitialState& init)
   if (phys_.boundary_noise && phys_.lubrication_noise) boundary_noise_.emplace(phys_, scene.system.seed);
   r_list_ = phys_.cutoff + phys_.skin;
   if (box_.L[2] <= 2 * r_list_ || box_.L[0] <= 2 * r_list_ || box_.L[1] <= 2 * r_list_)
-    throw InputError(fmt::format("{}: system.L: the box ({:.4g} x {:.4g} x {:.4g}) must exceed twice the "
-                                 "interaction range plus skin ({:.4g})",
-                                 scene.source, box_.L[0], box_.L[1], box_.L[2], 2 * r_list_));
+    throw InputError(
+        fmt::format("{}: system.L: the box ({:.4g} x {:.4g} x {:.4g}) must exceed twice the "
+                    "interaction range plus skin ({:.4g})",
+                    scene.source, box_.L[0], box_.L[1], box_.L[2], 2 * r_list_));
   const std::size_t n = init.x.size();
   p_.resize(n);
   const bool has_v = init.vx.size() == n;
@@ -236,20 +237,23 @@ void Simulation::add_pair_stress(const PairForceResult& r, StressByTerm& s) cons
 
 void Simulation::check_velocities(bool finite) const {
   if (!finite)
-    throw NumericalError(fmt::format("step {}, strain {:.6g}: a velocity became NaN or Inf; reduce integrator.dt "
-                                     "(now {:.3g})",
-                                     step_, strain(), phys_.dt));
+    throw NumericalError(
+        fmt::format("step {}, strain {:.6g}: a velocity became NaN or Inf; reduce integrator.dt "
+                    "(now {:.3g})",
+                    step_, strain(), phys_.dt));
 }
 
 void Simulation::check(const PairForceResult& r) const {
   if (!r.finite)
-    throw NumericalError(fmt::format("step {}, strain {:.6g}: a force became NaN or Inf; reduce integrator.dt "
-                                     "(now {:.3g})",
-                                     step_, strain(), phys_.dt));
+    throw NumericalError(
+        fmt::format("step {}, strain {:.6g}: a force became NaN or Inf; reduce integrator.dt "
+                    "(now {:.3g})",
+                    step_, strain(), phys_.dt));
   if (r.max_overlap > kOverlapLimit)
-    throw NumericalError(fmt::format("step {}, strain {:.6g}: particles {} and {} overlap by {:.3g} d (limit {}); "
-                                     "reduce integrator.dt (now {:.3g}) or raise contact.k0",
-                                     step_, strain(), r.worst_i, r.worst_j, r.max_overlap, kOverlapLimit, phys_.dt));
+    throw NumericalError(
+        fmt::format("step {}, strain {:.6g}: particles {} and {} overlap by {:.3g} d (limit {}); "
+                    "reduce integrator.dt (now {:.3g}) or raise contact.k0",
+                    step_, strain(), r.worst_i, r.worst_j, r.max_overlap, kOverlapLimit, phys_.dt));
 }
 
 bool Simulation::particle_virials(std::vector<double>& out) const {
@@ -270,13 +274,15 @@ void Simulation::state_in_tag_order(std::vector<double>& out, int what) const {
   const std::size_t n = p_.size();
   out.resize(3 * n);
   const HugePageVector<double>* src[3][3] = {{&p_.x, &p_.y, &p_.z}, {&p_.vx, &p_.vy, &p_.vz}, {&p_.wx, &p_.wy, &p_.wz}};
-  const HugePageVector<double>* load[3][3] = {{nullptr, nullptr, nullptr}, {&p_.fx, &p_.fy, &p_.fz}, {&p_.tx, &p_.ty, &p_.tz}};
+  const HugePageVector<double>* load[3][3] = {
+      {nullptr, nullptr, nullptr}, {&p_.fx, &p_.fy, &p_.fz}, {&p_.tx, &p_.ty, &p_.tz}};
   // Between Verlet steps the stored velocities still lack the closing half kick (BAOAB's last B):
   // add it, so that what is reported is the full-step velocity.
   const double kick = what == 1 ? 0.5 * phys_.dt / phys_.mass : 0.5 * phys_.dt / phys_.inertia;
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d)
-      out[3 * p_.tag[i] + d] = (*src[what][d])[i] + (what == 0 || first_ || dissipative_ ? 0.0 : kick * (*load[what][d])[i]);
+      out[3 * p_.tag[i] + d] =
+          (*src[what][d])[i] + (what == 0 || first_ || dissipative_ ? 0.0 : kick * (*load[what][d])[i]);
 }
 
 }  // namespace thicken

@@ -44,7 +44,8 @@ class ThermalNoise {
   }
 
   // Call `call` (0 or 1) of words() alone: its two 64-bit words.
-  void words_of_call(std::uint64_t step, std::uint32_t a, std::uint32_t b, std::uint32_t call, std::uint64_t w[2]) const {
+  void words_of_call(std::uint64_t step, std::uint32_t a, std::uint32_t b, std::uint32_t call,
+                     std::uint64_t w[2]) const {
     const auto s0 = static_cast<std::uint32_t>(step), s1 = static_cast<std::uint32_t>(step >> 32) << 1;
     const r123::Philox4x32::ctr_type c = {{a, b, s0, s1 | call}};
     const auto r = rng_(c, key_);
@@ -70,7 +71,7 @@ class ThermalNoise {
     constexpr std::uint64_t kLow = 0xffffffffULL;
     constexpr std::uint64_t kM0 = 0xD2511F53U, kM1 = 0xCD9E8D57U;  // multipliers
     constexpr std::uint32_t kW0 = 0x9E3779B9U, kW1 = 0xBB67AE85U;  // key increments
-    std::uint64_t k0[10], k1[10];  // the key of each round (32 bits)
+    std::uint64_t k0[10], k1[10];                                  // the key of each round (32 bits)
     std::uint32_t r0 = key_[0], r1 = key_[1];
     for (int r = 0; r < 10; ++r) k0[r] = r0, k1[r] = r1, r0 += kW0, r1 += kW1;
     const std::uint64_t s0 = step, s1 = (step >> 32) << 1;  // low 32 bits = counter words 2 and 3

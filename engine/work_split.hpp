@@ -52,7 +52,7 @@ class WorkSplit {
       if (v > 0) s += v, ++k;
     return k ? s / k : 1.0;
   }
-  std::vector<double> speed_;  // work units per second, per thread
+  std::vector<double> speed_;        // work units per second, per thread
   std::vector<double> work_, time_;  // per thread: mean work units and mean seconds of a call
 };
 
@@ -72,8 +72,10 @@ class LoopSplit {
       std::int64_t lo = chunks_.first[t - 1], hi = nchunks;
       while (lo < hi) {  // the first boundary at or past the goal
         const std::int64_t mid = (lo + hi) / 2;
-        if (before(mid) < goal) lo = mid + 1;
-        else hi = mid;
+        if (before(mid) < goal)
+          lo = mid + 1;
+        else
+          hi = mid;
       }
       // A chunk is several per cent of a thread's work at small N: always rounding up would hand
       // the earlier thread up to a chunk more, every step.

@@ -10,8 +10,9 @@ AnalysisOutput::AnalysisOutput(h5::File& file, const analysis::AnalysisOptions& 
     : root_(file.group("analysis")) {
   root_.set_attr("criterion", analysis::to_string(options.criterion));
   root_.set_attr("slab_width", options.slab_width);
-  root_.set_attr("definition", "k-neighbour particles: degree >= k in the full contact graph (r_ij < d, LE "
-                               "minimum image); clusters: contacts between two k-neighbour particles (model.md 8)");
+  root_.set_attr("definition",
+                 "k-neighbour particles: degree >= k in the full contact graph (r_ij < d, LE "
+                 "minimum image); clusters: contacts between two k-neighbour particles (model.md 8)");
   strain_ = root_.dataset<double>("strain");
   time_ = root_.dataset<double>("time");
   contacts_ = root_.dataset<std::int64_t>("n_contacts");
@@ -39,8 +40,9 @@ AnalysisOutput::KGroup AnalysisOutput::make_group(const std::string& name) {
   g.largest = g.group.dataset<std::int64_t>("largest");
   g.sizes = g.group.dataset<std::int64_t>("cluster_sizes", 3);
   g.sizes.set_attr("components", "sample size count");
-  g.sizes.set_attr("layout", "one row per (sample, cluster size) with count > 0; sample indexes the rows of "
-                             "the other datasets");
+  g.sizes.set_attr("layout",
+                   "one row per (sample, cluster size) with count > 0; sample indexes the rows of "
+                   "the other datasets");
   return g;
 }
 

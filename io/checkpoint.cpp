@@ -74,7 +74,8 @@ void check_state(const std::string& path, const SimulationState& st) {
   });
   if (!sizes) bad("arrays of inconsistent sizes");
   for (const auto* row : {&l.row, &l.trow}) {
-    if ((*row)[0] != 0 || static_cast<std::size_t>((*row)[n]) != pairs) bad("pair offsets do not run from 0 to the pair count");
+    if ((*row)[0] != 0 || static_cast<std::size_t>((*row)[n]) != pairs)
+      bad("pair offsets do not run from 0 to the pair count");
     for (std::size_t i = 0; i < n; ++i)
       if ((*row)[i + 1] < (*row)[i]) bad("pair offsets decrease");
   }
@@ -98,17 +99,21 @@ void check_state(const std::string& path, const SimulationState& st) {
 // clock or a position that is not a number.
 void check_values(const std::string& path, const SimulationState& st, std::int64_t step, std::int64_t step0) {
   if (step < 0) corrupt(path, "", fmt::format("attribute step = {} is negative", step));
-  if (step0 < 0 || step0 > step) corrupt(path, "", fmt::format("attribute step0 = {} is not in [0, step = {}]", step0, step));
-  for (const auto& [name, v] : {std::pair{"time", st.time}, std::pair{"time0", st.time0}, std::pair{"strain0", st.strain0},
-                                std::pair{"r_list", st.pairs.r_list}, std::pair{"built_strain", st.pairs.built_strain}})
+  if (step0 < 0 || step0 > step)
+    corrupt(path, "", fmt::format("attribute step0 = {} is not in [0, step = {}]", step0, step));
+  for (const auto& [name, v] :
+       {std::pair{"time", st.time}, std::pair{"time0", st.time0}, std::pair{"strain0", st.strain0},
+        std::pair{"r_list", st.pairs.r_list}, std::pair{"built_strain", st.pairs.built_strain}})
     if (!std::isfinite(v)) corrupt(path, "", fmt::format("attribute {} = {} is not a finite number", name, v));
   if (st.pairs.builds < 1 || st.pairs.builds > step + 1)
-    corrupt(path, "", fmt::format("attribute builds = {} is not in [1, step + 1] (one build at the start, at most one a step)",
-                                  st.pairs.builds));
+    corrupt(path, "",
+            fmt::format("attribute builds = {} is not in [1, step + 1] (one build at the start, at most one a step)",
+                        st.pairs.builds));
   each_array(st, [&](const std::string& name, const auto& v) {
     if constexpr (std::is_floating_point_v<std::decay_t<decltype(v[0])>>)
       for (std::size_t i = 0; i < v.size(); ++i)
-        if (!std::isfinite(v[i])) corrupt(path, "/" + name, fmt::format("value {} is {}, not a finite number", i, v[i]));
+        if (!std::isfinite(v[i]))
+          corrupt(path, "/" + name, fmt::format("value {} is {}, not a finite number", i, v[i]));
   });
 }
 
@@ -117,12 +122,16 @@ void check_progress(const std::string& path, const RunProgress& p, std::uint64_t
     for (const double v : t)
       if (!std::isfinite(v)) corrupt(path, "/run", fmt::format("attribute acc holds {}, not a finite number", v));
   const auto steps = static_cast<std::int64_t>(step);
-  for (const auto& [name, v] : {std::pair{"acc_count", p.acc_count}, std::pair{"timeseries_rows", p.timeseries_rows},
-                                std::pair{"analysis_rows", p.analysis_rows}, std::pair{"trajectory_rows", p.trajectory_rows}})
-    if (v < 0 || v > steps) corrupt(path, "/run", fmt::format("attribute {} = {} is not in [0, step = {}]", name, v, steps));
+  for (const auto& [name, v] :
+       {std::pair{"acc_count", p.acc_count}, std::pair{"timeseries_rows", p.timeseries_rows},
+        std::pair{"analysis_rows", p.analysis_rows}, std::pair{"trajectory_rows", p.trajectory_rows}})
+    if (v < 0 || v > steps)
+      corrupt(path, "/run", fmt::format("attribute {} = {} is not in [0, step = {}]", name, v, steps));
   for (const auto& [name, v] : {std::pair{"interval_overlap", p.interval_overlap}, std::pair{"wall_s", p.wall_s}})
-    if (!(v >= 0 && std::isfinite(v))) corrupt(path, "/run", fmt::format("attribute {} = {} is not a finite number >= 0", name, v));
-  if (!std::isfinite(p.last_strain)) corrupt(path, "/run", fmt::format("attribute last_strain = {} is not a finite number", p.last_strain));
+    if (!(v >= 0 && std::isfinite(v)))
+      corrupt(path, "/run", fmt::format("attribute {} = {} is not a finite number >= 0", name, v));
+  if (!std::isfinite(p.last_strain))
+    corrupt(path, "/run", fmt::format("attribute last_strain = {} is not a finite number", p.last_strain));
 }
 
 }  // namespace
@@ -174,9 +183,10 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
   const auto root = f.open_group("checkpoint");
   // Format 1 used the Philox4x64 noise: restarting it would not continue the same trajectory.
   if (!root.has_attr("format") || root.attr_string("format") != kFormat)
-    throw InputError(fmt::format("{}: /checkpoint: format '{}' is not '{}' (written by another thicken version, "
-                                 "whose noise differs); start again from the scene",
-                                 path, root.has_attr("format") ? root.attr_string("format") : "none", kFormat));
+    throw InputError(
+        fmt::format("{}: /checkpoint: format '{}' is not '{}' (written by another thicken version, "
+                    "whose noise differs); start again from the scene",
+                    path, root.has_attr("format") ? root.attr_string("format") : "none", kFormat));
   SimulationState st;
   if (scene_toml) *scene_toml = root.attr_string("scene_toml");
   const std::int64_t step = root.attr_int64("step"), step0 = root.attr_int64("step0");
@@ -214,7 +224,6 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
   return st;
 }
 
-
 void check_checkpoint_run(const std::string& path, const SimulationState& st, const Scene& run) {
   const Physics ph = make_physics(run);
   const std::size_t n = st.particles.size();
@@ -223,25 +232,31 @@ void check_checkpoint_run(const std::string& path, const SimulationState& st, co
   // The clock the engine keeps: time = time0 + (step - step0) dt, to the bit.
   const double time = st.time0 + static_cast<double>(st.step - st.step0) * ph.dt;
   if (st.time != time)
-    corrupt(path, "", fmt::format("attributes step = {} and time = {} disagree: {} steps of dt {} are time {}", st.step,
-                                  st.time, st.step - st.step0, ph.dt, time));
+    corrupt(path, "",
+            fmt::format("attributes step = {} and time = {} disagree: {} steps of dt {} are time {}", st.step, st.time,
+                        st.step - st.step0, ph.dt, time));
   const std::uint64_t total = ph.steps_of(run.run.strain);
   if (st.step > total)
-    corrupt(path, "", fmt::format("attribute step = {} is past the end of its run (run.strain = {} is {} steps)", st.step,
-                                  run.run.strain, total));
-  if (st.strain0 != 0.0) corrupt(path, "", fmt::format("attribute strain0 = {}: every run starts at strain 0", st.strain0));
+    corrupt(path, "",
+            fmt::format("attribute step = {} is past the end of its run (run.strain = {} is {} steps)", st.step,
+                        run.run.strain, total));
+  if (st.strain0 != 0.0)
+    corrupt(path, "", fmt::format("attribute strain0 = {}: every run starts at strain 0", st.strain0));
   if (st.first != (st.step == st.step0))
-    corrupt(path, "", fmt::format("attribute first = {} at step {} (only a run that has not stepped yet is first)",
-                                  int(st.first), st.step));
+    corrupt(path, "",
+            fmt::format("attribute first = {} at step {} (only a run that has not stepped yet is first)", int(st.first),
+                        st.step));
   const double strain = st.strain0 + ph.rate * st.time;
   if (st.pairs.r_list != ph.cutoff + ph.skin)
-    corrupt(path, "", fmt::format("attribute r_list = {} is not the run's cutoff + skin = {}", st.pairs.r_list,
-                                  ph.cutoff + ph.skin));
+    corrupt(
+        path, "",
+        fmt::format("attribute r_list = {} is not the run's cutoff + skin = {}", st.pairs.r_list, ph.cutoff + ph.skin));
   // The list is rebuilt before the strain since its build (times r_list) uses up the skin.
   const double since = strain - st.pairs.built_strain;
   if (!(since >= 0 && since * st.pairs.r_list <= 2 * ph.skin + 1e-12))
-    corrupt(path, "", fmt::format("attribute built_strain = {} is not within the skin of the strain {}",
-                                  st.pairs.built_strain, strain));
+    corrupt(path, "",
+            fmt::format("attribute built_strain = {} is not within the skin of the strain {}", st.pairs.built_strain,
+                        strain));
   const auto& p = st.particles;
   const double L = run.system.L, slack = 1e-9 * L;
   for (std::size_t i = 0; i < n; ++i) {
@@ -264,13 +279,13 @@ void check_checkpoint_run(const std::string& path, const SimulationState& st, co
     // The displacement since the last build stays within the skin (else the list is rebuilt).
     const double d = std::sqrt(p.dx[i] * p.dx[i] + p.dy[i] * p.dy[i] + p.dz[i] * p.dz[i]);
     if (!(d <= ph.skin + 1e-12))
-      corrupt(path, "/particles/dx", fmt::format("particle {} moved {} since the list's build, more than the skin {}", i,
-                                                 d, ph.skin));
+      corrupt(path, "/particles/dx",
+              fmt::format("particle {} moved {} since the list's build, more than the skin {}", i, d, ph.skin));
   }
   if (const auto same = coincident_particles(p.x, p.y, p.z))
-    corrupt(path, "/particles", fmt::format("particles {} and {} are both at ({}, {}, {}): no run puts two centres together",
-                                            same->first, same->second, p.x[same->first], p.y[same->first],
-                                            p.z[same->first]));
+    corrupt(path, "/particles",
+            fmt::format("particles {} and {} are both at ({}, {}, {}): no run puts two centres together", same->first,
+                        same->second, p.x[same->first], p.y[same->first], p.z[same->first]));
 }
 
 }  // namespace thicken::io

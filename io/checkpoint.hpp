@@ -31,9 +31,9 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
 
 // InputError naming the file and the dataset or attribute when the state is not one its own run
 // (`run`: the scene it was written with, its scene_toml) can have reached: as many particles as
-// system.N, every one inside the box and no two at one position, a step within run.strain and a clock that agrees with it
-// to the bit, a pair list and displacements within the skin. read_checkpoint checks what needs no
-// scene: finite values, steps >= 0, consistent arrays.
+// system.N, every one inside the box and no two at one position, a step within run.strain and a clock that agrees with
+// it to the bit, a pair list and displacements within the skin. read_checkpoint checks what needs no scene: finite
+// values, steps >= 0, consistent arrays.
 void check_checkpoint_run(const std::string& path, const SimulationState& st, const Scene& run);
 
 }  // namespace thicken::io

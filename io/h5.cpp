@@ -52,7 +52,8 @@ std::string hdf5_reason() {
   // message = 'No space left on device', buf = ...": keep the head and the system's words, one line.
   if (const auto em = msg.find("error message = '"); em != std::string::npos) {
     const auto from = em + 17, to = msg.find('\'', from);
-    msg = msg.substr(0, msg.find(':')) + ": " + msg.substr(from, to == std::string::npos ? std::string::npos : to - from);
+    msg =
+        msg.substr(0, msg.find(':')) + ": " + msg.substr(from, to == std::string::npos ? std::string::npos : to - from);
   }
   for (char& c : msg)
     if (c == '\n') c = ' ';
@@ -61,9 +62,12 @@ std::string hdf5_reason() {
 
 hid_t native(Type t) {
   switch (t) {
-    case Type::Double: return H5T_NATIVE_DOUBLE;
-    case Type::Int64: return H5T_NATIVE_INT64;
-    case Type::UInt8: return H5T_NATIVE_UINT8;
+    case Type::Double:
+      return H5T_NATIVE_DOUBLE;
+    case Type::Int64:
+      return H5T_NATIVE_INT64;
+    case Type::UInt8:
+      return H5T_NATIVE_UINT8;
   }
   return H5T_NATIVE_DOUBLE;
 }
@@ -72,9 +76,12 @@ std::size_t type_size(Type t) { return t == Type::UInt8 ? 1 : 8; }
 
 const char* type_name(Type t) {
   switch (t) {
-    case Type::Double: return "double";
-    case Type::Int64: return "int64";
-    case Type::UInt8: return "uint8";
+    case Type::Double:
+      return "double";
+    case Type::Int64:
+      return "int64";
+    case Type::UInt8:
+      return "uint8";
   }
   return "?";
 }
@@ -212,8 +219,7 @@ std::vector<std::string> Object::attr_names() const {
   quiet();
   std::vector<std::string> names;
   hsize_t idx = 0;
-  if (H5Aiterate2(id(), H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attr, &names) < 0)
-    fail("cannot list attributes");
+  if (H5Aiterate2(id(), H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attr, &names) < 0) fail("cannot list attributes");
   return names;
 }
 
@@ -328,8 +334,8 @@ std::size_t Dataset::element_count() const {
 void Dataset::append_raw(Type t, const void* data, std::size_t count) {
   quiet();
   if (t != type_)
-    throw InputError(fmt::format("{}: {}: appending {} values to a {} dataset", file_, path_, type_name(t),
-                                 type_name(type_)));
+    throw InputError(
+        fmt::format("{}: {}: appending {} values to a {} dataset", file_, path_, type_name(t), type_name(type_)));
   const auto d = dims();
   std::size_t width = 1;
   for (std::size_t k = 1; k < d.size(); ++k) width *= static_cast<std::size_t>(d[k]);
@@ -442,14 +448,12 @@ std::vector<std::string> Group::children() const {
   quiet();
   std::vector<std::string> names;
   hsize_t idx = 0;
-  if (H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, &idx, collect_link, &names) < 0)
-    fail("cannot list the group");
+  if (H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, &idx, collect_link, &names) < 0) fail("cannot list the group");
   return names;
 }
 
 Dataset Group::create_dataset(const std::string& name, Type type, std::size_t cols, std::size_t chunk_rows) {
-  return create_frames(name, type, cols == 0 ? std::vector<std::size_t>{} : std::vector<std::size_t>{cols},
-                       chunk_rows);
+  return create_frames(name, type, cols == 0 ? std::vector<std::size_t>{} : std::vector<std::size_t>{cols}, chunk_rows);
 }
 
 Dataset Group::create_frames(const std::string& name, Type type, const std::vector<std::size_t>& shape,
@@ -471,8 +475,7 @@ Dataset Group::create_frames(const std::string& name, Type type, const std::vect
            close_dataset);
   if (!d) {
     const std::string why = hdf5_reason();
-    throw IoError(fmt::format("{}: {}: cannot create dataset{}", file_, child_path(name),
-                                 paren(why)));
+    throw IoError(fmt::format("{}: {}: cannot create dataset{}", file_, child_path(name), paren(why)));
   }
   return Dataset(std::move(d), file_, child_path(name), type);
 }

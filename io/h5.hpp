@@ -37,9 +37,18 @@ class Handle {
 enum class Type { Double, Int64, UInt8 };
 template <class T>
 constexpr Type type_of();
-template <> constexpr Type type_of<double>() { return Type::Double; }
-template <> constexpr Type type_of<std::int64_t>() { return Type::Int64; }
-template <> constexpr Type type_of<std::uint8_t>() { return Type::UInt8; }
+template <>
+constexpr Type type_of<double>() {
+  return Type::Double;
+}
+template <>
+constexpr Type type_of<std::int64_t>() {
+  return Type::Int64;
+}
+template <>
+constexpr Type type_of<std::uint8_t>() {
+  return Type::UInt8;
+}
 
 // What files, groups and datasets share: a handle, a name for messages, attributes.
 class Object {
@@ -62,7 +71,7 @@ class Object {
   bool has_attr(const std::string& name) const;
   std::vector<std::string> attr_names() const;
   std::string attr_string(const std::string& name) const;
-  double attr_double(const std::string& name) const;      // any numeric scalar
+  double attr_double(const std::string& name) const;       // any numeric scalar
   std::int64_t attr_int64(const std::string& name) const;  // any integer scalar
   std::vector<double> attr_doubles(const std::string& name) const;
 
@@ -86,8 +95,8 @@ class Dataset : public Object {
   int rank() const { return static_cast<int>(dims().size()); }
   std::vector<std::uint64_t> dims() const;  // current extent
   std::size_t rows() const { return static_cast<std::size_t>(dims().at(0)); }
-  std::size_t cols() const;                  // 0 for a 1-D dataset
-  std::size_t row_size() const;              // values per row: the product of all extents but the first
+  std::size_t cols() const;      // 0 for a 1-D dataset
+  std::size_t row_size() const;  // values per row: the product of all extents but the first
   Type type() const { return type_; }
 
   // Appends rows (row-major, rows * row_size() values) at the end, growing the dataset. The
@@ -142,8 +151,8 @@ class Group : public Object {
   // The child group `name` ("a" or "a/b"), created with its parents if missing.
   Group group(const std::string& name);
   Group open_group(const std::string& name) const;  // must exist
-  bool exists(const std::string& name) const;        // a link of that name (nested names allowed)
-  std::vector<std::string> children() const;         // link names, alphabetical
+  bool exists(const std::string& name) const;       // a link of that name (nested names allowed)
+  std::vector<std::string> children() const;        // link names, alphabetical
 
   // An empty dataset that grows along its first axis: 1-D when cols = 0, else n x cols.
   // chunk_rows = 0 picks ~16 KiB chunks.

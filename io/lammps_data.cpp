@@ -122,8 +122,8 @@ class DataParser {
         atoms = true;
         const std::size_t n = for_each_data_line([&] { atom_line(index); });
         if (static_cast<std::int64_t>(n) != d_.natoms)
-          throw InputError(fmt::format("{}:{}: the Atoms section has {} lines but the header says {} atoms",
-                                       in_.path(), header_line, n, d_.natoms));
+          throw InputError(fmt::format("{}:{}: the Atoms section has {} lines but the header says {} atoms", in_.path(),
+                                       header_line, n, d_.natoms));
       } else if (name == "Velocities") {
         if (!atoms) in_.fail("a Velocities section before the Atoms section");
         d_.has_velocities = true;
@@ -131,8 +131,8 @@ class DataParser {
         std::vector<bool> seen(d_.id.size(), false);
         const std::size_t n = for_each_data_line([&] { velocity_line(index, seen); });
         if (n != d_.id.size())
-          throw InputError(fmt::format("{}:{}: the Velocities section has {} lines for {} atoms",
-                                       in_.path(), header_line, n, d_.id.size()));
+          throw InputError(fmt::format("{}:{}: the Velocities section has {} lines for {} atoms", in_.path(),
+                                       header_line, n, d_.id.size()));
       } else {
         for_each_data_line([] {});  // Masses, Pair Coeffs, ...: nothing thicken uses
       }
@@ -142,8 +142,10 @@ class DataParser {
 
   void atom_line(std::unordered_map<std::int64_t, std::size_t>& index) {
     if (tok_.size() != 7 && tok_.size() != 10)
-      in_.fail(fmt::format("expected 7 or 10 columns (id type diameter density x y z [ix iy iz]) for "
-                           "atom_style sphere, got {}", tok_.size()));
+      in_.fail(
+          fmt::format("expected 7 or 10 columns (id type diameter density x y z [ix iy iz]) for "
+                      "atom_style sphere, got {}",
+                      tok_.size()));
     const std::int64_t id = in_.to_int(tok_[0], "atom id");
     if (!index.emplace(id, d_.id.size()).second) in_.fail(fmt::format("atom id {} appears twice", id));
     d_.id.push_back(id);
@@ -171,8 +173,7 @@ class DataParser {
 
   void velocity_line(const std::unordered_map<std::int64_t, std::size_t>& index, std::vector<bool>& seen) {
     if (tok_.size() != 7)
-      in_.fail(fmt::format("expected 7 columns (id vx vy vz wx wy wz) for atom_style sphere, got {}",
-                           tok_.size()));
+      in_.fail(fmt::format("expected 7 columns (id vx vy vz wx wy wz) for atom_style sphere, got {}", tok_.size()));
     const std::int64_t id = in_.to_int(tok_[0], "atom id");
     const auto it = index.find(id);
     if (it == index.end()) in_.fail(fmt::format("velocity for atom id {} which is not in the Atoms section", id));
@@ -212,7 +213,8 @@ void write_lammps_data(const std::string& path, const std::vector<double>& x, co
     std::ofstream out(tmp);
     if (!out) throw InputError(fmt::format("{}: cannot write the data file", path));
     out << title << "\n\n" << x.size() << " atoms\n1 atom types\n\n";
-    out << fmt::format("0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n", L[0], L[1], L[2]);
+    out << fmt::format("0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n", L[0], L[1],
+                       L[2]);
     for (std::size_t i = 0; i < x.size(); ++i)
       out << fmt::format("{} 1 1 1.909859317102744 {:.17g} {:.17g} {:.17g} 0 0 0\n", i + 1, x[i], y[i], z[i]);
     if (v) {

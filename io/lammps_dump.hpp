@@ -21,7 +21,7 @@ struct DumpFrame {
   double lo[3] = {0, 0, 0};      // the box's lower corner; snapshot positions are relative to it
   double tilt[3] = {0, 0, 0};    // xy xz yz as in the file (0 for an orthogonal box)
   bool triclinic = false;
-  analysis::Snapshot snap;       // wrapped positions in [0, L), le_offset = xz mod Lx in [0, Lx)
+  analysis::Snapshot snap;  // wrapped positions in [0, L), le_offset = xz mod Lx in [0, Lx)
   std::size_t size() const { return id.size(); }
 };
 

@@ -107,8 +107,7 @@ void DumpReader::read_box(DumpFrame& f, const std::string& header) {
   f.triclinic = words.size() >= 3 && words[0] == "xy" && words[1] == "xz" && words[2] == "yz";
   const std::size_t flags_at = f.triclinic ? 3 : 0;
   for (std::size_t i = flags_at; i < words.size(); ++i)
-    if (words[i] != "pp")
-      in_.fail(fmt::format("boundary '{}': thicken needs a periodic box ('pp pp pp')", words[i]));
+    if (words[i] != "pp") in_.fail(fmt::format("boundary '{}': thicken needs a periodic box ('pp pp pp')", words[i]));
   double bound_lo[3], bound_hi[3];
   const char* axes[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
@@ -132,7 +131,8 @@ void DumpReader::read_box(DumpFrame& f, const std::string& header) {
   }
   // Only an xz tilt is a Lees-Edwards box with x = flow and z = gradient.
   if (xy != 0 || yz != 0)
-    in_.fail(fmt::format("box tilt xy = {}, yz = {}: only an xz tilt (shear along x, gradient z) is supported", xy, yz));
+    in_.fail(
+        fmt::format("box tilt xy = {}, yz = {}: only an xz tilt (shear along x, gradient z) is supported", xy, yz));
   double off = std::fmod(xz, f.snap.L[0]);
   if (off < 0) off += f.snap.L[0];
   if (off >= f.snap.L[0]) off = 0;
@@ -175,13 +175,17 @@ void DumpReader::read_atoms(DumpFrame& f, std::int64_t natoms, std::size_t heade
   const double xy = f.tilt[0], xz = f.tilt[1], yz = f.tilt[2];
   for (std::size_t i = 0; i < n; ++i) {
     if (!in_.next(line_))
-      in_.fail_eof(fmt::format("truncated frame at timestep {}: 'ITEM: ATOMS' on line {} promises {} atom lines, "
-                               "found {}", f.timestep, header_line, n, i));
+      in_.fail_eof(
+          fmt::format("truncated frame at timestep {}: 'ITEM: ATOMS' on line {} promises {} atom lines, "
+                      "found {}",
+                      f.timestep, header_line, n, i));
     split_ws(line_, tok_);
     if (tok_.size() != cols.size()) {
       if (!tok_.empty() && tok_[0] == "ITEM:")
-        in_.fail(fmt::format("truncated frame at timestep {}: 'ITEM: ATOMS' on line {} promises {} atom lines, "
-                             "found {}", f.timestep, header_line, n, i));
+        in_.fail(
+            fmt::format("truncated frame at timestep {}: 'ITEM: ATOMS' on line {} promises {} atom lines, "
+                        "found {}",
+                        f.timestep, header_line, n, i));
       in_.fail(fmt::format("expected {} columns ({}), got {}", cols.size(), fmt::join(cols, " "), tok_.size()));
     }
     id.push_back(in_.to_int(tok_[c_id], "id"));

@@ -18,8 +18,8 @@ DumpWriter::DumpWriter(const std::string& path, DumpWriteOptions options)
 
 namespace {
 // TIMESTEP, optionally TIME, the count line and the box, as LAMMPS writes them.
-void write_header(fmt::memory_buffer& b, const analysis::Snapshot& s, std::int64_t timestep, const DumpWriteOptions& opt,
-                  const char* count_item, std::size_t count) {
+void write_header(fmt::memory_buffer& b, const analysis::Snapshot& s, std::int64_t timestep,
+                  const DumpWriteOptions& opt, const char* count_item, std::size_t count) {
   const double Lx = s.L[0], Ly = s.L[1], Lz = s.L[2];
   // LAMMPS refuses tilts beyond half the box; an offset and offset - Lx are the same box.
   double xz = std::fmod(s.le_offset, Lx);
@@ -60,11 +60,13 @@ void DumpWriter::write(const analysis::Snapshot& s, std::int64_t timestep, const
     fmt::format_to(out, "\n");
   }
   out_.write(b.data(), static_cast<std::streamsize>(b.size()));
-  if (!out_) throw IoError(fmt::format("{}: cannot write dump frame at timestep {} ({})", path_, timestep, std::strerror(errno)));
+  if (!out_)
+    throw IoError(
+        fmt::format("{}: cannot write dump frame at timestep {} ({})", path_, timestep, std::strerror(errno)));
 }
 
-void DumpWriter::write_local(const analysis::Snapshot& box, std::int64_t timestep, const std::vector<std::string>& names,
-                             const std::vector<double>& rows) {
+void DumpWriter::write_local(const analysis::Snapshot& box, std::int64_t timestep,
+                             const std::vector<std::string>& names, const std::vector<double>& rows) {
   if (names.empty() || rows.size() % names.size() != 0)
     throw std::invalid_argument("DumpWriter::write_local: rows are not whole entries");
   const std::size_t entries = rows.size() / names.size();
@@ -80,7 +82,9 @@ void DumpWriter::write_local(const analysis::Snapshot& box, std::int64_t timeste
     fmt::format_to(out, "\n");
   }
   out_.write(b.data(), static_cast<std::streamsize>(b.size()));
-  if (!out_) throw IoError(fmt::format("{}: cannot write dump local frame at timestep {} ({})", path_, timestep, std::strerror(errno)));
+  if (!out_)
+    throw IoError(
+        fmt::format("{}: cannot write dump local frame at timestep {} ({})", path_, timestep, std::strerror(errno)));
 }
 
 void DumpWriter::flush() {

@@ -37,12 +37,12 @@ std::vector<LammpsDifference> lammps_differences(const Scene& s, const Physics& 
   std::vector<LammpsDifference> d;
   const bool drag = ph.eta0 > 0, shear = ph.rate > 0;
   const double a = ph.radius;
-  d.push_back({fmt::format("Time stepping: LAMMPS' nve/sphere is velocity Verlet with the Stokes drag{} as forces "
-                           "of the half-step velocities; thicken's verlet is BAOAB, the drag{} an exact "
-                           "Ornstein-Uhlenbeck step between the half drifts. They differ at O(dt zeta/m) = {:.2g}",
-                           ph.thermal ? " and its noise" : "", ph.thermal ? " and its noise" : "",
-                           ph.dt * ph.zeta / ph.mass),
-               ""});
+  d.push_back(
+      {fmt::format("Time stepping: LAMMPS' nve/sphere is velocity Verlet with the Stokes drag{} as forces "
+                   "of the half-step velocities; thicken's verlet is BAOAB, the drag{} an exact "
+                   "Ornstein-Uhlenbeck step between the half drifts. They differ at O(dt zeta/m) = {:.2g}",
+                   ph.thermal ? " and its noise" : "", ph.thermal ? " and its noise" : "", ph.dt * ph.zeta / ph.mass),
+       ""});
   if (has_brownian(ph)) {
     d.push_back({fmt::format("Random numbers: pair brownian draws uniform numbers from RanMars (seed {} + MPI rank), "
                              "thicken from Philox (system.seed = {}): other realisations of the same noise, so "
@@ -50,59 +50,69 @@ std::vector<LammpsDifference> lammps_differences(const Scene& s, const Physics& 
                              lammps_seed(s.system.seed), s.system.seed),
                  ""});
     if (ph.gaussian_noise)
-      d.push_back({"Noise distribution: LAMMPS' random forces are uniform with the Gaussian's variance, thicken's "
-                   "Gaussian (thermal.noise = \"gaussian\")",
-                   "thermal.noise=\"uniform\""});
+      d.push_back(
+          {"Noise distribution: LAMMPS' random forces are uniform with the Gaussian's variance, thicken's "
+           "Gaussian (thermal.noise = \"gaussian\")",
+           "thermal.noise=\"uniform\""});
     if (!(ph.lubrication_noise && ph.log_terms))
-      d.push_back({"One-body rotational noise: pair brownian gives the spins random torques only with its log terms, "
-                   "which it refuses without the pair modes (flaglog 1 forces flagHI 1); here it runs with flaglog 0, "
-                   "so lubricate's rotational drag has no noise and the spins run colder than kT",
-                   ""});
+      d.push_back(
+          {"One-body rotational noise: pair brownian gives the spins random torques only with its log terms, "
+           "which it refuses without the pair modes (flaglog 1 forces flagHI 1); here it runs with flaglog 0, "
+           "so lubricate's rotational drag has no noise and the spins run colder than kT",
+           ""});
   }
   if (drag && shear && !s.validation.lammps_rotation)
-    d.push_back({fmt::format("Rotation reference: lubricate takes the flow's spin as 0.5 h_rate[4] = 0.5 rate Lz = {:.6g} "
-                             "(pair_lubricate.cpp: omega[i][1] -= 0.5*h_rate[4]) in the one-body torque{}, thicken {:.6g} "
-                             "(drag.rotation = \"{}\"; docs/validation.md section 1)",
-                             0.5 * ph.rate * s.system.L, ph.lubrication && ph.log_terms ? " and in the pair modes" : "",
-                             ph.drag_spin_y, s.drag.rotation),
-                 "validation.lammps_rotation=true"});
+    d.push_back(
+        {fmt::format("Rotation reference: lubricate takes the flow's spin as 0.5 h_rate[4] = 0.5 rate Lz = {:.6g} "
+                     "(pair_lubricate.cpp: omega[i][1] -= 0.5*h_rate[4]) in the one-body torque{}, thicken {:.6g} "
+                     "(drag.rotation = \"{}\"; docs/validation.md section 1)",
+                     0.5 * ph.rate * s.system.L, ph.lubrication && ph.log_terms ? " and in the pair modes" : "",
+                     ph.drag_spin_y, s.drag.rotation),
+         "validation.lammps_rotation=true"});
   if (drag && shear && !(s.validation.one_body_stresslet && ph.lubrication))
-    d.push_back({fmt::format("One-body stresslet: lubricate (flagfld 1) adds RS0 E per sphere to the virial, RS0 = (20/3) pi "
-                             "eta0 a^3: sxz larger by 2.5 phi eta0 rate = {:.6g} (eta_r by 2.5 phi = {:.6g}) at every step",
-                             2.5 * s.system.phi * ph.eta0 * ph.rate, 2.5 * s.system.phi),
-                 ph.lubrication ? "validation.one_body_stresslet=true" : ""});
+    d.push_back(
+        {fmt::format("One-body stresslet: lubricate (flagfld 1) adds RS0 E per sphere to the virial, RS0 = (20/3) pi "
+                     "eta0 a^3: sxz larger by 2.5 phi eta0 rate = {:.6g} (eta_r by 2.5 phi = {:.6g}) at every step",
+                     2.5 * s.system.phi * ph.eta0 * ph.rate, 2.5 * s.system.phi),
+         ph.lubrication ? "validation.one_body_stresslet=true" : ""});
   if (!s.validation.unsymmetrised_xz)
-    d.push_back({"Shear stress: LAMMPS' pxz is (1/V) sum dx F_z (ev_tally_xyz), thicken's xz the symmetric part; they "
-                 "differ by the antisymmetric part of the tangential pair forces' virial",
-                 "validation.unsymmetrised_xz=true"});
+    d.push_back(
+        {"Shear stress: LAMMPS' pxz is (1/V) sum dx F_z (ev_tally_xyz), thicken's xz the symmetric part; they "
+         "differ by the antisymmetric part of the tangential pair forces' virial",
+         "validation.unsymmetrised_xz=true"});
   if (ph.lubrication_noise && s.validation.boundary_noise)
-    d.push_back({"Pair noise across boundaries: with newton off (validation.boundary_noise) pair brownian draws "
-                 "independent noise on the two spheres of every pair whose second sphere is a ghost, across a periodic "
-                 "face or an MPI rank's boundary; thicken's switch acts on the pairs across its box faces only",
-                 ""});
+    d.push_back(
+        {"Pair noise across boundaries: with newton off (validation.boundary_noise) pair brownian draws "
+         "independent noise on the two spheres of every pair whose second sphere is a ghost, across a periodic "
+         "face or an MPI rank's boundary; thicken's switch acts on the pairs across its box faces only",
+         ""});
   if (ph.lubrication) {
     if (!s.validation.gap_clamp)
-      d.push_back({fmt::format("Gap regularisation: lubricate{} clamps the gap, coefficients at xi = delta = {:g} for "
-                             "every r < {:.6g} (cut_inner), and stay on in contact; thicken shifts, coefficients at max(xi, 0) "
-                             "+ delta: equal at contact, up to a factor 2 apart in the squeeze for 0 < xi < delta",
-                             ph.lubrication_noise ? " (and brownian's pair noise)" : "", ph.lub_delta,
-                             2 * a + ph.lub_delta * a),
-                 "validation.gap_clamp=true"});
+      d.push_back(
+          {fmt::format(
+               "Gap regularisation: lubricate{} clamps the gap, coefficients at xi = delta = {:g} for "
+               "every r < {:.6g} (cut_inner), and stay on in contact; thicken shifts, coefficients at max(xi, 0) "
+               "+ delta: equal at contact, up to a factor 2 apart in the squeeze for 0 < xi < delta",
+               ph.lubrication_noise ? " (and brownian's pair noise)" : "", ph.lub_delta, 2 * a + ph.lub_delta * a),
+           "validation.gap_clamp=true"});
     if (shear && !s.validation.contact_point_flow)
-      d.push_back({fmt::format("Flow at the contact points: lubricate evaluates the imposed flow at the points a n from each "
-                               "centre (- Ef.xl), thicken takes the total relative surface velocity: they differ by "
-                               "(r/a - 2)(E + Omega).a n, 0 at contact and up to {:.3g} d rate at the cutoff",
-                               ph.lub_max_gap * a),
-                   "validation.contact_point_flow=true"});
+      d.push_back(
+          {fmt::format("Flow at the contact points: lubricate evaluates the imposed flow at the points a n from each "
+                       "centre (- Ef.xl), thicken takes the total relative surface velocity: they differ by "
+                       "(r/a - 2)(E + Omega).a n, 0 at contact and up to {:.3g} d rate at the cutoff",
+                       ph.lub_max_gap * a),
+           "validation.contact_point_flow=true"});
     if (ph.log_terms && s.lubrication.pump != "lammps")
-      d.push_back({fmt::format("Pump torque: lubricate's coefficient is a^3 L/40, thicken's {} (lubrication.pump = \"{}\")",
-                               s.lubrication.pump == "jo" ? "a^3 L/10 (Jeffrey-Onishi)" : "0", s.lubrication.pump),
-                   "lubrication.pump=\"lammps\""});
+      d.push_back(
+          {fmt::format("Pump torque: lubricate's coefficient is a^3 L/40, thicken's {} (lubrication.pump = \"{}\")",
+                       s.lubrication.pump == "jo" ? "a^3 L/10 (Jeffrey-Onishi)" : "0", s.lubrication.pump),
+           "lubrication.pump=\"lammps\""});
     if (ph.log_terms != ph.squeeze_log)
-      d.push_back({ph.log_terms ? "Squeeze mode: lubricate adds (9/40) log(1/xi) to it with its log terms, thicken does "
-                                  "not (lubrication.squeeze_log = false)"
-                                : "Squeeze mode: thicken adds (9/40) log(1/xi) (lubrication.squeeze_log = true), "
-                                  "lubricate does so only with its log terms, off here",
+      d.push_back({ph.log_terms
+                       ? "Squeeze mode: lubricate adds (9/40) log(1/xi) to it with its log terms, thicken does "
+                         "not (lubrication.squeeze_log = false)"
+                       : "Squeeze mode: thicken adds (9/40) log(1/xi) (lubrication.squeeze_log = true), "
+                         "lubricate does so only with its log terms, off here",
                    ph.log_terms ? "lubrication.squeeze_log=true" : "lubrication.squeeze_log=false"});
   }
   return d;
@@ -164,9 +174,11 @@ LammpsInput make_lammps_input(const Scene& s, const Physics& ph, const LammpsExp
   if (shear) line("change_box all triclinic");
   line("");
   line(fmt::format("variable nsteps index {}", in.steps));
-  line(fmt::format("variable sample_every index {}   # steps per stress sample (output.sample_every)", in.sample_every));
-  line(fmt::format("variable stress_every index {}   # steps between stress evaluations in a sample (output.stress_every)",
-                   stress_every));
+  line(
+      fmt::format("variable sample_every index {}   # steps per stress sample (output.sample_every)", in.sample_every));
+  line(fmt::format(
+      "variable stress_every index {}   # steps between stress evaluations in a sample (output.stress_every)",
+      stress_every));
   line(fmt::format("variable dump_every index {}   # steps per dump frame (analysis.sample_every)", in.dump_every));
   if (brownian) line(fmt::format("variable seed index {}", lammps_seed(s.system.seed)));
   line("");
@@ -189,8 +201,8 @@ LammpsInput make_lammps_input(const Scene& s, const Physics& ph, const LammpsExp
   if (brownian) {
     // mu flaglog flagfld cut_inner cutoff kT seed flagHI flagVF: one-body noise on the drag, pair noise on
     // the lubrication modes (model.md 1.5).
-    styles.push_back(fmt::format("brownian {} {} 1 {:.12g} {:.12g} {} ${{seed}} {} 0", ph.eta0,
-                                 brownian_flaglog(ph), cut_inner, cut, ph.kT, ph.lubrication_noise ? 1 : 0));
+    styles.push_back(fmt::format("brownian {} {} 1 {:.12g} {:.12g} {} ${{seed}} {} 0", ph.eta0, brownian_flaglog(ph),
+                                 cut_inner, cut, ph.kT, ph.lubrication_noise ? 1 : 0));
     names.push_back("brownian");
   }
   if (styles.empty()) {
@@ -238,19 +250,23 @@ LammpsInput make_lammps_input(const Scene& s, const Physics& ph, const LammpsExp
                      ph.eta0 * ph.rate));
     thermo_cols = " v_eta_r";
   }
-  std::string ave = fmt::format("fix stress all ave/time ${{stress_every}} $(v_sample_every/v_stress_every) ${{sample_every}}");
+  std::string ave =
+      fmt::format("fix stress all ave/time ${{stress_every}} $(v_sample_every/v_stress_every) ${{sample_every}}");
   for (const auto& c : cols) ave += " v_" + c;
   line(ave + " file " + files.stress);
   line(fmt::format("thermo_style custom step time v_sxz{}", thermo_cols));
   line("thermo ${sample_every}");
   line("thermo_modify flush yes lost error");
   line("");
-  line(fmt::format("# Per-particle stress times volume (compute stress/atom, sign of sxz: its sum over particles / V = -p,\n# V = {:.10g}) and",
-                   V));
+  line(
+      fmt::format("# Per-particle stress times volume (compute stress/atom, sign of sxz: its sum over particles / V = "
+                  "-p,\n# V = {:.10g}) and",
+                  V));
   line("# positions for `thicken analyze` (io/lammps_dump_read.cpp reads id type x y z radius, skips the rest)");
   line("compute s all stress/atom t");
-  line(fmt::format("dump d all custom ${{dump_every}} {} id type x y z radius c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]",
-                   files.dump));
+  line(
+      fmt::format("dump d all custom ${{dump_every}} {} id type x y z radius c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]",
+                  files.dump));
   line("dump_modify d sort id format float %.12g");
   line("");
   line("run ${nsteps}");

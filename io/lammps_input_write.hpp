@@ -28,11 +28,11 @@ struct LammpsExportFiles {
 };
 
 struct LammpsInput {
-  std::string text;                            // the input script
-  std::vector<LammpsDifference> differences;   // also in the text, as comments
-  std::uint64_t steps = 0;                     // run.strain in steps of integrator.dt
-  std::uint64_t sample_every = 0;              // steps per stress sample (output.sample_every)
-  std::uint64_t dump_every = 0;                // steps per dump frame (analysis.sample_every)
+  std::string text;                           // the input script
+  std::vector<LammpsDifference> differences;  // also in the text, as comments
+  std::uint64_t steps = 0;                    // run.strain in steps of integrator.dt
+  std::uint64_t sample_every = 0;             // steps per stress sample (output.sample_every)
+  std::uint64_t dump_every = 0;               // steps per dump frame (analysis.sample_every)
   double dt = 0;
 };
 

@@ -43,14 +43,16 @@ StressLog read_stress_log(const std::string& path) {
     log.sxz.push_back(in.to_double(tok[2], "v_sxz"));
   }
   if (at == before)
-    throw InputError(fmt::format("{}: no thermo block '{}' (a LAMMPS log of `thermo_style custom step time v_sxz`, as "
-                                 "validation/flow_curve/peer-flow.lmp writes)",
-                                 path, kHeader));
+    throw InputError(
+        fmt::format("{}: no thermo block '{}' (a LAMMPS log of `thermo_style custom step time v_sxz`, as "
+                    "validation/flow_curve/peer-flow.lmp writes)",
+                    path, kHeader));
   if (log.step.empty()) throw InputError(fmt::format("{}: the thermo block '{}' has no rows", path, kHeader));
   if (at == inside)
-    throw InputError(fmt::format("{}: the thermo block '{}' ends without LAMMPS' 'Loop time' line: the run did not "
-                                 "finish (killed, or still running)",
-                                 path, kHeader));
+    throw InputError(
+        fmt::format("{}: the thermo block '{}' ends without LAMMPS' 'Loop time' line: the run did not "
+                    "finish (killed, or still running)",
+                    path, kHeader));
   return log;
 }
 

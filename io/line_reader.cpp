@@ -37,8 +37,7 @@ double LineReader::to_double(std::string_view t, std::string_view what) const {
   // from_chars does not take a leading '+', which some writers emit.
   const char* b = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
   const auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
-  if (ec != std::errc() || p != t.data() + t.size())
-    fail(fmt::format("cannot read '{}' as a number ({})", t, what));
+  if (ec != std::errc() || p != t.data() + t.size()) fail(fmt::format("cannot read '{}' as a number ({})", t, what));
   // from_chars reads "nan" and "inf": no box, position or velocity of these files may be either.
   if (!std::isfinite(v)) fail(fmt::format("'{}' is not a finite number ({})", t, what));
   return v;
@@ -48,8 +47,7 @@ std::int64_t LineReader::to_int(std::string_view t, std::string_view what) const
   std::int64_t v = 0;
   const char* b = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
   const auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
-  if (ec != std::errc() || p != t.data() + t.size())
-    fail(fmt::format("cannot read '{}' as an integer ({})", t, what));
+  if (ec != std::errc() || p != t.data() + t.size()) fail(fmt::format("cannot read '{}' as an integer ({})", t, what));
   return v;
 }
 

@@ -10,9 +10,9 @@ namespace thicken::io {
 // character boundary and marked with "..." when cut.
 std::string clip(std::string_view text, std::size_t max = 80);
 
-// The last guard before a message is printed: control characters written as \xNN, every run of more than kMaxWord bytes without a
-// space is clipped, and a message still longer than kMaxMessage keeps its start (the file and key)
-// and its end (the reason) around a "...".
+// The last guard before a message is printed: control characters written as \xNN, every run of more than kMaxWord bytes
+// without a space is clipped, and a message still longer than kMaxMessage keeps its start (the file and key) and its
+// end (the reason) around a "...".
 inline constexpr std::size_t kMaxWord = 256, kMaxMessage = 1024;
 std::string short_message(std::string_view message);
 

@@ -42,15 +42,16 @@ OutputLock::OutputLock(const std::string& output, const std::string& command) : 
       return;
     }
     if (errno != EEXIST)
-      throw InputError(fmt::format("{}: cannot create the output lock: {} (is the folder writable?)", output,
-                                   std::strerror(errno)));
+      throw InputError(
+          fmt::format("{}: cannot create the output lock: {} (is the folder writable?)", output, std::strerror(errno)));
     long holder = 0;
     std::string what;
     std::ifstream(path_) >> holder >> what;
     if (holder > 0 && holder != ::getpid() && process_alive(holder))
-      throw InputError(fmt::format("{}: another {} (process {}) is writing this output; wait for it, or choose "
-                                   "another -o (lock {})",
-                                   output, what.empty() || what == "run" ? "run" : "thicken " + what, holder, path_));
+      throw InputError(
+          fmt::format("{}: another {} (process {}) is writing this output; wait for it, or choose "
+                      "another -o (lock {})",
+                      output, what.empty() || what == "run" ? "run" : "thicken " + what, holder, path_));
     std::error_code ec;
     std::filesystem::remove(path_, ec);  // stale: its run is gone
   }

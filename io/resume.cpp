@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 
 #include "engine/errors.hpp"
 #include "engine/stress.hpp"
@@ -27,8 +27,17 @@ void cut_sizes(const h5::Group& g, std::size_t samples) {
   d.truncate(keep);
 }
 
-const std::vector<std::string> kKGroupSets = {"percolating", "percolating_axes", "percolating_slab", "percolating_wrap",
-                                              "n_kparticles", "n_clusters", "P", "P_k", "S", "S_max", "largest"};
+const std::vector<std::string> kKGroupSets = {"percolating",
+                                              "percolating_axes",
+                                              "percolating_slab",
+                                              "percolating_wrap",
+                                              "n_kparticles",
+                                              "n_clusters",
+                                              "P",
+                                              "P_k",
+                                              "S",
+                                              "S_max",
+                                              "largest"};
 
 // Every dataset of the output that grows by a row a sample, a snapshot or a frame, with the rows
 // the checkpoint recorded for its part (those that exist): what a resume cuts back to, and what the
@@ -55,9 +64,9 @@ void each_row_dataset(const h5::File& f, const RunProgress& p,
     }
   }
   // The trajectory's elements (H5MD: value, step and time each).
-  for (const char* element : {"particles/all/position", "particles/all/velocity", "particles/all/image",
-                              "particles/all/virial", "particles/all/box/edges", "observables/strain",
-                              "observables/le_offset"})
+  for (const char* element :
+       {"particles/all/position", "particles/all/velocity", "particles/all/image", "particles/all/virial",
+        "particles/all/box/edges", "observables/strain", "observables/le_offset"})
     if (f.exists(element)) all(f.open_group(element), {"value", "step", "time"}, p.trajectory_rows);
 }
 
@@ -103,12 +112,15 @@ void check_same_physics(const std::string& where, const Scene& saved, const Scen
   std::string was, is;
   const std::string key = changed_key(
       saved, now,
-      [](const std::string& k) { return !k.starts_with("run.") && !k.starts_with("output.") && !k.starts_with("analysis."); },
+      [](const std::string& k) {
+        return !k.starts_with("run.") && !k.starts_with("output.") && !k.starts_with("analysis.");
+      },
       &was, &is);
   if (!key.empty())
-    throw InputError(fmt::format("{}: {}: it was run with {}, the scene now says {}; a continued run keeps the same "
-                                 "physics",
-                                 where, key, was, is));
+    throw InputError(
+        fmt::format("{}: {}: it was run with {}, the scene now says {}; a continued run keeps the same "
+                    "physics",
+                    where, key, was, is));
 }
 
 void check_same_output_layout(const std::string& where, const Scene& saved, const Scene& now) {
@@ -123,10 +135,11 @@ void check_same_output_layout(const std::string& where, const Scene& saved, cons
       },
       &was, &is);
   if (!key.empty())
-    throw InputError(fmt::format("{}: {}: its output was written with {}, the scene now says {}; a run continued into "
-                                 "its own output keeps how that output is sampled and analysed (restore {}, or "
-                                 "restart into another -o)",
-                                 where, key, was, is, key));
+    throw InputError(
+        fmt::format("{}: {}: its output was written with {}, the scene now says {}; a run continued into "
+                    "its own output keeps how that output is sampled and analysed (restore {}, or "
+                    "restart into another -o)",
+                    where, key, was, is, key));
 }
 
 bool output_continues(const std::string& path, const RunProgress& p) {
@@ -144,8 +157,8 @@ bool output_continues(const std::string& path, const RunProgress& p) {
     each_row_dataset(f, p, [&](const h5::Group& g, const std::string& name, std::size_t want) {
       whole = whole && g.open_dataset(name).rows() >= want;
     });
-    for (const auto& [name, want] : {std::pair{"analysis/strain", p.analysis_rows},
-                                     std::pair{"particles/all/position/value", p.trajectory_rows}})
+    for (const auto& [name, want] :
+         {std::pair{"analysis/strain", p.analysis_rows}, std::pair{"particles/all/position/value", p.trajectory_rows}})
       whole = whole && (want == 0 || f.exists(name));
     return whole && (rows == 0 || strain[rows - 1] == p.last_strain);
   } catch (const InputError&) {

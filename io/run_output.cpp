@@ -8,8 +8,7 @@
 
 namespace thicken::io {
 
-RunOutput::RunOutput(const std::string& path, const Scene& scene, const std::array<bool, NTERMS>& terms,
-                     int threads)
+RunOutput::RunOutput(const std::string& path, const Scene& scene, const std::array<bool, NTERMS>& terms, int threads)
     : RunOutput(h5::File::create(path), scene, terms, threads) {}
 
 RunOutput::RunOutput(h5::File file, const Scene& scene, const std::array<bool, NTERMS>& terms, int threads)

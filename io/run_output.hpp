@@ -17,8 +17,8 @@ struct TimeSample {
   double strain = 0, time = 0, dt = 0;
   StressByTerm stress;  // averaged over the sample interval
   double eta_r = 0;
-  double max_overlap = 0;   // largest overlap over the interval (in d)
-  double mean_contacts = 0; // contacts per particle at the sample
+  double max_overlap = 0;    // largest overlap over the interval (in d)
+  double mean_contacts = 0;  // contacts per particle at the sample
 };
 
 class RunOutput {

@@ -32,16 +32,26 @@ std::string at(const std::string& path, const toml::source_region& r) {
 
 std::string_view type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -56,8 +66,7 @@ std::optional<std::int64_t> as_integer(const toml::node& n) {
   if (const auto* i = n.as_integer()) return i->get();
   if (const auto* f = n.as_floating_point()) {
     const double v = f->get();
-    if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9.2e18)
-      return static_cast<std::int64_t>(v);
+    if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9.2e18) return static_cast<std::int64_t>(v);
   }
   return std::nullopt;
 }
@@ -78,8 +87,7 @@ std::optional<std::int64_t> as_integer(const toml::node& n) {
 
 // Stores node n into the field of key k. `raw` is the unparsed --set text: a string-valued key
 // takes it literally when it does not parse as a TOML string (--set output.file=run1.h5).
-void assign(Scene& s, const SceneKey& k, const toml::node& n, const std::string& where,
-            const std::string* raw) {
+void assign(Scene& s, const SceneKey& k, const toml::node& n, const std::string& where, const std::string* raw) {
   const std::string name = k.name();
   auto need_integer = [&]() -> std::int64_t {
     if (auto v = as_integer(n)) return *v;
@@ -128,8 +136,7 @@ void assign(Scene& s, const SceneKey& k, const toml::node& n, const std::string&
           auto push = [&](const toml::node& e) {
             const auto v = as_integer(e);
             if (!v || *v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max())
-              fail(where, name, fmt::format("expected an array of integers, got an element that is {}",
-                                            describe(e)));
+              fail(where, name, fmt::format("expected an array of integers, got an element that is {}", describe(e)));
             out.push_back(static_cast<int>(*v));
           };
           if (const auto* arr = n.as_array())
@@ -158,8 +165,7 @@ toml::table parse_file(const std::string& path) {
   if (!fs::exists(path, ec))
     throw InputError(fmt::format("{}: scene file not found (looked for {}, from the working directory {})", path,
                                  fs::absolute(path, ec).lexically_normal().string(), fs::current_path(ec).string()));
-  if (fs::is_directory(path, ec))
-    throw InputError(fmt::format("{}: is a directory, not a scene file", path));
+  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{}: is a directory, not a scene file", path));
   check_regular_input(path, "the scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open scene file for reading", path));
@@ -170,7 +176,8 @@ toml::table parse_file(const std::string& path) {
   try {
     return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    throw InputError(one_line(fmt::format("{}: TOML syntax error: {}", at(path, e.source()), clip(e.description(), 240))));
+    throw InputError(
+        one_line(fmt::format("{}: TOML syntax error: {}", at(path, e.source()), clip(e.description(), 240))));
   }
 }
 
@@ -235,8 +242,7 @@ void apply_override(Scene& s, const std::string& text, detail::Origins& given) {
   if (!valid_utf8(text))
     throw InputError(one_line(fmt::format("{}: not valid UTF-8 text (TOML values must be)", where)));
   const auto eq = text.find('=');
-  if (eq == std::string::npos)
-    throw InputError(one_line(fmt::format("{}: expected --set table.key=value", where)));
+  if (eq == std::string::npos) throw InputError(one_line(fmt::format("{}: expected --set table.key=value", where)));
   const std::string name = trim(std::string_view(text).substr(0, eq));
   const std::string value = trim(std::string_view(text).substr(eq + 1));
   const SceneKey* k = find_scene_key(name);

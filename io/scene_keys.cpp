@@ -8,8 +8,10 @@
 namespace thicken::io {
 
 // One line per key; the lambda converts to a plain function pointer to the field.
-#define THICKEN_KEY(tbl, name) \
-  SceneKey { #tbl, #name, [](Scene& s) -> FieldRef { return &s.tbl.name; } }
+#define THICKEN_KEY(tbl, name)                                     \
+  SceneKey {                                                       \
+#tbl, #name, [](Scene & s) -> FieldRef { return &s.tbl.name; } \
+  }
 
 const std::vector<SceneKey>& scene_keys() {
   static const std::vector<SceneKey> keys = [] {
@@ -185,11 +187,21 @@ std::string toml_quote(std::string_view s) {
   std::string out = "\"";
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
           out += fmt::format("\\u{:04X}", static_cast<unsigned>(static_cast<unsigned char>(c)));
@@ -202,9 +214,7 @@ std::string toml_quote(std::string_view s) {
 }
 
 namespace {
-std::string int_list(const std::vector<int>& v) {
-  return fmt::format("[{}]", fmt::join(v, ", "));
-}
+std::string int_list(const std::vector<int>& v) { return fmt::format("[{}]", fmt::join(v, ", ")); }
 }  // namespace
 
 std::string key_value_toml(const Scene& s, const SceneKey& k) {

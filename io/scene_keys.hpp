@@ -13,8 +13,7 @@
 namespace thicken::io {
 
 // A pointer to the field a key fills; the alternative is the key's type.
-using FieldRef = std::variant<std::int64_t*, std::uint64_t*, int*, double*, bool*, std::string*,
-                              std::vector<int>*>;
+using FieldRef = std::variant<std::int64_t*, std::uint64_t*, int*, double*, bool*, std::string*, std::vector<int>*>;
 
 struct SceneKey {
   std::string_view table;

@@ -20,7 +20,7 @@
 namespace thicken::io::detail {
 namespace {
 
-constexpr double kBytesPerParticle = 1024.0;  // positions, velocities, forces, lists, contacts
+constexpr double kBytesPerParticle = 1024.0;              // positions, velocities, forces, lists, contacts
 constexpr double kSphereVolume = std::numbers::pi / 6.0;  // d = 1
 
 class Checker {
@@ -61,12 +61,12 @@ void resolve_init(Scene& s, const Origins& given, const std::string& scene_path,
   namespace fs = std::filesystem;
   if (s.system.init == "pack") return;
   if (const int ch = control_character(s.system.init); ch >= 0)
-    c.fail("system.init", fmt::format("the path holds the control character \\x{:02x} {}", ch, kControlCharacterReason));
+    c.fail("system.init",
+           fmt::format("the path holds the control character \\x{:02x} {}", ch, kControlCharacterReason));
   c.require(!s.system.init.empty(), "system.init", "must be \"pack\" or the path of a LAMMPS data file");
   fs::path p(s.system.init);
   const auto it = given.find("system.init");
-  if (p.is_relative() && it != given.end() && it->second.from_file)
-    p = fs::path(scene_path).parent_path() / p;
+  if (p.is_relative() && it != given.end() && it->second.from_file) p = fs::path(scene_path).parent_path() / p;
   std::error_code ec;
   p = fs::absolute(p, ec).lexically_normal();
   if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
@@ -87,18 +87,19 @@ void resolve_init(Scene& s, const Origins& given, const std::string& scene_path,
   const double Lx = head.length(0);
   for (int a = 1; a < 3; ++a)
     if (std::abs(head.length(a) - Lx) > 1e-9 * Lx)
-      c.fail("system.init", fmt::format("'{}' has a box of {} x {} x {}; thicken needs a cubic box",
-                                        s.system.init, head.length(0), head.length(1), head.length(2)));
+      c.fail("system.init", fmt::format("'{}' has a box of {} x {} x {}; thicken needs a cubic box", s.system.init,
+                                        head.length(0), head.length(1), head.length(2)));
   if (head.xy != 0 || head.xz != 0 || head.yz != 0)
     c.fail("system.init", fmt::format("'{}' has a tilted box (xy xz yz = {} {} {}); start from an "
-                                      "orthogonal box", s.system.init, head.xy, head.xz, head.yz));
+                                      "orthogonal box",
+                                      s.system.init, head.xy, head.xz, head.yz));
   // The file decides N and L; a scene that also gives them must agree.
   if (c.given("system.N") && s.system.N != head.natoms)
-    c.fail("system.N", fmt::format("N = {} but system.init '{}' has {} atoms; omit system.N",
-                                   s.system.N, s.system.init, head.natoms));
+    c.fail("system.N", fmt::format("N = {} but system.init '{}' has {} atoms; omit system.N", s.system.N, s.system.init,
+                                   head.natoms));
   if (c.given("system.L") && s.system.L != 0 && std::abs(s.system.L - Lx) > 1e-9 * Lx)
-    c.fail("system.L", fmt::format("L = {} but system.init '{}' has a box edge of {}; omit system.L",
-                                   s.system.L, s.system.init, Lx));
+    c.fail("system.L", fmt::format("L = {} but system.init '{}' has a box edge of {}; omit system.L", s.system.L,
+                                   s.system.init, Lx));
   s.system.N = head.natoms;
   s.system.L = Lx;
 }
@@ -118,10 +119,12 @@ void resolve_size(Scene& s, const Checker& c, bool from_file) {
     const double phi = sys.N * kSphereVolume / (sys.L * sys.L * sys.L);
     if (phi_given && !from_file && std::abs(sys.phi - phi) > 1e-6 * phi)
       c.fail("system.phi", fmt::format("phi = {} disagrees with N = {} and L = {}, which give phi = {:.10g}; "
-                                       "give only two of N, L and phi (system.L = 0 derives L)", sys.phi, sys.N, sys.L, phi));
+                                       "give only two of N, L and phi (system.L = 0 derives L)",
+                                       sys.phi, sys.N, sys.L, phi));
     if (phi_given && from_file && std::abs(sys.phi - phi) > 1e-6 * phi)
       c.fail("system.phi", fmt::format("phi = {} disagrees with system.init '{}', which has phi = {:.10g}; "
-                                       "omit system.phi", sys.phi, sys.init, phi));
+                                       "omit system.phi",
+                                       sys.phi, sys.init, phi));
     // Keep a given phi that agrees, so that the resolved scene reads back bit for bit.
     if (!phi_given) sys.phi = phi;
   } else if (L_given) {
@@ -147,11 +150,15 @@ void check_system(const Scene& s, const Checker& c) {
   if (sys.init == "pack")
     c.require(sys.phi > 0 && sys.phi <= kRandomClosePacking, c.given("system.phi") ? "system.phi" : size_key,
               fmt::format("phi = {:.6g} is outside (0, {}] that the packing generator can reach (random close "
-                          "packing)", sys.phi, kRandomClosePacking));
+                          "packing)",
+                          sys.phi, kRandomClosePacking));
   if (const double avail = mem_available(); avail > 0) {
     const double need = static_cast<double>(sys.N) * kBytesPerParticle;
     const bool from_init = sys.init != "pack";  // the count came from the data file's header
-    c.require(need <= avail, from_init ? "system.init" : c.given("system.N") ? "system.N" : size_key,
+    c.require(need <= avail,
+              from_init             ? "system.init"
+              : c.given("system.N") ? "system.N"
+                                    : size_key,
               fmt::format("N = {}{} needs about {} (~1 KB per particle) but only {} is available", sys.N,
                           from_init ? fmt::format(" (the atom count of '{}')", sys.init) : "", gb(need), gb(avail)));
   }
@@ -160,8 +167,8 @@ void check_system(const Scene& s, const Checker& c) {
   const double range = reach + s.integrator.skin;
   c.require(sys.L >= 2.0 * range, size_key,
             fmt::format("box edge L = {:.6g} (N = {}, phi = {:.6g}) is smaller than twice the interaction "
-                        "range 2*({} + skin {}) = {}", sys.L, sys.N, sys.phi, reach, s.integrator.skin,
-                        2.0 * range));
+                        "range 2*({} + skin {}) = {}",
+                        sys.L, sys.N, sys.phi, reach, s.integrator.skin, 2.0 * range));
 }
 
 void check_physics(const Scene& s, const Checker& c) {
@@ -199,8 +206,7 @@ void check_run(const Scene& s, const Checker& c) {
   const auto& in = s.integrator;
   c.one_of(in.type, {"verlet", "implicit", "overdamped"}, "integrator.type");
   c.require(in.dt >= 0, "integrator.dt", fmt::format("must be > 0 or \"auto\", got {}", in.dt));
-  c.require(in.safety > 0 && in.safety <= 1, "integrator.safety",
-            fmt::format("must be in (0, 1], got {}", in.safety));
+  c.require(in.safety > 0 && in.safety <= 1, "integrator.safety", fmt::format("must be in (0, 1], got {}", in.safety));
   c.require(in.skin >= 0, "integrator.skin", fmt::format("must be >= 0, got {}", in.skin));
   c.require(in.theta >= 0.5 && in.theta <= 1, "integrator.theta",
             fmt::format("must be in [0.5, 1] (unconditionally stable damping), got {}", in.theta));
@@ -222,7 +228,8 @@ void check_run(const Scene& s, const Checker& c) {
   const auto& o = s.output;
   c.require(!o.file.empty(), "output.file", "must not be empty");
   if (const int ch = control_character(o.file); ch >= 0)
-    c.fail("output.file", fmt::format("the name holds the control character \\x{:02x} {}", ch, kControlCharacterReason));
+    c.fail("output.file",
+           fmt::format("the name holds the control character \\x{:02x} {}", ch, kControlCharacterReason));
   c.require(o.sample_every > 0, "output.sample_every", fmt::format("must be > 0, got {}", o.sample_every));
   c.require(o.stress_every >= 1, "output.stress_every", fmt::format("must be >= 1, got {}", o.stress_every));
   c.require(o.checkpoint_every >= 0, "output.checkpoint_every",
@@ -262,9 +269,9 @@ void check_step_counts(const Scene& s, const Checker& c) {
                                                   {"analysis.sample_every", s.analysis.sample_every},
                                                   {"run.check_window", s.run.check_dt ? s.run.check_window : 0.0}};
   if (ph.steps_of(s.run.strain) < 1)
-    c.fail("run.strain", fmt::format("{:g} is less than one step of dt {:.4g}{} (strain {:.3g} a step): nothing would run",
-                                     s.run.strain, ph.dt, ph.rate > 0 ? fmt::format(" at rate {:g}", ph.rate) : "",
-                                     per_step));
+    c.fail("run.strain",
+           fmt::format("{:g} is less than one step of dt {:.4g}{} (strain {:.3g} a step): nothing would run",
+                       s.run.strain, ph.dt, ph.rate > 0 ? fmt::format(" at rate {:g}", ph.rate) : "", per_step));
   for (const auto& [key, span] : spans)
     if (!(span / per_step <= Physics::kMaxSteps))
       c.fail(key, fmt::format("{:g} is {:.3g} steps of dt {:.4g}{}: more than 2^53, which the step counter and the "
@@ -280,7 +287,7 @@ void resolve_scene(Scene& s, const Origins& given, const std::string& scene_path
   resolve_size(s, c, s.system.init != "pack");
   check_physics(s, c);
   check_run(s, c);
-  check_system(s, c);  // the box check needs the validated lubrication and skin values
+  check_system(s, c);       // the box check needs the validated lubrication and skin values
   check_step_counts(s, c);  // last: the time step needs everything else
 }
 

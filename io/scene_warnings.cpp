@@ -24,9 +24,10 @@ std::vector<std::string> scene_warnings(const Scene& s) {
         "contact.damping_ratio > 0 with kT > 0 but without lubrication and its noise breaks fluctuation-dissipation "
         "(FDT): the dashpot's noise is drawn with the lubrication's pair noise");
   if (s.run.strain <= s.run.strain_min)
-    w.push_back(fmt::format("run.strain = {:g} <= run.strain_min = {:g}: no sample will be averaged (raise run.strain "
-                            "or lower run.strain_min)",
-                            s.run.strain, s.run.strain_min));
+    w.push_back(
+        fmt::format("run.strain = {:g} <= run.strain_min = {:g}: no sample will be averaged (raise run.strain "
+                    "or lower run.strain_min)",
+                    s.run.strain, s.run.strain_min));
   const ValidationParams& v = s.validation;
   const std::pair<bool, const char*> artefacts[] = {
       {v.lammps_rotation, "validation.lammps_rotation"},
@@ -37,7 +38,8 @@ std::vector<std::string> scene_warnings(const Scene& s) {
       {v.contact_point_flow, "validation.contact_point_flow"},
       {v.friction_cap_with_dashpot, "validation.friction_cap_with_dashpot"}};
   for (const auto& [on, key] : artefacts)
-    if (on) w.push_back(std::string(key) + " = true reproduces a LAMMPS artefact for validation, not model.md's physics");
+    if (on)
+      w.push_back(std::string(key) + " = true reproduces a LAMMPS artefact for validation, not model.md's physics");
   return w;
 }
 

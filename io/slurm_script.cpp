@@ -22,8 +22,10 @@ void check_option(const std::string& what, const std::string& value) {
 std::string common_lines(const SlurmJob& job) {
   check_option("job name", job.name);
   std::string s = fmt::format("#SBATCH --job-name={}\n", job.name);
-  if (!job.partition.empty()) check_option("--partition", job.partition), s += fmt::format("#SBATCH --partition={}\n", job.partition);
-  if (!job.account.empty()) check_option("--account", job.account), s += fmt::format("#SBATCH --account={}\n", job.account);
+  if (!job.partition.empty())
+    check_option("--partition", job.partition), s += fmt::format("#SBATCH --partition={}\n", job.partition);
+  if (!job.account.empty())
+    check_option("--account", job.account), s += fmt::format("#SBATCH --account={}\n", job.account);
   for (const auto& o : job.sbatch) {
     check_option("--sbatch", o);
     if (o.rfind("--", 0) != 0 || o.size() < 3)

@@ -10,15 +10,15 @@
 namespace thicken::io {
 
 struct SlurmJob {
-  std::string name;                  // --job-name
-  std::string exe;                   // the thicken executable, absolute
-  std::string sweep;                 // the sweep file, absolute
-  std::string log_dir;               // where Slurm writes each task's stdout and stderr
-  std::vector<std::size_t> points;   // array indices: the sweep's point indices to run
-  int cpus_per_task = 1;             // the sweep's threads
+  std::string name;                      // --job-name
+  std::string exe;                       // the thicken executable, absolute
+  std::string sweep;                     // the sweep file, absolute
+  std::string log_dir;                   // where Slurm writes each task's stdout and stderr
+  std::vector<std::size_t> points;       // array indices: the sweep's point indices to run
+  int cpus_per_task = 1;                 // the sweep's threads
   std::string partition, time, account;  // empty: the cluster's defaults
-  std::vector<std::string> sbatch;   // further sbatch options, each "--key=value" or "--flag"
-  bool retry_failed = false;         // tasks run failed points again
+  std::vector<std::string> sbatch;       // further sbatch options, each "--key=value" or "--flag"
+  bool retry_failed = false;             // tasks run failed points again
 };
 
 // "0-3,5,7-8": the indices, sorted and unique, as Slurm's --array list.

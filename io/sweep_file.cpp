@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
-#include <toml++/toml.h>
 
 #include "engine/errors.hpp"
 #include "io/scene.hpp"
@@ -90,7 +90,8 @@ SweepRefine read_refine(const toml::node* node, const SweepSpec& s, const std::s
   r.by = by->get();
   const auto threshold = (*t)["threshold"].value<double>();
   if (!threshold || !(*threshold > 0) || !std::isfinite(*threshold) || (*t)["threshold"].is_boolean())
-    fail(path, "refine.threshold", "required: the change of `by` between neighbours that gets a point between them (> 0)");
+    fail(path, "refine.threshold",
+         "required: the change of `by` between neighbours that gets a point between them (> 0)");
   r.threshold = *threshold;
   if (t->contains("rounds")) {
     const auto* n = (*t)["rounds"].as_integer();
@@ -122,8 +123,8 @@ SweepSpec read_sweep(const std::string& path) {
   SweepSpec s;
   s.file = path;
   const fs::path dir = fs::path(path).parent_path();
-  static const std::set<std::string> known = {"scene",            "output", "jobs", "threads",
-                                              "checkpoint_every", "set",    "grid", "zip", "refine"};
+  static const std::set<std::string> known = {"scene", "output", "jobs", "threads", "checkpoint_every",
+                                              "set",   "grid",   "zip",  "refine"};
   for (const auto& [k, node] : root)
     if (!known.count(std::string(k.str())))
       fail(path, std::string(k.str()),
@@ -204,8 +205,9 @@ SweepSpec read_sweep(const std::string& path) {
   double points = s.zip.empty() ? 1 : double(s.zip.front().second.size());
   for (const auto& [key, values] : s.grid) points *= double(values.size());
   if (points > kMaxSweepPoints)
-    fail(path, "grid", fmt::format("{:.0f} points is more than {} in one sweep; split it into several sweep files",
-                                   points, kMaxSweepPoints));
+    fail(path, "grid",
+         fmt::format("{:.0f} points is more than {} in one sweep; split it into several sweep files", points,
+                     kMaxSweepPoints));
   return s;
 }
 
@@ -239,7 +241,8 @@ std::vector<SweepPoint> expand_sweep(const SweepSpec& spec) {
     for (;;) {
       std::vector<std::pair<std::string, double>> values;
       for (const auto& [key, list] : spec.zip) values.emplace_back(key, list[e]);
-      for (std::size_t g = 0; g < spec.grid.size(); ++g) values.emplace_back(spec.grid[g].first, spec.grid[g].second[idx[g]]);
+      for (std::size_t g = 0; g < spec.grid.size(); ++g)
+        values.emplace_back(spec.grid[g].first, spec.grid[g].second[idx[g]]);
       SweepPoint p = make_point(spec, values);
       if (const auto [it, fresh] = named.emplace(p.name, points.size()); !fresh)
         throw InputError(fmt::format("{}: point {}: has the name of point {}; every point needs a name of its own",

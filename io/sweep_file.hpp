@@ -46,23 +46,23 @@ struct SweepRefine {
 };
 
 struct SweepSpec {
-  std::string file;                  // the sweep file
-  std::string scene;                 // base scene, resolved
-  std::string output;                // folder, resolved
-  int jobs = 0, threads = 0;         // 0: the defaults (docs/sweeps.md: jobs = cores, threads = 1)
-  double checkpoint_every = 1.0;     // strain
-  std::vector<std::string> sets;     // "table.key=value", in file order
+  std::string file;               // the sweep file
+  std::string scene;              // base scene, resolved
+  std::string output;             // folder, resolved
+  int jobs = 0, threads = 0;      // 0: the defaults (docs/sweeps.md: jobs = cores, threads = 1)
+  double checkpoint_every = 1.0;  // strain
+  std::vector<std::string> sets;  // "table.key=value", in file order
   std::vector<std::pair<std::string, std::vector<double>>> grid;  // key, values; keys sorted
   std::vector<std::pair<std::string, std::vector<double>>> zip;   // key, values (one length); keys sorted
   std::optional<SweepRefine> refine;
 };
 
 struct SweepPoint {
-  std::string name;                                   // "rate-0.5_N-1688": file names in the folder, unique
-  std::vector<std::pair<std::string, double>> values; // the zip's then the grid's keys' values at this point
-  std::vector<std::string> sets;                      // every override, fixed ones first
-  Scene scene;                                        // resolved and validated
-  int depth = 0;                                      // 0: listed; d: refined from points of depth < d
+  std::string name;                                    // "rate-0.5_N-1688": file names in the folder, unique
+  std::vector<std::pair<std::string, double>> values;  // the zip's then the grid's keys' values at this point
+  std::vector<std::string> sets;                       // every override, fixed ones first
+  Scene scene;                                         // resolved and validated
+  int depth = 0;                                       // 0: listed; d: refined from points of depth < d
 };
 
 // InputError naming the sweep file, the key and the reason for anything malformed.

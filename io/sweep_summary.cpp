@@ -93,7 +93,7 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   r.name = p.name;
   r.status = status;
   r.values = p.values;
-  if (output.empty()) return r;  // a point without results
+  if (output.empty()) return r;               // a point without results
   const h5::File f = h5::File::open(output);  // InputError when it is missing or damaged
   if (!f.exists("summary")) return r;
   r.figures = read_run_figures(f);
@@ -196,9 +196,10 @@ void write_sweep_table(const std::vector<SweepRow>& rows, const std::string& csv
     g.set_attr("stopped_on", joined(stops, "\n"));
     g.set_attr("rows", static_cast<std::int64_t>(rows.size()));
     g.set_attr("grid_keys", joined(keys, " "));
-    write_columns(g, keys, [&](std::size_t i, const std::string& k) { return value(rows[i].values, k); }, rows.size());
-    write_columns(g, columns, [&](std::size_t i, const std::string& c) { return value(rows[i].figures, c); },
-                  rows.size());
+    write_columns(
+        g, keys, [&](std::size_t i, const std::string& k) { return value(rows[i].values, k); }, rows.size());
+    write_columns(
+        g, columns, [&](std::size_t i, const std::string& c) { return value(rows[i].figures, c); }, rows.size());
     auto c = f.group("combined");
     std::vector<std::string> points;
     std::vector<std::int64_t> seeds;
@@ -207,13 +208,15 @@ void write_sweep_table(const std::vector<SweepRow>& rows, const std::string& csv
     c.set_attr("rows", static_cast<std::int64_t>(combined.size()));
     c.set_attr("grid_keys", joined(ckeys, " "));
     c.set_attr("seed_key", kSeedKey);
-    c.set_attr("definition", "points that differ only in the seed key as one row: each figure with an _error "
-                             "combined by analysis/repeats.hpp (weighted mean, error at least the seeds' spread)");
-    write_columns(c, ckeys, [&](std::size_t i, const std::string& k) { return value(combined[i].values, k); },
-                  combined.size());
+    c.set_attr("definition",
+               "points that differ only in the seed key as one row: each figure with an _error "
+               "combined by analysis/repeats.hpp (weighted mean, error at least the seeds' spread)");
+    write_columns(
+        c, ckeys, [&](std::size_t i, const std::string& k) { return value(combined[i].values, k); }, combined.size());
     c.create_dataset<std::int64_t>("seeds").append(seeds);
-    write_columns(c, ccolumns, [&](std::size_t i, const std::string& k) { return value(combined[i].figures, k); },
-                  combined.size());
+    write_columns(
+        c, ccolumns, [&](std::size_t i, const std::string& k) { return value(combined[i].figures, k); },
+        combined.size());
     f.close();
   }
   if (const auto ec = replace_file(tmp, h5))

@@ -41,9 +41,10 @@ void check_toml_nesting(std::string_view text, const std::string& where) {
   std::size_t parts = 1, line = 1;
   auto deeper = [&](std::size_t depth) {
     if (depth > kMaxTomlNesting)
-      throw InputError(one_line(fmt::format("{}:{}: nesting: a table header, dotted key, array or inline table nested "
-                                            "more than {} levels deep (thicken's files nest 3)",
-                                            where, line, kMaxTomlNesting)));
+      throw InputError(
+          one_line(fmt::format("{}:{}: nesting: a table header, dotted key, array or inline table nested "
+                               "more than {} levels deep (thicken's files nest 3)",
+                               where, line, kMaxTomlNesting)));
   };
   const auto top = [&] { return open.empty() ? '\0' : open.back(); };
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -39,8 +39,9 @@ TrajectoryWriter::TrajectoryWriter(h5::File& file, std::size_t n, const std::str
   auto box = all.group("box");
   box.set_attr("dimension", std::int64_t{3});
   box.set_attr("boundary", std::vector<std::string>{"periodic", "periodic", "periodic"});
-  box.set_attr("lees_edwards", "edges/value holds the box vectors a = (Lx,0,0), b = (0,Ly,0), "
-                               "c = (le_offset,0,Lz): the image above (z + Lz) is shifted by le_offset in x");
+  box.set_attr("lees_edwards",
+               "edges/value holds the box vectors a = (Lx,0,0), b = (0,Ly,0), "
+               "c = (le_offset,0,Lz): the image above (z + Lz) is shifted by le_offset in x");
   edges_ = element(box, "edges", h5::Type::Double, {3, 3});
   position_ = element(all, "position", h5::Type::Double, {n, 3});
   position_.value.set_attr("definition", "wrapped into [0, L) the Lees-Edwards way; tag order");
@@ -120,7 +121,8 @@ void TrajectoryWriter::append(const analysis::Snapshot& s, std::int64_t step, co
   edges_.value.append<double>({s.L[0], 0, 0, 0, s.L[1], 0, s.le_offset, 0, s.L[2]});
   strain_.value.append(s.strain);
   offset_.value.append(s.le_offset);
-  for (Element* e : {&position_, &velocity_, &image_, &virial_, &edges_, &strain_, &offset_}) append_time(*e, step, s.time);
+  for (Element* e : {&position_, &velocity_, &image_, &virial_, &edges_, &strain_, &offset_})
+    append_time(*e, step, s.time);
 }
 
 namespace {
@@ -133,8 +135,8 @@ struct Layout {
 Layout open_layout(const std::string& path) {
   Layout l{h5::File::open(path)};
   if (!l.file.exists(kPosition))
-    throw InputError(fmt::format("{}: /{}: no trajectory in this file (run with output.trajectory_every > 0)", path,
-                                 kPosition));
+    throw InputError(
+        fmt::format("{}: /{}: no trajectory in this file (run with output.trajectory_every > 0)", path, kPosition));
   const auto pos = l.file.open_dataset(kPosition);
   const auto d = pos.dims();
   if (d.size() != 3 || d[2] != 3)
@@ -144,13 +146,13 @@ Layout open_layout(const std::string& path) {
   // snapshots) before allocating it.
   const double need = 2.0 * 8.0 * double(l.frames) * double(l.n) * 3.0;
   if (const double avail = mem_available(); avail > 0 && need > avail)
-    throw InputError(fmt::format("{}: /{}: {} frames x {} particles need about {:.3g} GB, but only {:.3g} GB is "
-                                 "available",
-                                 path, kPosition, l.frames, l.n, need / 1e9, avail / 1e9));
+    throw InputError(
+        fmt::format("{}: /{}: {} frames x {} particles need about {:.3g} GB, but only {:.3g} GB is "
+                    "available",
+                    path, kPosition, l.frames, l.n, need / 1e9, avail / 1e9));
   for (const char* name : {"observables/strain/value", "observables/le_offset/value", "particles/all/position/time",
                            "particles/all/position/step", "particles/all/box/edges/value"}) {
-    if (!l.file.exists(name))
-      throw InputError(fmt::format("{}: /{}: missing from the trajectory", path, name));
+    if (!l.file.exists(name)) throw InputError(fmt::format("{}: /{}: missing from the trajectory", path, name));
     const auto ds = l.file.open_dataset(name);
     if (ds.rows() != l.frames)
       throw InputError(fmt::format("{}: /{}: {} rows for {} frames of positions", path, name, ds.rows(), l.frames));
@@ -196,12 +198,15 @@ void check_clock(const std::string& path, const Clock& c) {
   for (std::size_t k = 0; k < c.step.size(); ++k) {
     const double* e = &c.edges[9 * k];
     for (int d = 0; d < 3; ++d)
-      if (!(e[4 * d] > 0 && std::isfinite(e[4 * d]))) bad(k, kEdges, fmt::format("box edge {} is not a positive number", e[4 * d]));
+      if (!(e[4 * d] > 0 && std::isfinite(e[4 * d])))
+        bad(k, kEdges, fmt::format("box edge {} is not a positive number", e[4 * d]));
     if (e[1] != 0 || e[2] != 0 || e[3] != 0 || e[5] != 0 || e[7] != 0)
       bad(k, kEdges, "the box vectors are not a = (Lx,0,0), b = (0,Ly,0), c = (offset,0,Lz)");
     const double Lx = e[0], Lz = e[8], tol = 1e-9 * Lx;
-    if (!std::isfinite(c.strain[k])) bad(k, "observables/strain/value", fmt::format("strain {} is not a finite number", c.strain[k]));
-    if (!std::isfinite(c.time[k])) bad(k, "particles/all/position/time", fmt::format("time {} is not a finite number", c.time[k]));
+    if (!std::isfinite(c.strain[k]))
+      bad(k, "observables/strain/value", fmt::format("strain {} is not a finite number", c.strain[k]));
+    if (!std::isfinite(c.time[k]))
+      bad(k, "particles/all/position/time", fmt::format("time {} is not a finite number", c.time[k]));
     if (!std::isfinite(c.offset[k]) || std::abs(e[6] - c.offset[k]) > tol)
       bad(k, "observables/le_offset/value", fmt::format("offset {} is not the box's tilt {}", c.offset[k], e[6]));
     const double apart = std::abs(std::fmod(c.strain[k] * Lz, Lx) - c.offset[k]);
@@ -211,11 +216,14 @@ void check_clock(const std::string& path, const Clock& c) {
                       std::fmod(c.strain[k] * Lz, Lx)));
     if (k == 0) continue;
     if (c.step[k] <= c.step[k - 1])
-      bad(k, "particles/all/position/step", fmt::format("step {} after step {}: frames go forward", c.step[k], c.step[k - 1]));
+      bad(k, "particles/all/position/step",
+          fmt::format("step {} after step {}: frames go forward", c.step[k], c.step[k - 1]));
     if (!(c.time[k] > c.time[k - 1]))
-      bad(k, "particles/all/position/time", fmt::format("time {} after time {}: frames go forward", c.time[k], c.time[k - 1]));
+      bad(k, "particles/all/position/time",
+          fmt::format("time {} after time {}: frames go forward", c.time[k], c.time[k - 1]));
     if (c.strain[k] < c.strain[k - 1])
-      bad(k, "observables/strain/value", fmt::format("strain {} after strain {}: it never decreases", c.strain[k], c.strain[k - 1]));
+      bad(k, "observables/strain/value",
+          fmt::format("strain {} after strain {}: it never decreases", c.strain[k], c.strain[k - 1]));
   }
 }
 
@@ -229,7 +237,8 @@ void check_frame(const std::string& path, std::size_t k, analysis::Snapshot& s) 
   if (!(s.le_offset < s.L[0])) s.le_offset = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     double x = s.x[i], y = s.y[i], z = s.z[i];
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) bad(fmt::format("particle {} has a non-finite position", i));
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      bad(fmt::format("particle {} has a non-finite position", i));
     wrap_lees_edwards(s.L, s.le_offset, x, y, z);  // a no-op on what thicken writes
     if (!(x >= 0 && x < s.L[0] && y >= 0 && y < s.L[1] && z >= 0 && z < s.L[2]))
       bad(fmt::format("particle {} cannot be placed in a box of {} x {} x {}", i, s.L[0], s.L[1], s.L[2]));
@@ -255,9 +264,10 @@ void check_images(const std::string& path, const Layout& l, const Clock& c, std:
     images.advance(s);
     for (std::size_t i = 0; i < 3 * l.n; ++i)
       if (stored[3 * l.n * k + i] != images.image[i])
-        throw InputError(fmt::format("{}: /particles/all/image/value: frame {}: particle {} has image {} along {}, but its "
-                                     "positions frame after frame give {} (a damaged file?)",
-                                     path, k, i / 3, stored[3 * l.n * k + i], "xyz"[i % 3], images.image[i]));
+        throw InputError(
+            fmt::format("{}: /particles/all/image/value: frame {}: particle {} has image {} along {}, but its "
+                        "positions frame after frame give {} (a damaged file?)",
+                        path, k, i / 3, stored[3 * l.n * k + i], "xyz"[i % 3], images.image[i]));
   }
 }
 
@@ -304,9 +314,10 @@ TrajectoryFrame read_trajectory_frame(const std::string& path, std::int64_t fram
     const double* v = &f.velocity[i];
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) ||
         (f.snap.strain != 0 && v[0] == 0 && v[1] == 0 && v[2] == 0))
-      throw InputError(fmt::format("{}: /particles/all/velocity/value: frame {}: particle {} has velocity ({}, {}, {}) "
-                                   "in a sheared frame (a damaged file?)",
-                                   path, u, i / 3, v[0], v[1], v[2]));
+      throw InputError(
+          fmt::format("{}: /particles/all/velocity/value: frame {}: particle {} has velocity ({}, {}, {}) "
+                      "in a sheared frame (a damaged file?)",
+                      path, u, i / 3, v[0], v[1], v[2]));
   }
   check_images(path, l, c, u);
   if (l.file.exists("particles/all/image/value"))

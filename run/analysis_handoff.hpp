@@ -16,8 +16,8 @@ namespace thicken::run {
 class AnalysisHandoff : public Observer {
  public:
   // resumed: the output continues a run, whose results so far are read back for the averages.
-  AnalysisHandoff(io::h5::File& file, const analysis::AnalysisOptions& options, std::size_t queue,
-                  std::uint64_t every, SnapshotFill fill, bool resumed);
+  AnalysisHandoff(io::h5::File& file, const analysis::AnalysisOptions& options, std::size_t queue, std::uint64_t every,
+                  SnapshotFill fill, bool resumed);
 
   void stepped(const Run& run, std::uint64_t k) override;
   void sampled(const Run&, const io::TimeSample&) override { collect(); }

@@ -7,8 +7,8 @@
 namespace thicken::run {
 
 struct DtCheck {
-  double window = 0;               // strain (or time)
-  double eta_dt = 0, err_dt = 0;   // <eta_r> and its standard error at dt
+  double window = 0;              // strain (or time)
+  double eta_dt = 0, err_dt = 0;  // <eta_r> and its standard error at dt
   double eta_half = 0, err_half = 0;
   double difference() const { return eta_dt - eta_half; }
 };

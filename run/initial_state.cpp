@@ -23,9 +23,10 @@ InitialState make_initial_state(const Scene& scene) {
   // the diameters need the whole file.
   for (std::size_t i = 0; i < d.size(); ++i)
     if (std::abs(d.diameter[i] - 1.0) > 1e-9)
-      throw InputError(fmt::format("{}: system.init: atom {} has diameter {}; thicken's spheres are "
-                                   "monodisperse with d = 1",
-                                   scene.system.init, d.id[i], d.diameter[i]));
+      throw InputError(
+          fmt::format("{}: system.init: atom {} has diameter {}; thicken's spheres are "
+                      "monodisperse with d = 1",
+                      scene.system.init, d.id[i], d.diameter[i]));
   for (int a = 0; a < 3; ++a) st.L[a] = d.length(a);
   st.x.resize(d.size()), st.y.resize(d.size()), st.z.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) {

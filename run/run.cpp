@@ -90,9 +90,12 @@ double Run::elapsed() const {
 
 std::string Run::stopped_on() const {
   switch (ending_) {
-    case Ending::strain: return "strain";
-    case Ending::stop_rule: return stopped_by_;
-    default: return "failure";
+    case Ending::strain:
+      return "strain";
+    case Ending::stop_rule:
+      return stopped_by_;
+    default:
+      return "failure";
   }
 }
 

@@ -47,10 +47,11 @@ RunStart start_run(const Scene& scene, const std::string& restart) {
   // A checkpoint at the end of the run restarted into a new output would have nothing to average:
   // its output is gone (or was not this run's), and only a rerun can make the averages again.
   if (saved && !resume && sim.steps() >= cadence.total)
-    throw InputError(fmt::format("{}: --restart: the checkpoint is at the end of the run (step {}), but {} does not "
-                                 "hold the run it belongs to (missing, another run's, or cut short by a crash), so "
-                                 "there is nothing to compute the averages from: run again without --restart",
-                                 restart, sim.steps(), scene.output.file));
+    throw InputError(
+        fmt::format("{}: --restart: the checkpoint is at the end of the run (step {}), but {} does not "
+                    "hold the run it belongs to (missing, another run's, or cut short by a crash), so "
+                    "there is nothing to compute the averages from: run again without --restart",
+                    restart, sim.steps(), scene.output.file));
   return RunStart{scene, restart, at_checkpoint, resume, std::move(sim), cadence};
 }
 

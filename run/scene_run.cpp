@@ -111,11 +111,10 @@ void SceneRun::finish() {
   write_sxz_spectrum(out_, series(), s.analysis.welch_segment, sample_interval);
   out_.flush();
   if (io::file_identity(s.output.file) != identity_)
-    throw IoError(fmt::format("{}: the output was removed or replaced by another program while the run wrote it: what "
-                              "the run wrote is not there{}",
-                              s.output.file,
-                              start_.cadence.checkpoint ? "; its last checkpoint is whole: run again with --restart"
-                                                        : ""));
+    throw IoError(fmt::format(
+        "{}: the output was removed or replaced by another program while the run wrote it: what "
+        "the run wrote is not there{}",
+        s.output.file, start_.cadence.checkpoint ? "; its last checkpoint is whole: run again with --restart" : ""));
 }
 
 std::optional<analysis::HandoffStats> SceneRun::analysis_stats() const {

@@ -25,8 +25,8 @@ void write_series_summary(io::RunOutput& out, const Series& ser, const Simulatio
     const double offset = eta_r_total_offset(ph, phi);
     sum.set_attr("eta_r_total_mean", e.mean + offset);
     sum.set_attr("eta_r_total_error", e.error);
-    sum.set_attr("eta_r_total_definition", fmt::format("eta_r + 1 (solvent) + {:.4g} (Einstein's 2.5 phi{})", offset - 1,
-                                                       ph.one_body_stresslet ? ", already in eta_r" : ""));
+    sum.set_attr("eta_r_total_definition", fmt::format("eta_r + 1 (solvent) + {:.4g} (Einstein's 2.5 phi{})",
+                                                       offset - 1, ph.one_body_stresslet ? ", already in eta_r" : ""));
   }
   put("sigma_xz", ser.sxz);
   put("N1", ser.n1);
@@ -69,8 +69,9 @@ void write_sxz_spectrum(io::RunOutput& out, const Series& ser, int welch_segment
   analysis::WelchOptions wo;
   wo.segment = std::min<int>(welch_segment, static_cast<int>(w.size()));
   io::write_spectrum(out.file(), analysis::welch(w, 1.0 / interval, wo), "sxz");
-  out.file().open_group("spectrum").set_attr("samples", whole ? "all samples (too few after strain_min)"
-                                                                 : "samples with strain > strain_min");
+  out.file()
+      .open_group("spectrum")
+      .set_attr("samples", whole ? "all samples (too few after strain_min)" : "samples with strain > strain_min");
 }
 
 }  // namespace thicken::run

@@ -26,8 +26,7 @@ inline Snapshot cubic_lattice(int n, double a) {
 }
 
 // Uniform random positions in a box of edge L (a dense overlapping "gas"), optional radii.
-inline Snapshot random_config(std::size_t n, double L, std::uint64_t seed, bool polydisperse,
-                              double le_offset) {
+inline Snapshot random_config(std::size_t n, double L, std::uint64_t seed, bool polydisperse, double le_offset) {
   Snapshot s;
   s.L[0] = L;
   s.L[1] = 0.9 * L;

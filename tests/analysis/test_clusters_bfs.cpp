@@ -42,8 +42,7 @@ BfsClusters bfs(const ContactGraph& g, const std::vector<std::uint8_t>& member) 
       for (std::int64_t e = g.offset[i]; e < g.offset[i + 1]; ++e) {
         const std::size_t j = g.neighbour[e];
         if (!member[j]) continue;
-        const Image oj = {off[i][0] + g.shift[e].a, off[i][1] + g.shift[e].b,
-                          off[i][2] + g.shift[e].c};
+        const Image oj = {off[i][0] + g.shift[e].a, off[i][1] + g.shift[e].b, off[i][2] + g.shift[e].c};
         if (out.comp[j] < 0) {
           out.comp[j] = c;
           off[j] = oj;

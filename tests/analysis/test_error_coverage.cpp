@@ -59,9 +59,9 @@ double chi2_quantile(double df, double z) {
 constexpr double kZ975 = 1.959963984540054;
 
 struct Coverage {
-  double V = 0;                      // true variance of the mean
-  double s1 = 0, s2 = 0, chi2 = 0;   // sums of e^2, e^4, ((m - mu)/e)^2
-  double window = 0;                 // sum of (2W + 1)/n: the size of Wolff's correction
+  double V = 0;                     // true variance of the mean
+  double s1 = 0, s2 = 0, chi2 = 0;  // sums of e^2, e^4, ((m - mu)/e)^2
+  double window = 0;                // sum of (2W + 1)/n: the size of Wolff's correction
   int replicas = 0, not_converged = 0;
   void add(double mean, double error, double w = 0, bool converged = true) {
     const double e2 = error * error;
@@ -138,8 +138,9 @@ void expect_rejected(const Coverage& c, const std::string& what) {
 TEST(ErrorCoverage, Ar1LongSeriesMeanAndBootstrap) {
   const double rho = 0.9;  // tau_int = 9.5 samples
   const std::size_t n = 5000;
-  const Runs r = cover(1000, variance_of_mean(n, rho, 1 / (1 - rho * rho)),
-                       [&](std::mt19937_64& g) { return ar1(n, rho, g); }, true, 21);
+  const Runs r = cover(
+      1000, variance_of_mean(n, rho, 1 / (1 - rho * rho)), [&](std::mt19937_64& g) { return ar1(n, rho, g); }, true,
+      21);
   expect_variance_right(r.est, "AR(1) 0.9, estimate_mean");
   expect_chi2_in_range(r.est, "AR(1) 0.9, estimate_mean");
   EXPECT_LE(r.est.not_converged, 0.03 * 1000);  // the split-half check's 1 % false alarms (drift.hpp)
@@ -151,8 +152,9 @@ TEST(ErrorCoverage, Ar1LongSeriesMeanAndBootstrap) {
 TEST(ErrorCoverage, Ar1SlowLongSeries) {
   const double rho = 0.98;  // tau_int = 49.5 samples, n_eff 200
   const std::size_t n = 20000;
-  const Runs r = cover(400, variance_of_mean(n, rho, 1 / (1 - rho * rho)),
-                       [&](std::mt19937_64& g) { return ar1(n, rho, g); }, false, 22);
+  const Runs r = cover(
+      400, variance_of_mean(n, rho, 1 / (1 - rho * rho)), [&](std::mt19937_64& g) { return ar1(n, rho, g); }, false,
+      22);
   expect_variance_right(r.est, "AR(1) 0.98, estimate_mean");
   expect_chi2_in_range(r.est, "AR(1) 0.98, estimate_mean");
   EXPECT_LE(r.est.not_converged, 0.03 * 400);  // the split-half check's 1 % false alarms (drift.hpp)
@@ -161,11 +163,11 @@ TEST(ErrorCoverage, Ar1SlowLongSeries) {
 
 // A two-state signal, as R_k or the stress switching between flowing and thickened states.
 TEST(ErrorCoverage, TelegraphMeanAndBootstrap) {
-  const double flip = 0.025;  // mean dwell 40 samples, tau_int = 19.5
+  const double flip = 0.025;    // mean dwell 40 samples, tau_int = 19.5
   const std::size_t n = 10000;  // n_eff 256
   const double r1 = 1 - 2 * flip;
-  const Runs r = cover(1000, variance_of_mean(n, r1, 1.0), [&](std::mt19937_64& g) { return telegraph(n, flip, g); },
-                       true, 23);
+  const Runs r = cover(
+      1000, variance_of_mean(n, r1, 1.0), [&](std::mt19937_64& g) { return telegraph(n, flip, g); }, true, 23);
   expect_variance_right(r.est, "telegraph, estimate_mean");
   expect_chi2_in_range(r.est, "telegraph, estimate_mean");
   expect_variance_right(r.boot, "telegraph, bootstrap");
@@ -178,8 +180,9 @@ TEST(ErrorCoverage, TelegraphMeanAndBootstrap) {
 // n / (2W + 1) = 5 degrees of freedom): not tested here.
 TEST(ErrorCoverage, ShortSeriesVarianceRightOnAverage) {
   for (const auto& [rho, n] : {std::pair{0.9, std::size_t{1000}}, std::pair{0.98, std::size_t{5000}}}) {
-    const Runs r = cover(1000, variance_of_mean(n, rho, 1 / (1 - rho * rho)),
-                         [&, n = n, rho = rho](std::mt19937_64& g) { return ar1(n, rho, g); }, true, 24);
+    const Runs r = cover(
+        1000, variance_of_mean(n, rho, 1 / (1 - rho * rho)),
+        [&, n = n, rho = rho](std::mt19937_64& g) { return ar1(n, rho, g); }, true, 24);
     const std::string what = "AR(1) " + std::to_string(rho) + ", n " + std::to_string(n);
     expect_variance_right(r.est, what + ", estimate_mean");
     expect_variance_right(r.boot, what + ", bootstrap");
@@ -193,8 +196,9 @@ TEST(ErrorCoverage, ShortSeriesVarianceRightOnAverage) {
 TEST(ErrorCoverage, TooShortSeriesSayNotConverged) {
   for (const std::size_t n : {std::size_t{250}, std::size_t{500}}) {
     const double rho = 0.98;
-    const Runs r = cover(400, variance_of_mean(n, rho, 1 / (1 - rho * rho)),
-                         [&](std::mt19937_64& g) { return ar1(n, rho, g); }, false, 25);
+    const Runs r = cover(
+        400, variance_of_mean(n, rho, 1 / (1 - rho * rho)), [&](std::mt19937_64& g) { return ar1(n, rho, g); }, false,
+        25);
     std::printf("AR(1) 0.98, n %zu: %d of 400 not converged\n", n, r.est.not_converged);
     EXPECT_GT(r.est.not_converged, 0.75 * 400) << "n " << n;
   }

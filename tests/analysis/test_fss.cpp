@@ -96,9 +96,11 @@ TEST(Fss, SitePercolationOnTheCubicLattice) {
   near.bootstrap = 30;
   near.rho_min = first.p.rho_c - 0.01, near.rho_max = first.p.rho_c + 0.01;
   const FssResult r = fit_collapse(d, first.p, {0.003, 0.2, 0.0}, near);
-  std::printf("site percolation: whole range p_c %.4f nu %.3f Q %.3f; window p_c %.4f +- %.4f, nu %.3f +- %.3f, "
-              "Q %.3f (%lld points)\n", first.p.rho_c, first.p.nu, first.quality, r.p.rho_c, r.error.rho_c, r.p.nu,
-              r.error.nu, r.quality, static_cast<long long>(r.points));
+  std::printf(
+      "site percolation: whole range p_c %.4f nu %.3f Q %.3f; window p_c %.4f +- %.4f, nu %.3f +- %.3f, "
+      "Q %.3f (%lld points)\n",
+      first.p.rho_c, first.p.nu, first.quality, r.p.rho_c, r.error.rho_c, r.p.nu, r.error.nu, r.quality,
+      static_cast<long long>(r.points));
   EXPECT_NEAR(first.p.rho_c, 0.3116, 0.003);
   EXPECT_NEAR(first.p.nu, 0.876, 0.05);
   EXPECT_NEAR(r.p.rho_c, 0.3116, 0.003);
@@ -107,9 +109,9 @@ TEST(Fss, SitePercolationOnTheCubicLattice) {
 
 TEST(Fss, NelderMeadFindsTheMinimumOfRosenbrock) {
   bool ok = false;
-  const auto x = nelder_mead([](const std::vector<double>& v) {
-    return 100 * std::pow(v[1] - v[0] * v[0], 2) + std::pow(1 - v[0], 2);
-  }, {-1.2, 1.0}, {0.5, 0.5}, 1e-14, 10000, &ok);
+  const auto x = nelder_mead(
+      [](const std::vector<double>& v) { return 100 * std::pow(v[1] - v[0] * v[0], 2) + std::pow(1 - v[0], 2); },
+      {-1.2, 1.0}, {0.5, 0.5}, 1e-14, 10000, &ok);
   EXPECT_TRUE(ok);
   EXPECT_NEAR(x[0], 1.0, 1e-3);
   EXPECT_NEAR(x[1], 1.0, 2e-3);

@@ -34,8 +34,7 @@ TEST(Json, EscapesAndNumbers) {
 // A real document: the lattice and a random configuration, parsed by /usr/bin/python3 and
 // checked field by field.
 TEST(Json, AnalysisDocumentParsesInPython) {
-  if (std::system("/usr/bin/python3 -c 'import json' > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "no /usr/bin/python3";
+  if (std::system("/usr/bin/python3 -c 'import json' > /dev/null 2>&1") != 0) GTEST_SKIP() << "no /usr/bin/python3";
   AnalysisOptions o;
   o.k = {2, 4, 7};
   o.kcore = true;
@@ -50,8 +49,7 @@ TEST(Json, AnalysisDocumentParsesInPython) {
   so.strain_min = 0.0;
   frames[0].strain = 11.0;
   const RunSummary sum = summarize(frames, so);
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("thicken_json_" + std::to_string(::getpid()) + ".json");
+  const auto path = std::filesystem::temp_directory_path() / ("thicken_json_" + std::to_string(::getpid()) + ".json");
   {
     std::ofstream f(path);
     const std::vector<std::string> src = {"dump \"1\".lammpstrj"};
@@ -68,8 +66,7 @@ TEST(Json, AnalysisDocumentParsesInPython) {
       "assert f[1]['strain']==12.5 and len(f[1]['kcore'])==3; "
       "assert sum(s*c for s,c in f[1]['kneighbour'][0]['cluster_sizes'])==f[1]['kneighbour'][0]['n_kparticles']; "
       "s=d['summary']; assert s['n_samples']==2 and s['kneighbour'][0]['R']['mean']==" +
-      std::string(frames[1].kneighbour[0].percolating ? "1.0" : "0.5") +
-      "; print('ok')\" " + path.string();
+      std::string(frames[1].kneighbour[0].percolating ? "1.0" : "0.5") + "; print('ok')\" " + path.string();
   FILE* p = ::popen(check.c_str(), "r");
   ASSERT_NE(p, nullptr);
   char buf[4096] = {0};

@@ -33,8 +33,7 @@ TEST(KCore, EqualsBrutePeeling) {
   int nontrivial = 0;
   for (const double density : {0.6, 0.9, 1.3}) {
     const double L = 7.0;
-    const Snapshot s =
-        testing::random_config(std::size_t(density * L * L * L), L, rng(), true, 2.0);
+    const Snapshot s = testing::random_config(std::size_t(density * L * L * L), L, rng(), true, 2.0);
     const ContactGraph g = build_contact_graph(s);
     const std::vector<std::int32_t> core = core_numbers(g);
     int maxcore = 0;

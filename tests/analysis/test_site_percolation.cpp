@@ -16,8 +16,7 @@ using testing::Curve;
 using testing::spanning_curve;
 
 // p where a - b changes sign from negative to positive, by linear interpolation; -1 if none.
-double crossing(const std::vector<double>& p, const std::vector<double>& a,
-                const std::vector<double>& b) {
+double crossing(const std::vector<double>& p, const std::vector<double>& a, const std::vector<double>& b) {
   for (std::size_t q = 0; q + 1 < p.size(); ++q) {
     const double d0 = a[q] - b[q], d1 = a[q + 1] - b[q + 1];
     if (d0 <= 0 && d1 > 0) return p[q] + (p[q + 1] - p[q]) * (-d0) / (d1 - d0);
@@ -32,16 +31,15 @@ TEST(SitePercolation, SpanningCurvesCrossNearCriticalPoint) {
   const Curve c16 = spanning_curve(16, 600, ps, 2);
   const Curve c32 = spanning_curve(32, 200, ps, 3);
   for (std::size_t q = 0; q < ps.size(); ++q)
-    std::printf("p=%.2f  R_wrap L=8 %.3f L=16 %.3f L=32 %.3f   R_slab L=8 %.3f L=16 %.3f L=32 %.3f\n",
-                ps[q], c8.wrap[q], c16.wrap[q], c32.wrap[q], c8.slab[q], c16.slab[q], c32.slab[q]);
+    std::printf("p=%.2f  R_wrap L=8 %.3f L=16 %.3f L=32 %.3f   R_slab L=8 %.3f L=16 %.3f L=32 %.3f\n", ps[q],
+                c8.wrap[q], c16.wrap[q], c32.wrap[q], c8.slab[q], c16.slab[q], c32.slab[q]);
   // far from p_c the largest box is decided
   EXPECT_LT(c32.wrap.front(), 0.05);
   EXPECT_GT(c32.wrap.back(), 0.95);
   const double x_wrap = crossing(ps, c32.wrap, c16.wrap);
   const double x_wrap_small = crossing(ps, c16.wrap, c8.wrap);
   const double x_slab = crossing(ps, c32.slab, c16.slab);
-  std::printf("crossings: wrap 16/32 %.4f, wrap 8/16 %.4f, slab 16/32 %.4f\n", x_wrap,
-              x_wrap_small, x_slab);
+  std::printf("crossings: wrap 16/32 %.4f, wrap 8/16 %.4f, slab 16/32 %.4f\n", x_wrap, x_wrap_small, x_slab);
   EXPECT_NEAR(x_wrap, 0.3116, 0.02);
   EXPECT_NEAR(x_wrap_small, 0.3116, 0.03);
   EXPECT_NEAR(x_slab, 0.3116, 0.02);

@@ -98,8 +98,7 @@ struct Case {
 
 // Runs scipy.signal.welch through Debian's interpreter on data written to a temporary file, once
 // for all cases (starting Python with scipy costs a second). Returns one output block per case.
-std::vector<std::string> run_scipy(const std::vector<double>& x, double fs,
-                                   const std::vector<Case>& cases) {
+std::vector<std::string> run_scipy(const std::vector<double>& x, double fs, const std::vector<Case>& cases) {
   const auto dir = std::filesystem::temp_directory_path();
   const std::string stem = "thicken_welch_" + std::to_string(::getpid());
   const auto data = dir / (stem + ".txt");
@@ -158,14 +157,13 @@ TEST(Welch, EqualsScipy) {
   }
   const double fs = 20.0;
   // even and odd segments (Nyquist bin), explicit and zero overlap, a series shorter than a segment
-  const std::vector<Case> cases = {
-      {256, -1, 5000}, {255, -1, 5000}, {128, 100, 5000}, {512, -1, 300}, {64, 0, 4999}};
+  const std::vector<Case> cases = {{256, -1, 5000}, {255, -1, 5000}, {128, 100, 5000}, {512, -1, 300}, {64, 0, 4999}};
   const std::vector<std::string> outs = run_scipy(x, fs, cases);
   ASSERT_EQ(outs.size(), cases.size());
   for (std::size_t ci = 0; ci < cases.size(); ++ci) {
     const Case c = cases[ci];
-    SCOPED_TRACE("segment " + std::to_string(c.seg) + " overlap " + std::to_string(c.overlap) +
-                 " n " + std::to_string(c.n));
+    SCOPED_TRACE("segment " + std::to_string(c.seg) + " overlap " + std::to_string(c.overlap) + " n " +
+                 std::to_string(c.n));
     const std::vector<double> xs(x.begin(), x.begin() + c.n);
     WelchOptions o;
     o.segment = c.seg;

@@ -171,8 +171,9 @@ TEST(Cli, RestartFromACheckpointContinuesBitForBit) {
   // and the stress samples of one run straight to 0.2 (same order, springs, clock and noise).
   const std::string scene = small_scene();
   const fs::path part = tmp("part.h5"), whole = tmp("whole.h5"), rest = tmp("rest.h5");
-  ASSERT_EQ(sh("run " + scene + " --set run.strain=0.15 --set output.checkpoint_every=0.15 --quiet -o " +
-               part.string()).code, 0);
+  ASSERT_EQ(
+      sh("run " + scene + " --set run.strain=0.15 --set output.checkpoint_every=0.15 --quiet -o " + part.string()).code,
+      0);
   ASSERT_TRUE(fs::exists(part.string() + ".ckpt"));
   ASSERT_EQ(sh("run " + scene + " --quiet -o " + whole.string()).code, 0);
   const auto changed = sh("run " + scene + " --set contact.k0=2e5 --restart " + part.string() + ".ckpt -o " +
@@ -228,9 +229,9 @@ TEST(Cli, PackWritesADataFileThatBothEnginesRead) {
   EXPECT_EQ(sh("pack --phi 0.7 -o " + tmp("never.data").string()).code, 2);
   if (std::system("command -v lmp >/dev/null 2>&1") != 0) GTEST_SKIP() << "lmp (Debian lammps) not installed";
   std::ofstream(data.parent_path() / "in.readdata") << "units lj\natom_style sphere\nread_data packed.data\n"
-                                                        "write_data back.data\n";
-  const std::string cmd = "cd '" + data.parent_path().string() +
-                          "' && lmp -in in.readdata -log none -screen none >/dev/null 2>&1";
+                                                       "write_data back.data\n";
+  const std::string cmd =
+      "cd '" + data.parent_path().string() + "' && lmp -in in.readdata -log none -screen none >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   EXPECT_EQ(io::read_lammps_data((data.parent_path() / "back.data").string()).size(), 500u);
 }
@@ -257,7 +258,8 @@ TEST(Cli, NewcomerTraps) {
   const auto short_run = sh("run " + small_scene() + " --set run.strain=0.04 --quiet -o " + out.string());
   EXPECT_EQ(short_run.code, 0) << short_run.out;
   EXPECT_NE(short_run.out.find("run.strain = 0.04 <= run.strain_min = 0.05: no sample will be averaged"),
-            std::string::npos) << short_run.out;
+            std::string::npos)
+      << short_run.out;
 }
 
 TEST(Cli, MoreNewcomerTraps) {
@@ -296,7 +298,8 @@ TEST(Cli, ASecondRunOnALiveOutputIsRefused) {
   const auto second = sh("run " + small_scene() + " --quiet -o " + out.string());
   EXPECT_EQ(second.code, 2) << second.out;
   EXPECT_NE(second.out.find("another run (process " + std::to_string(pid) + ") is writing this output"),
-            std::string::npos) << second.out;
+            std::string::npos)
+      << second.out;
   kill(static_cast<pid_t>(pid), SIGKILL);
   for (int i = 0; i < 100 && kill(static_cast<pid_t>(pid), 0) == 0; ++i) usleep(50000);
   ASSERT_TRUE(fs::exists(lock));  // stale now
@@ -309,7 +312,9 @@ TEST(Cli, ASecondRunOnALiveOutputIsRefused) {
 TEST(Cli, RestartAtTheEndSaysThereIsNothingToRun) {
   const fs::path out = tmp("done.h5");
   ASSERT_EQ(sh("run " + small_scene() + " --set run.strain=0.06 --set output.checkpoint_every=0.03 --quiet -o " +
-               out.string()).code, 0);
+               out.string())
+                .code,
+            0);
   const auto r = sh("run " + small_scene() + " --set run.strain=0.06 --restart " + out.string() + ".ckpt --quiet -o " +
                     out.string());
   EXPECT_EQ(r.code, 0) << r.out;

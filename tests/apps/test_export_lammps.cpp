@@ -24,7 +24,9 @@ namespace {
 
 fs::path tmp(const std::string& name) { return thicken::testing::scratch_path("thicken-test-export", name); }
 
-bool have(const char* program) { return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0; }
+bool have(const char* program) {
+  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
+}
 
 // N = 600 at phi 0.56, rate 5, dt 5e-6: 400 steps (strain 0.01), a stress sample every 10 steps, a
 // dump frame every 100. The packing's closest pairs touch after about 330 steps of affine shear.
@@ -78,8 +80,8 @@ void export_and_run(const fs::path& dir, const std::string& sets, int ranks, con
   ASSERT_EQ(e.code, 0) << e.out;
   const std::string lmp = ranks > 1 ? "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " lmp"
                                     : std::string("lmp");
-  const std::string cmd = "cd '" + dir.string() + "' && " + lmp + " -in in.lammps" + vars +
-                          " -log log.lammps -screen none > lmp.out 2>&1";
+  const std::string cmd =
+      "cd '" + dir.string() + "' && " + lmp + " -in in.lammps" + vars + " -log log.lammps -screen none > lmp.out 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << "\n" << read_text(dir / "lmp.out");
 }
 
@@ -115,8 +117,10 @@ TEST(ExportLammps, WritesOnlyTheTermsTheSceneAsksForAndRefusesWhatLammpsCannotEx
   for (const char* s : {"validation.", "lubrication.pump", "lubrication.squeeze_log"})
     EXPECT_EQ(like.find(std::string("thicken: --set ") + s), std::string::npos) << s;
   // A scene without noise, lubrication or friction has no brownian, no pair modes, no friction.
-  ASSERT_EQ(sh("export lammps " + scene() + " --set thermal.kT=0 --set lubrication.enabled=false --set contact.mu=0 -o " +
-               dir.string()).code, 0);
+  ASSERT_EQ(sh("export lammps " + scene() +
+               " --set thermal.kT=0 --set lubrication.enabled=false --set contact.mu=0 -o " + dir.string())
+                .code,
+            0);
   const std::string bare = read_text(dir / "in.lammps");
   EXPECT_EQ(bare.find("pair_coeff * * brownian"), std::string::npos);
   EXPECT_EQ(bare.find("${seed}"), std::string::npos);
@@ -193,14 +197,16 @@ TEST(ExportLammps, LubricatedStressAgreesStepByStepWithoutNoise) {
   const std::string data = (dir / "initial.data").string();
   const auto thicken_run = [&](const std::string& sets, const std::string& name) {
     const fs::path h5 = dir / name;
-    EXPECT_EQ(sh("run " + scene() + sets + " --set thermal.kT=0 --set system.init=" + data + " --quiet --threads 1 -o " +
-                 h5.string()).code, 0);
+    EXPECT_EQ(sh("run " + scene() + sets + " --set thermal.kT=0 --set system.init=" + data +
+                 " --quiet --threads 1 -o " + h5.string())
+                  .code,
+              0);
     return thicken_sxz(h5);
   };
   const auto lmp = ave_time_column(dir / "stress.txt", 1);
   const auto like = thicken_run(kLikeLammps, "like.h5");
-  const auto model_gap = thicken_run(kLikeLammps + " --set validation.gap_clamp=false --set validation.contact_point_flow=false",
-                                     "model-gap.h5");
+  const auto model_gap = thicken_run(
+      kLikeLammps + " --set validation.gap_clamp=false --set validation.contact_point_flow=false", "model-gap.h5");
   ASSERT_EQ(lmp.size(), 40u);
   ASSERT_EQ(like.size(), lmp.size());
   ASSERT_EQ(model_gap.size(), lmp.size());
@@ -209,8 +215,10 @@ TEST(ExportLammps, LubricatedStressAgreesStepByStepWithoutNoise) {
     worst = std::max(worst, std::abs(like[i] / lmp[i] - 1));
     worst_model = std::max(worst_model, std::abs(model_gap[i] / lmp[i] - 1));
   }
-  std::printf("largest relative sxz difference to LAMMPS over 40 samples: %.2e with every switch, %.2e with "
-              "model.md's gap and flow\n", worst, worst_model);
+  std::printf(
+      "largest relative sxz difference to LAMMPS over 40 samples: %.2e with every switch, %.2e with "
+      "model.md's gap and flow\n",
+      worst, worst_model);
   EXPECT_LT(worst, 2e-3);  // measured 4.3e-4; without the two switches 4.7e-2
   EXPECT_GT(worst_model, 0.02);
 }
@@ -224,8 +232,10 @@ TEST(ExportLammps, ThermalStressAgreesWithinTheNoise) {
   const fs::path dir = tmp("thermal");
   export_and_run(dir / "athermal", kLikeLammps + " --set thermal.kT=0", 1);
   const std::string data = (dir / "athermal" / "initial.data").string();
-  ASSERT_EQ(sh("run " + scene() + kLikeLammps + " --set thermal.kT=0 --set system.init=" + data + " --quiet --threads 1 -o " +
-               (dir / "athermal.h5").string()).code, 0);
+  ASSERT_EQ(sh("run " + scene() + kLikeLammps + " --set thermal.kT=0 --set system.init=" + data +
+               " --quiet --threads 1 -o " + (dir / "athermal.h5").string())
+                .code,
+            0);
   const double lmp0 = mean(ave_time_column(dir / "athermal" / "stress.txt", 1));
   const double thk0 = mean(thicken_sxz(dir / "athermal.h5"));
   std::vector<double> lmp_share, thk_share;
@@ -235,13 +245,16 @@ TEST(ExportLammps, ThermalStressAgreesWithinTheNoise) {
     lmp_share.push_back(mean(ave_time_column(run / "stress.txt", 1)) - lmp0);
     // From LAMMPS' own data file, so that system.seed changes the noise only.
     ASSERT_EQ(sh("run " + scene() + kLikeLammps + " --set system.init=" + data + " --set system.seed=" +
-                 std::to_string(seed) + " --quiet --threads 1 -o " + (run / "thicken.h5").string()).code, 0);
+                 std::to_string(seed) + " --quiet --threads 1 -o " + (run / "thicken.h5").string())
+                  .code,
+              0);
     thk_share.push_back(mean(thicken_sxz(run / "thicken.h5")) - thk0);
   }
   const double err = std::hypot(sd_of_mean(lmp_share), sd_of_mean(thk_share));
-  std::printf("noise's share of <sxz> over the first 400 steps: LAMMPS %.3f +- %.3f, thicken %.3f +- %.3f "
-              "(athermal: LAMMPS %.3f, thicken %.3f)\n",
-              mean(lmp_share), sd_of_mean(lmp_share), mean(thk_share), sd_of_mean(thk_share), lmp0, thk0);
+  std::printf(
+      "noise's share of <sxz> over the first 400 steps: LAMMPS %.3f +- %.3f, thicken %.3f +- %.3f "
+      "(athermal: LAMMPS %.3f, thicken %.3f)\n",
+      mean(lmp_share), sd_of_mean(lmp_share), mean(thk_share), sd_of_mean(thk_share), lmp0, thk0);
   EXPECT_GT(err, 0.0);
   EXPECT_NEAR(mean(lmp_share), mean(thk_share), 4 * err);
 }

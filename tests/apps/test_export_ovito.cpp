@@ -88,7 +88,8 @@ TEST(ExportOvito, FrameDumpAndBondsAgreeWithTheTrajectoryAndItsStress) {
   {
     std::ifstream in(prefix.string() + ".dump");
     std::string line;
-    while (std::getline(in, line) && line.rfind("ITEM: BOX BOUNDS", 0) != 0) {}
+    while (std::getline(in, line) && line.rfind("ITEM: BOX BOUNDS", 0) != 0) {
+    }
     std::getline(in, line), std::getline(in, line);
     std::istringstream(line) >> xz >> xz >> xz;
   }
@@ -96,17 +97,20 @@ TEST(ExportOvito, FrameDumpAndBondsAgreeWithTheTrajectoryAndItsStress) {
   const double Lx = frame.snap.L[0];
   for (std::size_t i = 0; i < atoms.rows.size(); ++i) {
     const double from_dump = atoms.column(i, "x") + atoms.column(i, "ix") * Lx + atoms.column(i, "iz") * xz;
-    const double from_h5 = frame.snap.x[i] + double(frame.image[3 * i]) * Lx + double(frame.image[3 * i + 2]) * frame.snap.le_offset;
+    const double from_h5 =
+        frame.snap.x[i] + double(frame.image[3 * i]) * Lx + double(frame.image[3 * i + 2]) * frame.snap.le_offset;
     EXPECT_NEAR(from_dump, from_h5, 1e-9 * Lx) << "particle " << i;
   }
   EXPECT_GT(degrees, 0.0);
   EXPECT_EQ(degrees, 2.0 * double(bonds.rows.size()));
   for (std::size_t b = 0; b < bonds.rows.size(); ++b) {
-    const auto i = static_cast<std::size_t>(bonds.column(b, "batom1")) - 1, j = static_cast<std::size_t>(bonds.column(b, "batom2")) - 1;
+    const auto i = static_cast<std::size_t>(bonds.column(b, "batom1")) - 1,
+               j = static_cast<std::size_t>(bonds.column(b, "batom2")) - 1;
     ASSERT_LT(i, j);
     ASSERT_LT(j, frame.snap.size());
     // A bond joins two particles in contact: their distance under the minimum (LE) image is below d.
-    double dz = frame.snap.z[j] - frame.snap.z[i], dx = frame.snap.x[j] - frame.snap.x[i], dy = frame.snap.y[j] - frame.snap.y[i];
+    double dz = frame.snap.z[j] - frame.snap.z[i], dx = frame.snap.x[j] - frame.snap.x[i],
+           dy = frame.snap.y[j] - frame.snap.y[i];
     const double Lx = frame.snap.L[0], Ly = frame.snap.L[1], Lz = frame.snap.L[2];
     const double cz = std::round(dz / Lz);
     dz -= cz * Lz, dx -= cz * frame.snap.le_offset;

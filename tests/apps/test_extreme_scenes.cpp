@@ -29,8 +29,8 @@ constexpr double kGuardOverlap = 0.25;
 
 struct Case {
   const char* name;
-  std::string sets;           // --set arguments on top of the base scene
-  bool must_run = true;       // exit 0 required; false: exit 3 (clean stop) is accepted too
+  std::string sets;              // --set arguments on top of the base scene
+  bool must_run = true;          // exit 0 required; false: exit 3 (clean stop) is accepted too
   double bound = kPaperOverlap;  // the largest overlap (in d) a completed run may reach
 };
 
@@ -119,8 +119,10 @@ INSTANTIATE_TEST_SUITE_P(
         // 0.024 here; the overdamped Brownian case has sqrt(kT/k) = 0.032.
         Case{"soft_k0_1e5", "--set contact.k0=1e5", true, kGuardOverlap},
         Case{"stiff_k0_1e9", "--set contact.k0=1e9 --set run.strain=0.005"},
-        Case{"slow_rate_1e-3", "--set flow.rate=1e-3 --set run.strain=1e-4 --set output.sample_every=1e-5 "
-                               "--set analysis.sample_every=5e-5", true, kGuardOverlap},
+        Case{"slow_rate_1e-3",
+             "--set flow.rate=1e-3 --set run.strain=1e-4 --set output.sample_every=1e-5 "
+             "--set analysis.sample_every=5e-5",
+             true, kGuardOverlap},
         Case{"fast_rate_1e3", "--set flow.rate=1e3 --set run.strain=0.1 --set output.sample_every=0.01", true,
              kGuardOverlap},
         Case{"dilute_phi_0.05", "--set system.phi=0.05"},
@@ -128,26 +130,34 @@ INSTANTIATE_TEST_SUITE_P(
         // 1.5 strains of the long suite, close to the guard, so a clean stop is accepted.
         Case{"dense_phi_0.62", "--set system.phi=0.62", false, kGuardOverlap},
         Case{"thin_eta0_0.01", "--set drag.eta0=0.01"},
-        Case{"thick_eta0_100", "--set drag.eta0=100 --set run.strain=0.002 --set output.sample_every=2e-4 "
-                               "--set analysis.sample_every=1e-3"},
+        Case{"thick_eta0_100",
+             "--set drag.eta0=100 --set run.strain=0.002 --set output.sample_every=2e-4 "
+             "--set analysis.sample_every=1e-3"},
         Case{"athermal", "--set thermal.kT=0"},
         // k = 5e4: thermal overlaps sqrt(kT/k) = 0.0045, the 3 % bound is 6.7 of those.
-        Case{"pure_brownian", "--set flow.rate=0 --set contact.k=5e4 --set run.strain=0.05 "
-                              "--set output.sample_every=0.005"},
+        Case{"pure_brownian",
+             "--set flow.rate=0 --set contact.k=5e4 --set run.strain=0.05 "
+             "--set output.sample_every=0.005"},
         Case{"frictionless", "--set contact.mu=0"}, Case{"mu_10", "--set contact.mu=10"},
         Case{"two_particles", "--set system.N=2 --set system.phi=0.001"},
         Case{"implicit_stiff_k0_1e9", "--set integrator.type=implicit --set contact.k0=1e9 --set run.strain=0.005"},
-        Case{"implicit_thick_eta0_100", "--set integrator.type=implicit --set drag.eta0=100 --set run.strain=0.002 "
-                                        "--set output.sample_every=2e-4 --set analysis.sample_every=1e-3"},
-        Case{"overdamped_low_stokes", "--set integrator.type=overdamped --set drag.eta0=100 --set flow.rate=0.5 "
-                                      "--set contact.k0=1e6 --set thermal.lubrication_noise=true "
-                                      "--set run.strain=0.002 --set output.sample_every=2e-4 --set analysis.sample_every=1e-3"},
-        Case{"overdamped_pure_brownian", "--set integrator.type=overdamped --set flow.rate=0 --set contact.k=1e3 "
-                                         "--set run.strain=0.02 --set output.sample_every=0.002", true, kGuardOverlap},
+        Case{"implicit_thick_eta0_100",
+             "--set integrator.type=implicit --set drag.eta0=100 --set run.strain=0.002 "
+             "--set output.sample_every=2e-4 --set analysis.sample_every=1e-3"},
+        Case{"overdamped_low_stokes",
+             "--set integrator.type=overdamped --set drag.eta0=100 --set flow.rate=0.5 "
+             "--set contact.k0=1e6 --set thermal.lubrication_noise=true "
+             "--set run.strain=0.002 --set output.sample_every=2e-4 --set analysis.sample_every=1e-3"},
+        Case{"overdamped_pure_brownian",
+             "--set integrator.type=overdamped --set flow.rate=0 --set contact.k=1e3 "
+             "--set run.strain=0.02 --set output.sample_every=0.002",
+             true, kGuardOverlap},
         // Starts at 10 % overlaps, which the contacts push apart: the bound is the start's (0.1 d, the
         // positions written with 6 digits).
-        Case{"overlaps_10_percent", "--set system.N=200 --set system.phi=0.10471975511965977 --set system.init=\\\"" +
-                                        overlapping_data_file() + "\\\"", true, 0.1005}),
+        Case{"overlaps_10_percent",
+             "--set system.N=200 --set system.phi=0.10471975511965977 --set system.init=\\\"" +
+                 overlapping_data_file() + "\\\"",
+             true, 0.1005}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string s = info.param.name;
       for (char& ch : s)

@@ -29,7 +29,8 @@ fs::path tmp(const std::string& name) { return thicken::testing::scratch_path("t
 std::string scene(const std::string& name, const std::string& extra) {
   const fs::path p = tmp(name);
   std::ofstream(p) << "[system]\nN = 400\nphi = 0.5\nseed = 3\n[flow]\nrate = 5.0\n[contact]\nk0 = 1e5\n"
-                   << "[run]\nstrain = 1.0\nstrain_min = 0.05\n[output]\nsample_every = 0.005\n" << extra;
+                   << "[run]\nstrain = 1.0\nstrain_min = 0.05\n[output]\nsample_every = 0.005\n"
+                   << extra;
   return p.string();
 }
 
@@ -175,7 +176,9 @@ TEST(Concurrency, EveryCommandThatWritesRefusesAFileARunIsWriting) {
   const fs::path live = tmp("live.dump"), lock = tmp("live.dump.lock"), input = tmp("frames.h5");
   for (const auto& p : {live, lock, input}) fs::remove(p);
   ASSERT_EQ(sh("run " + scene("frames.toml", "trajectory_every = 0.005\n") + " --set run.strain=0.01 --quiet -o " +
-               input.string()).code, 0);
+               input.string())
+                .code,
+            0);
   // A run long enough to be still writing when it is killed below (its output named like a dump, so
   // that export ovito's PREFIX.dump can collide with it).
   const std::string cmd = std::string(THICKEN_BINARY_DIR) + "/thicken run " + scene("live.toml", "") +
@@ -188,9 +191,9 @@ TEST(Concurrency, EveryCommandThatWritesRefusesAFileARunIsWriting) {
   ASSERT_TRUE(fs::exists(lock));
   const std::string held = "another run (process " + std::to_string(pid) + ") is writing this output";
   const std::string prefix = (live.parent_path() / live.stem()).string();  // PREFIX.dump is the run's output
-  for (const std::string& args : {"analyze " + input.string() + " -o " + live.string(),
-                                  "pack --N 100 -o " + live.string(), "pack --N 100 -o " + live.string() + ".ckpt",
-                                  "export ovito " + input.string() + " -o " + prefix}) {
+  for (const std::string& args :
+       {"analyze " + input.string() + " -o " + live.string(), "pack --N 100 -o " + live.string(),
+        "pack --N 100 -o " + live.string() + ".ckpt", "export ovito " + input.string() + " -o " + prefix}) {
     const auto r = sh(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(held), std::string::npos) << args << "\n" << r.out;

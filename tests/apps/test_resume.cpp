@@ -42,8 +42,8 @@ TEST(Resume, KilledRepeatedlyAndRestartedEqualsAnUninterruptedRun) {
   int killed = 0, resumed_after_kill = 0, code = -1;
   for (const double t : {0.4, 0.5, 0.6, 0.7, 0.9, 1.2, 2.0, 4.0, 8.0, 600.0}) {
     const bool restart = fs::exists(ckpt);
-    code = testing::run_killed_after(t, "run " + s + " --quiet --threads 1 -o " + part.string() +
-                                   (restart ? " --restart " + ckpt.string() : ""));
+    code = testing::run_killed_after(
+        t, "run " + s + " --quiet --threads 1 -o " + part.string() + (restart ? " --restart " + ckpt.string() : ""));
     resumed_after_kill += restart && killed > 0;
     if (code == 0) break;
     ASSERT_EQ(code, 137) << "attempt after " << t << " s";
@@ -68,14 +68,17 @@ TEST(Resume, RestartIntoANewFileContinuesTheSampleInProgress) {
   ASSERT_EQ(sh("run " + s + " --quiet --threads 1 --set run.strain=0.3 -o " + whole.string()).code, 0);
   // 0.1013 is no multiple of sample_every: the checkpoint at the end falls inside a sample
   ASSERT_EQ(sh("run " + s + " --quiet --threads 1 --set run.strain=0.1013 --set output.checkpoint_every=0.1013 -o " +
-               part.string()).code, 0);
+               part.string())
+                .code,
+            0);
   fs::remove(rest);
   const auto r = sh("run " + s + " --quiet --threads 1 --set run.strain=0.3 --restart " + part.string() + ".ckpt -o " +
                     rest.string());
   ASSERT_EQ(r.code, 0) << r.out;
   // Said, since its averages leave out the samples before the checkpoint.
   EXPECT_NE(r.out.find("warning: " + rest.string() + " does not hold the run of " + part.string() + ".ckpt"),
-            std::string::npos) << r.out;
+            std::string::npos)
+      << r.out;
   const auto a = io::h5::File::open(whole.string()), b = io::h5::File::open(rest.string());
   const auto sa = a.read<double>("timeseries/stress"), sb = b.read<double>("timeseries/stress");
   ASSERT_GT(sb.size(), 6u);

@@ -31,7 +31,8 @@ TEST(StressLog, ThePeersEtaRIsWrittenWhereThickenRunKeepsItsOwn) {
     analysis::Snapshot s;
     s.L[0] = s.L[1] = s.L[2] = 4.9;
     for (int i = 0; i < 125; ++i)
-      s.x.push_back(0.98 * (i % 5) + 0.1), s.y.push_back(0.98 * (i / 5 % 5) + 0.1), s.z.push_back(0.98 * (i / 25) + 0.1);
+      s.x.push_back(0.98 * (i % 5) + 0.1), s.y.push_back(0.98 * (i / 5 % 5) + 0.1),
+          s.z.push_back(0.98 * (i / 25) + 0.1);
     io::DumpWriter w(dump.string());
     for (int step = 0; step <= 300; step += 100) w.write(s, step);
   }
@@ -40,7 +41,8 @@ TEST(StressLog, ThePeersEtaRIsWrittenWhereThickenRunKeepsItsOwn) {
   std::vector<double> late, eta;
   {
     std::ofstream o(log);
-    o << "LAMMPS (29 Sep 2021 - Update 2)\nPer MPI rank memory allocation (min/avg/max) = 12.57 | 12.57 | 12.57 Mbytes\n"
+    o << "LAMMPS (29 Sep 2021 - Update 2)\nPer MPI rank memory allocation (min/avg/max) = 12.57 | 12.57 | 12.57 "
+         "Mbytes\n"
       << "Step Time v_sxz \n";
     for (int step = 0; step <= 300; step += 10) {
       const double sxz = 400 + 50 * std::sin(step / 40.0) + ((step / 10) % 3) * 7.0;

@@ -33,8 +33,11 @@ std::string sweep_file(const std::string& name, const std::string& folder, const
                        const std::string& extra_set = "", double strain = 0.6) {
   const fs::path p = tmp(name);
   std::ofstream(p) << "scene = \"" << THICKEN_SOURCE_DIR << "/scenes/quick.toml\"\noutput = \"" << folder
-                   << "\"\njobs = 2\nthreads = 1\ncheckpoint_every = 0.03\n[set]\nsystem.N = 300\nrun.strain = " << strain << "\n"
-                   << "run.strain_min = 0.1\nanalysis.sample_every = 0.02\n" << extra_set << "[grid]\n" << grid;
+                   << "\"\njobs = 2\nthreads = 1\ncheckpoint_every = 0.03\n[set]\nsystem.N = 300\nrun.strain = "
+                   << strain << "\n"
+                   << "run.strain_min = 0.1\nanalysis.sample_every = 0.02\n"
+                   << extra_set << "[grid]\n"
+                   << grid;
   return p.string();
 }
 
@@ -106,7 +109,9 @@ TEST(Sweep, KilledAndResumedEqualsAnUninterruptedSweep) {
 TEST(Sweep, AnUnreadablePointIsNamedAndTheRestIsPlottedAndTabulated) {
   const fs::path d = tmp("plot-truncated");
   fs::remove_all(d);
-  ASSERT_EQ(sh("sweep " + sweep_file("plot-truncated.toml", d.string(), "flow.rate = [1, 5]\n", "", 0.15) + " --quiet").code, 0);
+  ASSERT_EQ(
+      sh("sweep " + sweep_file("plot-truncated.toml", d.string(), "flow.rate = [1, 5]\n", "", 0.15) + " --quiet").code,
+      0);
   fs::resize_file(d / "rate-5.h5", fs::file_size(d / "rate-5.h5") / 2);
   const auto plot = sh("plot " + d.string());
   EXPECT_EQ(plot.code, 0) << plot.out;

@@ -75,8 +75,8 @@ TEST(SweepPoint, PointByPointThenSummaryEqualsAWholeSweep) {
   const auto summary = sh("sweep " + sp + " --summary");
   ASSERT_EQ(summary.code, 0) << summary.out;
   for (const char* p : kPoints)
-    testing::expect_same_results((whole / (std::string(p) + ".h5")).string(), (parts / (std::string(p) + ".h5")).string(),
-                                 testing::kTimingAttributes);
+    testing::expect_same_results((whole / (std::string(p) + ".h5")).string(),
+                                 (parts / (std::string(p) + ".h5")).string(), testing::kTimingAttributes);
   EXPECT_EQ(table_without_timings(whole / "summary.csv"), table_without_timings(parts / "summary.csv"));
 
   const auto bad = sh("sweep " + sp + " --point 2");

@@ -88,9 +88,11 @@ TEST(TrajectoryH5md, PerParticleVirialsAddUpToTheFramesPairStress) {
     const double volume = f.snap.L[0] * f.snap.L[1] * f.snap.L[2];
     for (int c = 0; c < 6; ++c) {
       double sum = 0, scale = 0;
-      for (std::size_t i = 0; i < f.snap.size(); ++i) sum += f.virial[6 * i + c], scale += std::abs(f.virial[6 * i + c]);
+      for (std::size_t i = 0; i < f.snap.size(); ++i)
+        sum += f.virial[6 * i + c], scale += std::abs(f.virial[6 * i + c]);
       const double pair = stress[6 * row + c] - kinetic[6 * row + c];
-      EXPECT_NEAR(sum / volume, pair, 1e-12 * scale / volume + 1e-12 * std::abs(pair)) << "frame " << k << " component " << c;
+      EXPECT_NEAR(sum / volume, pair, 1e-12 * scale / volume + 1e-12 * std::abs(pair))
+          << "frame " << k << " component " << c;
     }
     ++checked;
   }

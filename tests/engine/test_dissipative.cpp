@@ -293,8 +293,10 @@ TEST(Overdamped, MidpointSchemeSamplesTheBoltzmannPairDistributionNearContact) {
         double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
         sim.box().minimum_image(dx, dy, dz);
         const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        if (r < 1.05) near += 1;
-        else if (r < 1.25) far += 1;
+        if (r < 1.05)
+          near += 1;
+        else if (r < 1.25)
+          far += 1;
       }
   }
   ASSERT_GT(far, 1000);

@@ -116,7 +116,7 @@ void check_equipartition_and_diffusion(const char* noise) {
       ++samples;
     }
   }
-  const double mv2 = v2 / (3.0 * samples * n);       // per component: kT / m = 1
+  const double mv2 = v2 / (3.0 * samples * n);        // per component: kT / m = 1
   const double iw2 = 0.1 * w2 / (3.0 * samples * n);  // per component: kT = 1
   // 200 samples 20 steps (t = 0.04) apart of 3000 components each. The exact O step makes v an OU
   // process: successive samples of v^2 correlate by rho = exp(-2 zeta t/m) = 0.47 (w^2: exp(-2
@@ -189,8 +189,8 @@ TEST(Thermal, BatchedPhiloxEqualsRandom123) {
   ctr[0] = 0, ctr[1] = ~std::uint64_t(0);
   // Steps up to ~0 (beyond 2^63 the counter drops the top bit, but both paths must still agree) and
   // across the 32-bit boundary, where step moves from counter word 2 to word 3.
-  for (std::uint64_t step : {std::uint64_t(0), std::uint64_t(17), ~std::uint64_t(0), rng(),
-                             std::uint64_t(0xffffffff), std::uint64_t(1) << 32}) {
+  for (std::uint64_t step : {std::uint64_t(0), std::uint64_t(17), ~std::uint64_t(0), rng(), std::uint64_t(0xffffffff),
+                             std::uint64_t(1) << 32}) {
     noise.words128_batch(step, ctr.data(), kCount, w0.data(), w1.data());
     for (int m = 0; m < kCount; ++m) {
       const auto a = static_cast<std::uint32_t>(ctr[m] >> 32), b = static_cast<std::uint32_t>(ctr[m]);
@@ -208,7 +208,8 @@ TEST(Thermal, BatchedPhiloxEqualsRandom123) {
       // unit8's uniform numbers are the batch's bits, field by field.
       double g[8];
       noise.unit8(step, a, b, g);
-      for (int k = 0; k < 8; ++k) ASSERT_EQ(g[k], ThermalNoise::uniform16(k < 4 ? w0[m] : w1[m], k % 4)) << m << " " << k;
+      for (int k = 0; k < 8; ++k)
+        ASSERT_EQ(g[k], ThermalNoise::uniform16(k < 4 ? w0[m] : w1[m], k % 4)) << m << " " << k;
     }
   }
 }

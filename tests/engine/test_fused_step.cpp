@@ -68,7 +68,9 @@ ShearedState sheared_state() {
   return u;
 }
 
-std::int64_t chunks_of(const Particles& p) { return (static_cast<std::int64_t>(p.size()) + kChunkRows - 1) / kChunkRows; }
+std::int64_t chunks_of(const Particles& p) {
+  return (static_cast<std::int64_t>(p.size()) + kChunkRows - 1) / kChunkRows;
+}
 
 bool same_bits(std::span<const double> a, std::span<const double> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
@@ -86,7 +88,8 @@ TEST(FusedStep, PrologueCoversEveryChunkOnceAndAStoppedPassLeavesTheForces) {
     CountingPrologue stop(chunks_of(u.p), false);
     const PairForceResult r = forces.compute(u.p, u.box, u.list, 3, 1e-4, true, true, &stop);
     EXPECT_FALSE(r.computed);
-    for (std::int64_t c = 0; c < chunks_of(u.p); ++c) ASSERT_EQ(stop.runs()[c], 1) << "chunk " << c << ", " << threads << " threads";
+    for (std::int64_t c = 0; c < chunks_of(u.p); ++c)
+      ASSERT_EQ(stop.runs()[c], 1) << "chunk " << c << ", " << threads << " threads";
     for (auto* f : {&u.p.fx, &u.p.fy, &u.p.fz, &u.p.tx, &u.p.ty, &u.p.tz})
       for (double v : *f) ASSERT_EQ(v, 7.0) << threads << " threads";
     EXPECT_TRUE(same_bits(u.list.hx, spring));

@@ -145,9 +145,9 @@ TEST(OverdampedStress, BrownianDriftGivesTheViscosityOfInertialDynamics) {
   const Viscosity v = measure("verlet", 2, 41.0, 1);
   const Viscosity o = measure("overdamped", 1, 16.0, 8);
   const double sigma = std::hypot(v.error, o.error);
-  const std::string numbers = "verlet " + std::to_string(v.mean) + " +- " + std::to_string(v.error) +
-                              ", overdamped " + std::to_string(o.mean) + " +- " + std::to_string(o.error) +
-                              " of which the drift " + std::to_string(o.brownian);
+  const std::string numbers = "verlet " + std::to_string(v.mean) + " +- " + std::to_string(v.error) + ", overdamped " +
+                              std::to_string(o.mean) + " +- " + std::to_string(o.error) + " of which the drift " +
+                              std::to_string(o.brownian);
   std::printf("%s; sigma %.4f\n", numbers.c_str(), sigma);
   EXPECT_NEAR(o.mean, v.mean, 3 * sigma) << numbers;
   // The check sees the drift: the overdamped stress without it (its Brownian term is the drift

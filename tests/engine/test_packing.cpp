@@ -18,8 +18,8 @@ namespace {
 using thicken::InputError;
 using thicken::make_packing;
 using thicken::Packing;
-using thicken::PackingOptions;
 using thicken::packing_box_length;
+using thicken::PackingOptions;
 
 // O(N^2) minimum-image reference, independent of the cell list under test.
 double brute_min_distance(const Packing& p) {
@@ -107,8 +107,7 @@ TEST(Packing, ResultIsStatisticallyUniform) {
   const std::int64_t n = 8000;
   const Packing p = make_packing(n, packing_box_length(n, 0.56), 5, one_thread());
   int count[8] = {};
-  for (std::int64_t i = 0; i < n; ++i)
-    ++count[(p.x[i] >= p.L / 2) + 2 * (p.y[i] >= p.L / 2) + 4 * (p.z[i] >= p.L / 2)];
+  for (std::int64_t i = 0; i < n; ++i) ++count[(p.x[i] >= p.L / 2) + 2 * (p.y[i] >= p.L / 2) + 4 * (p.z[i] >= p.L / 2)];
   const double sigma = std::sqrt(n * (1.0 / 8) * (7.0 / 8));
   for (int c : count) EXPECT_NEAR(c, n / 8.0, 5 * sigma);
 }
@@ -164,8 +163,8 @@ TEST(Packing, NonConvergenceThrowsNamingPhi) {
 }
 
 TEST(Packing, SmallSystems) {
-  for (auto [n, L] : {std::pair<std::int64_t, double>{1, 3.0}, {2, 2.5}, {2, 10.0}, {10, 3.0}, {10, 20.0},
-                      {100, 6.0}}) {
+  for (auto [n, L] :
+       {std::pair<std::int64_t, double>{1, 3.0}, {2, 2.5}, {2, 10.0}, {10, 3.0}, {10, 20.0}, {100, 6.0}}) {
     const Packing p = make_packing(n, L, 1);
     ASSERT_EQ(static_cast<std::int64_t>(p.x.size()), n);
     expect_inside_box(p);

@@ -25,7 +25,8 @@ Particles random_particles(std::size_t n, const Box& box, std::uint64_t seed) {
   p.resize(n);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (std::size_t i = 0; i < n; ++i) p.x[i] = u(rng) * box.L[0], p.y[i] = u(rng) * box.L[1], p.z[i] = u(rng) * box.L[2];
+  for (std::size_t i = 0; i < n; ++i)
+    p.x[i] = u(rng) * box.L[0], p.y[i] = u(rng) * box.L[1], p.z[i] = u(rng) * box.L[2];
   return p;
 }
 
@@ -95,8 +96,7 @@ TEST(PairList, RowsAtBothEndsOfTheOrderHoldTheirShareOfPairs) {
   std::vector<double> per_layer(5, 0.0);
   for (std::size_t i = 0; i < p.size(); ++i)
     per_layer[std::min(4, static_cast<int>(p.z[i] / 1.6))] += list.row[i + 1] - list.row[i];
-  for (int l = 0; l < 5; ++l)
-    EXPECT_NEAR(per_layer[l] / static_cast<double>(list.pairs()), 0.2, 0.02) << "layer " << l;
+  for (int l = 0; l < 5; ++l) EXPECT_NEAR(per_layer[l] / static_cast<double>(list.pairs()), 0.2, 0.02) << "layer " << l;
 }
 
 TEST(PairList, NoiseKeysNameEachPairByItsTagsAfterEveryRebuild) {
@@ -116,7 +116,8 @@ TEST(PairList, NoiseKeysNameEachPairByItsTagsAfterEveryRebuild) {
     std::size_t flipped = 0;
     for (std::size_t i = 0; i + 1 < list.row.size(); ++i)
       for (std::int32_t q = list.row[i]; q < list.row[i + 1]; ++q) {
-        const std::uint64_t ti = static_cast<std::uint64_t>(p.tag[i]), tj = static_cast<std::uint64_t>(p.tag[list.col[q]]);
+        const std::uint64_t ti = static_cast<std::uint64_t>(p.tag[i]),
+                            tj = static_cast<std::uint64_t>(p.tag[list.col[q]]);
         ASSERT_EQ(list.noise_key[q], std::min(ti, tj) << 32 | std::max(ti, tj)) << "pair " << q;
         ASSERT_EQ(list.noise_flip[q], ti > tj ? 1 : 0) << "pair " << q;
         flipped += list.noise_flip[q];

@@ -55,7 +55,8 @@ Ref reference(const Particles& p, const Box& box, const Physics& ph, double dash
       const double dv[3] = {p.vx[j] - p.vx[i] + best_s * box.velocity_jump(), p.vy[j] - p.vy[i], p.vz[j] - p.vz[i]};
       const double ws[3] = {p.wx[i] + p.wx[j], p.wy[i] + p.wy[j], p.wz[i] + p.wz[j]};
       const double wd[3] = {p.wx[i] - p.wx[j], p.wy[i] - p.wy[j], p.wz[i] - p.wz[j]};
-      const double cr[3] = {ws[1] * nv[2] - ws[2] * nv[1], ws[2] * nv[0] - ws[0] * nv[2], ws[0] * nv[1] - ws[1] * nv[0]};
+      const double cr[3] = {ws[1] * nv[2] - ws[2] * nv[1], ws[2] * nv[0] - ws[0] * nv[2],
+                            ws[0] * nv[1] - ws[1] * nv[0]};
       double du[3], vn = 0;
       for (int k = 0; k < 3; ++k) du[k] = dv[k] - a * cr[k], vn += dv[k] * nv[k];
       double ut[3];
@@ -109,7 +110,8 @@ Ref reference_friction(const Particles& p, const Box& box, const Physics& ph, co
       const double nv[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
       const double dv[3] = {p.vx[j] - p.vx[i] + best_s * box.velocity_jump(), p.vy[j] - p.vy[i], p.vz[j] - p.vz[i]};
       const double ws[3] = {p.wx[i] + p.wx[j], p.wy[i] + p.wy[j], p.wz[i] + p.wz[j]};
-      const double cr[3] = {ws[1] * nv[2] - ws[2] * nv[1], ws[2] * nv[0] - ws[0] * nv[2], ws[0] * nv[1] - ws[1] * nv[0]};
+      const double cr[3] = {ws[1] * nv[2] - ws[2] * nv[1], ws[2] * nv[0] - ws[0] * nv[2],
+                            ws[0] * nv[1] - ws[1] * nv[0]};
       double du[3], vn = 0;
       for (int k = 0; k < 3; ++k) du[k] = dv[k] - a * cr[k], vn += dv[k] * nv[k];
       const auto key = std::make_pair(int(p.tag[i]), int(p.tag[j]));
@@ -243,8 +245,10 @@ static void expect_friction_equals_reference(double damping_ratio, bool cap_with
     const double len = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
     const double size = overlap > 0 ? 2 * u(rng) * ph.mu * ph.kn * overlap / ph.kt : (u(rng) < 0.5 ? 1e-2 : 0.0);
     for (double& c : h) c *= size / len;
-    if (overlap > 0) ++contacts, ++row_contacts[i];
-    else if (size > 0) ++doomed;
+    if (overlap > 0)
+      ++contacts, ++row_contacts[i];
+    else if (size > 0)
+      ++doomed;
     list.hx[q] = h[0], list.hy[q] = h[1], list.hz[q] = h[2];
     before[{p.tag[i], p.tag[j]}] = h;
     before[{p.tag[j], p.tag[i]}] = {-h[0], -h[1], -h[2]};

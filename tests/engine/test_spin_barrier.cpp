@@ -40,9 +40,7 @@ int rounds_seen_wrong(int nthreads, int rounds, int late_thread = -1) {
 
 }  // namespace
 
-TEST(SpinBarrier, NoThreadLeavesARoundBeforeAllArrived) {
-  EXPECT_EQ(rounds_seen_wrong(2, 20000), 0);
-}
+TEST(SpinBarrier, NoThreadLeavesARoundBeforeAllArrived) { EXPECT_EQ(rounds_seen_wrong(2, 20000), 0); }
 
 TEST(SpinBarrier, HoldsWithMoreThreadsThanCores) {
   const int n = 2 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) + 1;

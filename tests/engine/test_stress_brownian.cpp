@@ -48,8 +48,11 @@ void check_pair_noise_virial(const char* noise) {
   const double xi = h / 0.5 + 1e-3;
   const double a_sq = 6 * M_PI * eta0 * 0.125 / xi, a_sh = 6 * M_PI * eta0 * (0.5 / 6) * std::log(1 / xi);
   const double sn2 = 2 * kT * a_sq / dt, st2 = 2 * kT * a_sh / dt;
-  const double var[6] = {r * r * nx * nx * (nx * nx * sn2 + nz * nz * st2), 0.0, r * r * nz * nz * (nz * nz * sn2 + nx * nx * st2),
-                         r * r * nx * nx * st2 / 4, r * r * (4 * nx * nx * nz * nz * sn2 + std::pow(nz * nz - nx * nx, 2) * st2) / 4,
+  const double var[6] = {r * r * nx * nx * (nx * nx * sn2 + nz * nz * st2),
+                         0.0,
+                         r * r * nz * nz * (nz * nz * sn2 + nx * nx * st2),
+                         r * r * nx * nx * st2 / 4,
+                         r * r * (4 * nx * nx * nz * nz * sn2 + std::pow(nz * nz - nx * nx, 2) * st2) / 4,
                          r * r * nz * nz * st2 / 4};
 
   const int M = 20000;  // independent draws: the pair noise of every step has its own counter

@@ -65,7 +65,8 @@ TEST(KineticStress, ShearedIdealGasHasTheLangevinCovariance) {
     const double sigma = n * std::sqrt(var[c] / (N * M));
     std::printf("sigma_%.2s = %.6f, expected %.6f, off by %.2f sigma\n", kComponentNames + 3 * c, mean[c], expect[c],
                 (mean[c] - expect[c]) / sigma);
-    EXPECT_NEAR(mean[c], expect[c], 3.5 * sigma) << "component " << c << " (" << kComponentNames << "), sigma " << sigma;
+    EXPECT_NEAR(mean[c], expect[c], 3.5 * sigma)
+        << "component " << c << " (" << kComponentNames << "), sigma " << sigma;
   }
   // The band resolves the shear parts: rate/(2g) in sigma_xz is 90 sigma, the 9 % excess of
   // sigma_xx 26 sigma.

@@ -271,13 +271,15 @@ TEST(ValidationSwitches, GapClampAndContactPointFlowGiveLammpsPairForce) {
           const Stress want = pair_lubrication_stress(d[0], d[1], r, rate, clamp, cpf);
           const double scale = std::abs(want[XX]) + std::abs(want[XZ]) + std::abs(want[ZZ]);
           for (int c : {XX, ZZ, XZ})
-            EXPECT_NEAR(got[c], want[c], 1e-12 * scale) << "n = (" << d[0] << ", 0, " << d[1] << "), r = " << r
-                                                        << ", clamp " << clamp << ", contact-point flow " << cpf
-                                                        << ", across " << across << ", component " << c;
+            EXPECT_NEAR(got[c], want[c], 1e-12 * scale)
+                << "n = (" << d[0] << ", 0, " << d[1] << "), r = " << r << ", clamp " << clamp
+                << ", contact-point flow " << cpf << ", across " << across << ", component " << c;
         }
   // The cases exercise each switch: the clamp below delta, the flow at a finite gap; in contact the
   // clamp changes nothing.
-  const auto xz = [&](double r, bool clamp, bool cpf) { return pair_lubrication_stress(0.6, 0.8, r, rate, clamp, cpf)[XZ]; };
+  const auto xz = [&](double r, bool clamp, bool cpf) {
+    return pair_lubrication_stress(0.6, 0.8, r, rate, clamp, cpf)[XZ];
+  };
   EXPECT_GT(xz(1.0002, true, false) / xz(1.0002, false, false), 1.2);
   EXPECT_GT(std::abs(xz(1.2, false, true) / xz(1.2, false, false) - 1), 0.05);
   EXPECT_EQ(xz(0.998, true, false), xz(0.998, false, false));

@@ -34,7 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (v->size() != n) fuzz::broken("particle arrays of different lengths");
     check_offsets(l.row, n, pairs, "pairs/row");
     check_offsets(l.trow, n, pairs, "pairs/trow");
-    if (l.tpair.size() != pairs || l.hy.size() != pairs || l.hz.size() != pairs) fuzz::broken("pair arrays of different lengths");
+    if (l.tpair.size() != pairs || l.hy.size() != pairs || l.hz.size() != pairs)
+      fuzz::broken("pair arrays of different lengths");
     for (std::size_t k = 0; k < pairs; ++k)
       if (l.col[k] < 0 || static_cast<std::size_t>(l.col[k]) >= n || l.tpair[k] < 0 ||
           static_cast<std::size_t>(l.tpair[k]) >= pairs)

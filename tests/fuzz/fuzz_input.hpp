@@ -22,7 +22,10 @@ inline const std::filesystem::path& scratch() {
     const char* t = std::getenv("TMPDIR");
     auto d = std::filesystem::path(t && *t ? t : "/tmp") / ("thicken-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
-    std::atexit([] { std::error_code ec; std::filesystem::remove_all(scratch(), ec); });
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(scratch(), ec);
+    });
     return d;
   }();
   return dir;
@@ -50,7 +53,8 @@ void expect_input_error_or_success(F&& f) {
     f();
   } catch (const InputError& e) {
     const std::string_view m = e.what();
-    if (m.empty() || m.find('\n') != std::string_view::npos) broken("InputError message is not one line: " + std::string(m));
+    if (m.empty() || m.find('\n') != std::string_view::npos)
+      broken("InputError message is not one line: " + std::string(m));
   }
 }
 

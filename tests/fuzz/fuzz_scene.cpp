@@ -25,7 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       rest = rest.substr(next + 1);
     }
   }
-  const std::string path = fuzz::write_input("scene.toml", reinterpret_cast<const std::uint8_t*>(toml.data()), toml.size());
+  const std::string path =
+      fuzz::write_input("scene.toml", reinterpret_cast<const std::uint8_t*>(toml.data()), toml.size());
   fuzz::expect_input_error_or_success([&] {
     const Scene s = io::load_scene(path, sets);
     const auto& sys = s.system;
@@ -33,8 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fuzz::broken("inconsistent system: N " + std::to_string(sys.N) + ", L " + std::to_string(sys.L) + ", phi " +
                    std::to_string(sys.phi));
     const std::string resolved = io::scene_to_toml(s);
-    const std::string again_path = fuzz::write_input("resolved.toml", reinterpret_cast<const std::uint8_t*>(resolved.data()),
-                                                     resolved.size());
+    const std::string again_path =
+        fuzz::write_input("resolved.toml", reinterpret_cast<const std::uint8_t*>(resolved.data()), resolved.size());
     Scene again;
     try {
       again = io::load_scene(again_path);

@@ -55,22 +55,33 @@ const T& pick(FuzzedDataProvider& p, const std::vector<T>& v) {
 // A value a reader may meet in a damaged file.
 inline double odd_double(FuzzedDataProvider& p) {
   switch (p.ConsumeIntegralInRange(0, 7)) {
-    case 0: return std::numeric_limits<double>::quiet_NaN();
-    case 1: return p.ConsumeBool() ? INFINITY : -INFINITY;
-    case 2: return p.ConsumeBool() ? 1e300 : -1e300;
-    case 3: return 0.0;
-    case 4: return -1.0;
-    case 5: return static_cast<double>(p.ConsumeIntegralInRange<std::int64_t>(-3, 64));
-    default: return p.ConsumeFloatingPoint<double>();
+    case 0:
+      return std::numeric_limits<double>::quiet_NaN();
+    case 1:
+      return p.ConsumeBool() ? INFINITY : -INFINITY;
+    case 2:
+      return p.ConsumeBool() ? 1e300 : -1e300;
+    case 3:
+      return 0.0;
+    case 4:
+      return -1.0;
+    case 5:
+      return static_cast<double>(p.ConsumeIntegralInRange<std::int64_t>(-3, 64));
+    default:
+      return p.ConsumeFloatingPoint<double>();
   }
 }
 
 inline std::int64_t odd_int(FuzzedDataProvider& p) {
   switch (p.ConsumeIntegralInRange(0, 5)) {
-    case 0: return p.ConsumeIntegral<std::int64_t>();
-    case 1: return std::numeric_limits<std::int32_t>::max() + p.ConsumeIntegralInRange<std::int64_t>(-1, 1);
-    case 2: return -1;
-    default: return p.ConsumeIntegralInRange<std::int64_t>(0, 64);
+    case 0:
+      return p.ConsumeIntegral<std::int64_t>();
+    case 1:
+      return std::numeric_limits<std::int32_t>::max() + p.ConsumeIntegralInRange<std::int64_t>(-1, 1);
+    case 2:
+      return -1;
+    default:
+      return p.ConsumeIntegralInRange<std::int64_t>(0, 64);
   }
 }
 
@@ -178,8 +189,12 @@ inline std::string edited_copy(const std::string& seed, const std::string& name,
       case 0:
         if (!names.groups.empty()) H5Ldelete(f, detail::pick(p, names.groups).c_str(), H5P_DEFAULT);
         break;
-      case 1: detail::replace_dataset(f, detail::pick(p, names.datasets), p); break;
-      case 2: detail::poke_dataset(f, detail::pick(p, names.datasets), p); break;
+      case 1:
+        detail::replace_dataset(f, detail::pick(p, names.datasets), p);
+        break;
+      case 2:
+        detail::poke_dataset(f, detail::pick(p, names.datasets), p);
+        break;
       default: {  // an attribute: an existing one or a new name on a chosen object
         const hid_t o = H5Oopen(f, detail::pick(p, names.objects).c_str(), H5P_DEFAULT);
         if (o < 0) break;

@@ -51,10 +51,9 @@ TEST(FuzzRegression, ControlCharactersInSceneInputStayOnOneLine) {
 // A --set text with a newline and a value nested too deep for toml++ used to echo the newline in
 // the nesting refusal (found by fuzz_scene; tests/fuzz/corpus/scene/set-newline-nesting.toml).
 TEST(FuzzRegression, ATooDeepSetValueWithANewlineStaysOnOneLine) {
-  expect_one_line_naming(input_error_of([] {
-                           thicken::io::load_scene("", {"system.N=" + std::string(70, '[') + "\nx"});
-                         }),
-                         "nested more than");
+  expect_one_line_naming(
+      input_error_of([] { thicken::io::load_scene("", {"system.N=" + std::string(70, '[') + "\nx"}); }),
+      "nested more than");
 }
 
 // L = 1e10 at the default phi used to give llround(1e30 particles), a negative N.
@@ -66,7 +65,9 @@ TEST(FuzzRegression, ASetValueOfInvalidUtf8IsRefused) {
 }
 
 TEST(FuzzRegression, ABoxTooLargeForTheEngineIsRefused) {
-  expect_one_line_naming(input_error_of([] { thicken::io::load_scene("", {"system.L=1e10", "system.N=0"}); }),
+  expect_one_line_naming(input_error_of([] {
+                           thicken::io::load_scene("", {"system.L=1e10", "system.N=0"});
+                         }),
                          "more than 2^31");
 }
 
@@ -95,7 +96,8 @@ TEST(FuzzRegression, NanAndInfInTextFilesAreRefused) {
                          ":6: 'inf' is not a finite number (xhi)");
   const fs::path p = fs::path(THICKEN_BINARY_DIR) / "test-scratch" / "fuzz-nan.data";
   fs::create_directories(p.parent_path());
-  std::ofstream(p) << "title\n\n1 atoms\n0 2 xlo xhi\n0 2 ylo yhi\n0 2 zlo zhi\n\nAtoms # sphere\n\n1 1 1 1 nan 0.5 0.5\n";
+  std::ofstream(p)
+      << "title\n\n1 atoms\n0 2 xlo xhi\n0 2 ylo yhi\n0 2 zlo zhi\n\nAtoms # sphere\n\n1 1 1 1 nan 0.5 0.5\n";
   expect_one_line_naming(input_error_of([&] { thicken::io::read_lammps_data(p.string()); }),
                          ":10: 'nan' is not a finite number (x)");
 }

@@ -212,7 +212,8 @@ TEST(LammpsDump, FramesFromDebianLammps) {
     expect_wrapped(b.snap);
     for (std::size_t i = 0; i < 12; ++i) {
       EXPECT_NEAR(le_distance(a.snap, a.snap.x[i], a.snap.y[i], a.snap.z[i], b.snap.x[i], b.snap.y[i], b.snap.z[i]),
-                  0.0, 1e-9) << "frame " << k << " atom " << a.id[i];
+                  0.0, 1e-9)
+          << "frame " << k << " atom " << a.id[i];
       EXPECT_DOUBLE_EQ(a.snap.radius[i], 0.5);
       EXPECT_DOUBLE_EQ(b.snap.radius[i], 0.5);
     }
@@ -225,7 +226,8 @@ TEST(LammpsDump, FramesFromDebianLammps) {
     ASSERT_EQ(data.id[i], last.id[i]);
     EXPECT_NEAR(le_distance(last.snap, data.x[i] - data.lo[0], data.y[i] - data.lo[1], data.z[i] - data.lo[2],
                             last.snap.x[i], last.snap.y[i], last.snap.z[i]),
-                0.0, 1e-9) << data.id[i];
+                0.0, 1e-9)
+        << data.id[i];
   }
 }
 
@@ -325,7 +327,9 @@ TEST(LammpsDump, TruncatedAndMalformedFilesNameTheLine) {
   std::string cut = full.substr(0, full.find("1 2 -1.0"));
   std::string m = error_of(cut);
   EXPECT_NE(m.find("bad.dump:11: unexpected end of file: truncated frame at timestep 100: 'ITEM: ATOMS' on "
-                   "line 9 promises 3 atom lines, found 1"), std::string::npos) << m;
+                   "line 9 promises 3 atom lines, found 1"),
+            std::string::npos)
+      << m;
   // One atom line missing, so the next frame's header comes too early (line 12).
   std::string missing = full;
   missing.erase(missing.find("2 1 2.5 -1.0 0.5 0.5\n"), 21);
@@ -349,11 +353,13 @@ TEST(LammpsDump, TruncatedAndMalformedFilesNameTheLine) {
   bad.replace(bad.find("BOX BOUNDS pp pp pp"), 19, "BOX BOUNDS pp ff pp");
   m = error_of(bad);
   EXPECT_NE(m.find("bad.dump:5: boundary 'ff'"), std::string::npos) << m;
-  m = error_of("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS xy xz yz pp pp pp\n0 4 0.5\n0 4 0\n0 4 0\n"
-               "ITEM: ATOMS id x y z\n");
+  m = error_of(
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS xy xz yz pp pp pp\n0 4 0.5\n0 4 0\n0 4 0\n"
+      "ITEM: ATOMS id x y z\n");
   EXPECT_NE(m.find("bad.dump:8: box tilt xy = 0.5"), std::string::npos) << m;
-  m = error_of("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 4\n0 4\n0 4\n"
-               "ITEM: ATOMS id type vx vy vz\n1 1 0 0 0\n");
+  m = error_of(
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 4\n0 4\n0 4\n"
+      "ITEM: ATOMS id type vx vy vz\n1 1 0 0 0\n");
   EXPECT_NE(m.find("bad.dump:9: the ATOMS columns have no positions"), std::string::npos) << m;
   m = error_of("hello\n");
   EXPECT_NE(m.find("bad.dump:1: expected 'ITEM: TIMESTEP'"), std::string::npos) << m;

@@ -42,9 +42,10 @@ TEST(LammpsLog, ReadsTheStressBlockAndNothingElse) {
   EXPECT_EQ(log.time[1], 0.00033353896);
   EXPECT_EQ(log.sxz[2], -8517.4952);
   // a newer LAMMPS pads its header and rows
-  const auto padded = read_stress_log(
-      scratch("new.log", "   Step          Time          v_sxz    \n         0   0              12.5         \n"
-                         "Loop time of 1 on 1 procs for 0 steps with 2 atoms\n"));
+  const auto padded =
+      read_stress_log(scratch("new.log",
+                              "   Step          Time          v_sxz    \n         0   0              12.5         \n"
+                              "Loop time of 1 on 1 procs for 0 steps with 2 atoms\n"));
   EXPECT_EQ(padded.sxz, std::vector<double>{12.5});
 }
 

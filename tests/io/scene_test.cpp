@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -120,24 +120,62 @@ TEST_F(SceneTest, RoundTripDefaults) {
 
 TEST_F(SceneTest, RoundTripEveryKeyChanged) {
   // A non-default value for every key, so that a key the writer forgets shows up.
-  const Scene a = load_scene("", {
-      "system.L=9.5", "system.phi=0.5", "system.seed=99", "flow.rate=0.5",
-      "contact.enabled=false", "contact.k0=3e5", "contact.k=12.5", "contact.kt_ratio=0.4", "contact.mu=0.3",
-      "contact.damping_ratio=0.6",
-      "lubrication.enabled=false", "lubrication.delta=2e-3", "lubrication.max_gap=0.4",
-      "lubrication.log_terms=false", "lubrication.pump=lammps", "lubrication.squeeze_log=true",
-      "drag.eta0=2", "drag.rotation=zero", "thermal.kT=0.1", "thermal.lubrication_noise=false",
-      "thermal.noise=gaussian",
-      "integrator.type=implicit", "integrator.dt=1.5e-6", "integrator.safety=0.5", "integrator.skin=0.3",
-      "integrator.theta=0.5", "integrator.solver=ldlt", "integrator.tolerance=1e-6", "integrator.max_iterations=77",
-      "run.strain=7", "run.strain_min=3", "run.progress_every=2", "run.check_dt=true", "run.check_window=0.25", "run.target_error=0.05", "run.strain_window=1.5",
-      "output.file=\"with \\\"quotes\\\" and spaces.h5\"", "output.sample_every=0.02", "output.stress_every=3",
-      "output.checkpoint_every=1", "output.trajectory_every=0.5",
-      "analysis.enabled=false", "analysis.k=[1,7]", "analysis.slab_width=0.4", "analysis.criterion=wrap",
-      "analysis.kcore=true", "analysis.sample_every=0.1", "analysis.queue=9", "analysis.welch_segment=64",
-      "validation.lammps_rotation=true", "validation.boundary_noise=true", "validation.one_body_stresslet=true",
-      "validation.unsymmetrised_xz=true", "validation.gap_clamp=true", "validation.contact_point_flow=true",
-      "validation.friction_cap_with_dashpot=true"});
+  const Scene a = load_scene("", {"system.L=9.5",
+                                  "system.phi=0.5",
+                                  "system.seed=99",
+                                  "flow.rate=0.5",
+                                  "contact.enabled=false",
+                                  "contact.k0=3e5",
+                                  "contact.k=12.5",
+                                  "contact.kt_ratio=0.4",
+                                  "contact.mu=0.3",
+                                  "contact.damping_ratio=0.6",
+                                  "lubrication.enabled=false",
+                                  "lubrication.delta=2e-3",
+                                  "lubrication.max_gap=0.4",
+                                  "lubrication.log_terms=false",
+                                  "lubrication.pump=lammps",
+                                  "lubrication.squeeze_log=true",
+                                  "drag.eta0=2",
+                                  "drag.rotation=zero",
+                                  "thermal.kT=0.1",
+                                  "thermal.lubrication_noise=false",
+                                  "thermal.noise=gaussian",
+                                  "integrator.type=implicit",
+                                  "integrator.dt=1.5e-6",
+                                  "integrator.safety=0.5",
+                                  "integrator.skin=0.3",
+                                  "integrator.theta=0.5",
+                                  "integrator.solver=ldlt",
+                                  "integrator.tolerance=1e-6",
+                                  "integrator.max_iterations=77",
+                                  "run.strain=7",
+                                  "run.strain_min=3",
+                                  "run.progress_every=2",
+                                  "run.check_dt=true",
+                                  "run.check_window=0.25",
+                                  "run.target_error=0.05",
+                                  "run.strain_window=1.5",
+                                  "output.file=\"with \\\"quotes\\\" and spaces.h5\"",
+                                  "output.sample_every=0.02",
+                                  "output.stress_every=3",
+                                  "output.checkpoint_every=1",
+                                  "output.trajectory_every=0.5",
+                                  "analysis.enabled=false",
+                                  "analysis.k=[1,7]",
+                                  "analysis.slab_width=0.4",
+                                  "analysis.criterion=wrap",
+                                  "analysis.kcore=true",
+                                  "analysis.sample_every=0.1",
+                                  "analysis.queue=9",
+                                  "analysis.welch_segment=64",
+                                  "validation.lammps_rotation=true",
+                                  "validation.boundary_noise=true",
+                                  "validation.one_body_stresslet=true",
+                                  "validation.unsymmetrised_xz=true",
+                                  "validation.gap_clamp=true",
+                                  "validation.contact_point_flow=true",
+                                  "validation.friction_cap_with_dashpot=true"});
   const Scene defaults;
   const Scene b = load_scene(write("resolved.toml", thicken::io::scene_to_toml(a)));
   EXPECT_EQ(flat_text(a), flat_text(b));
@@ -162,8 +200,8 @@ TEST_F(SceneTest, EveryKeyIsInTheFlatList) {
 
 TEST_F(SceneTest, OverridesApplyAfterTheFile) {
   const std::string p = write("s.toml", "[flow]\nrate = 1.0\n[output]\nfile = \"a.h5\"\n");
-  const Scene s = load_scene(p, {"flow.rate=3", "output.file=b.h5", "lubrication.enabled=false",
-                                 "analysis.k=[2,3,4]", "system.init='pack'", "thermal.kT = 0"});
+  const Scene s = load_scene(p, {"flow.rate=3", "output.file=b.h5", "lubrication.enabled=false", "analysis.k=[2,3,4]",
+                                 "system.init='pack'", "thermal.kT = 0"});
   EXPECT_DOUBLE_EQ(s.flow.rate, 3.0);
   EXPECT_EQ(s.output.file, "b.h5");
   EXPECT_FALSE(s.lubrication.enabled);
@@ -209,8 +247,8 @@ TEST_F(SceneTest, BadValuesNameTheirKey) {
       {"[system]\nphi = 0.65\n", "system.phi"},
       {"[system]\nphi = -0.1\n", "system.phi"},
       {"[system]\nN = 0\n", "system.N"},
-      {"[system]\nN = 10\n", "system.N"},          // box smaller than twice the range
-      {"[system]\nL = 2.5\n", "system.L"},         // ditto, L given
+      {"[system]\nN = 10\n", "system.N"},             // box smaller than twice the range
+      {"[system]\nL = 2.5\n", "system.L"},            // ditto, L given
       {"[system]\nN = 1000000000000\n", "system.N"},  // memory
       {"[system]\nseed = -1\n", "system.seed"},
       {"[system]\nseed = 4294967296\n", "system.seed"},  // 2^32: the noise key holds 32 bits
@@ -265,8 +303,8 @@ TEST_F(SceneTest, ErrorPointsAtLineAndColumn) {
 
 TEST_F(SceneTest, UnknownKeySuggestsTheNearest) {
   std::string m = error_of("[contact]\nkO = 1e7\n");
-  EXPECT_NE(m.find("bad.toml:2:1: contact.kO: unknown key 'contact.kO'; did you mean 'contact.k0'?"),
-            std::string::npos) << m;
+  EXPECT_NE(m.find("bad.toml:2:1: contact.kO: unknown key 'contact.kO'; did you mean 'contact.k0'?"), std::string::npos)
+      << m;
   m = error_of("[lubrication]\nmaxgap = 0.4\n");
   EXPECT_NE(m.find("did you mean 'lubrication.max_gap'?"), std::string::npos) << m;
   m = error_of("[sytem]\nN = 5\n");
@@ -289,7 +327,8 @@ TEST_F(SceneTest, BadOverrides) {
   };
   std::string m = err({"contact.kO=5"});
   EXPECT_NE(m.find("--set contact.kO=5: contact.kO: unknown key 'contact.kO'; did you mean 'contact.k0'?"),
-            std::string::npos) << m;
+            std::string::npos)
+      << m;
   m = err({"flow.rate"});
   EXPECT_NE(m.find("expected --set table.key=value"), std::string::npos) << m;
   m = err({"flow.rate=abc"});
@@ -343,15 +382,15 @@ TEST_F(SceneTest, PaperScenesAndStudySweepsShareTheChosenModel) {
   };
   for (const char* name : {"paper-1688", "paper-13500", "paper-45563"})
     expect_chosen(load_scene((scenes / (std::string(name) + ".toml")).string()), name);
-  const std::pair<const char*, std::size_t> sweeps[] = {{"laptop/dst-transition.toml", 13},
-                                                        {"paper/rigidity-percolation.toml", 39},
-                                                        {"science/time-scales.toml", 36}};
+  const std::pair<const char*, std::size_t> sweeps[] = {
+      {"laptop/dst-transition.toml", 13}, {"paper/rigidity-percolation.toml", 39}, {"science/time-scales.toml", 36}};
   for (const auto& [file, n] : sweeps) {
     const auto points = thicken::io::expand_sweep(thicken::io::read_sweep((scenes / file).string()));
     ASSERT_EQ(points.size(), n) << file;
     for (const auto& p : points) expect_chosen(p.scene, std::string(file) + " " + p.name);
   }
   // The paper's sizes: the sweep's largest is the paper's 45563 at phi = 0.56.
-  const auto paper = thicken::io::expand_sweep(thicken::io::read_sweep((scenes / "paper/rigidity-percolation.toml").string()));
+  const auto paper =
+      thicken::io::expand_sweep(thicken::io::read_sweep((scenes / "paper/rigidity-percolation.toml").string()));
   EXPECT_EQ(paper.back().scene.system.N, 45563);
 }

@@ -46,8 +46,8 @@ class SweepFile : public ::testing::Test {
 }  // namespace
 
 TEST_F(SweepFile, ZipEntriesVaryTogetherEachWithEveryGridPoint) {
-  const auto points = expand_sweep(read_sweep(sweep(
-      "[zip]\ndrag.eta0 = [1, 10]\ncontact.k0 = [1e7, 1e8]\n[grid]\nflow.rate = [2, 20]\n")));
+  const auto points = expand_sweep(
+      read_sweep(sweep("[zip]\ndrag.eta0 = [1, 10]\ncontact.k0 = [1e7, 1e8]\n[grid]\nflow.rate = [2, 20]\n")));
   ASSERT_EQ(points.size(), 4u);
   // zip keys sorted (k0 before eta0), the zip slowest
   EXPECT_EQ(points[0].name, "k0-1e+07_eta0-1_rate-2");

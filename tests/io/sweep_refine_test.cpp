@@ -61,8 +61,9 @@ TEST(RefineMiddle, GeometricForPositiveValuesArithmeticElseWithFewDigits) {
 // A step in `by` between rates 4 and 8 of one series: only that interval is halved, round after
 // round, and the other series (N = 128, flat) gets nothing.
 TEST_F(SweepRefineTest, OnlyTheIntervalsWhereTheFigureJumpsAreHalvedUpToTheRounds) {
-  const SweepSpec s = spec("[grid]\nflow.rate = [1, 2, 4, 8, 16]\nsystem.N = [64, 128]\n"
-                           "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.3\nrounds = 2\n");
+  const SweepSpec s = spec(
+      "[grid]\nflow.rate = [1, 2, 4, 8, 16]\nsystem.N = [64, 128]\n"
+      "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.3\nrounds = 2\n");
   std::vector<SweepPoint> points = expand_sweep(s);
   const auto by = [](const SweepPoint& p) -> std::optional<double> {
     if (p.scene.system.N == 128) return 0.5;
@@ -87,12 +88,12 @@ TEST_F(SweepRefineTest, OnlyTheIntervalsWhereTheFigureJumpsAreHalvedUpToTheRound
 
 // per_round: of three intervals above the threshold only the two of the largest change get a point.
 TEST_F(SweepRefineTest, PerRoundKeepsTheLargestChanges) {
-  const SweepSpec s = spec("[grid]\nflow.rate = [1, 2, 4, 8]\n"
-                           "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.1\nrounds = 3\nper_round = 2\n");
+  const SweepSpec s = spec(
+      "[grid]\nflow.rate = [1, 2, 4, 8]\n"
+      "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.1\nrounds = 3\nper_round = 2\n");
   const std::map<double, double> r4 = {{1, 0.0}, {2, 0.2}, {4, 0.7}, {8, 1.0}};  // changes 0.2, 0.5, 0.3
-  const auto more = refined_points(s, expand_sweep(s), [&](const SweepPoint& p) {
-    return std::optional<double>(r4.at(rate_of(p)));
-  });
+  const auto more =
+      refined_points(s, expand_sweep(s), [&](const SweepPoint& p) { return std::optional<double>(r4.at(rate_of(p))); });
   ASSERT_EQ(more.size(), 2u);
   EXPECT_EQ(rate_of(more[0]), 2.83);  // between 2 and 4, then between 4 and 8, in rate order
   EXPECT_EQ(rate_of(more[1]), 5.66);
@@ -100,13 +101,15 @@ TEST_F(SweepRefineTest, PerRoundKeepsTheLargestChanges) {
 }
 
 TEST_F(SweepRefineTest, UnfinishedNeighboursAreNotRefined) {
-  const SweepSpec s = spec("[grid]\nflow.rate = [1, 4]\n[refine]\nkey = \"flow.rate\"\nby = \"eta_r\"\nthreshold = 1\n");
+  const SweepSpec s =
+      spec("[grid]\nflow.rate = [1, 4]\n[refine]\nkey = \"flow.rate\"\nby = \"eta_r\"\nthreshold = 1\n");
   const auto points = expand_sweep(s);
   EXPECT_TRUE(refined_points(s, points, [](const SweepPoint& p) -> std::optional<double> {
                 if (rate_of(p) == 1) return 10.0;
                 return std::nullopt;
               }).empty());
-  const auto more = refined_points(s, points, [](const SweepPoint& p) { return std::optional<double>(rate_of(p) * 10); });
+  const auto more =
+      refined_points(s, points, [](const SweepPoint& p) { return std::optional<double>(rate_of(p) * 10); });
   ASSERT_EQ(more.size(), 1u);
   EXPECT_EQ(more[0].name, "rate-2");
 }
@@ -121,9 +124,9 @@ TEST_F(SweepRefineTest, AMalformedRefineTableNamesTheKey) {
   EXPECT_NE(refusal(grid + "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.2\nrounds = 0\n")
                 .find("refine.rounds"),
             std::string::npos);
-  EXPECT_NE(refusal(grid + "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.2\nstep = 2\n")
-                .find("refine.step"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal(grid + "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.2\nstep = 2\n").find("refine.step"),
+      std::string::npos);
   EXPECT_EQ(refusal(grid + "[refine]\nkey = \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.2\nrounds = 3\n"), "");
 }
 

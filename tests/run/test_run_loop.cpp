@@ -52,9 +52,9 @@ TEST(RunLoop, TheLoopAloneGivesTheTimeSeriesOfThickenRun) {
   const auto f = io::h5::File::open(out.string());
   const run::Series& ser = r.series();
   ASSERT_GT(ser.size(), 10u);
-  for (const auto& [name, v] : {std::pair{"strain", &ser.strain}, std::pair{"time", &ser.time},
-                                std::pair{"eta_r", &ser.eta_r}, std::pair{"max_overlap", &ser.overlap},
-                                std::pair{"mean_contacts", &ser.contacts}})
+  for (const auto& [name, v] :
+       {std::pair{"strain", &ser.strain}, std::pair{"time", &ser.time}, std::pair{"eta_r", &ser.eta_r},
+        std::pair{"max_overlap", &ser.overlap}, std::pair{"mean_contacts", &ser.contacts}})
     EXPECT_EQ(f.read<double>(std::string("timeseries/") + name), *v) << name;
 }
 
@@ -108,10 +108,10 @@ TEST(RunLoop, ObserversStopRulesAndCheckpointsInTheirOrder) {
   EXPECT_EQ(r.ending(), run::Ending::stop_rule);
   EXPECT_EQ(r.stopped_on(), "three samples");
   EXPECT_EQ(r.last_step(), 6u);
-  const std::vector<std::string> want = {
-      "stepped 1", "progressed 1", "stepped 2", "sampled 0", "progressed 2", "stepped 3", "progressed 3",
-      "stepped 4", "sampled 1", "sync", "progressed 4", "stepped 5", "progressed 5", "stepped 6", "sampled 2",
-      "sync", "finished"};
+  const std::vector<std::string> want = {"stepped 1",    "progressed 1", "stepped 2",    "sampled 0", "progressed 2",
+                                         "stepped 3",    "progressed 3", "stepped 4",    "sampled 1", "sync",
+                                         "progressed 4", "stepped 5",    "progressed 5", "stepped 6", "sampled 2",
+                                         "sync",         "finished"};
   EXPECT_EQ(rec.calls, want);
   // The checkpoint of the stop: the loop's state with what the observers counted.
   io::RunProgress p;

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# CI: every C++ file of the repository is as .clang-format writes it (Debian's clang-format,
+# installed when missing). Prints the files that are not and exits 1; `scripts/ci_format.sh --fix`
+# rewrites them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/need_packages.sh clang-format
+mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h')
+if [[ ${1:-} == --fix ]]; then
+  clang-format -i "${files[@]}"
+  exit 0
+fi
+bad=()
+for f in "${files[@]}"; do
+  clang-format --dry-run -Werror "$f" >/dev/null 2>&1 || bad+=("$f")
+done
+if ((${#bad[@]})); then
+  echo "ci_format: ${#bad[@]} files differ from .clang-format (scripts/ci_format.sh --fix rewrites them):" >&2
+  printf '  %s\n' "${bad[@]}" >&2
+  exit 1
+fi
+echo "ci_format: ${#files[@]} files as .clang-format writes them"

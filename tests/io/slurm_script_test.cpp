@@ -3,6 +3,7 @@
 #include "io/slurm_script.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -29,7 +30,8 @@ SlurmJob job() {
 
 // `bash script` with `env` before it: its stdout.
 std::string run_bash(const std::string& script, const std::string& env) {
-  const fs::path p = fs::temp_directory_path() / "thicken-test-slurm-script.sh";
+  // One file per process: two builds' suites (or ctest -j) running at once must not share it.
+  const fs::path p = fs::temp_directory_path() / ("thicken-test-slurm-script-" + std::to_string(::getpid()) + ".sh");
   std::ofstream(p) << script;
   FILE* f = ::popen((env + " bash " + p.string()).c_str(), "r");
   std::string out;
@@ -55,10 +57,10 @@ TEST(SlurmScript, ArrayScriptAsksOnePointPerTaskWithTheSweepsThreads) {
   SlurmJob j = job();
   const std::string s = slurm_array_script(j);
   EXPECT_EQ(s.rfind("#!/bin/bash\n", 0), 0u);
-  for (const char* line : {"#SBATCH --job-name=thicken-flow", "#SBATCH --array=0,2-3,7-8", "#SBATCH --nodes=1",
-                           "#SBATCH --ntasks=1", "#SBATCH --cpus-per-task=2", "#SBATCH --requeue",
-                           "#SBATCH --open-mode=append", "#SBATCH --output=/scratch/flow/slurm/%x-%A_%a.log",
-                           "export OMP_NUM_THREADS=2"})
+  for (const char* line :
+       {"#SBATCH --job-name=thicken-flow", "#SBATCH --array=0,2-3,7-8", "#SBATCH --nodes=1", "#SBATCH --ntasks=1",
+        "#SBATCH --cpus-per-task=2", "#SBATCH --requeue", "#SBATCH --open-mode=append",
+        "#SBATCH --output=/scratch/flow/slurm/%x-%A_%a.log", "export OMP_NUM_THREADS=2"})
     EXPECT_TRUE(has_line(s, line)) << line << "\n" << s;
   // The cluster's defaults unless given
   EXPECT_EQ(s.find("--partition"), std::string::npos);
@@ -76,8 +78,7 @@ TEST(SlurmScript, ArrayScriptAsksOnePointPerTaskWithTheSweepsThreads) {
 TEST(SlurmScript, TaskRunsTheSweepsOwnPointPath) {
   SlurmJob j = job();
   j.exe = "/bin/echo";  // bash runs the script; echo shows the words thicken would get
-  EXPECT_EQ(run_bash(slurm_array_script(j), "SLURM_ARRAY_TASK_ID=7"),
-            "sweep /home/a user/it's/flow.toml --point 7\n");
+  EXPECT_EQ(run_bash(slurm_array_script(j), "SLURM_ARRAY_TASK_ID=7"), "sweep /home/a user/it's/flow.toml --point 7\n");
   j.retry_failed = true;
   EXPECT_EQ(run_bash(slurm_array_script(j), "SLURM_ARRAY_TASK_ID=0"),
             "sweep /home/a user/it's/flow.toml --point 0 --retry-failed\n");

@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
-# CI: every C++ file of the repository is as .clang-format writes it (Debian's clang-format,
-# installed when missing). Prints the files that are not and exits 1; `scripts/ci_format.sh --fix`
+# CI: every C++ file of the repository is as .clang-format writes it (Debian 12's clang-format-14,
+# installed when missing: another version would format some lines otherwise). Prints the files that are not and exits 1; `scripts/ci_format.sh --fix`
 # rewrites them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/need_packages.sh clang-format
+scripts/need_packages.sh clang-format-14
+format=clang-format-14
 mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h')
 if [[ ${1:-} == --fix ]]; then
-  clang-format -i "${files[@]}"
+  "$format" -i "${files[@]}"
   exit 0
 fi
 bad=()
 for f in "${files[@]}"; do
-  clang-format --dry-run -Werror "$f" >/dev/null 2>&1 || bad+=("$f")
+  "$format" --dry-run -Werror "$f" >/dev/null 2>&1 || bad+=("$f")
 done
 if ((${#bad[@]})); then
   echo "ci_format: ${#bad[@]} files differ from .clang-format (scripts/ci_format.sh --fix rewrites them):" >&2

@@ -95,6 +95,12 @@ int main(int argc, char** argv) {
                                          "submit the points left as one Slurm job array (sbatch); with --dry-run "
                                          "write the scripts only");
   point_opt->excludes(slurm_flag);
+  sweep_cmd
+      ->add_option("--merge", sw.merge,
+                   "bring the finished points of FOLDER (this sweep run elsewhere) into this sweep's folder, then "
+                   "write the table; run nothing")
+      ->excludes(point_opt)
+      ->excludes(slurm_flag);
   sweep_cmd->add_option("--partition", sw.slurm.partition, "--slurm: the Slurm partition")->needs(slurm_flag);
   sweep_cmd->add_option("--time", sw.slurm.time, "--slurm: each task's time limit (Slurm's format, e.g. 1-00:00:00)")
       ->needs(slurm_flag);

@@ -26,6 +26,8 @@
 #include <optional>
 #include <thread>
 
+#include "apps/sweep_folder.hpp"
+#include "apps/sweep_merge.hpp"
 #include "apps/sweep_slurm.hpp"
 #include "engine/errors.hpp"
 #include "engine/physics.hpp"
@@ -48,51 +50,6 @@ namespace {
 namespace fs = std::filesystem;
 using io::SweepPoint;
 
-// The files of one point in the sweep's folder.
-struct PointFiles {
-  std::string h5, ckpt, log, done, failed, running;
-  PointFiles(const std::string& dir, const std::string& name)
-      : h5(dir + "/" + name + ".h5"),
-        ckpt(run::checkpoint_of(h5)),
-        log(dir + "/" + name + ".log"),
-        done(dir + "/" + name + ".done"),
-        failed(dir + "/" + name + ".failed"),
-        running(dir + "/" + name + ".running") {}
-};
-
-enum class State { ok, failed, interrupted, fresh, running };
-const char* state_name(State s) {
-  switch (s) {
-    case State::ok:
-      return "ok";
-    case State::failed:
-      return "failed";
-    case State::interrupted:
-      return "interrupted";
-    case State::running:
-      return "running";
-    default:
-      return "not run";
-  }
-}
-
-std::string host_name() {
-  char h[256] = {};
-  ::gethostname(h, sizeof h - 1);
-  return h;
-}
-
-// The pid in a .running marker ("pid host"), if that process still lives. A pid on another host
-// (a Slurm task on another node of a shared folder) cannot be checked here: it counts as live.
-pid_t live_holder(const std::string& marker) {
-  std::ifstream in(marker);
-  long pid = 0;
-  std::string host;
-  if (!(in >> pid)) return 0;
-  if (in >> host && host != host_name()) return static_cast<pid_t>(pid);
-  return io::process_alive(pid) ? static_cast<pid_t>(pid) : 0;
-}
-
 // SIGTERM (Slurm's scancel and time limit, then SIGKILL after KillWait) stops the sweep cleanly:
 // its points stop, their markers go, their checkpoints stay for the resume.
 volatile std::sig_atomic_t g_terminate = 0;
@@ -106,40 +63,6 @@ pid_t wait_for_holder(const std::string& marker) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return live_holder(marker);
-}
-
-State state_of(const PointFiles& f) {
-  std::error_code ec;
-  if (fs::exists(f.done, ec)) return State::ok;
-  if (fs::exists(f.failed, ec)) return State::failed;
-  if (live_holder(f.running)) return State::running;
-  if (fs::exists(f.ckpt, ec)) return State::interrupted;
-  return State::fresh;
-}
-
-// A point run before must keep its physics: the scene of its checkpoint or its output. A checkpoint
-// must be a whole one of its run, and the point it resumes into its own output must keep that
-// output's layout (analysis.k, ...): refused here, before any point runs.
-void check_physics(const SweepPoint& p, const PointFiles& f) {
-  std::error_code ec;
-  std::string saved;
-  if (fs::exists(f.ckpt, ec)) {
-    io::RunProgress progress;
-    const SimulationState st = io::read_checkpoint(f.ckpt, &saved, &progress);
-    const Scene its_run = io::load_saved_scene(f.ckpt, saved);
-    io::check_same_physics(f.ckpt, its_run, p.scene);
-    io::check_checkpoint_run(f.ckpt, st, its_run);
-    if (io::output_continues(f.h5, progress)) io::check_same_output_layout(f.ckpt, its_run, p.scene);
-  } else if (fs::exists(f.h5, ec)) {
-    try {
-      const auto file = io::h5::File::open(f.h5);
-      if (!file.exists("parameters")) return;
-      saved = file.open_group("parameters").attr_string("scene_toml");
-    } catch (const InputError&) {
-      return;  // unreadable: killed before its first flush; it starts again
-    }
-    io::check_same_physics(f.h5, io::load_saved_scene(f.h5, saved), p.scene);
-  }
 }
 
 std::uint64_t point_steps(const SweepPoint& p) { return make_physics(p.scene).steps_of(p.scene.run.strain); }
@@ -212,31 +135,6 @@ std::string last_lines(const std::string& path, int n) {
   for (std::size_t i = lines.size() > std::size_t(n) ? lines.size() - n : 0; i < lines.size(); ++i)
     out += lines[i] + "\n";
   return out;
-}
-
-// A done point whose file cannot be read (damaged since) is named and gets the status "unreadable":
-// the table of the others is still written, and fss and plot leave that row out.
-void write_table(const io::SweepSpec& spec, const std::vector<SweepPoint>& points) {
-  std::vector<io::SweepRow> rows;
-  for (const auto& p : points) {
-    const PointFiles f(spec.output, p.name);
-    const State st = state_of(f);
-    if (st != State::ok) {
-      rows.push_back(io::read_point_row(p, "", state_name(st)));
-      continue;
-    }
-    try {
-      rows.push_back(io::read_point_row(p, f.h5, "ok"));
-    } catch (const InputError& e) {
-      std::fprintf(stderr,
-                   "sweep: warning: point %s is done but its output cannot be read, its row says "
-                   "\"unreadable\": %s\n",
-                   p.name.c_str(), io::short_message(e.what()).c_str());
-      rows.push_back(io::read_point_row(p, "", "unreadable"));
-    }
-  }
-  io::write_sweep_table(rows, spec.output + "/summary.csv", spec.output + "/summary.h5",
-                        spec.output + "/summary-combined.csv");
 }
 
 Settings settings(const io::SweepSpec& spec) {
@@ -413,6 +311,24 @@ int sweep_command(const SweepOptions& opt) {
   if (opt.status) return status_view(spec, points);
   // The table has one writer: a sweep running points, or --summary.
   std::optional<io::OutputLock> table_lock;
+  if (!opt.merge.empty()) {
+    table_lock.emplace(spec.output + "/summary.h5", "sweep");
+    int merged = 0;
+    MergeCount last;
+    for (std::size_t known = 0; known != points.size();) {  // merged points may add [refine] rounds
+      known = points.size();
+      last = merge_points(spec, points, opt.merge);
+      merged += last.merged;
+      add_refinements(spec, points);
+    }
+    const int before = last.already - (merged - last.merged);  // the last pass counts earlier merges as done
+    write_table(spec, points);
+    std::fprintf(stderr,
+                 "sweep %s: merged %d points from %s (%d done here before, %d done in neither); table %s/summary.csv "
+                 "and summary.h5\n",
+                 opt.file.c_str(), merged, opt.merge.c_str(), before, last.neither, spec.output.c_str());
+    return 0;
+  }
   if (opt.summary) {
     table_lock.emplace(spec.output + "/summary.h5", "sweep");
     write_table(spec, points);

@@ -13,6 +13,7 @@ struct SweepOptions {
   bool quiet = false;
   bool summary = false;  // write the table (summary.csv, summary.h5) from the folder; runs nothing
   std::string point;     // run this point only (its index or name), no table: a Slurm task
+  std::string merge;     // bring the finished points of this folder (the same sweep run elsewhere) here
   SlurmOptions slurm;    // --slurm: submit what is left as a Slurm job array instead of running it
 };
 

@@ -55,6 +55,7 @@ struct Estimate {
   std::int64_t n = 0;      // samples used
   std::int64_t block = 0;  // block length in samples (bootstrap)
   std::string method;      // e.g. "circular block bootstrap, 1000 resamples, block 12"
+  bool converged = true;   // false: its window did not close, too few independent samples, or a drift
 };
 
 struct KSummary {

@@ -17,6 +17,7 @@ Estimate estimate(const std::vector<double>& series, const BootstrapOptions& bo)
   e.n = static_cast<std::int64_t>(series.size());
   e.block = b.block;
   e.method = b.method();
+  e.converged = b.converged() && !b.drift.drifting;
   return e;
 }
 

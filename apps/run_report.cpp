@@ -1,5 +1,6 @@
 #include "apps/run_report.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include <cmath>
@@ -9,6 +10,22 @@
 #include "run/averages.hpp"
 
 namespace thicken::app {
+
+namespace {
+// The targets of run.target_* that a run asked, as the scene writes them.
+std::string targets_asked(const RunParams& r) {
+  std::string s;
+  auto add = [&](const char* key, double v) {
+    if (v > 0) s += fmt::format("{}run.{} = {:g}", s.empty() ? "" : ", ", key, v);
+  };
+  add("target_error", r.target_error);
+  add("target_R_error", r.target_R_error);
+  add("target_P_error", r.target_P_error);
+  add("target_S_error", r.target_S_error);
+  if (r.target_R_error > 0 || r.target_P_error > 0 || r.target_S_error > 0) s += fmt::format(" at k = {}", r.target_k);
+  return s;
+}
+}  // namespace
 
 namespace {
 
@@ -110,8 +127,8 @@ int report_run(const run::SceneRun& r) {
                   sv.max_error);
   }
   if (r.run().stopped_on() == "target_error")
-    std::printf("  %-17s relative error of eta_r <= run.target_error = %g at strain %.4g (of %g)\n", "stopped on",
-                scene.run.target_error, sim.strain(), scene.run.strain);
+    std::printf("  %-17s every target met (%s) at strain %.4g (of %g)\n", "stopped on",
+                targets_asked(scene.run).c_str(), sim.strain(), scene.run.strain);
   const std::uint64_t start = r.run().first_step(), done = r.run().last_step();
   if (done == start && r.restarted()) {  // a restart with nothing left: say so rather than 0 particle-steps/s
     std::printf(

@@ -22,10 +22,10 @@ using io::SweepPoint;
 
 PointFiles::PointFiles(const std::string& dir, const std::string& name)
     : h5(dir + "/" + name + ".h5"),
-        ckpt(run::checkpoint_of(h5)),
-        log(dir + "/" + name + ".log"),
-        done(dir + "/" + name + ".done"),
-        failed(dir + "/" + name + ".failed"),
+      ckpt(run::checkpoint_of(h5)),
+      log(dir + "/" + name + ".log"),
+      done(dir + "/" + name + ".done"),
+      failed(dir + "/" + name + ".failed"),
       running(dir + "/" + name + ".running") {}
 
 const char* state_name(State s) {
@@ -113,6 +113,5 @@ void write_table(const io::SweepSpec& spec, const std::vector<SweepPoint>& point
   io::write_sweep_table(rows, spec.output + "/summary.csv", spec.output + "/summary.h5",
                         spec.output + "/summary-combined.csv");
 }
-
 
 }  // namespace thicken::app

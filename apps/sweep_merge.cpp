@@ -57,8 +57,7 @@ void copy_whole(const std::string& from, const std::string& to) {
 
 MergeCount merge_points(const io::SweepSpec& spec, const std::vector<io::SweepPoint>& points, const std::string& from) {
   std::error_code ec;
-  if (!fs::is_directory(from, ec))
-    throw InputError(fmt::format("--merge: {}: not a folder", from));
+  if (!fs::is_directory(from, ec)) throw InputError(fmt::format("--merge: {}: not a folder", from));
   if (fs::exists(spec.output, ec) && fs::equivalent(from, spec.output, ec))
     throw InputError(fmt::format("--merge: {} is this sweep's own folder", from));
   MergeCount n;

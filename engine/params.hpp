@@ -72,6 +72,13 @@ struct RunParams {
   // after strain_min + strain_window, never past strain (docs/numerics.md "Time where the error is").
   double target_error = 0.0;
   double strain_window = 2.0;
+  // The same for the percolation figures of the k-neighbour clusters at k = target_k (0 = not
+  // asked): the absolute standard errors of R_k and P_k and the relative one of S_k. Every target
+  // asked must hold at one check for the run to stop (run/stop_rule.hpp).
+  double target_R_error = 0.0;
+  double target_P_error = 0.0;
+  double target_S_error = 0.0;
+  int target_k = 4;
 };
 
 struct OutputParams {

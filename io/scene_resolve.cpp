@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -222,6 +223,18 @@ void check_run(const Scene& s, const Checker& c) {
   c.require(s.run.target_error >= 0 && s.run.target_error < 1, "run.target_error",
             fmt::format("must be in [0, 1) (a relative error; 0 = run the whole strain), got {}", s.run.target_error));
   c.require(s.run.strain_window > 0, "run.strain_window", fmt::format("must be > 0, got {}", s.run.strain_window));
+  c.require(s.run.target_R_error >= 0 && s.run.target_R_error < 0.5, "run.target_R_error",
+            fmt::format("must be in [0, 0.5) (an absolute error of R; 0 = not asked), got {}", s.run.target_R_error));
+  c.require(s.run.target_P_error >= 0 && s.run.target_P_error < 0.5, "run.target_P_error",
+            fmt::format("must be in [0, 0.5) (an absolute error of P; 0 = not asked), got {}", s.run.target_P_error));
+  c.require(s.run.target_S_error >= 0 && s.run.target_S_error < 1, "run.target_S_error",
+            fmt::format("must be in [0, 1) (a relative error of S; 0 = not asked), got {}", s.run.target_S_error));
+  if (s.run.target_R_error > 0 || s.run.target_P_error > 0 || s.run.target_S_error > 0) {
+    const auto& ks = s.analysis.k;
+    c.require(s.analysis.enabled && std::find(ks.begin(), ks.end(), s.run.target_k) != ks.end(), "run.target_k",
+              fmt::format("the percolation targets need the clusters of k = {}: analysis.enabled and {} in analysis.k",
+                          s.run.target_k, s.run.target_k));
+  }
   c.require(s.run.progress_every >= 0, "run.progress_every",
             fmt::format("must be >= 0 seconds, got {}", s.run.progress_every));
 

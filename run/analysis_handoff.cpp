@@ -24,6 +24,12 @@ void AnalysisHandoff::sync(io::RunProgress& p) {
   p.analysis_rows = static_cast<std::int64_t>(results_.size());
 }
 
+const std::vector<analysis::SampleResult>& AnalysisHandoff::drained_results() {
+  worker_.drain();
+  collect();
+  return results_;
+}
+
 void AnalysisHandoff::finished() {
   worker_.join();
   collect();

@@ -26,6 +26,8 @@ class AnalysisHandoff : public Observer {
 
   // Every sample's results, of all parts of the run.
   const std::vector<analysis::SampleResult>& results() const { return results_; }
+  // The same once the thread has finished every snapshot handed to it (a stop rule's view).
+  const std::vector<analysis::SampleResult>& drained_results();
   analysis::HandoffStats stats() const { return worker_.stats(); }
   // After the run: the clusters' averages over its window (analysis/run_summary.hpp), written to
   // /analysis too.

@@ -59,7 +59,11 @@ void SceneRun::advance(std::initializer_list<Observer*> watchers) {
   if (analysis_) run_.observe(*analysis_);
   if (trajectory_) run_.observe(*trajectory_);
   run_.observe(series_out_);  // last: it flushes what the others wrote into the file
-  if (scene().run.target_error > 0) run_.stop_when(target_error(scene().run));
+  if (asks_targets(scene().run)) {
+    DrainedResults results;
+    if (analysis_) results = [this] { return std::span<const analysis::SampleResult>(analysis_->drained_results()); };
+    run_.stop_when(target_error(scene().run, results));
+  }
   const io::RunProgress& at = start_.at_checkpoint;
   if (restarted() && at.present) run_.continue_sample(at);
   if (start_.resumes_output) run_.continue_series(io::read_series(out_.file()));
@@ -82,6 +86,10 @@ void SceneRun::write_summary() {
   out_.summary().set_attr("stopped_on", run_.stopped_on());
   out_.summary().set_attr("strain_simulated", sim().strain());
   out_.summary().set_attr("target_error", scene().run.target_error);
+  out_.summary().set_attr("target_R_error", scene().run.target_R_error);
+  out_.summary().set_attr("target_P_error", scene().run.target_P_error);
+  out_.summary().set_attr("target_S_error", scene().run.target_S_error);
+  out_.summary().set_attr("target_k", static_cast<std::int64_t>(scene().run.target_k));
 }
 
 bool SceneRun::checks_time_step() const { return scene().run.check_dt && !run_.failed() && !series().by_time(); }

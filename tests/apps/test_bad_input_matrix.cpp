@@ -439,6 +439,12 @@ std::vector<Case> cases() {
        scene({}),
        RUN + "--set run.target_error=1.5",
        {"run.target_error", "must be in [0, 1)"}},
+      {"SetTargetRErrorNaN", scene({}), RUN + "--set run.target_R_error=nan", {"run.target_R_error", "finite"}},
+      {"SetTargetSErrorNegative", scene({}), RUN + "--set run.target_S_error=-0.1", {"run.target_S_error", "[0, 1)"}},
+      {"SetTargetKNotAnalysed",
+       scene({}),
+       RUN + "--set run.target_P_error=0.05 --set run.target_k=9",
+       {"run.target_k", "analysis.k"}},
       // ---- LAMMPS data file (system.init)
       {"DataMissing", file("scene.toml", init_scene()), RUN, {"system.init", "data.data", "not found"}},
       {"DataIsADevice",

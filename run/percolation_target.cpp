@@ -48,7 +48,8 @@ PercolationCheck check_percolation(std::span<const analysis::SampleResult> sampl
   if (run.target_P_error > 0 && !(c.P_error <= run.target_P_error && k->P.converged))
     missing.push_back(fmt::format("P_{} {:.3g} +- {:.2g}", run.target_k, c.P, c.P_error));
   // S = 0 at every sample (no finite cluster beside the spanning one) is known as R = 1 is.
-  const bool s_known = (c.S == 0 && c.S_error == 0) || (c.S > 0 && c.S_error <= run.target_S_error * c.S && k->S.converged);
+  const bool s_known =
+      (c.S == 0 && c.S_error == 0) || (c.S > 0 && c.S_error <= run.target_S_error * c.S && k->S.converged);
   if (run.target_S_error > 0 && !s_known)
     missing.push_back(fmt::format("S_{} {:.3g} +- {:.2g}", run.target_k, c.S, c.S_error));
   for (const auto& m : missing) c.why += (c.why.empty() ? "" : ", ") + m;

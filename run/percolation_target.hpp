@@ -16,8 +16,8 @@ struct PercolationCheck {
   bool asked = false;  // some target > 0
   bool met = false;    // every target asked holds and every estimate it uses has converged
   double R = 0, R_error = 0, P = 0, P_error = 0, S = 0, S_error = 0;
-  double n_eff = 0;    // independent samples of the contact network over the window
-  std::string why;     // what is missing, when not met
+  double n_eff = 0;  // independent samples of the contact network over the window
+  std::string why;   // what is missing, when not met
 };
 
 // A saturated R (0 or 1 at every sample) has no variance and a bootstrap error of 0, yet with
@@ -25,7 +25,6 @@ struct PercolationCheck {
 // binomial one of a Jeffreys estimate, sqrt(p (1 - p) / n_eff) with p = (R n_eff + 1/2) / (n_eff + 1).
 double binomial_floor(double R, double n_eff);
 
-PercolationCheck check_percolation(std::span<const analysis::SampleResult> samples, const RunParams& run,
-                                   bool by_time);
+PercolationCheck check_percolation(std::span<const analysis::SampleResult> samples, const RunParams& run, bool by_time);
 
 }  // namespace thicken::run

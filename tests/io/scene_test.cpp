@@ -156,6 +156,7 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
                                   "run.check_window=0.25",
                                   "run.target_error=0.05",
                                   "run.strain_window=1.5",
+                                  "run.target_k=7",
                                   "output.file=\"with \\\"quotes\\\" and spaces.h5\"",
                                   "output.sample_every=0.02",
                                   "output.stress_every=3",
@@ -185,11 +186,24 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
   for (std::size_t i = 0; i < fa.size(); ++i) {
     // N is derived from L and phi here; init has its own test (it needs a data file).
     if (fa[i].first == "system.N" || fa[i].first == "system.init") continue;
+    // The percolation targets need the analysis this scene turns off: RoundTripPercolationTargets.
+    if (fa[i].first.rfind("run.target_", 0) == 0 && fa[i].first != "run.target_error" && fa[i].first != "run.target_k")
+      continue;
     EXPECT_NE(fa[i].second, fd[i].second) << fa[i].first << " not changed by the test";
   }
   EXPECT_EQ(b.output.file, "with \"quotes\" and spaces.h5");
   EXPECT_EQ(b.system.L, 9.5);
   EXPECT_EQ(b.system.N, std::llround(0.5 * 9.5 * 9.5 * 9.5 * 6 / std::numbers::pi));
+}
+
+TEST_F(SceneTest, RoundTripPercolationTargets) {
+  const Scene a = load_scene(
+      "", {"run.target_R_error=0.05", "run.target_P_error=0.02", "run.target_S_error=0.1", "run.target_k=3"});
+  const Scene b = load_scene(write("targets.toml", thicken::io::scene_to_toml(a)));
+  EXPECT_EQ(b.run.target_R_error, 0.05);
+  EXPECT_EQ(b.run.target_P_error, 0.02);
+  EXPECT_EQ(b.run.target_S_error, 0.1);
+  EXPECT_EQ(b.run.target_k, 3);
 }
 
 TEST_F(SceneTest, EveryKeyIsInTheFlatList) {

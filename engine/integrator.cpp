@@ -137,6 +137,16 @@ void VerletIntegrator::advance_chunks(int t, Particles& p, const Box& box, std::
   thread_results_[t] = {max_d2, finite};
 }
 
+void VerletIntegrator::close_step(Particles& p) const {
+  const double kick = 0.5 * ph_.dt / ph_.mass, kick_rot = 0.5 * ph_.dt / ph_.inertia;
+  const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for if (n >= kParallelMinParticles)  // per particle: the same bits on any threads
+  for (std::int64_t i = 0; i < n; ++i) {
+    p.vx[i] += kick * p.fx[i], p.vy[i] += kick * p.fy[i], p.vz[i] += kick * p.fz[i];
+    p.wx[i] += kick_rot * p.tx[i], p.wy[i] += kick_rot * p.ty[i], p.wz[i] += kick_rot * p.tz[i];
+  }
+}
+
 void VerletIntegrator::kinetic_sum(const Particles& p, double rate, double mass, Stress& k) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double ux = p.vx[i] - rate * p.z[i];

@@ -44,6 +44,10 @@ class VerletIntegrator {
   // Whether every velocity and spin was finite after the last advance.
   bool finite() const { return finite_; }
 
+  // The closing half kick alone (velocities and spins by dt/2 of the forces in p.f, p.t): before a
+  // change of dt, and before the exact dissipation sub-step, which sits between the two kicks.
+  void close_step(Particles& p) const;
+
   // Kinetic stress sum of the current velocities (without advancing), for the initial state.
   static void kinetic_sum(const Particles& p, double rate, double mass, Stress& out);
 

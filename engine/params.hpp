@@ -55,6 +55,9 @@ struct IntegratorParams {
   double dt = 0.0;              // 0 = "auto": safety * the type's stiffest time scale (docs/numerics.md)
   double safety = 0.035;        // fraction of that time scale used as dt when dt = auto
   double skin = 0.05;           // Verlet-list skin in d (bench/RESULTS.md, skin: as fast as any of 0.03-0.15)
+  // verlet only: the normal dashpots (squeeze, contact) in the force pass ("explicit") or solved
+  // exactly pair by pair in a sub-step of their own ("exact", docs/numerics.md)
+  std::string pair_dissipation = "explicit";
   // implicit and overdamped only
   double theta = 1.0;         // implicit: weight of the new velocity in the dissipative forces (1 = backward Euler)
   std::string solver = "cg";  // "cg" (Jacobi-preconditioned, warm-started) or "ldlt" (sparse Cholesky)

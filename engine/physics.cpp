@@ -96,6 +96,18 @@ Physics make_physics(const Scene& s) {
         fmt::format("{}: drag.eta0: overdamped integration needs a solvent (eta0 > 0) so that the "
                     "resistance matrix is positive definite",
                     s.source));
+  p.exact_pair_dissipation = in.pair_dissipation == "exact";
+  if (p.exact_pair_dissipation && p.scheme != Scheme::verlet)
+    throw InputError(fmt::format(
+        "{}: integrator.pair_dissipation: \"exact\" is a sub-step of integrator.type = \"verlet\"", s.source));
+  // The emulations that change the normal mode's force or noise are written in the force pass only.
+  for (const auto& [on, key] :
+       {std::pair{s.validation.boundary_noise, "validation.boundary_noise"},
+        std::pair{s.validation.contact_point_flow, "validation.contact_point_flow"},
+        std::pair{s.validation.friction_cap_with_dashpot, "validation.friction_cap_with_dashpot"}})
+    if (on && p.exact_pair_dissipation)
+      throw InputError(
+          fmt::format("{}: {}: emulated with integrator.pair_dissipation = \"explicit\" only", s.source, key));
   p.skin = s.integrator.skin;
   p.cutoff = p.lubrication ? 2 * a + p.lub_max_gap * a : 2 * a;
   p.dt = s.integrator.dt > 0 ? s.integrator.dt : auto_time_step(p, s.integrator.safety);
@@ -127,6 +139,13 @@ double auto_time_step(const Physics& p, double safety) {
   // Drag is integrated exactly (OU step), so it sets no bound; without contacts use the drag time.
   if (!std::isfinite(t) && p.zeta > 0) t = p.mass / p.zeta;
   double dt = safety * t;
+  if (p.scheme == Scheme::verlet && p.exact_pair_dissipation) {
+    // The normal dashpots are exact (D); the shear modes stay explicit: ~10 of them on a sticking
+    // pair's mass, at their contact value c_shear log(1/delta), with the same margin of a half.
+    const double mu_t = 1.0 / (2 / p.mass + 2 * p.radius * p.radius / p.inertia), L0 = std::log(1.0 / p.lub_delta);
+    if (p.lubrication && p.c_shear > 0 && L0 > 0) dt = std::min(dt, 0.5 * 2 * mu_t / (kNearContacts * p.c_shear * L0));
+    return dt;
+  }
   // Explicit stability of the squeeze dashpots, whatever the safety: a particle can sit at contact
   // with several neighbours at once (~10 dashpots in parallel), and needs dt < 2 mu_m / sum C; half
   // of that bound is kept as margin.
@@ -135,6 +154,12 @@ double auto_time_step(const Physics& p, double safety) {
   else if (p.c_dash > 0)
     dt = std::min(dt, 0.5 * 2 * mu_m / (kContacts * p.c_dash));
   return dt;
+}
+
+Physics pass_physics(const Physics& p) {
+  Physics out = p;
+  if (p.exact_pair_dissipation) out.c_squeeze = 0.0, out.c_dash = 0.0;
+  return out;
 }
 
 }  // namespace thicken

@@ -45,6 +45,7 @@ struct Physics {
   // integration
   Scheme scheme = Scheme::verlet;
   double dt = 0.0;
+  bool exact_pair_dissipation = false;   // the normal dashpots in D, not in the force pass (pair_dissipation.hpp)
   double theta = 1.0, tolerance = 1e-8;  // implicit / overdamped solves (engine/dissipative_integrator.hpp)
   int max_iterations = 5000;
   bool direct_solver = false;
@@ -77,11 +78,16 @@ struct Physics {
 // Derives the constants; throws InputError for inconsistent combinations.
 Physics make_physics(const Scene& scene);
 
+// The constants the force pass sees: with exact pair dissipation, without the normal dashpots (the
+// squeeze resistance and c_dash, and so their noise), which the D sub-step integrates instead.
+Physics pass_physics(const Physics& p);
+
 // verlet: dt = min(safety * min(pi sqrt(mu_m / k), pi sqrt(mu_t / k_t)), mu_m / (10 C0)): the normal
 // contact half-period (mu_m = m/2) and the sticking tangential one (mu_t = m/7 with rotation), scaled
 // by the safety factor, capped by half the explicit stability limit of ~10 squeeze dashpots at
 // contact (C0 = 6 pi eta0 a / (4 delta) = 2356 eta0) and of ~6 contact dashpots (c_dash).
-// implicit: the same without the dashpot cap (drag and lubrication are implicit).
+// implicit, and verlet with exact pair dissipation: the same without the dashpot cap (the latter capped
+// instead by the explicit shear lubrication modes, 10 c_shear log(1/delta) on the sticking mass m/7).
 // overdamped: safety * pi * min(1 / (b_n k), 1 / (b_t k_t)), the relaxation times of a contact's
 // normal and sticking tangential modes under drag alone (mobilities b_n = 2/zeta, b_t = 2/zeta +
 // 2 a^2/zeta_r). docs/numerics.md.

@@ -20,13 +20,14 @@ Simulation::Simulation(const Scene& scene, const InitialState& init)
     : scene_(scene),
       phys_(make_physics(scene)),
       builder_(phys_.lubrication && phys_.lubrication_noise),
-      forces_(phys_, scene.system.seed),
+      forces_(pass_physics(phys_), scene.system.seed),
       integrator_(phys_, scene.system.seed) {
   box_.set_lengths(init.L[0], init.L[1], init.L[2]);
   box_.rate = phys_.rate;
   strain0_ = init.strain;
   box_.set_strain(strain0_);
   if (phys_.scheme != Scheme::verlet) dissipative_.emplace(phys_, scene.system.seed);
+  if (phys_.exact_pair_dissipation) pair_dissipation_.emplace(phys_, scene.system.seed);
   if (phys_.boundary_noise && phys_.lubrication_noise) boundary_noise_.emplace(phys_, scene.system.seed);
   r_list_ = phys_.cutoff + phys_.skin;
   if (box_.L[2] <= 2 * r_list_ || box_.L[0] <= 2 * r_list_ || box_.L[1] <= 2 * r_list_)
@@ -87,12 +88,21 @@ void Simulation::step(bool want_stress, StressByTerm* stress) {
   if (dissipative_) return step_dissipative(want_stress, stress);
   Stress kinetic{};
   ++step_;
+  if (pair_dissipation_) {
+    // B D: the closing kick, then the exact normal dashpots at x_n, the list and the box still
+    // theirs; the integrator below opens the step without a closing kick (docs/numerics.md).
+    if (!first_) integrator_.close_step(p_);
+    StressByTerm d;
+    const bool tally = want_stress && stress;
+    pair_dissipation_->apply(p_, box_, list_, step_, tally ? &d : nullptr);
+    if (tally) stress->add(d, 1.0 / box_.volume());
+  }
   time_ = time0_ + static_cast<double>(step_ - step0_) * phys_.dt;
   box_.set_strain(strain());
   // The integrator's step inside the force pass's region (fused_step.hpp): one fork per step, and
   // each core advances the particles it then computes. The same numbers as the two run in turn.
   integrator_.prepare(static_cast<std::int64_t>(p_.size()), want_stress, omp_get_max_threads());
-  AdvanceThenPass advance(integrator_, p_, box_, {step_, first_, want_stress},
+  AdvanceThenPass advance(integrator_, p_, box_, {step_, first_ || pair_dissipation_.has_value(), want_stress},
                           {strain() - list_.built_strain, r_list_, phys_.skin});
   compute_forces(phys_.dt, want_stress, true, &advance);
   const double max_d = integrator_.finish(want_stress ? &kinetic : nullptr);
@@ -201,24 +211,20 @@ void Simulation::restore_state(const SimulationState& st) {
   p_ = st.particles;
   list_ = st.pairs;
   builder_.derive(p_.tag, list_);
+  if (pair_dissipation_) pair_dissipation_->forget_colours();
   step_ = st.step, step0_ = st.step0, time_ = st.time, time0_ = st.time0, strain0_ = st.strain0, first_ = st.first;
   box_.set_strain(strain());
 }
 
 void Simulation::set_time_step(double dt) {
-  if (!first_ && phys_.scheme == Scheme::verlet) {
-    const double kick = 0.5 * phys_.dt / phys_.mass, kick_rot = 0.5 * phys_.dt / phys_.inertia;
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      p_.vx[i] += kick * p_.fx[i], p_.vy[i] += kick * p_.fy[i], p_.vz[i] += kick * p_.fz[i];
-      p_.wx[i] += kick_rot * p_.tx[i], p_.wy[i] += kick_rot * p_.ty[i], p_.wz[i] += kick_rot * p_.tz[i];
-    }
-  }
+  if (!first_ && phys_.scheme == Scheme::verlet) integrator_.close_step(p_);
   first_ = true;  // the next step opens with the new dt without a closing kick
   phys_.dt = dt;
-  forces_ = PairForces(phys_, scene_.system.seed);
+  forces_ = PairForces(pass_physics(phys_), scene_.system.seed);
   if (boundary_noise_) boundary_noise_.emplace(phys_, scene_.system.seed);
   integrator_ = VerletIntegrator(phys_, scene_.system.seed);
   if (dissipative_) dissipative_.emplace(phys_, scene_.system.seed);
+  if (pair_dissipation_) pair_dissipation_.emplace(phys_, scene_.system.seed);
   time0_ = time_;
   step0_ = step_;
 }

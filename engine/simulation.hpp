@@ -11,6 +11,7 @@
 #include "engine/dissipative_integrator.hpp"
 #include "engine/integrator.hpp"
 #include "engine/lees_edwards.hpp"
+#include "engine/pair_dissipation.hpp"
 #include "engine/pair_forces.hpp"
 #include "engine/pair_list.hpp"
 #include "engine/params.hpp"
@@ -114,6 +115,7 @@ class Simulation {
   std::optional<BoundaryNoise> boundary_noise_;  // validation.boundary_noise only
   VerletIntegrator integrator_;
   std::optional<DissipativeIntegrator> dissipative_;  // set for "implicit" and "overdamped"
+  std::optional<PairDissipation> pair_dissipation_;   // set for integrator.pair_dissipation = "exact"
   std::map<std::int32_t, std::array<double, 3>> external_;
   PairForceResult last_;
   std::uint64_t step_ = 0, step0_ = 0;  // time = time0_ + (step_ - step0_) dt

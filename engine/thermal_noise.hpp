@@ -25,7 +25,8 @@
 namespace thicken {
 
 // pair_mirror: the second, independent draw of a boundary pair under validation.boundary_noise.
-enum class NoiseConsumer : std::uint32_t { particle = 1, pair = 2, pair_mirror = 3 };
+// pair_normal: the normal mode of a pair in the exact dissipation sub-step (pair_dissipation.hpp).
+enum class NoiseConsumer : std::uint32_t { particle = 1, pair = 2, pair_mirror = 3, pair_normal = 4 };
 
 class ThermalNoise {
  public:

@@ -43,6 +43,7 @@ const std::vector<SceneKey>& scene_keys() {
         THICKEN_KEY(integrator, dt),
         THICKEN_KEY(integrator, safety),
         THICKEN_KEY(integrator, skin),
+        THICKEN_KEY(integrator, pair_dissipation),
         THICKEN_KEY(integrator, theta),
         THICKEN_KEY(integrator, solver),
         THICKEN_KEY(integrator, tolerance),

@@ -211,6 +211,7 @@ void check_run(const Scene& s, const Checker& c) {
   c.require(in.theta >= 0.5 && in.theta <= 1, "integrator.theta",
             fmt::format("must be in [0.5, 1] (unconditionally stable damping), got {}", in.theta));
   c.one_of(in.solver, {"cg", "ldlt"}, "integrator.solver");
+  c.one_of(in.pair_dissipation, {"explicit", "exact"}, "integrator.pair_dissipation");
   c.require(in.tolerance > 0 && in.tolerance < 1, "integrator.tolerance",
             fmt::format("must be in (0, 1), got {}", in.tolerance));
   c.require(in.max_iterations >= 1, "integrator.max_iterations",

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "engine/contact_law.hpp"
+#include "engine/exact_pairs.hpp"
 #include "engine/lubrication_law.hpp"
 #include "engine/parallel.hpp"
 
@@ -26,6 +27,7 @@ void PairDissipation::apply(Particles& p, const Box& box_in, const PairList& lis
   if (virial) partial_.assign(block_start_.back(), StressByTerm{});
   const Box box = box_in;
   const LubricationLaw lub_law(ph_);
+  const ExactPairRule exact_rule(ph_);
   const ContactLaw contact_law(ph_);
   const double a = ph_.radius, mu = ph_.mass / 2, inv_m = 1.0 / ph_.mass, dt = ph_.dt, inv_dt = 1.0 / ph_.dt;
   const double jump = box.velocity_jump();
@@ -55,8 +57,8 @@ void PairDissipation::apply(Particles& p, const Box& box_in, const PairList& lis
         const double r2 = dx * dx + dy * dy + dz * dz, r = std::sqrt(r2), overlap = 2 * a - r;
         const double squeeze = lubrication ? lub_law.resistance(r2, overlap).squeeze : 0.0;
         const double dashpot = contact_law.dashpot(overlap);
+        if (!exact_rule.takes(squeeze, overlap)) continue;  // the force pass has its squeeze
         const double resistance = squeeze + dashpot;
-        if (!(resistance > 0)) continue;  // the skin's pairs
         const double nx = dx / r, ny = dy / r, nz = dz / r;
         const double vn = (vx[j] - vx[i] + shift * jump) * nx + (vy[j] - vy[i]) * ny + (vz[j] - vz[i]) * nz;
         double xi = 0.0;

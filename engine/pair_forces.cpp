@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "engine/contact_law.hpp"
+#include "engine/exact_pairs.hpp"
 #include "engine/friction_law.hpp"
 #include "engine/lubrication_law.hpp"
 #include "engine/pair_compact.hpp"
@@ -39,6 +40,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const ContactLaw contact_law(ph);
   const FrictionLaw friction_law(ph);
   const PairNoiseLaw noise_law(ph);
+  const ExactPairRule exact_rule(ph);  // the squeeze of pairs the exact sub-step takes is not ours
 
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -87,7 +89,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
 #pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(                                               \
     x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, pair_row, noise_key, noise_flip, giver_lo, \
-    after_lo, after_slot, box, a, jump, lub_law, contact_law, friction_law, noise_law, n, ph, pair_virial)
+    after_lo, after_slot, box, a, jump, lub_law, contact_law, friction_law, noise_law, exact_rule, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -180,7 +182,8 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
           if constexpr (Lub) {  // lubrication (§1.1) and its noise (§1.5)
             const Vec3 n{nx, ny, nz};
-            const LubricationResistance c = lub_law.resistance(r2, overlap);
+            LubricationResistance c = lub_law.resistance(r2, overlap);
+            c.squeeze = exact_rule.takes(c.squeeze, overlap) ? 0.0 : c.squeeze;  // and so its noise
             const LubricationForce l =
                 lub_law.force(c, overlap, vn, {utx, uty, utz}, n, {wix - wx[j], wiy - wy[j], wiz - wz[j]});
             fx = l.f.x, fy = l.f.y, fz = l.f.z;

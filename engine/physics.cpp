@@ -158,7 +158,7 @@ double auto_time_step(const Physics& p, double safety) {
 
 Physics pass_physics(const Physics& p) {
   Physics out = p;
-  if (p.exact_pair_dissipation) out.c_squeeze = 0.0, out.c_dash = 0.0;
+  if (p.exact_pair_dissipation) out.c_dash = 0.0;  // every contact is D's (the squeeze: exact_pairs.hpp)
   return out;
 }
 

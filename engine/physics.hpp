@@ -78,8 +78,8 @@ struct Physics {
 // Derives the constants; throws InputError for inconsistent combinations.
 Physics make_physics(const Scene& scene);
 
-// The constants the force pass sees: with exact pair dissipation, without the normal dashpots (the
-// squeeze resistance and c_dash, and so their noise), which the D sub-step integrates instead.
+// The constants the force pass sees: with exact pair dissipation without c_dash (every contact's is
+// D's), the pass leaving out the squeeze of the pairs D takes too (exact_pairs.hpp) with its noise.
 Physics pass_physics(const Physics& p);
 
 // verlet: dt = min(safety * min(pi sqrt(mu_m / k), pi sqrt(mu_t / k_t)), mu_m / (10 C0)): the normal

@@ -12,7 +12,7 @@ using namespace thicken::testing;
 
 namespace {
 std::vector<double> run_with_threads(int threads, const char* type = "verlet", int steps = 300, int n_side = 14,
-                                     double skin = 0.15) {
+                                     double skin = 0.15, const char* dissipation = "explicit") {
   omp_set_num_threads(threads);
   Scene s;  // every term on: friction, lubrication, drag, Brownian noise on drag and lubrication
   s.flow.rate = 5.0;
@@ -21,6 +21,8 @@ std::vector<double> run_with_threads(int threads, const char* type = "verlet", i
   s.integrator.type = type;
   s.integrator.dt = 2e-5;
   s.integrator.skin = skin;
+  s.integrator.pair_dissipation = dissipation;
+  s.contact.damping_ratio = std::string(dissipation) == "exact" ? 1.0 : 0.0;  // its dashpot in D too
   // 2744 particles by default: well above the serial threshold
   InitialState st = jittered_lattice(n_side, 0.56, 0.1, 11);
   Simulation sim(s, st);
@@ -38,12 +40,12 @@ std::vector<double> run_with_threads(int threads, const char* type = "verlet", i
 }
 
 // Runs with `threads` and with one thread give the same bits.
-void expect_same_bits_as_one_thread(int threads) {
-  const auto a = run_with_threads(1);
-  const auto b = run_with_threads(threads);
+void expect_same_bits_as_one_thread(int threads, const char* dissipation = "explicit") {
+  const auto a = run_with_threads(1, "verlet", 300, 14, 0.15, dissipation);
+  const auto b = run_with_threads(threads, "verlet", 300, 14, 0.15, dissipation);
   omp_set_num_threads(omp_get_num_procs());
   ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << threads << " threads";
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << threads << " threads, " << dissipation;
 }
 }  // namespace
 
@@ -53,6 +55,12 @@ TEST(Determinism, ThreeThreadsWithUnevenMeasuredSpeedsGiveTheSameBits) {
   // Three threads on two cores: one of them is descheduled at times, so the measured speeds and the
   // chunk ranges (work_split.hpp) move from step to step; what a chunk computes must not.
   expect_same_bits_as_one_thread(3);
+}
+
+TEST(Determinism, ExactPairDissipationGivesTheSameBitsWithOneTwoAndThreeThreads) {
+  // The sub-step's colours come from the list alone; a colour's pairs share no particle.
+  expect_same_bits_as_one_thread(2, "exact");
+  expect_same_bits_as_one_thread(3, "exact");
 }
 
 TEST(Determinism, ImplicitAndOverdampedAreBitwiseEqualWithOneAndTwoThreads) {

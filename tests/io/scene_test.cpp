@@ -145,6 +145,7 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
                                   "integrator.dt=1.5e-6",
                                   "integrator.safety=0.5",
                                   "integrator.skin=0.3",
+                                  "integrator.pair_dissipation=exact",
                                   "integrator.theta=0.5",
                                   "integrator.solver=ldlt",
                                   "integrator.tolerance=1e-6",

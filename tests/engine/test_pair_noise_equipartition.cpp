@@ -18,7 +18,7 @@ using namespace thicken::testing;
 namespace {
 
 struct Temperatures {
-  double tv, tv_err, tw, tw_err, contacts;
+  double tv, tv_err, tw, tw_err, contacts, contacts_err;
 };
 
 // Mean of x and its standard error from `blocks` block means (blocks much longer than the
@@ -40,7 +40,10 @@ void block_mean(const std::vector<double>& x, int blocks, double& mean, double& 
 // dissipative term and both noises on; dt auto (2.1e-5, the squeeze-dashpot cap). Started at
 // v = w = 0, equilibrated for t = 0.3 (2.8 m/zeta; the pair modes relax far faster), then per-particle
 // kinetic temperatures sampled every 0.01 for t = 3.
-Temperatures run_at_rest(double mu, double damping_ratio = 0.0) {
+// With dissipation = "exact" the normal dashpots are integrated in the exact sub-step; fixed_dt > 0
+// sets the time step instead of auto.
+Temperatures run_at_rest(double mu, double damping_ratio = 0.0, const char* dissipation = "explicit",
+                         double fixed_dt = 0) {
   const int N = 500;
   const InitialState st = packed(N, 0.5, 3);
   Scene s;
@@ -52,12 +55,13 @@ Temperatures run_at_rest(double mu, double damping_ratio = 0.0) {
   s.thermal.kT = 1.0;
   s.thermal.lubrication_noise = true;
   s.system.seed = 4;
+  s.integrator.pair_dissipation = dissipation;
+  s.integrator.dt = fixed_dt;
   Simulation sim(s, st);
   const double dt = sim.dt();
   const int every = static_cast<int>(0.01 / dt), samples = 300;
   for (int k = 0; k < static_cast<int>(0.3 / dt); ++k) sim.step(false);
-  std::vector<double> tv, tw, v, w;
-  double contacts = 0;
+  std::vector<double> tv, tw, v, w, contacts;
   for (int m = 0; m < samples; ++m) {
     for (int k = 0; k < every; ++k) sim.step(false);
     sim.state_in_tag_order(v, 1);  // full-step velocities
@@ -67,7 +71,7 @@ Temperatures run_at_rest(double mu, double damping_ratio = 0.0) {
     for (double x : w) b += 0.1 * x * x;
     tv.push_back(a / (3.0 * N));
     tw.push_back(b / (3.0 * N));
-    contacts += 2.0 * static_cast<double>(sim.last_forces().contacts) / N / samples;
+    contacts.push_back(2.0 * static_cast<double>(sim.last_forces().contacts) / N);
   }
   // The sample temperatures (sd 0.037 = sqrt(2 / 1500), as for independent Gaussian velocities)
   // are correlated over ~0.015 (measured: autocorrelation 0.38 at lag 0.005, 0.18 at 0.01, below
@@ -75,7 +79,7 @@ Temperatures run_at_rest(double mu, double damping_ratio = 0.0) {
   Temperatures t{};
   block_mean(tv, 15, t.tv, t.tv_err);
   block_mean(tw, 15, t.tw, t.tw_err);
-  t.contacts = contacts;
+  block_mean(contacts, 15, t.contacts, t.contacts_err);
   return t;
 }
 
@@ -127,4 +131,30 @@ TEST(PairNoise, FrictionalSuspensionAtRestRunsColderByTheFrictionalLoss) {
   EXPECT_LT(t.tw, t.tv - 3.5 * std::hypot(t.tv_err, t.tw_err)) << "the spins lose more than the centres";
   EXPECT_GT(t.tv, 0.96) << "<m v_a^2> / kT";
   EXPECT_GT(t.tw, 0.92) << "<I w_a^2> / kT";
+}
+
+// The exact pair dissipation (integrator.pair_dissipation = "exact") at 5 times the explicit
+// dashpot bound (dt 1e-4 against 2.05e-5 with a critical dashpot, c_dash = 141): the squeeze and
+// dashpot modes are solved exactly with their noise, so the suspension keeps kT, and its structure
+// (contacts per particle, which at rest depend on the springs and kT alone) is that of explicit
+// Verlet at its auto dt. Explicit Verlet at 1e-4 keeps kT too but not the structure: its stiff
+// modes, lagging by a step, push the pairs apart (measured 0.71 against 0.91 contacts per particle;
+// 0.82 at 5.1e-5, 0.50 at 2e-4, where exact gives 0.93 +- 0.02 but spins 0.6 % cold, 3 errors: the
+// shear modes, still explicit, lag too).
+TEST(PairNoise, ExactPairDissipationKeepsEquipartitionAndStructureFarAboveTheDashpotBound) {
+  const Temperatures t = run_at_rest(0.0, 1.0, "exact", 1e-4);
+  const Temperatures ref = run_at_rest(0.0, 1.0);
+  const Temperatures lagged = run_at_rest(0.0, 1.0, "explicit", 1e-4);
+  std::printf("exact: <m v_a^2> = %.4f +- %.4f, <I w_a^2> = %.4f +- %.4f kT, contacts %.4f +- %.4f\n", t.tv, t.tv_err,
+              t.tw, t.tw_err, t.contacts, t.contacts_err);
+  std::printf("explicit at auto dt: contacts %.4f +- %.4f; at 1e-4: %.4f +- %.4f\n", ref.contacts, ref.contacts_err,
+              lagged.contacts, lagged.contacts_err);
+  EXPECT_LT(t.tv_err, 0.004);
+  EXPECT_LT(t.tw_err, 0.004);
+  EXPECT_NEAR(t.tv, 1.0, 3.5 * t.tv_err) << "<m v_a^2> / kT";
+  EXPECT_NEAR(t.tw, 1.0, 3.5 * t.tw_err) << "<I w_a^2> / kT";
+  const double sigma = std::hypot(t.contacts_err, ref.contacts_err);
+  EXPECT_NEAR(t.contacts, ref.contacts, 3.5 * sigma) << "contacts per particle";
+  EXPECT_GT(ref.contacts - lagged.contacts, 3.5 * std::hypot(ref.contacts_err, lagged.contacts_err))
+      << "explicit Verlet at this dt loses contacts (the check can fail)";
 }

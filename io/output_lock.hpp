@@ -1,6 +1,7 @@
 #pragma once
 // One output, one writer: `<output>.lock` holds the pid of the command writing `<output>` and its
-// name. Every command that writes a file takes it (run for its output and checkpoint, analyze,
+// name. Every command that writes a file takes it (run for its output, its checkpoint and the
+// checkpoint's temporary, analyze,
 // pack, export, sweep for its table, fss), so a second one that targets the file while that process
 // lives is refused (InputError naming the holder); a lock left by a killed one (its pid gone) is
 // taken over. Released when the OutputLock is destroyed.

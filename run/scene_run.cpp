@@ -41,6 +41,7 @@ SceneRun::SceneRun(RunStart start, SnapshotFill fill)
     : start_(std::move(start)),
       lock_(start_.scene.output.file),
       checkpoint_lock_(checkpoint_of(start_.scene.output.file)),
+      checkpoint_tmp_lock_(checkpoint_of(start_.scene.output.file) + ".tmp"),
       out_(open_output(start_)),
       identity_(out_.file().identity()),
       series_out_(out_),

@@ -26,7 +26,8 @@ namespace thicken::run {
 
 class SceneRun {
  public:
-  // Takes the locks of the output and its checkpoint (one writer per file), then opens the output:
+  // Takes the locks of the output, its checkpoint and the checkpoint's temporary (one writer per
+  // file: another command's file there would be renamed over the checkpoint), then opens the output:
   // created (or overwritten), or the checkpoint's own reopened where the checkpoint left it.
   // fill: the engine's state as the analysis and the trajectory take it.
   SceneRun(RunStart start, SnapshotFill fill);
@@ -60,7 +61,7 @@ class SceneRun {
 
  private:
   RunStart start_;
-  io::OutputLock lock_, checkpoint_lock_;
+  io::OutputLock lock_, checkpoint_lock_, checkpoint_tmp_lock_;
   io::RunOutput out_;
   std::pair<std::uint64_t, std::uint64_t> identity_;  // of the file opened, checked at the end
   std::optional<AnalysisHandoff> analysis_;

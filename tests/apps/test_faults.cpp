@@ -171,7 +171,8 @@ TEST(CheckpointCrash, TheLastGoodCheckpointSurvivesAKillDuringAWrite) {
 
 // Another command writing a file a run is writing (issue 32): analyze, pack and export take the same
 // output lock as run, so each is refused with exit 2 naming the run, and the run's checkpoint is
-// locked too. Before, both succeeded and the run's /timeseries was unreadable while it exited 0.
+// locked too, and its temporary (a file there was renamed over the checkpoint: the other command
+// failed at its end). Before, both succeeded and the run's /timeseries was unreadable while it exited 0.
 TEST(Concurrency, EveryCommandThatWritesRefusesAFileARunIsWriting) {
   const fs::path live = tmp("live.dump"), lock = tmp("live.dump.lock"), input = tmp("frames.h5");
   for (const auto& p : {live, lock, input}) fs::remove(p);
@@ -193,7 +194,8 @@ TEST(Concurrency, EveryCommandThatWritesRefusesAFileARunIsWriting) {
   const std::string prefix = (live.parent_path() / live.stem()).string();  // PREFIX.dump is the run's output
   for (const std::string& args :
        {"analyze " + input.string() + " -o " + live.string(), "pack --N 100 -o " + live.string(),
-        "pack --N 100 -o " + live.string() + ".ckpt", "export ovito " + input.string() + " -o " + prefix}) {
+        "pack --N 100 -o " + live.string() + ".ckpt", "pack --N 100 -o " + live.string() + ".ckpt.tmp",
+        "export ovito " + input.string() + " -o " + prefix}) {
     const auto r = sh(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(held), std::string::npos) << args << "\n" << r.out;
@@ -231,3 +233,4 @@ TEST(Concurrency, AnOutputReplacedWhileTheRunWritesItIsAnError) {
   EXPECT_NE(said.find(out.string() + ": the output was removed or replaced by another program"), std::string::npos)
       << said;
 }
+

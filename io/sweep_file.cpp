@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <toml++/toml.h>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +11,9 @@
 #include <set>
 
 #include "engine/errors.hpp"
+#include "io/message_text.hpp"
 #include "io/scene.hpp"
+#include "io/scene_keys.hpp"
 
 namespace thicken::io {
 
@@ -22,9 +25,10 @@ namespace fs = std::filesystem;
   throw InputError(fmt::format("{}: {}: {}", file, key, why));
 }
 
-// A scene value as --set text: strings quoted, numbers and booleans as TOML writes them.
+// A scene value as --set text: strings quoted and escaped (a quote in one must not end it early and
+// leave the rest to be read as TOML), numbers and booleans as TOML writes them.
 std::string as_set_value(const toml::node& n, const std::string& file, const std::string& key) {
-  if (const auto* s = n.as_string()) return fmt::format("\"{}\"", s->get());
+  if (const auto* s = n.as_string()) return toml_quote(s->get());
   if (const auto* i = n.as_integer()) return std::to_string(i->get());
   if (const auto* d = n.as_floating_point()) return fmt::format("{:.17g}", d->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
@@ -48,11 +52,27 @@ void each_leaf(const toml::table& t, const std::string& prefix, F&& f) {
   }
 }
 
+// each_leaf over [set], [grid] or [zip], refusing a key given twice: "flow.rate" = 1 (one quoted
+// key) and [set.flow] rate = 2 (a table) are both flow.rate, and the second would silently win.
+template <class F>
+void each_key_once(const toml::table& t, const std::string& file, const std::string& table, F&& f) {
+  std::set<std::string> seen;
+  each_leaf(t, "", [&](const std::string& key, const toml::node& n) {
+    if (!seen.insert(key).second)
+      fail(file, table + "." + clip(key),
+           fmt::format("given twice (as the quoted key \"{}\" and in a table [{}.{}]); give it once", clip(key), table,
+                       clip(key.substr(0, key.rfind('.')))));
+    f(key, n);
+  });
+}
+
 // A value in a point's name: %g where that reads back as the same number, else the shortest text
 // that does, so that two values never share a name (seeds 1000001 and 1000002 are not "1e+06").
 std::string value_text(double v) {
   const std::string g = fmt::format("{:g}", v);
-  return std::stod(g) == v ? g : fmt::format("{}", v);
+  double back = 0;  // from_chars, not stod: stod throws on a subnormal such as 1e-320
+  const auto [end, ec] = std::from_chars(g.data(), g.data() + g.size(), back);
+  return ec == std::errc() && end == g.data() + g.size() && back == v ? g : fmt::format("{}", v);
 }
 
 // A [grid] or [zip] list: finite numbers.
@@ -152,7 +172,7 @@ SweepSpec read_sweep(const std::string& path) {
   if (root.contains("set")) {
     const auto* t = root["set"].as_table();
     if (!t) fail(path, "set", "expected a table [set] of scene keys");
-    each_leaf(*t, "", [&](const std::string& key, const toml::node& n) {
+    each_key_once(*t, path, "set", [&](const std::string& key, const toml::node& n) {
       s.sets.push_back(key + "=" + as_set_value(n, path, "set." + key));
     });
   }
@@ -167,7 +187,7 @@ SweepSpec read_sweep(const std::string& path) {
   if (root.contains("zip")) {
     const auto* zip = root["zip"].as_table();
     if (!zip || zip->empty()) fail(path, "zip", "expected a table [zip] of scene keys, each a list of one length");
-    each_leaf(*zip, "", [&](const std::string& key, const toml::node& n) {
+    each_key_once(*zip, path, "zip", [&](const std::string& key, const toml::node& n) {
       std::vector<double> values = number_list(n, path, "zip." + key);
       if (!s.zip.empty() && values.size() != s.zip.front().second.size())
         fail(path, "zip." + key,
@@ -190,7 +210,7 @@ SweepSpec read_sweep(const std::string& path) {
   if (!grid && s.zip.empty())
     fail(path, "grid", "required: a table [grid] (or [zip]) of scene keys, each a list of values");
   if (grid)
-    each_leaf(*grid, "", [&](const std::string& key, const toml::node& n) {
+    each_key_once(*grid, path, "grid", [&](const std::string& key, const toml::node& n) {
       std::vector<double> values = number_list(n, path, "grid." + key);
       std::set<double> seen(values.begin(), values.end());
       if (seen.size() != values.size()) fail(path, "grid." + key, "a value is listed twice");
@@ -224,6 +244,11 @@ SweepPoint make_point(const SweepSpec& spec, const std::vector<std::pair<std::st
     const std::string shorter = key.substr(key.rfind('.') + 1);
     p.name += (p.name.empty() ? "" : "_") + (uses[shorter] > 1 ? key : shorter) + "-" + value_text(v);
   }
+  if (p.name.size() > kMaxPointName)
+    throw InputError(fmt::format(
+        "{}: point {}: its name is {} bytes, more than {}: its files ({}.h5.ckpt.tmp.lock) would pass the system's "
+        "255 bytes for a file name; vary fewer keys in one sweep, or give values with fewer digits",
+        spec.file, clip(p.name), p.name.size(), kMaxPointName, clip(p.name, 40)));
   try {
     p.scene = load_scene(spec.scene, p.sets);
   } catch (const InputError& e) {

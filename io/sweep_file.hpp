@@ -33,6 +33,8 @@ namespace thicken::io {
 
 // The most points one sweep file may expand to (read_sweep refuses more).
 constexpr int kMaxSweepPoints = 10000;
+// The longest point name: its longest file, <name>.h5.ckpt.tmp.lock, must fit a file name's 255 bytes.
+constexpr std::size_t kMaxPointName = 255 - 17;
 
 // [refine]: between two neighbouring points of a series (points that differ only in `key`) whose
 // `by` differs by more than `threshold`, a point at the middle of `key` (geometric for positive

@@ -1051,6 +1051,40 @@ std::vector<Case> cases() {
        sweep(sweep_head + "output = \"pts\\u0000x\"\n[grid]\n\"flow.rate\" = [1]\n"),
        SWEEP,
        {"sweep.toml: output", "control character \\x00"}},
+      // issue 32, verified again: a key given as a quoted key and in a table is one key given twice
+      // (the second silently won, while the point's name listed both).
+      {"SweepGridKeyGivenTwice",
+       sweep(sweep_head + "[grid]\n\"flow.rate\" = [1, 2]\n[grid.flow]\nrate = [3]\n"),
+       SWEEP,
+       {"sweep.toml", "grid.flow.rate", "given twice"}},
+      {"SweepSetKeyGivenTwice",
+       sweep(sweep_head + "[set]\n\"flow.rate\" = 1\n[set.flow]\nrate = 2\n[grid]\n\"contact.k0\" = [1e5]\n"),
+       SWEEP,
+       {"sweep.toml", "set.flow.rate", "given twice"}},
+      // A name its files cannot have (over 255 bytes with .h5.ckpt.tmp.lock): refused before any point runs.
+      {"SweepPointNameTooLong",
+       sweep(sweep_head + "[grid]\n" +
+             [] {
+               std::string g;
+               for (const char* k : {"flow.rate", "contact.k0", "contact.kt_ratio", "contact.mu", "drag.eta0",
+                                     "thermal.kT", "lubrication.delta", "lubrication.max_gap", "integrator.safety",
+                                     "integrator.skin", "analysis.slab_width", "run.strain_min"})
+                 g += std::string("\"") + k + "\" = [0.0123456789012345]\n";
+               return g;
+             }()),
+       SWEEP,
+       {"sweep.toml", "its name is", "bytes, more than 238"}},
+      // A string in [set] is quoted with its escapes: its quote does not end it and leave '#' a comment
+      // (which made the point start from data.data).
+      {"SweepSetStringWithAQuote",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", init_scene());
+         write_bytes(d / "data.data", data_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[set]\n\"system.init\" = \"" +
+                                           (d / "data.data").string() + "\\\" #\"\n[grid]\n\"flow.rate\" = [5]\n");
+       },
+       SWEEP,
+       {"sweep.toml", "system.init", "data.data\" #' not found"}},
       // ---- sweep summaries (thicken fss)
       {"FssMissing", nothing(), "fss {d}/summary.h5", {"summary", "summary.h5"}},
       {"FssSummaryIsADevice", nothing(), "fss /dev/zero", {"/dev/zero", "is not a regular file"}},

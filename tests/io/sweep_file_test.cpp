@@ -88,3 +88,21 @@ TEST_F(SweepFile, BadZipsNameTheKey) {
   EXPECT_NE(refusal("[zip.flow]\n").find("zip: expected a table"), std::string::npos);
   EXPECT_NE(refusal("[grid.flow]\n").find("grid: required"), std::string::npos);
 }
+
+// issue 32, verified again: a subnormal value has a name (stod threw on its %g text: "thicken:
+// stod"), a key given as a quoted key and in a table is refused, and a [set] string keeps its quote.
+TEST_F(SweepFile, HostileValuesAndKeys) {
+  const auto mus = expand_sweep(read_sweep(sweep("[grid]\ncontact.mu = [0, 1e-320]\n")));
+  ASSERT_EQ(mus.size(), 2u);
+  EXPECT_EQ(mus[0].name, "mu-0");
+  EXPECT_EQ(mus[1].name, "mu-9.99989e-321");  // %g text that reads back as the same subnormal
+  EXPECT_NE(refusal("[grid]\n\"flow.rate\" = [1, 2]\n[grid.flow]\nrate = [3]\n").find("grid.flow.rate: given twice"),
+            std::string::npos);
+  EXPECT_NE(refusal("[set]\n\"run.strain\" = 1\n[set.run]\nstrain = 2\n[grid]\nflow.rate = [1]\n")
+                .find("set.run.strain: given twice"),
+            std::string::npos);
+  const auto spec = read_sweep(sweep("[set]\n\"output.file\" = \"a\\\" #b\"\n[grid]\nflow.rate = [1]\n"));
+  ASSERT_EQ(spec.sets.size(), 1u);
+  EXPECT_EQ(spec.sets[0], "output.file=\"a\\\" #b\"");
+  EXPECT_EQ(expand_sweep(spec)[0].scene.output.file, "a\" #b");
+}

@@ -117,29 +117,43 @@ State state_of(const PointFiles& f) {
   return State::fresh;
 }
 
-// A point run before must keep its physics: the scene of its checkpoint or its output. A checkpoint
-// must be a whole one of its run, and the point it resumes into its own output must keep that
-// output's layout (analysis.k, ...): refused here, before any point runs.
+// A point run before must keep its physics: the scene of its checkpoint and of its output (both: a
+// file swapped with another point's holds another point's results). A checkpoint must be a whole
+// one of its run, and the point it resumes into its own output must keep that output's layout
+// (analysis.k, ...); a done point's file must be what the sweep now asks (run.strain, ...), since
+// its row is read from it. Refused here, before any point runs.
 void check_physics(const SweepPoint& p, const PointFiles& f) {
   std::error_code ec;
-  std::string saved;
   if (fs::exists(f.ckpt, ec)) {
     io::RunProgress progress;
+    std::string saved;
     const SimulationState st = io::read_checkpoint(f.ckpt, &saved, &progress);
     const Scene its_run = io::load_saved_scene(f.ckpt, saved);
     io::check_same_physics(f.ckpt, its_run, p.scene);
     io::check_checkpoint_run(f.ckpt, st, its_run);
     if (io::output_continues(f.h5, progress)) io::check_same_output_layout(f.ckpt, its_run, p.scene);
-  } else if (fs::exists(f.h5, ec)) {
+  }
+  if (fs::exists(f.h5, ec)) {
+    std::string saved;
     try {
       const auto file = io::h5::File::open(f.h5);
       if (!file.exists("parameters")) return;
       saved = file.open_group("parameters").attr_string("scene_toml");
     } catch (const InputError&) {
-      return;  // unreadable: killed before its first flush; it starts again
+      return;  // unreadable: killed before its first flush; it starts again (or, done, its row says so)
     }
-    io::check_same_physics(f.h5, io::load_saved_scene(f.h5, saved), p.scene);
+    const Scene its_run = io::load_saved_scene(f.h5, saved);
+    io::check_same_physics(f.h5, its_run, p.scene);
+    if (fs::exists(f.done, ec)) io::check_same_results(f.h5, its_run, p.scene);
   }
+}
+
+// A point's files can be written (none is a folder or a device): refused before any point runs,
+// rather than as the point's failure (a folder named rate-5.h5).
+void check_point_files(const std::string& sweep_file, const std::string& folder, const SweepPoint& p) {
+  const PointFiles f(folder, p.name);
+  for (const auto& file : {f.h5, f.ckpt, f.ckpt + ".tmp", f.log, f.done, f.failed, f.running})
+    io::check_output_path(file, fmt::format("{}: point {}:", sweep_file, p.name));
 }
 
 std::uint64_t point_steps(const SweepPoint& p) { return make_physics(p.scene).steps_of(p.scene.run.strain); }
@@ -407,6 +421,7 @@ int sweep_command(const SweepOptions& opt) {
           fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
     for (const char* table : {"/summary.h5", "/summary.csv", "/summary-combined.csv"})
       io::check_output_path(spec.output + table, opt.file + ": output");
+    for (const auto i : selected) check_point_files(opt.file, spec.output, points[i]);
   }
   Settings s = settings(spec);
   if (!opt.point.empty()) s.jobs = 1;
@@ -561,6 +576,7 @@ int sweep_command(const SweepOptions& opt) {
     std::string added;
     for (std::size_t i = known; i < points.size(); ++i) {
       check_physics(points[i], PointFiles(spec.output, points[i].name));
+      check_point_files(opt.file, spec.output, points[i]);
       selected.push_back(i);
       added += " " + points[i].name;
     }

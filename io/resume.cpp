@@ -142,6 +142,23 @@ void check_same_output_layout(const std::string& where, const Scene& saved, cons
                     where, key, was, is, key));
 }
 
+void check_same_results(const std::string& where, const Scene& saved, const Scene& now) {
+  std::string was, is;
+  const std::string key = changed_key(
+      saved, now,
+      [](const std::string& k) {
+        return ((k.starts_with("run.") && k != "run.progress_every") ||
+                (k.starts_with("analysis.") && k != "analysis.queue") || k == "output.sample_every" ||
+                k == "output.stress_every");
+      },
+      &was, &is);
+  if (!key.empty())
+    throw InputError(
+        fmt::format("{}: {}: it was run with {}, the scene now says {}; its results would not be what the scene "
+                    "asks (restore {}, or remove the point's .done marker to continue it from its checkpoint)",
+                    where, key, was, is, key));
+}
+
 bool output_continues(const std::string& path, const RunProgress& p) {
   std::error_code ec;
   if (!p.present || !std::filesystem::exists(path, ec)) return false;

@@ -28,6 +28,11 @@ void check_same_physics(const std::string& where, const Scene& saved, const Scen
 // output.stress_every), else an InputError names `where` and the key, before the output is touched.
 void check_same_output_layout(const std::string& where, const Scene& saved, const Scene& now);
 
+// A finished run (a sweep's done point) must have been run as the scene now asks, since its file is
+// its result: every key of run and analysis (but progress_every and queue, which change no result)
+// and output.sample_every and output.stress_every, else an InputError names `where` and the key.
+void check_same_results(const std::string& where, const Scene& saved, const Scene& now);
+
 // True when `path` is the output the checkpoint's progress describes: it exists, holds at least
 // the checkpoint's rows (time series, analysis and trajectory), and its row timeseries_rows - 1
 // has the recorded strain.

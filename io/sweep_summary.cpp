@@ -96,6 +96,14 @@ SweepRow read_point_row(const SweepPoint& p, const std::string& output, const st
   if (output.empty()) return r;               // a point without results
   const h5::File f = h5::File::open(output);  // InputError when it is missing or damaged
   if (!f.exists("summary")) return r;
+  // A row carries its own point's results only: the file's scene has the point's values.
+  const auto params = f.open_group("parameters");
+  for (const auto& [key, v] : p.values) {
+    const std::string text = params.has_attr(key) ? params.attr_string(key) : std::string("(none)");
+    if (!(number(text) == v))
+      throw InputError(fmt::format("{}: /parameters {}: {}, but point {} has {}: the output of another point", output,
+                                   key, text, p.name, v));
+  }
   r.figures = read_run_figures(f);
   const auto s = f.open_group("summary");
   if (s.has_attr("stopped_on")) r.stopped_on = s.attr_string("stopped_on");

@@ -1085,6 +1085,38 @@ std::vector<Case> cases() {
        },
        SWEEP,
        {"sweep.toml", "system.init", "data.data\" #' not found"}},
+      {"SweepPointFileIsAFolder",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"pts\"\n[grid]\n\"flow.rate\" = [5]\n");
+         fs::create_directories(d / "pts/rate-5.h5");
+       },
+       "sweep {d}/sweep.toml --quiet",
+       {"sweep.toml: point rate-5:", "rate-5.h5: is a folder"}},
+      // A done point's file swapped with another point's: its row would carry the other's results.
+      {"SweepDonePointHoldsAnotherPointsFile",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"pts\"\n[grid]\n\"flow.rate\" = [5, 6]\n");
+         ASSERT_EQ(sh("sweep " + (d / "sweep.toml").string() + " --quiet").code, 0);
+         fs::rename(d / "pts/rate-5.h5", d / "pts/x.h5");
+         fs::rename(d / "pts/rate-6.h5", d / "pts/rate-5.h5");
+         fs::rename(d / "pts/x.h5", d / "pts/rate-6.h5");
+       },
+       "sweep {d}/sweep.toml --summary",
+       {"rate-5.h5: flow.rate: it was run with 6.0, the scene now says 5.0"}},
+      // A done point whose run the sweep file now makes longer: it said "done" with the shorter run's row.
+      {"SweepDonePointRunStrainChanged",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"pts\"\n[grid]\n\"flow.rate\" = [5]\n");
+         ASSERT_EQ(sh("sweep " + (d / "sweep.toml").string() + " --quiet").code, 0);
+         write_bytes(d / "sweep.toml",
+                     "scene = \"scene.toml\"\noutput = \"pts\"\n[set]\n\"run.strain\" = 0.03\n[grid]\n\"flow.rate\" = "
+                     "[5]\n");
+       },
+       "sweep {d}/sweep.toml --quiet",
+       {"rate-5.h5: run.strain: it was run with 0.02, the scene now says 0.03", ".done marker"}},
       // ---- sweep summaries (thicken fss)
       {"FssMissing", nothing(), "fss {d}/summary.h5", {"summary", "summary.h5"}},
       {"FssSummaryIsADevice", nothing(), "fss /dev/zero", {"/dev/zero", "is not a regular file"}},

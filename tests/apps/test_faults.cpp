@@ -234,3 +234,42 @@ TEST(Concurrency, AnOutputReplacedWhileTheRunWritesItIsAnError) {
       << said;
 }
 
+// A sweep running its points is the one writer of its folder (issue 32, verified again): while it
+// runs, `--summary`, a second sweep, `--point` of a running point and `thicken run` on a point's
+// output are each refused with exit 2 naming the holder, and the table is left as it was.
+TEST(Concurrency, ASweepIsTheOneWriterOfItsTableAndItsPoints) {
+  const fs::path dir = tmp("live-sweep");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path sweep = dir / "sweep.toml", pts = dir / "pts";
+  const std::string base = scene("live-sweep.toml", "");
+  std::ofstream(sweep) << "scene = \"" << base << "\"\noutput = \"pts\"\njobs = 1\n"
+                       << "[set]\n\"run.strain\" = 50\n[grid]\n\"flow.rate\" = [5, 6]\n";
+  const std::string cmd =
+      std::string(THICKEN_BINARY_DIR) + "/thicken sweep " + sweep.string() + " --quiet > /dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  long pid = 0;
+  ASSERT_EQ(std::fscanf(p, "%ld", &pid), 1);
+  pclose(p);
+  const fs::path running = pts / "rate-5.running", lock = pts / "rate-5.h5.lock";
+  for (int i = 0; i < 400 && !(fs::exists(running) && fs::exists(lock)); ++i) usleep(50000);
+  ASSERT_TRUE(fs::exists(running) && fs::exists(lock));
+  const auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string table = fs::exists(pts / "summary.csv") ? bytes(pts / "summary.csv") : "";
+  const std::string sweeping = "another thicken sweep (process " + std::to_string(pid) + ")";
+  for (const auto& [args, said] :
+       {std::pair{"sweep " + sweep.string() + " --summary", sweeping},
+        std::pair{"sweep " + sweep.string(), std::string("one sweep per folder at a time")},
+        std::pair{"sweep " + sweep.string() + " --point 0", std::string("point rate-5 is being run by process")},
+        std::pair{"run " + base + " --quiet -o " + (pts / "rate-5.h5").string(),
+                  std::string("is writing this output")}}) {
+    const auto r = sh(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(said), std::string::npos) << args << "\n" << r.out;
+  }
+  EXPECT_EQ(fs::exists(pts / "summary.csv") ? bytes(pts / "summary.csv") : "", table) << "the table was rewritten";
+  ::kill(static_cast<pid_t>(pid), SIGKILL);
+}

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "apps/cli_checks.hpp"
 #include "engine/errors.hpp"
 #include "engine/physics.hpp"
 #include "io/lammps_data.hpp"
@@ -87,9 +88,15 @@ void ExportCommands::add_ovito() {
                                     "one trajectory frame as LAMMPS dumps for OVITO: particles with "
                                     "degree, k-cluster and stress, contacts as bonds (docs/export.md)");
   c->add_option("file", ovito_.file, "thicken HDF5 output with a trajectory")->required();
-  c->add_option("--frame", ovito_.frame, "frame index (negative: from the end)")->capture_default_str();
-  c->add_option("--k", ovito_.k, "clusters of particles with at least k contacts")->capture_default_str();
-  c->add_option("--slab-width", ovito_.slab_width, "slab width of the percolation test (d)")->capture_default_str();
+  c->add_option("--frame", ovito_.frame, "frame index (negative: from the end)")
+      ->capture_default_str()
+      ->check(not_empty());
+  c->add_option("--k", ovito_.k, "clusters of particles with at least k contacts")
+      ->capture_default_str()
+      ->check(not_empty());
+  c->add_option("--slab-width", ovito_.slab_width, "slab width of the percolation test (d)")
+      ->capture_default_str()
+      ->check(not_empty());
   c->add_option("-o,--output", ovito_.output, "prefix of PREFIX.dump and PREFIX.bonds.dump")->required();
   formats_.push_back({c, [this] { return export_ovito_command(ovito_); }});
 }

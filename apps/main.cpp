@@ -9,6 +9,7 @@
 #include <string>
 
 #include "apps/analyze_command.hpp"
+#include "apps/cli_checks.hpp"
 #include "apps/export_command.hpp"
 #include "apps/fss_command.hpp"
 #include "apps/pack_command.hpp"
@@ -35,6 +36,8 @@ CLI::Validator whole_number(unsigned long long min) {
       fmt::format("N >= {}", min));
 }
 
+const CLI::Validator kNotEmpty = thicken::app::not_empty();
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,7 +48,7 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "simulate a scene and write its HDF5 output");
   run_cmd->add_option("scene", run.scene, "scene file (TOML)")->required();
   run_cmd->add_option("--set", run.sets, "override a key: table.key=value (repeatable)");
-  run_cmd->add_option("-o,--output", run.output, "output file (overrides output.file)");
+  run_cmd->add_option("-o,--output", run.output, "output file (overrides output.file)")->check(kNotEmpty);
   run_cmd->add_option("--restart", run.restart, "continue from a checkpoint (output.checkpoint_every)")
       ->check(CLI::ExistingFile);
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores; at most the cores)")
@@ -57,8 +60,13 @@ int main(int argc, char** argv) {
                                     "thicken trajectories or LAMMPS text dumps");
   an_cmd->add_option("files", an.files, "thicken HDF5 outputs with a trajectory, or LAMMPS dump files")->required();
   an_cmd->add_option("-o,--output", an.output, "HDF5 file for the results")->capture_default_str();
-  an_cmd->add_option("--k", an.k, "k values (at least k contacts)")->delimiter(',')->capture_default_str();
-  an_cmd->add_option("--slab-width", an.slab_width, "slab width of the percolation test (d)")->capture_default_str();
+  an_cmd->add_option("--k", an.k, "k values (at least k contacts)")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(kNotEmpty);
+  an_cmd->add_option("--slab-width", an.slab_width, "slab width of the percolation test (d)")
+      ->capture_default_str()
+      ->check(kNotEmpty);
   an_cmd->add_option("--criterion", an.criterion, "slab or wrap")->check(CLI::IsMember({"slab", "wrap"}));
   an_cmd->add_flag("--kcore", an.kcore, "also k-cores (Sedes et al. 2022)");
   auto* an_strain_min = an_cmd->add_option("--strain-min", an.strain_min,
@@ -76,8 +84,8 @@ int main(int argc, char** argv) {
   an_cmd->add_flag("--json", an.json, "print per-frame and per-run figures as JSON on stdout");
   thicken::app::PackOptions pk;
   auto* pack_cmd = app.add_subcommand("pack", "an overlap-free random packing as a LAMMPS data file");
-  pack_cmd->add_option("--N", pk.N, "number of spheres (d = 1)")->capture_default_str();
-  pack_cmd->add_option("--phi", pk.phi, "volume fraction")->capture_default_str();
+  pack_cmd->add_option("--N", pk.N, "number of spheres (d = 1)")->capture_default_str()->check(kNotEmpty);
+  pack_cmd->add_option("--phi", pk.phi, "volume fraction")->capture_default_str()->check(kNotEmpty);
   pack_cmd->add_option("--seed", pk.seed, "random seed")->capture_default_str()->check(whole_number(0));
   pack_cmd->add_option("-o,--output", pk.output, "data file to write")->capture_default_str();
   thicken::app::SweepOptions sw;
@@ -126,6 +134,7 @@ int main(int argc, char** argv) {
   // --pdf, -o OUTDIR): kept as extras, since a positional list would take OUTDIR away from its -o.
   plot_cmd->allow_extras();
   const auto export_cmds = thicken::app::add_export_commands(app);
+  for (CLI::Option* o : {an_strain_min, an_dt, an_rate, an_eta0, point_opt}) o->check(kNotEmpty);
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.
   const std::string first = argc > 1 ? argv[1] : "";
   if (!first.empty() && first[0] != '-' &&

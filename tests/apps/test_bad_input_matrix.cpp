@@ -658,6 +658,15 @@ std::vector<Case> cases() {
        files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}),
        STRESS_LOG + " --eta0 0",
        {"--eta0", "finite viscosity > 0, got 0"}},
+      // '' was read as 0 (a strain_min, a rate): refused as the empty value it is.
+      {"AnalyzeStrainMinEmpty",
+       file("in.dump", dump_text()),
+       "analyze {d}/in.dump --strain-min ''" + ANALYZE_TO,
+       {"--strain-min", "an empty value"}},
+      {"AnalyzeRateEmpty",
+       file("in.dump", dump_text()),
+       "analyze {d}/in.dump --dt 0.001 --rate ''" + ANALYZE_TO,
+       {"--rate", "an empty value"}},
       // ---- HDF5 trajectory (thicken analyze)
       {"TrajectoryAbsent",
        copy_of(shared() / "notraj.h5", "run.h5"),
@@ -719,6 +728,11 @@ std::vector<Case> cases() {
                }),
        "export ovito {d}/run.h5 --frame 1 -o {d}/frame",
        {"run.h5", "/particles/all/velocity/value: frame 1", "particle 5"}},
+      {"OvitoFrameEmpty",
+       shared_runs(),
+       "export ovito {s}/good.h5 --frame '' -o {d}/frame",
+       {"--frame", "an empty value"}},
+      {"OvitoKEmpty", shared_runs(), "export ovito {s}/good.h5 --k '' -o {d}/frame", {"--k", "an empty value"}},
       {"CheckpointParticlesCoincide",
        copy_of(good_ckpt(), "in.ckpt",
                [](const fs::path& p) {
@@ -908,6 +922,8 @@ std::vector<Case> cases() {
        [](const fs::path& d) { write_bytes(d / "run.ckpt", scene_text()); },
        "run {d}/run.ckpt -o {d}/run --set output.checkpoint_every=0.01",
        {"its checkpoint", "is also an input"}},
+      // `-o ''` was read as no -o: the run wrote thicken.h5 in the working folder.
+      {"RunOutputEmpty", scene({}), "run {d}/scene.toml -o ''", {"-o", "an empty value"}},
       {"RunOutputNameTooLong",
        scene({}),
        "run {d}/scene.toml -o {d}/" + std::string(300, 'n') + ".h5",
@@ -1085,6 +1101,10 @@ std::vector<Case> cases() {
        },
        SWEEP,
        {"sweep.toml", "system.init", "data.data\" #' not found"}},
+      {"SweepPointEmpty",
+       sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
+       "sweep {d}/sweep.toml --point ''",
+       {"--point", "an empty value"}},
       {"SweepPointFileIsAFolder",
        [](const fs::path& d) {
          write_bytes(d / "scene.toml", scene_text());

@@ -8,13 +8,9 @@
 
 #include "engine/errors.hpp"
 #include "engine/fused_step.hpp"
+#include "engine/overlap_limit.hpp"
 
 namespace thicken {
-
-namespace {
-// Overlap beyond which the state is no longer a suspension of stiff spheres (the paper: < 3 %).
-constexpr double kOverlapLimit = 0.25;
-}  // namespace
 
 Simulation::Simulation(const Scene& scene, const InitialState& init)
     : scene_(scene),

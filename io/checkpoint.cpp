@@ -9,7 +9,9 @@
 #include <utility>
 
 #include "engine/errors.hpp"
+#include "engine/overlap_limit.hpp"
 #include "io/coincident.hpp"
+#include "io/deepest_overlap.hpp"
 #include "io/h5.hpp"
 #include "io/replace_file.hpp"
 
@@ -286,6 +288,18 @@ void check_checkpoint_run(const std::string& path, const SimulationState& st, co
     corrupt(path, "/particles",
             fmt::format("particles {} and {} are both at ({}, {}, {}): no run puts two centres together", same->first,
                         same->second, p.x[same->first], p.y[same->first], p.z[same->first]));
+  // A run stops (numerical failure) before two spheres overlap beyond the limit, so it never saves such a state.
+  if (const DeepestOverlap o = deepest_overlap(p, L, strain, 2 * ph.radius); o.depth > kOverlapLimit + 1e-9)
+    corrupt(path, "/particles",
+            fmt::format("particles of tags {} and {} overlap by {:.3g} d, beyond the {} d at which a run stops",
+                        o.tag_i, o.tag_j, o.depth, kOverlapLimit));
+  // A stored spring is capped by Coulomb's law at a fraction of a diameter: one longer than the box is none a run
+  // keeps.
+  const auto& l = st.pairs;
+  for (std::size_t k = 0; k < l.pairs(); ++k)
+    if (const double s = std::sqrt(l.hx[k] * l.hx[k] + l.hy[k] * l.hy[k] + l.hz[k] * l.hz[k]); !(s <= L))
+      corrupt(path, "/pairs/hx, hy, hz",
+              fmt::format("pair {} has a tangential spring stretched {:.3g}, more than the box edge {:.4g}", k, s, L));
 }
 
 }  // namespace thicken::io

@@ -741,6 +741,20 @@ std::vector<Case> cases() {
                }),
        RESTART + "{d}/in.ckpt",
        {"in.ckpt", "/checkpoint/particles", "particles 4 and 9 are both at (2.5, 2.5, 2.5)"}},
+      // Two spheres overlapping beyond the limit at which a run stops: a corrupt checkpoint, not a
+      // numerical failure that says "reduce integrator.dt".
+      {"CheckpointParticlesOverlapDeeply",
+       copy_of(good_ckpt(), "in.ckpt",
+               [](const fs::path& p) {
+                 for (const char* x : {"checkpoint/particles/x", "checkpoint/particles/y", "checkpoint/particles/z"})
+                   h5_poke(p, x, {4}, 2.5), h5_poke(p, x, {9}, 2.55);
+               }),
+       RESTART + "{d}/in.ckpt",
+       {"in.ckpt", "/checkpoint/particles", "overlap by", "beyond the 0.25 d at which a run stops"}},
+      {"CheckpointSpringHuge",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/pairs/hx", {0}, 1e300); }),
+       RESTART + "{d}/in.ckpt",
+       {"in.ckpt", "/checkpoint/pairs/hx, hy, hz", "pair 0", "more than the box edge"}},
       // ---- checkpoint (--restart)
       {"CheckpointMissing", shared_runs(), RESTART + "{d}/none.ckpt", {"--restart", "none.ckpt"}},
       {"CheckpointIsADevice", shared_runs(), RESTART + "/dev/zero", {"/dev/zero", "is not a regular file"}},

@@ -28,6 +28,13 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
       std::filesystem::path(o.output).filename() == "..")
     throw InputError(fmt::format("-o '{}': the prefix of PREFIX.dump and PREFIX.bonds.dump must end in a file name",
                                  io::clip(o.output)));
+  // A prefix that is itself a device or a folder (-o /dev/null) would put the dumps beside it, in /dev.
+  std::error_code ec;
+  if (std::filesystem::exists(o.output, ec) && !std::filesystem::is_regular_file(o.output, ec))
+    throw InputError(
+        fmt::format("-o {}: is not a regular file (a device or a folder); give the prefix of the dumps "
+                    "as a file name",
+                    io::clip(o.output)));
   OvitoFrameWritten out;
   out.atoms = o.output + ".dump";
   out.bonds = o.output + ".bonds.dump";

@@ -227,6 +227,22 @@ void check_clock(const std::string& path, const Clock& c) {
   }
 }
 
+// thicken writes positions wrapped into the box: a frame with one beyond it (1e300) is damaged,
+// and its images, counted from it, would overflow.
+void check_in_box(const std::string& path, std::size_t k, const analysis::Snapshot& s) {
+  const double tol = 1e-9 * std::max({s.L[0], s.L[1], s.L[2]});
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s.x[i], y = s.y[i], z = s.z[i];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      throw InputError(fmt::format("{}: /{}: frame {}: particle {} has a non-finite position", path, kPosition, k, i));
+    if (!(x >= -tol && x < s.L[0] + tol && y >= -tol && y < s.L[1] + tol && z >= -tol && z < s.L[2] + tol))
+      throw InputError(fmt::format(
+          "{}: /{}: frame {}: particle {} at ({}, {}, {}) is outside the box {} x {} x {}, into which positions are "
+          "written (a damaged file?)",
+          path, kPosition, k, i, x, y, z, s.L[0], s.L[1], s.L[2]));
+  }
+}
+
 // The analyses index cells by position: a frame they cannot place stops here, naming it, and so
 // does one with two particles at one position (zeros where a disk lost the data).
 void check_frame(const std::string& path, std::size_t k, analysis::Snapshot& s) {
@@ -235,10 +251,9 @@ void check_frame(const std::string& path, std::size_t k, analysis::Snapshot& s) 
   };
   s.le_offset -= s.L[0] * std::floor(s.le_offset / s.L[0]);  // into [0, Lx), as written
   if (!(s.le_offset < s.L[0])) s.le_offset = 0;
+  check_in_box(path, k, s);
   for (std::size_t i = 0; i < s.size(); ++i) {
     double x = s.x[i], y = s.y[i], z = s.z[i];
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-      bad(fmt::format("particle {} has a non-finite position", i));
     wrap_lees_edwards(s.L, s.le_offset, x, y, z);  // a no-op on what thicken writes
     if (!(x >= 0 && x < s.L[0] && y >= 0 && y < s.L[1] && z >= 0 && z < s.L[2]))
       bad(fmt::format("particle {} cannot be placed in a box of {} x {} x {}", i, s.L[0], s.L[1], s.L[2]));
@@ -261,6 +276,7 @@ void check_images(const std::string& path, const Layout& l, const Clock& c, std:
     fill(s, std::vector<double>(pos.begin() + 3 * l.n * k, pos.begin() + 3 * l.n * (k + 1)), l.n,
          std::vector<double>(c.edges.begin() + 9 * k, c.edges.begin() + 9 * (k + 1)));
     s.strain = c.strain[k], s.le_offset = c.offset[k];
+    check_in_box(path, k, s);
     images.advance(s);
     for (std::size_t i = 0; i < 3 * l.n; ++i)
       if (stored[3 * l.n * k + i] != images.image[i])
@@ -323,6 +339,12 @@ TrajectoryFrame read_trajectory_frame(const std::string& path, std::int64_t fram
   if (l.file.exists("particles/all/image/value"))
     f.image = l.file.open_dataset("particles/all/image/value").read_rows<std::int64_t>(u, 1);
   if (l.file.exists("particles/all/virial/value")) f.virial = row("particles/all/virial/value");
+  for (std::size_t i = 0; i < f.virial.size(); ++i)  // exported as each particle's stress
+    if (!std::isfinite(f.virial[i]))
+      throw InputError(
+          fmt::format("{}: /particles/all/virial/value: frame {}: particle {} has the virial component {} "
+                      "{}, not a finite number (a damaged file?)",
+                      path, u, i / 6, i % 6, f.virial[i]));
   return f;
 }
 

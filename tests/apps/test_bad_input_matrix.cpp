@@ -728,11 +728,37 @@ std::vector<Case> cases() {
                }),
        "export ovito {d}/run.h5 --frame 1 -o {d}/frame",
        {"run.h5", "/particles/all/velocity/value: frame 1", "particle 5"}},
+      // Positions are written wrapped: 1e300 is damage (analyze wrapped it; export overflowed its image).
+      {"TrajectoryPositionOutsideTheBox",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 h5_poke(p, "particles/all/position/value", {0, 0, 0}, 1e300);
+               }),
+       "analyze {d}/run.h5" + ANALYZE_TO,
+       {"run.h5", "frame 0: particle 0 at (1e+300", "outside the box"}},
+      {"OvitoPositionOutsideTheBoxInAnEarlierFrame",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 h5_poke(p, "particles/all/position/value", {0, 0, 0}, 1e300);
+               }),
+       "export ovito {d}/run.h5 -o {d}/frame",
+       {"run.h5", "frame 0: particle 0 at (1e+300", "outside the box"}},
+      {"OvitoVirialNan",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 h5_poke(p, "particles/all/virial/value", {1, 5, 4}, NAN);
+               }),
+       "export ovito {d}/run.h5 -o {d}/frame",
+       {"run.h5", "/particles/all/virial/value: frame 1", "particle 5", "not a finite number"}},
       {"OvitoFrameEmpty",
        shared_runs(),
        "export ovito {s}/good.h5 --frame '' -o {d}/frame",
        {"--frame", "an empty value"}},
       {"OvitoKEmpty", shared_runs(), "export ovito {s}/good.h5 --k '' -o {d}/frame", {"--k", "an empty value"}},
+      {"OvitoPrefixIsADevice",
+       shared_runs(),
+       "export ovito {s}/good.h5 -o /dev/null",
+       {"-o /dev/null", "is not a regular file"}},
       {"CheckpointParticlesCoincide",
        copy_of(good_ckpt(), "in.ckpt",
                [](const fs::path& p) {

@@ -31,6 +31,14 @@ std::pair<std::uint64_t, std::uint64_t> file_identity(const std::string& path) {
 }
 
 OutputLock::OutputLock(const std::string& output, const std::string& command) : path_(output + ".lock") {
+  // A lock thicken left is a regular file: a folder or a link of that name is someone else's, which
+  // taking a stale lock over would remove.
+  struct stat st {};
+  if (::lstat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw InputError(
+        fmt::format("{}: the output lock {} is not a regular file (a folder or a link); thicken "
+                    "writes its own there: move it away",
+                    output, path_));
   for (int attempt = 0; attempt < 3; ++attempt) {
     const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     if (fd >= 0) {

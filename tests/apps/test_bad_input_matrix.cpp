@@ -964,6 +964,22 @@ std::vector<Case> cases() {
        {"its checkpoint", "is also an input"}},
       // `-o ''` was read as no -o: the run wrote thicken.h5 in the working folder.
       {"RunOutputEmpty", scene({}), "run {d}/scene.toml -o ''", {"-o", "an empty value"}},
+      // A lock that is a folder or a link is not one thicken left: taking it over removed it.
+      {"RunOutputLockIsAFolder",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         fs::create_directories(d / "out.h5.lock");
+       },
+       RUN,
+       {"out.h5.lock", "is not a regular file"}},
+      {"RunCheckpointLockIsALink",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "precious.txt", "keep me");
+         fs::create_symlink("precious.txt", d / "out.h5.ckpt.lock");
+       },
+       RUN + "--set output.checkpoint_every=0.01",
+       {"out.h5.ckpt.lock", "is not a regular file"}},
       {"RunOutputNameTooLong",
        scene({}),
        "run {d}/scene.toml -o {d}/" + std::string(300, 'n') + ".h5",

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 #include "analysis/json.hpp"
 #include "engine/errors.hpp"
 #include "io/h5.hpp"
+#include "io/message_text.hpp"
 #include "io/sweep_combined.hpp"
 #include "io/sweep_summary.hpp"
 
@@ -90,6 +92,7 @@ void json_figures(analysis::JsonWriter& w, const io::Figures& f, const std::vect
 int summary_command(const SummaryCommandOptions& opt) {
   std::vector<Run> runs;
   std::vector<io::h5::File> files;
+  std::map<std::string, std::string> run_of;  // each run's seed (or analyze's sources): the file that has it
   for (const auto& path : opt.files) {
     files.push_back(io::h5::File::open(path));  // InputError naming it when it is not an HDF5 file
     const auto& f = files.back();
@@ -99,6 +102,17 @@ int summary_command(const SummaryCommandOptions& opt) {
                       "killed before its end)",
                       path));
     if (files.size() > 1) check_one_point(files.front(), opt.files.front(), f, path);
+    // One run given twice (or a copy of it) is not two runs: combined, its error would shrink.
+    const auto params = f.open_group("parameters");
+    const std::string which = params.has_attr(io::kSeedKey) ? std::string(io::kSeedKey) : "sources";
+    if (opt.files.size() > 1 && params.has_attr(which)) {
+      const std::string id = params.attr_string(which);
+      if (const auto [it, fresh] = run_of.emplace(id, path); !fresh)
+        throw InputError(
+            fmt::format("{}: /parameters {}: {}, as in {}: the same run twice is not two runs of "
+                        "one point (give each {} once)",
+                        path, which, io::clip(id), it->second, which == "sources" ? "input" : "seed"));
+    }
     const auto s = f.open_group("summary");
     runs.push_back({path, s.has_attr("strain_min") ? s.attr_double("strain_min") : NAN, io::read_run_figures(f)});
   }

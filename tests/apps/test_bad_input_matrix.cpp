@@ -1273,6 +1273,15 @@ std::vector<Case> cases() {
        },
        "summary {d}/a.h5 {d}/b.h5",
        {"b.h5", "/parameters flow.rate: 6", "a.h5 has 5", "not runs of one point"}},
+      // One run twice, or a copy of it, is not two runs: combined, its error shrank by sqrt(2).
+      {"SummaryOfOneRunTwice",
+       shared_runs(),
+       "summary {s}/good.h5 {s}/good.h5",
+       {"good.h5", "/parameters system.seed: 3", "the same run twice"}},
+      {"SummaryOfACopyOfARun",
+       copy_of(good_h5(), "copy.h5"),
+       "summary {s}/good.h5 {d}/copy.h5",
+       {"copy.h5", "the same run twice"}},
       // ---- thicken export
       {"ExportOvitoPrefixEmpty", shared_runs(), "export ovito {s}/good.h5 -o ''", {"-o ''", "must end in a file name"}},
       {"ExportOvitoPrefixIsAFolder",

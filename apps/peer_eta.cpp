@@ -35,6 +35,13 @@ PeerEta peer_eta(const std::string& log, double rate, double dt, double eta0, do
   if (late.empty())
     throw InputError(fmt::format("{}: --strain-min {:g} keeps no row of the log: its {} rows have strain {:g} to {:g}",
                                  log, strain_min, p.strain.size(), p.strain.front(), p.strain.back()));
+  // --eta0 or --rate so small that sxz / (eta0 rate) overflows: no summary holds an inf
+  for (const double e : p.eta_r)
+    if (!std::isfinite(e))
+      throw InputError(
+          fmt::format("{}: --eta0 {:g} and --rate {:g} give eta_r = sxz / (eta0 rate) = {}, not a finite "
+                      "number",
+                      log, eta0, rate, e));
   p.mean = analysis::estimate_mean(late);
   return p;
 }

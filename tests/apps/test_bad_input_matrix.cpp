@@ -658,6 +658,10 @@ std::vector<Case> cases() {
        files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}),
        STRESS_LOG + " --eta0 0",
        {"--eta0", "finite viscosity > 0, got 0"}},
+      {"Eta0SoSmallEtaROverflows",
+       files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}),
+       STRESS_LOG + " --eta0 1e-320",
+       {"log.lammps", "--eta0", "eta_r = sxz / (eta0 rate) = inf, not a finite number"}},
       // '' was read as 0 (a strain_min, a rate): refused as the empty value it is.
       {"AnalyzeStrainMinEmpty",
        file("in.dump", dump_text()),

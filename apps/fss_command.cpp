@@ -50,6 +50,17 @@ std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary,
     if (!std::isfinite(rate[i]) || !std::isfinite(L[i]) || !(L[i] > 0))
       throw InputError(fmt::format("{}: /points/{} or /points/L: point {} has rate {} and L {} (finite, L > 0 needed)",
                                    summary, rate_key, i, rate[i], L[i]));
+  // R_k and P_k are fractions, S_k and S_max_k sizes, every error >= 0: a value outside (a damaged
+  // or hand-made table) would be fitted without a word. A missing value (NaN: no sample) is left out.
+  const bool fraction = column.starts_with("R_") || column.starts_with("P_");
+  for (std::size_t i = 0; i < A.size(); ++i) {
+    if (std::isfinite(A[i]) && (A[i] < 0 || (fraction && A[i] > 1)))
+      throw InputError(fmt::format("{}: /points/{}: point {} has {}, outside {} (a damaged table?)", summary, column, i,
+                                   A[i], fraction ? "[0, 1] (a fraction)" : "[0, inf) (a size)"));
+    if (dA[i] < 0 || std::isinf(dA[i]))
+      throw InputError(
+          fmt::format("{}: /points/{}_error: point {} has {}, not an error (finite, >= 0)", summary, column, i, dA[i]));
+  }
   std::vector<FssCurve> out = analysis::size_curves(rate, L, A, dA, lines(g.attr_string("status")));
   if (out.size() < 2)
     throw InputError(fmt::format("{}: /points: {} needs at least 2 system sizes with 3 finished rates each, found {}",

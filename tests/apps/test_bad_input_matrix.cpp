@@ -1260,6 +1260,23 @@ std::vector<Case> cases() {
        },
        "fss {d}/summary.h5",
        {"summary.h5", "no crossing", "1 of the 2 sizes"}},
+      // R and P are fractions, every error >= 0: a damaged table was fitted (R = 5 gave rate_c +- 0).
+      {"FssFractionAboveOne",
+       [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4"][1] = 5;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5",
+       {"summary.h5", "/points/R_4: point 1 has 5, outside [0, 1]"}},
+      {"FssErrorNegative",
+       [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4_error"][2] = -0.05;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5",
+       {"summary.h5", "/points/R_4_error: point 2 has -0.05"}},
       {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
       {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
       // ---- thicken summary

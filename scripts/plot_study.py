@@ -140,8 +140,17 @@ def by_size(t, rate_key):
         yield L, np.flatnonzero(sel)[order]
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """A bad option is one line and exit 2, as every thicken command refuses bad input (not argparse's usage)."""
+
+    def error(self, message):
+        print(f"thicken plot: {message} (thicken plot FOLDER [--k K] [--rate-key KEY] [--point NAME] "
+              "[--frame-point NAME] [--pdf] [-o OUTDIR])", file=sys.stderr)
+        sys.exit(2)
+
+
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = OneLineParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("folder")
     ap.add_argument("--k", type=int, default=4)
     ap.add_argument("--rate-key", default="flow.rate")
@@ -150,6 +159,9 @@ def main():
     ap.add_argument("--pdf", action="store_true", help="also PDF")
     ap.add_argument("-o", "--outdir")
     a = ap.parse_args()
+    if a.outdir is not None and not a.outdir:
+        print("thicken plot: -o '': an empty folder name (give the folder for the figures)", file=sys.stderr)
+        sys.exit(2)
     t = load_table(a.folder)
     t["status"] = t["status"].astype(object)  # room for "unreadable"
     leave_out_unreadable(a.folder, t)

@@ -1337,6 +1337,13 @@ std::vector<Case> cases() {
       // ---- thicken plot
       {"PlotFolderMissing", nothing(), "plot {d}/nodir", {"folder", "nodir"}},
       {"PlotNotASweepFolder", nothing(), "plot {d}", {"summary.h5", "not a sweep folder"}},
+      // One line, not argparse's usage text; -o '' is no folder.
+      {"PlotUnknownOption",
+       nothing(),
+       "plot {d} --frobnicate",
+       {"thicken plot:", "unrecognized arguments: --frobnicate"}},
+      {"PlotKNotANumber", nothing(), "plot {d} --k nan", {"thicken plot:", "--k", "invalid int value"}},
+      {"PlotOutputEmpty", nothing(), "plot {d} -o ''", {"thicken plot: -o ''", "empty folder name"}},
   };
 }
 

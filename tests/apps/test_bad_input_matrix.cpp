@@ -7,6 +7,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -1372,8 +1373,10 @@ TEST_P(BadInput, ExitsWith2NamingTheKeyAndWritesNothing) {
   // One clear line: no HDF5 error stack, no CLI11 help text.
   EXPECT_EQ(r.out.find("HDF5-DIAG"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("o_flags"), std::string::npos) << r.out;
-  // One line of reasonable length, whatever the input echoed (a 1 MB key is clipped).
+  // One line of reasonable length, whatever the input echoed (a 1 MB key is clipped), and nothing
+  // else (no usage text, no warning before it).
   EXPECT_LT(r.out.size(), 2048u) << r.out.substr(0, 4096);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out.substr(0, 4096);
   EXPECT_EQ(snapshot(d), before) << "the case's folder changed: an output was created or overwritten";
 }
 

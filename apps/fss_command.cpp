@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -50,16 +51,18 @@ std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary,
     if (!std::isfinite(rate[i]) || !std::isfinite(L[i]) || !(L[i] > 0))
       throw InputError(fmt::format("{}: /points/{} or /points/L: point {} has rate {} and L {} (finite, L > 0 needed)",
                                    summary, rate_key, i, rate[i], L[i]));
-  // R_k and P_k are fractions, S_k and S_max_k sizes, every error >= 0: a value outside (a damaged
-  // or hand-made table) would be fitted without a word. A missing value (NaN: no sample) is left out.
+  // R_k and P_k are fractions, S_k and S_max_k sizes, every error >= 0: a value outside by more than
+  // 5 of its errors (a damaged or hand-made table: R = 5) would be fitted without a word. A missing
+  // value (NaN: no sample) is left out.
   const bool fraction = column.starts_with("R_") || column.starts_with("P_");
   for (std::size_t i = 0; i < A.size(); ++i) {
-    if (std::isfinite(A[i]) && (A[i] < 0 || (fraction && A[i] > 1)))
-      throw InputError(fmt::format("{}: /points/{}: point {} has {}, outside {} (a damaged table?)", summary, column, i,
-                                   A[i], fraction ? "[0, 1] (a fraction)" : "[0, inf) (a size)"));
     if (dA[i] < 0 || std::isinf(dA[i]))
       throw InputError(
           fmt::format("{}: /points/{}_error: point {} has {}, not an error (finite, >= 0)", summary, column, i, dA[i]));
+    const double outside = std::max(-A[i], fraction ? A[i] - 1 : 0.0);
+    if (std::isfinite(A[i]) && outside > 5 * (std::isnan(dA[i]) ? 0.0 : dA[i]) + 1e-9)
+      throw InputError(fmt::format("{}: /points/{}: point {} has {} +- {}, outside {} (a damaged table?)", summary,
+                                   column, i, A[i], dA[i], fraction ? "[0, 1] (a fraction)" : "[0, inf) (a size)"));
   }
   std::vector<FssCurve> out = analysis::size_curves(rate, L, A, dA, lines(g.attr_string("status")));
   if (out.size() < 2)

@@ -1261,7 +1261,8 @@ std::vector<Case> cases() {
        },
        "fss {d}/summary.h5",
        {"summary.h5", "no crossing", "1 of the 2 sizes"}},
-      // R and P are fractions, every error >= 0: a damaged table was fitted (R = 5 gave rate_c +- 0).
+      // R and P are fractions (within 5 errors), every error >= 0: a damaged table was fitted (R = 5
+      // gave rate_c +- 0).
       {"FssFractionAboveOne",
        [](const fs::path& d) {
          auto c = fss_columns();
@@ -1269,7 +1270,7 @@ std::vector<Case> cases() {
          write_summary(d / "summary.h5", c, 6);
        },
        "fss {d}/summary.h5",
-       {"summary.h5", "/points/R_4: point 1 has 5, outside [0, 1]"}},
+       {"summary.h5", "/points/R_4: point 1 has 5 +- 0.05, outside [0, 1]"}},
       {"FssErrorNegative",
        [](const fs::path& d) {
          auto c = fss_columns();

@@ -77,7 +77,7 @@ ExportCommands::ExportCommands(CLI::App& app)
 
 void ExportCommands::add_lammps() {
   auto* c = parent_->add_subcommand("lammps", "the scene as a LAMMPS input script and data file (docs/export.md)");
-  c->add_option("scene", lammps_.scene, "scene file (TOML)")->required();
+  c->add_option("scene", lammps_.scene, "scene file (TOML)")->required()->check(not_empty());
   c->add_option("--set", lammps_.sets, "override a key: table.key=value (repeatable)");
   c->add_option("-o,--output", lammps_.dir, "folder for in.lammps and initial.data")->required();
   formats_.push_back({c, [this] { return export_lammps_command(lammps_); }});

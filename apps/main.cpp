@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("thicken ") + thicken::io::thicken_version());
   thicken::app::RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "simulate a scene and write its HDF5 output");
-  run_cmd->add_option("scene", run.scene, "scene file (TOML)")->required();
+  run_cmd->add_option("scene", run.scene, "scene file (TOML)")->required()->check(kNotEmpty);  // '': the defaults
   run_cmd->add_option("--set", run.sets, "override a key: table.key=value (repeatable)");
   run_cmd->add_option("-o,--output", run.output, "output file (overrides output.file)")->check(kNotEmpty);
   run_cmd->add_option("--restart", run.restart, "continue from a checkpoint (output.checkpoint_every)")

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "analysis/clusters.hpp"
 #include "analysis/contact_graph.hpp"
@@ -51,7 +52,11 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   analysis::kneighbour_mask(g, o.k, member);
   const analysis::ClusterSet cs = analysis::find_clusters(g, member);
   analysis::SlabIndex slabs;
-  analysis::build_slab_index(g, o.slab_width, slabs);
+  try {
+    analysis::build_slab_index(g, o.slab_width, slabs);
+  } catch (const std::invalid_argument& e) {  // bad input (exit 2), as analyze --slab-width says it
+    throw InputError(fmt::format("--slab-width {}: {}", o.slab_width, e.what()));
+  }
   std::vector<std::uint8_t> axes;
   analysis::SlabWorkspace work;
   analysis::slab_percolation(cs, slabs, axes, work);

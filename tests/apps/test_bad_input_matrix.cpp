@@ -760,6 +760,10 @@ std::vector<Case> cases() {
        "export ovito {s}/good.h5 --frame '' -o {d}/frame",
        {"--frame", "an empty value"}},
       {"OvitoKEmpty", shared_runs(), "export ovito {s}/good.h5 --k '' -o {d}/frame", {"--k", "an empty value"}},
+      {"OvitoSlabWidthTiny",
+       shared_runs(),
+       "export ovito {s}/good.h5 --slab-width 1e-320 -o {d}/frame",
+       {"--slab-width", "more than 1e7 slabs"}},
       {"OvitoPrefixIsADevice",
        shared_runs(),
        "export ovito {s}/good.h5 -o /dev/null",
@@ -967,6 +971,8 @@ std::vector<Case> cases() {
        [](const fs::path& d) { write_bytes(d / "run.ckpt", scene_text()); },
        "run {d}/run.ckpt -o {d}/run --set output.checkpoint_every=0.01",
        {"its checkpoint", "is also an input"}},
+      // A scene '' was read as no scene file: the run started the defaults (N = 1688, minutes).
+      {"RunSceneEmpty", nothing(), "run '' -o {d}/out.h5", {"scene", "an empty value"}},
       // `-o ''` was read as no -o: the run wrote thicken.h5 in the working folder.
       {"RunOutputEmpty", scene({}), "run {d}/scene.toml -o ''", {"-o", "an empty value"}},
       // A lock that is a folder or a link is not one thicken left: taking it over removed it.

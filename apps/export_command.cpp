@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "apps/cli_checks.hpp"
 #include "engine/errors.hpp"
 #include "engine/physics.hpp"
 #include "io/lammps_data.hpp"
@@ -76,7 +77,7 @@ ExportCommands::ExportCommands(CLI::App& app)
 
 void ExportCommands::add_lammps() {
   auto* c = parent_->add_subcommand("lammps", "the scene as a LAMMPS input script and data file (docs/export.md)");
-  c->add_option("scene", lammps_.scene, "scene file (TOML)")->required();
+  c->add_option("scene", lammps_.scene, "scene file (TOML)")->required()->check(not_empty());
   c->add_option("--set", lammps_.sets, "override a key: table.key=value (repeatable)");
   c->add_option("-o,--output", lammps_.dir, "folder for in.lammps and initial.data")->required();
   formats_.push_back({c, [this] { return export_lammps_command(lammps_); }});
@@ -87,9 +88,15 @@ void ExportCommands::add_ovito() {
                                     "one trajectory frame as LAMMPS dumps for OVITO: particles with "
                                     "degree, k-cluster and stress, contacts as bonds (docs/export.md)");
   c->add_option("file", ovito_.file, "thicken HDF5 output with a trajectory")->required();
-  c->add_option("--frame", ovito_.frame, "frame index (negative: from the end)")->capture_default_str();
-  c->add_option("--k", ovito_.k, "clusters of particles with at least k contacts")->capture_default_str();
-  c->add_option("--slab-width", ovito_.slab_width, "slab width of the percolation test (d)")->capture_default_str();
+  c->add_option("--frame", ovito_.frame, "frame index (negative: from the end)")
+      ->capture_default_str()
+      ->check(not_empty());
+  c->add_option("--k", ovito_.k, "clusters of particles with at least k contacts")
+      ->capture_default_str()
+      ->check(not_empty());
+  c->add_option("--slab-width", ovito_.slab_width, "slab width of the percolation test (d)")
+      ->capture_default_str()
+      ->check(not_empty());
   c->add_option("-o,--output", ovito_.output, "prefix of PREFIX.dump and PREFIX.bonds.dump")->required();
   formats_.push_back({c, [this] { return export_ovito_command(ovito_); }});
 }

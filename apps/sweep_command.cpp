@@ -65,6 +65,14 @@ pid_t wait_for_holder(const std::string& marker) {
   return live_holder(marker);
 }
 
+// A point's files can be written (none is a folder or a device): refused before any point runs,
+// rather than as the point's failure (a folder named rate-5.h5).
+void check_point_files(const std::string& sweep_file, const std::string& folder, const SweepPoint& p) {
+  const PointFiles f(folder, p.name);
+  for (const auto& file : {f.h5, f.ckpt, f.ckpt + ".tmp", f.log, f.done, f.failed, f.running})
+    io::check_output_path(file, fmt::format("{}: point {}:", sweep_file, p.name));
+}
+
 std::uint64_t point_steps(const SweepPoint& p) { return make_physics(p.scene).steps_of(p.scene.run.strain); }
 double particle_steps(const SweepPoint& p) { return double(point_steps(p)) * double(p.scene.system.N); }
 
@@ -305,6 +313,7 @@ int sweep_command(const SweepOptions& opt) {
           fmt::format("{}: output: cannot create the folder '{}': {}", opt.file, spec.output, ec.message()));
     for (const char* table : {"/summary.h5", "/summary.csv", "/summary-combined.csv"})
       io::check_output_path(spec.output + table, opt.file + ": output");
+    for (const auto i : selected) check_point_files(opt.file, spec.output, points[i]);
   }
   Settings s = settings(spec);
   if (!opt.point.empty()) s.jobs = 1;
@@ -477,6 +486,7 @@ int sweep_command(const SweepOptions& opt) {
     std::string added;
     for (std::size_t i = known; i < points.size(); ++i) {
       check_physics(points[i], PointFiles(spec.output, points[i].name));
+      check_point_files(opt.file, spec.output, points[i]);
       selected.push_back(i);
       added += " " + points[i].name;
     }

@@ -69,23 +69,27 @@ State state_of(const PointFiles& f) {
 
 void check_physics(const SweepPoint& p, const PointFiles& f) {
   std::error_code ec;
-  std::string saved;
   if (fs::exists(f.ckpt, ec)) {
     io::RunProgress progress;
+    std::string saved;
     const SimulationState st = io::read_checkpoint(f.ckpt, &saved, &progress);
     const Scene its_run = io::load_saved_scene(f.ckpt, saved);
     io::check_same_physics(f.ckpt, its_run, p.scene);
     io::check_checkpoint_run(f.ckpt, st, its_run);
     if (io::output_continues(f.h5, progress)) io::check_same_output_layout(f.ckpt, its_run, p.scene);
-  } else if (fs::exists(f.h5, ec)) {
+  }
+  if (fs::exists(f.h5, ec)) {
+    std::string saved;
     try {
       const auto file = io::h5::File::open(f.h5);
       if (!file.exists("parameters")) return;
       saved = file.open_group("parameters").attr_string("scene_toml");
     } catch (const InputError&) {
-      return;  // unreadable: killed before its first flush; it starts again
+      return;  // unreadable: killed before its first flush; it starts again (or, done, its row says so)
     }
-    io::check_same_physics(f.h5, io::load_saved_scene(f.h5, saved), p.scene);
+    const Scene its_run = io::load_saved_scene(f.h5, saved);
+    io::check_same_physics(f.h5, its_run, p.scene);
+    if (fs::exists(f.done, ec)) io::check_same_results(f.h5, its_run, p.scene);
   }
 }
 

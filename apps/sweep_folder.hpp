@@ -27,9 +27,11 @@ std::string host_name();
 // (a Slurm task on another node of a shared folder) cannot be checked here: it counts as live.
 pid_t live_holder(const std::string& marker);
 
-// A point run before must keep its physics: the scene of its checkpoint or its output. A checkpoint
-// must be a whole one of its run, and the point it resumes into its own output must keep that
-// output's layout (analysis.k, ...): refused (InputError) before any point runs.
+// A point run before must keep its physics: the scene of its checkpoint and of its output (both: a
+// file swapped with another point's holds another point's results). A checkpoint must be a whole
+// one of its run, and the point it resumes into its own output must keep that output's layout
+// (analysis.k, ...); a done point's file must be what the sweep now asks (run.strain, ...), since
+// its row is read from it. Refused (InputError) before any point runs.
 void check_physics(const io::SweepPoint& p, const PointFiles& f);
 
 // summary.csv, summary.h5 and summary-combined.csv from the points' files. A done point whose file

@@ -34,6 +34,7 @@ void check_finished_point(const io::SweepPoint& p, const PointFiles& src) {
   const Scene its_run = io::load_saved_scene(src.h5, saved);
   io::check_same_physics(src.h5, its_run, p.scene);
   io::check_same_output_layout(src.h5, its_run, p.scene);
+  io::check_same_results(src.h5, its_run, p.scene);  // its row is read from it: run.strain, ...
   try {
     io::read_point_row(p, src.h5, "ok");
   } catch (const InputError& e) {

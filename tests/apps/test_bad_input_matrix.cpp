@@ -7,6 +7,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -664,6 +665,19 @@ std::vector<Case> cases() {
        files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}),
        STRESS_LOG + " --eta0 0",
        {"--eta0", "finite viscosity > 0, got 0"}},
+      {"Eta0SoSmallEtaROverflows",
+       files({{"in.dump", dump_text()}, {"log.lammps", log_text()}}),
+       STRESS_LOG + " --eta0 1e-320",
+       {"log.lammps", "--eta0", "eta_r = sxz / (eta0 rate) = inf, not a finite number"}},
+      // '' was read as 0 (a strain_min, a rate): refused as the empty value it is.
+      {"AnalyzeStrainMinEmpty",
+       file("in.dump", dump_text()),
+       "analyze {d}/in.dump --strain-min ''" + ANALYZE_TO,
+       {"--strain-min", "an empty value"}},
+      {"AnalyzeRateEmpty",
+       file("in.dump", dump_text()),
+       "analyze {d}/in.dump --dt 0.001 --rate ''" + ANALYZE_TO,
+       {"--rate", "an empty value"}},
       // ---- HDF5 trajectory (thicken analyze)
       {"TrajectoryAbsent",
        copy_of(shared() / "notraj.h5", "run.h5"),
@@ -725,6 +739,41 @@ std::vector<Case> cases() {
                }),
        "export ovito {d}/run.h5 --frame 1 -o {d}/frame",
        {"run.h5", "/particles/all/velocity/value: frame 1", "particle 5"}},
+      // Positions are written wrapped: 1e300 is damage (analyze wrapped it; export overflowed its image).
+      {"TrajectoryPositionOutsideTheBox",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 h5_poke(p, "particles/all/position/value", {0, 0, 0}, 1e300);
+               }),
+       "analyze {d}/run.h5" + ANALYZE_TO,
+       {"run.h5", "frame 0: particle 0 at (1e+300", "outside the box"}},
+      {"OvitoPositionOutsideTheBoxInAnEarlierFrame",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 h5_poke(p, "particles/all/position/value", {0, 0, 0}, 1e300);
+               }),
+       "export ovito {d}/run.h5 -o {d}/frame",
+       {"run.h5", "frame 0: particle 0 at (1e+300", "outside the box"}},
+      {"OvitoVirialNan",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 h5_poke(p, "particles/all/virial/value", {1, 5, 4}, NAN);
+               }),
+       "export ovito {d}/run.h5 -o {d}/frame",
+       {"run.h5", "/particles/all/virial/value: frame 1", "particle 5", "not a finite number"}},
+      {"OvitoFrameEmpty",
+       shared_runs(),
+       "export ovito {s}/good.h5 --frame '' -o {d}/frame",
+       {"--frame", "an empty value"}},
+      {"OvitoKEmpty", shared_runs(), "export ovito {s}/good.h5 --k '' -o {d}/frame", {"--k", "an empty value"}},
+      {"OvitoSlabWidthTiny",
+       shared_runs(),
+       "export ovito {s}/good.h5 --slab-width 1e-320 -o {d}/frame",
+       {"--slab-width", "more than 1e7 slabs"}},
+      {"OvitoPrefixIsADevice",
+       shared_runs(),
+       "export ovito {s}/good.h5 -o /dev/null",
+       {"-o /dev/null", "is not a regular file"}},
       {"CheckpointParticlesCoincide",
        copy_of(good_ckpt(), "in.ckpt",
                [](const fs::path& p) {
@@ -733,6 +782,20 @@ std::vector<Case> cases() {
                }),
        RESTART + "{d}/in.ckpt",
        {"in.ckpt", "/checkpoint/particles", "particles 4 and 9 are both at (2.5, 2.5, 2.5)"}},
+      // Two spheres overlapping beyond the limit at which a run stops: a corrupt checkpoint, not a
+      // numerical failure that says "reduce integrator.dt".
+      {"CheckpointParticlesOverlapDeeply",
+       copy_of(good_ckpt(), "in.ckpt",
+               [](const fs::path& p) {
+                 for (const char* x : {"checkpoint/particles/x", "checkpoint/particles/y", "checkpoint/particles/z"})
+                   h5_poke(p, x, {4}, 2.5), h5_poke(p, x, {9}, 2.55);
+               }),
+       RESTART + "{d}/in.ckpt",
+       {"in.ckpt", "/checkpoint/particles", "overlap by", "beyond the 0.25 d at which a run stops"}},
+      {"CheckpointSpringHuge",
+       copy_of(good_ckpt(), "in.ckpt", [](const fs::path& p) { h5_poke(p, "checkpoint/pairs/hx", {0}, 1e300); }),
+       RESTART + "{d}/in.ckpt",
+       {"in.ckpt", "/checkpoint/pairs/hx, hy, hz", "pair 0", "more than the box edge"}},
       // ---- checkpoint (--restart)
       {"CheckpointMissing", shared_runs(), RESTART + "{d}/none.ckpt", {"--restart", "none.ckpt"}},
       {"CheckpointIsADevice", shared_runs(), RESTART + "/dev/zero", {"/dev/zero", "is not a regular file"}},
@@ -914,6 +977,26 @@ std::vector<Case> cases() {
        [](const fs::path& d) { write_bytes(d / "run.ckpt", scene_text()); },
        "run {d}/run.ckpt -o {d}/run --set output.checkpoint_every=0.01",
        {"its checkpoint", "is also an input"}},
+      // A scene '' was read as no scene file: the run started the defaults (N = 1688, minutes).
+      {"RunSceneEmpty", nothing(), "run '' -o {d}/out.h5", {"scene", "an empty value"}},
+      // `-o ''` was read as no -o: the run wrote thicken.h5 in the working folder.
+      {"RunOutputEmpty", scene({}), "run {d}/scene.toml -o ''", {"-o", "an empty value"}},
+      // A lock that is a folder or a link is not one thicken left: taking it over removed it.
+      {"RunOutputLockIsAFolder",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         fs::create_directories(d / "out.h5.lock");
+       },
+       RUN,
+       {"out.h5.lock", "is not a regular file"}},
+      {"RunCheckpointLockIsALink",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "precious.txt", "keep me");
+         fs::create_symlink("precious.txt", d / "out.h5.ckpt.lock");
+       },
+       RUN + "--set output.checkpoint_every=0.01",
+       {"out.h5.ckpt.lock", "is not a regular file"}},
       {"RunOutputNameTooLong",
        scene({}),
        "run {d}/scene.toml -o {d}/" + std::string(300, 'n') + ".h5",
@@ -1057,6 +1140,76 @@ std::vector<Case> cases() {
        sweep(sweep_head + "output = \"pts\\u0000x\"\n[grid]\n\"flow.rate\" = [1]\n"),
        SWEEP,
        {"sweep.toml: output", "control character \\x00"}},
+      // issue 32, verified again: a key given as a quoted key and in a table is one key given twice
+      // (the second silently won, while the point's name listed both).
+      {"SweepGridKeyGivenTwice",
+       sweep(sweep_head + "[grid]\n\"flow.rate\" = [1, 2]\n[grid.flow]\nrate = [3]\n"),
+       SWEEP,
+       {"sweep.toml", "grid.flow.rate", "given twice"}},
+      {"SweepSetKeyGivenTwice",
+       sweep(sweep_head + "[set]\n\"flow.rate\" = 1\n[set.flow]\nrate = 2\n[grid]\n\"contact.k0\" = [1e5]\n"),
+       SWEEP,
+       {"sweep.toml", "set.flow.rate", "given twice"}},
+      // A name its files cannot have (over 255 bytes with .h5.ckpt.tmp.lock): refused before any point runs.
+      {"SweepPointNameTooLong",
+       sweep(sweep_head + "[grid]\n" +
+             [] {
+               std::string g;
+               for (const char* k : {"flow.rate", "contact.k0", "contact.kt_ratio", "contact.mu", "drag.eta0",
+                                     "thermal.kT", "lubrication.delta", "lubrication.max_gap", "integrator.safety",
+                                     "integrator.skin", "analysis.slab_width", "run.strain_min"})
+                 g += std::string("\"") + k + "\" = [0.0123456789012345]\n";
+               return g;
+             }()),
+       SWEEP,
+       {"sweep.toml", "its name is", "bytes, more than 238"}},
+      // A string in [set] is quoted with its escapes: its quote does not end it and leave '#' a comment
+      // (which made the point start from data.data).
+      {"SweepSetStringWithAQuote",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", init_scene());
+         write_bytes(d / "data.data", data_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[set]\n\"system.init\" = \"" +
+                                           (d / "data.data").string() + "\\\" #\"\n[grid]\n\"flow.rate\" = [5]\n");
+       },
+       SWEEP,
+       {"sweep.toml", "system.init", "data.data\" #' not found"}},
+      {"SweepPointEmpty",
+       sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
+       "sweep {d}/sweep.toml --point ''",
+       {"--point", "an empty value"}},
+      {"SweepPointFileIsAFolder",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"pts\"\n[grid]\n\"flow.rate\" = [5]\n");
+         fs::create_directories(d / "pts/rate-5.h5");
+       },
+       "sweep {d}/sweep.toml --quiet",
+       {"sweep.toml: point rate-5:", "rate-5.h5: is a folder"}},
+      // A done point's file swapped with another point's: its row would carry the other's results.
+      {"SweepDonePointHoldsAnotherPointsFile",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"pts\"\n[grid]\n\"flow.rate\" = [5, 6]\n");
+         ASSERT_EQ(sh("sweep " + (d / "sweep.toml").string() + " --quiet").code, 0);
+         fs::rename(d / "pts/rate-5.h5", d / "pts/x.h5");
+         fs::rename(d / "pts/rate-6.h5", d / "pts/rate-5.h5");
+         fs::rename(d / "pts/x.h5", d / "pts/rate-6.h5");
+       },
+       "sweep {d}/sweep.toml --summary",
+       {"rate-5.h5: flow.rate: it was run with 6.0, the scene now says 5.0"}},
+      // A done point whose run the sweep file now makes longer: it said "done" with the shorter run's row.
+      {"SweepDonePointRunStrainChanged",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\noutput = \"pts\"\n[grid]\n\"flow.rate\" = [5]\n");
+         ASSERT_EQ(sh("sweep " + (d / "sweep.toml").string() + " --quiet").code, 0);
+         write_bytes(d / "sweep.toml",
+                     "scene = \"scene.toml\"\noutput = \"pts\"\n[set]\n\"run.strain\" = 0.03\n[grid]\n\"flow.rate\" = "
+                     "[5]\n");
+       },
+       "sweep {d}/sweep.toml --quiet",
+       {"rate-5.h5: run.strain: it was run with 0.02, the scene now says 0.03", ".done marker"}},
       // ---- sweep summaries (thicken fss)
       {"FssMissing", nothing(), "fss {d}/summary.h5", {"summary", "summary.h5"}},
       {"FssSummaryIsADevice", nothing(), "fss /dev/zero", {"/dev/zero", "is not a regular file"}},
@@ -1120,6 +1273,24 @@ std::vector<Case> cases() {
        },
        "fss {d}/summary.h5",
        {"summary.h5", "no crossing", "1 of the 2 sizes"}},
+      // R and P are fractions (within 5 errors), every error >= 0: a damaged table was fitted (R = 5
+      // gave rate_c +- 0).
+      {"FssFractionAboveOne",
+       [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4"][1] = 5;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5",
+       {"summary.h5", "/points/R_4: point 1 has 5 +- 0.05, outside [0, 1]"}},
+      {"FssErrorNegative",
+       [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4_error"][2] = -0.05;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5",
+       {"summary.h5", "/points/R_4_error: point 2 has -0.05"}},
       {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
       {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
       // ---- thicken summary
@@ -1137,6 +1308,15 @@ std::vector<Case> cases() {
        },
        "summary {d}/a.h5 {d}/b.h5",
        {"b.h5", "/parameters flow.rate: 6", "a.h5 has 5", "not runs of one point"}},
+      // One run twice, or a copy of it, is not two runs: combined, its error shrank by sqrt(2).
+      {"SummaryOfOneRunTwice",
+       shared_runs(),
+       "summary {s}/good.h5 {s}/good.h5",
+       {"good.h5", "/parameters system.seed: 3", "the same run twice"}},
+      {"SummaryOfACopyOfARun",
+       copy_of(good_h5(), "copy.h5"),
+       "summary {s}/good.h5 {d}/copy.h5",
+       {"copy.h5", "the same run twice"}},
       // ---- thicken export
       {"ExportOvitoPrefixEmpty", shared_runs(), "export ovito {s}/good.h5 -o ''", {"-o ''", "must end in a file name"}},
       {"ExportOvitoPrefixIsAFolder",
@@ -1171,6 +1351,13 @@ std::vector<Case> cases() {
       // ---- thicken plot
       {"PlotFolderMissing", nothing(), "plot {d}/nodir", {"folder", "nodir"}},
       {"PlotNotASweepFolder", nothing(), "plot {d}", {"summary.h5", "not a sweep folder"}},
+      // One line, not argparse's usage text; -o '' is no folder.
+      {"PlotUnknownOption",
+       nothing(),
+       "plot {d} --frobnicate",
+       {"thicken plot:", "unrecognized arguments: --frobnicate"}},
+      {"PlotKNotANumber", nothing(), "plot {d} --k nan", {"thicken plot:", "--k", "invalid int value"}},
+      {"PlotOutputEmpty", nothing(), "plot {d} -o ''", {"thicken plot: -o ''", "empty folder name"}},
   };
 }
 
@@ -1199,8 +1386,10 @@ TEST_P(BadInput, ExitsWith2NamingTheKeyAndWritesNothing) {
   // One clear line: no HDF5 error stack, no CLI11 help text.
   EXPECT_EQ(r.out.find("HDF5-DIAG"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("o_flags"), std::string::npos) << r.out;
-  // One line of reasonable length, whatever the input echoed (a 1 MB key is clipped).
+  // One line of reasonable length, whatever the input echoed (a 1 MB key is clipped), and nothing
+  // else (no usage text, no warning before it).
   EXPECT_LT(r.out.size(), 2048u) << r.out.substr(0, 4096);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out.substr(0, 4096);
   EXPECT_EQ(snapshot(d), before) << "the case's folder changed: an output was created or overwritten";
 }
 

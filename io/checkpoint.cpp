@@ -288,8 +288,10 @@ void check_checkpoint_run(const std::string& path, const SimulationState& st, co
     corrupt(path, "/particles",
             fmt::format("particles {} and {} are both at ({}, {}, {}): no run puts two centres together", same->first,
                         same->second, p.x[same->first], p.y[same->first], p.z[same->first]));
-  // A run stops (numerical failure) before two spheres overlap beyond the limit, so it never saves such a state.
-  if (const DeepestOverlap o = deepest_overlap(p, L, strain, 2 * ph.radius); o.depth > kOverlapLimit + 1e-9)
+  // A run with contacts stops (numerical failure) before two spheres overlap beyond the limit, so it
+  // never saves such a state (without contacts nothing keeps them apart, and nothing checks).
+  if (const DeepestOverlap o = ph.contact ? deepest_overlap(p, L, strain, 2 * ph.radius) : DeepestOverlap{};
+      o.depth > kOverlapLimit + 1e-9)
     corrupt(path, "/particles",
             fmt::format("particles of tags {} and {} overlap by {:.3g} d, beyond the {} d at which a run stops",
                         o.tag_i, o.tag_j, o.depth, kOverlapLimit));

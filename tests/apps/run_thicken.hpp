@@ -26,11 +26,16 @@ inline Result sh(const std::string& args) {
 }
 
 // `thicken args`, killed with SIGKILL after `seconds` if it is still running: its exit code, 137
-// when killed (coreutils' timeout). The kill-and-resume tests.
-inline int run_killed_after(double seconds, const std::string& args) {
+// when killed (coreutils' timeout). The kill-and-resume tests. `out` (if given) receives what it
+// printed, so that an attempt that ends otherwise can say why.
+inline int run_killed_after(double seconds, const std::string& args, std::string* out = nullptr) {
   const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " " + std::string(THICKEN_BINARY_DIR) +
-                          "/thicken " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
+                          "/thicken " + args + (out ? " 2>&1" : " > /dev/null 2>&1");
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p))
+    if (out) out->append(buf, n);
+  const int status = pclose(p);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

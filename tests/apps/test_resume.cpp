@@ -42,11 +42,13 @@ TEST(Resume, KilledRepeatedlyAndRestartedEqualsAnUninterruptedRun) {
   int killed = 0, resumed_after_kill = 0, code = -1;
   for (const double t : {0.4, 0.5, 0.6, 0.7, 0.9, 1.2, 2.0, 4.0, 8.0, 600.0}) {
     const bool restart = fs::exists(ckpt);
+    std::string said;
     code = testing::run_killed_after(
-        t, "run " + s + " --quiet --threads 1 -o " + part.string() + (restart ? " --restart " + ckpt.string() : ""));
+        t, "run " + s + " --quiet --threads 1 -o " + part.string() + (restart ? " --restart " + ckpt.string() : ""),
+        &said);
     resumed_after_kill += restart && killed > 0;
     if (code == 0) break;
-    ASSERT_EQ(code, 137) << "attempt after " << t << " s";
+    ASSERT_EQ(code, 137) << "attempt after " << t << " s" << (restart ? " (a restart)" : "") << ":\n" << said;
     ++killed;
     if (fs::exists(part)) {  // what it wrote so far stays readable
       const auto f = io::h5::File::open(part.string());

@@ -14,9 +14,12 @@ set(PAIR_FORCES_OPTIONS -fno-math-errno -Wno-maybe-uninitialized)
 # GCC's report of the loops it vectorised in pair_forces.cpp and integrator.cpp, written by the
 # normal compile into build/vectoriser/: tests/engine/test_vectorised.cpp checks the loops marked
 # "// vectorised" against it (a loop that stops vectorising runs several times slower, and nothing
-# else would fail).
+# else would fail). The launcher rewrites each report with its compile's lines, also on a ccache
+# hit (cmake/vectoriser_report.sh says why GCC's own file will not do).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/vectoriser)
+  set_property(TARGET thicken_engine PROPERTY CXX_COMPILER_LAUNCHER sh ${CMAKE_SOURCE_DIR}/cmake/vectoriser_report.sh
+                                                                   ${CMAKE_CXX_COMPILER_LAUNCHER})
   list(APPEND PAIR_FORCES_OPTIONS -fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/vectoriser/pair_forces.txt)
   set_source_files_properties(integrator.cpp PROPERTIES COMPILE_OPTIONS
                               -fopt-info-vec-optimized=${CMAKE_BINARY_DIR}/vectoriser/integrator.txt)

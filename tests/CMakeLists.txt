@@ -23,6 +23,8 @@ foreach(area apps run)
     add_dependencies(test_${area} thicken)
   endif()
 endforeach()
+# tests/engine/test_vectorised.cpp compiles a loop through the engine's vectoriser-report launcher.
+target_compile_definitions(test_engine PRIVATE THICKEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 # Eigen's AVX-512 reductions, inlined here, trip GCC 12's false maybe-uninitialized warning inside
 # GCC's own intrinsics headers (_mm512_undefined_*).
 set_source_files_properties(engine/test_dissipative.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

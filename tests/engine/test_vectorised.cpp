@@ -1,13 +1,21 @@
 // The engine's hot loops, marked "// vectorised" on their `for` line, are vectorised in this build:
-// GCC's report of the loops it vectorised (written by the normal compile, engine/CMakeLists.txt)
-// names each of those lines. A loop that stops vectorising (an alias the compiler cannot rule out,
-// a call it cannot inline) runs several times slower, and no other test would notice.
+// GCC's report of the loops it vectorised (rewritten by each compile of the file, engine/CMakeLists.txt
+// and cmake/vectoriser_report.sh) names each of those lines. A loop that stops vectorising (an alias
+// the compiler cannot rule out, a call it cannot inline) runs several times slower, and no other test
+// would notice.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <set>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace {
 
@@ -51,4 +59,65 @@ TEST(Vectoriser, MarkedLoopsOfTheEngineAreVectorised) {
       EXPECT_TRUE(done.count(line)) << source << ":" << line << " is marked vectorised, but " << report
                                     << " has no vectorised loop on that line";
   }
+}
+
+namespace {
+
+std::string read_all(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// `sh cmake/vectoriser_report.sh <compiler> -c <source> -fopt-info-vec-optimized=<report> <flags>`:
+// its exit code, and what it printed.
+std::pair<int, std::string> compile_with_report(const std::filesystem::path& source,
+                                                const std::filesystem::path& report, const std::string& flags) {
+  const std::string cmd = "sh " + std::string(THICKEN_SOURCE_DIR) + "/cmake/vectoriser_report.sh " +
+                          THICKEN_CXX_COMPILER + " -c " + source.string() + " -o " + source.string() +
+                          ".o -fopt-info-vec-optimized=" + report.string() + " " + flags + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace
+
+// The report is this compile's alone: GCC's own file would gain a line per compile, and keep a loop
+// that no longer vectorises.
+TEST(Vectoriser, EachCompileRewritesItsReport) {
+#if !defined(__GNUC__) || defined(__clang__)
+  GTEST_SKIP() << "the report is GCC's (-fopt-info-vec-optimized)";
+#endif
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("thicken-test-vectoriser-" + std::to_string(std::hash<std::string>{}(THICKEN_BINARY_DIR) % 0x10000));
+  std::filesystem::create_directories(dir);
+  const auto source = dir / "loop.cpp", report = dir / "loop.txt";
+  std::ofstream(source) << "void add(double* __restrict a, const double* __restrict b, int n) {\n"
+                           "  for (int i = 0; i < n; ++i) a[i] += 2 * b[i];\n"
+                           "}\n"
+                           "int unused_here() { int x; return 0; }\n";
+  for (int compile = 0; compile < 2; ++compile) {
+    const auto [code, said] = compile_with_report(source, report, "-O3 -Wall");
+    ASSERT_EQ(code, 0) << said;
+    EXPECT_NE(said.find("unused variable"), std::string::npos) << "warnings pass through:\n" << said;
+    EXPECT_EQ(said.find("optimized:"), std::string::npos) << "the report's lines stay out of the log:\n" << said;
+    const std::string text = read_all(report);
+    EXPECT_EQ(vectorised_lines(report.string(), "loop.cpp"), std::set<int>{2}) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << "compile " << compile << ":\n" << text;
+  }
+  // The same loop unvectorised (-O1): the old line is gone.
+  auto [code, said] = compile_with_report(source, report, "-O1");
+  ASSERT_EQ(code, 0) << said;
+  EXPECT_TRUE(vectorised_lines(report.string(), "loop.cpp").empty()) << read_all(report);
+  // A failed compile keeps its exit code and its error, and leaves no report line either.
+  std::ofstream(source, std::ios::app) << "int broken( {\n";
+  std::tie(code, said) = compile_with_report(source, report, "-O3");
+  EXPECT_NE(code, 0) << said;
+  EXPECT_NE(said.find("error"), std::string::npos) << said;
+  EXPECT_TRUE(vectorised_lines(report.string(), "loop.cpp").empty()) << read_all(report);
+  std::filesystem::remove_all(dir);
 }

@@ -89,8 +89,10 @@ int analyze_command(const AnalyzeOptions& opt) {
   if (!opt.stress_log.empty()) inputs.push_back(opt.stress_log);
   io::check_not_an_input(opt.output, "-o", inputs);
   std::optional<PeerEta> peer;
-  if (!opt.stress_log.empty())
-    peer = peer_eta(opt.stress_log, opt.rate, opt.dt, opt.eta0, opt.strain_min, opt.strain_min_given);
+  if (!opt.stress_log.empty()) {
+    peer = peer_eta(opt.stress_log, opt.rate, opt.eta0, {opt.strain_min_given ? opt.strain_min : -INFINITY, INFINITY});
+    check_time_step(*peer, opt.dt);
+  }
   // Read every input before creating the output: a bad file must not clobber anything.
   std::vector<analysis::Snapshot> frames;
   std::vector<std::string> origin;  // "file, frame k" of each frame, for messages

@@ -116,7 +116,28 @@ int main(int argc, char** argv) {
   thicken::app::SummaryCommandOptions so;
   auto* summary_cmd =
       app.add_subcommand("summary", "eta_r, contacts and R_k of a run, or of runs of one point combined");
-  summary_cmd->add_option("files", so.files, "outputs of thicken run or analyze")->required()->check(CLI::ExistingFile);
+  summary_cmd->add_option("files", so.files, "outputs of thicken run or analyze")->check(CLI::ExistingFile);
+  summary_cmd
+      ->add_option("--stress-log", so.stress_log,
+                   "instead of files: a LAMMPS run's log (thermo Step Time v_sxz), its eta_r by thicken run's "
+                   "estimator")
+      ->check(CLI::ExistingFile);
+  auto* so_rate = summary_cmd->add_option("--rate", so.rate, "--stress-log: the shear rate (strain = rate * time)");
+  auto* so_eta0 =
+      summary_cmd->add_option("--eta0", so.eta0, "--stress-log: eta_r = sxz / (eta0 rate)")->capture_default_str();
+  auto* so_strain_min = summary_cmd->add_option("--strain-min", so.strain_min,
+                                                "eta_r and contacts over strain above this (default: the run's "
+                                                "run.strain_min, a log's every row)");
+  auto* so_strain_max =
+      summary_cmd->add_option("--strain-max", so.strain_max, "and up to this strain (default: to the end)");
+  summary_cmd
+      ->add_option("--reference", so.reference,
+                   "a thicken output with a trajectory: each run's RMS position difference from it "
+                   "(Lees-Edwards minimum image)")
+      ->check(CLI::ExistingFile);
+  auto* so_frame =
+      summary_cmd->add_option("--frame", so.frame, "--reference: the frame of both (negative: from the end)")
+          ->capture_default_str();
   summary_cmd->add_flag("--json", so.json, "as JSON on stdout");
   std::string plot_folder;
   std::vector<std::string> plot_args;
@@ -154,7 +175,12 @@ int main(int argc, char** argv) {
     if (*pack_cmd) return thicken::app::pack_command(pk);
     if (*sweep_cmd) return thicken::app::sweep_command(sw);
     if (*fss_cmd) return thicken::app::fss_command(fo);
-    if (*summary_cmd) return thicken::app::summary_command(so);
+    if (*summary_cmd) {
+      so.rate_given = so_rate->count() > 0, so.eta0_given = so_eta0->count() > 0;
+      so.strain_min_given = so_strain_min->count() > 0, so.strain_max_given = so_strain_max->count() > 0;
+      so.frame_given = so_frame->count() > 0;
+      return thicken::app::summary_command(so);
+    }
     if (export_cmds->chosen()) return export_cmds->run();
     if (*plot_cmd) {
       for (const auto& e : plot_cmd->remaining()) plot_args.push_back(e);

@@ -11,32 +11,41 @@
 
 namespace thicken::app {
 
-PeerEta peer_eta(const std::string& log, double rate, double dt, double eta0, double strain_min,
-                 bool strain_min_given) {
+namespace {
+
+// The options that made the window, as given.
+std::string window_flags(const analysis::StrainWindow& w) {
+  std::string s;
+  if (std::isfinite(w.lo)) s = fmt::format("--strain-min {:g}", w.lo);
+  if (std::isfinite(w.hi)) s += fmt::format("{}--strain-max {:g}", s.empty() ? "" : " ", w.hi);
+  return s;
+}
+
+}  // namespace
+
+PeerEta peer_eta(const std::string& log, double rate, double eta0, const analysis::StrainWindow& window) {
   const io::StressLog s = io::read_stress_log(log);
   PeerEta p;
-  p.log = log, p.rate = rate, p.eta0 = eta0;
+  p.log = log, p.rate = rate, p.eta0 = eta0, p.step = s.step, p.time = s.time;
+  for (std::size_t i = 0; i < s.step.size(); ++i) {
+    p.strain.push_back(rate * s.time[i]);
+    p.eta_r.push_back(s.sxz[i] / (eta0 * rate));
+  }
+  p.mean = analysis::estimate_window(p.strain, p.eta_r, window);
+  if (p.mean.n == 0)
+    throw InputError(fmt::format("{}: {} keeps no row of the log: its {} rows have strain {:g} to {:g}", log,
+                                 window_flags(window), p.strain.size(), p.strain.front(), p.strain.back()));
+  return p;
+}
+
+void check_time_step(const PeerEta& p, double dt) {
   // LAMMPS prints Time with 8 significant digits: agreement to 1e-6 is agreement.
-  for (std::size_t i = 0; i < s.step.size(); ++i)
-    if (std::abs(s.time[i] - double(s.step[i]) * dt) > 1e-6 * std::abs(s.time[i]) + 1e-12)
+  for (std::size_t i = 0; i < p.step.size(); ++i)
+    if (std::abs(p.time[i] - double(p.step[i]) * dt) > 1e-6 * std::abs(p.time[i]) + 1e-12)
       throw InputError(
           fmt::format("{}: step {} is at time {:.8g}, but --dt {:g} puts it at {:.8g}: the log's time step "
                       "is not the dump's (another run, or the wrong --dt)",
-                      log, s.step[i], s.time[i], dt, double(s.step[i]) * dt));
-  std::vector<double> late;
-  for (std::size_t i = 0; i < s.step.size(); ++i) {
-    p.strain.push_back(rate * s.time[i]);
-    p.time.push_back(s.time[i]);
-    p.eta_r.push_back(s.sxz[i] / (eta0 * rate));
-  }
-  p.strain_min = strain_min_given ? strain_min : std::nextafter(p.strain.front(), -INFINITY);  // every row
-  for (std::size_t i = 0; i < p.strain.size(); ++i)
-    if (p.strain[i] > p.strain_min) late.push_back(p.eta_r[i]);
-  if (late.empty())
-    throw InputError(fmt::format("{}: --strain-min {:g} keeps no row of the log: its {} rows have strain {:g} to {:g}",
-                                 log, strain_min, p.strain.size(), p.strain.front(), p.strain.back()));
-  p.mean = analysis::estimate_mean(late);
-  return p;
+                      p.log, p.step[i], p.time[i], dt, double(p.step[i]) * dt));
 }
 
 void write_peer_eta(io::h5::File& out, const PeerEta& p) {

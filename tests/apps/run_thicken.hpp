@@ -8,21 +8,13 @@
 #include <functional>
 #include <string>
 
+#include "tests/shell.hpp"
+
 namespace thicken::testing {
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr together
-};
-
+// `thicken args`: its exit code, and stdout and stderr together.
 inline Result sh(const std::string& args) {
-  const std::string cmd = std::string(THICKEN_BINARY_DIR) + "/thicken " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return shell(std::string(THICKEN_BINARY_DIR) + "/thicken " + args + " 2>&1");
 }
 
 // `thicken args`, killed with SIGKILL after `seconds` if it is still running: its exit code, 137

@@ -4,18 +4,16 @@
 // the compiler cannot rule out, a call it cannot inline) runs several times slower, and no other test
 // would notice.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <regex>
 #include <set>
 #include <string>
-#include <tuple>
-#include <utility>
+
+#include "tests/shell.hpp"
 
 namespace {
 
@@ -70,17 +68,11 @@ std::string read_all(const std::filesystem::path& p) {
 
 // `sh cmake/vectoriser_report.sh <compiler> -c <source> -fopt-info-vec-optimized=<report> <flags>`:
 // its exit code, and what it printed.
-std::pair<int, std::string> compile_with_report(const std::filesystem::path& source,
-                                                const std::filesystem::path& report, const std::string& flags) {
-  const std::string cmd = "sh " + std::string(THICKEN_SOURCE_DIR) + "/cmake/vectoriser_report.sh " +
-                          THICKEN_CXX_COMPILER + " -c " + source.string() + " -o " + source.string() +
-                          ".o -fopt-info-vec-optimized=" + report.string() + " " + flags + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+thicken::testing::Result compile_with_report(const std::filesystem::path& source, const std::filesystem::path& report,
+                                             const std::string& flags) {
+  return thicken::testing::shell("sh " + std::string(THICKEN_SOURCE_DIR) + "/cmake/vectoriser_report.sh " +
+                                 THICKEN_CXX_COMPILER + " -c " + source.string() + " -o " + source.string() +
+                                 ".o -fopt-info-vec-optimized=" + report.string() + " " + flags + " 2>&1");
 }
 
 }  // namespace
@@ -101,23 +93,23 @@ TEST(Vectoriser, EachCompileRewritesItsReport) {
                            "}\n"
                            "int unused_here() { int x; return 0; }\n";
   for (int compile = 0; compile < 2; ++compile) {
-    const auto [code, said] = compile_with_report(source, report, "-O3 -Wall");
-    ASSERT_EQ(code, 0) << said;
-    EXPECT_NE(said.find("unused variable"), std::string::npos) << "warnings pass through:\n" << said;
-    EXPECT_EQ(said.find("optimized:"), std::string::npos) << "the report's lines stay out of the log:\n" << said;
+    const auto r = compile_with_report(source, report, "-O3 -Wall");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("unused variable"), std::string::npos) << "warnings pass through:\n" << r.out;
+    EXPECT_EQ(r.out.find("optimized:"), std::string::npos) << "the report's lines stay out of the log:\n" << r.out;
     const std::string text = read_all(report);
     EXPECT_EQ(vectorised_lines(report.string(), "loop.cpp"), std::set<int>{2}) << text;
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << "compile " << compile << ":\n" << text;
   }
   // The same loop unvectorised (-O1): the old line is gone.
-  auto [code, said] = compile_with_report(source, report, "-O1");
-  ASSERT_EQ(code, 0) << said;
+  const auto o1 = compile_with_report(source, report, "-O1");
+  ASSERT_EQ(o1.code, 0) << o1.out;
   EXPECT_TRUE(vectorised_lines(report.string(), "loop.cpp").empty()) << read_all(report);
   // A failed compile keeps its exit code and its error, and leaves no report line either.
   std::ofstream(source, std::ios::app) << "int broken( {\n";
-  std::tie(code, said) = compile_with_report(source, report, "-O3");
-  EXPECT_NE(code, 0) << said;
-  EXPECT_NE(said.find("error"), std::string::npos) << said;
+  const auto failed = compile_with_report(source, report, "-O3");
+  EXPECT_NE(failed.code, 0) << failed.out;
+  EXPECT_NE(failed.out.find("error"), std::string::npos) << failed.out;
   EXPECT_TRUE(vectorised_lines(report.string(), "loop.cpp").empty()) << read_all(report);
   std::filesystem::remove_all(dir);
 }

@@ -6,7 +6,9 @@ at dt = dt_auto x 4, 2, 1, 1/2, 1/4, 1/8 and the implicit integrator at x 4 .. 1
 scene (N = 400, eta0 = 100, Verlet as the reference) adds the overdamped integrator. Per run: the wall time, the error of
 <eta_r> over a strain window against one reference run per scene, and the RMS error of the particle
 positions after a fixed strain against it. A second part gives the standard error of <eta_r>
-(blocking) against the strain simulated, for a run with noise at dt_auto and rate 5.
+against the strain simulated, for a run with noise at dt_auto and rate 5. Every mean, error and RMS
+is thicken's (`thicken summary --strain-min --strain-max --reference --json`): this script runs,
+reads and tabulates.
 
     /usr/bin/python3 bench/work_precision.py            # full: about 40 minutes on 2 cores
     /usr/bin/python3 bench/work_precision.py --quick    # smoke run: N = 400, short windows (~3 min)
@@ -14,13 +16,13 @@ positions after a fixed strain against it. A second part gives the standard erro
 Writes bench/work_precision/results.md and bench/work_precision/work_precision.png (or --out DIR).
 """
 import argparse
+import json
 import math
 import os
 import subprocess
 import sys
 
 import h5py
-import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LADDER = [4, 2, 1, 0.5, 0.25, 0.125]
@@ -36,9 +38,20 @@ STOKES_SETS = ["--set", "system.N=400", "--set", "drag.eta0=100", "--set", "flow
 STOKES_LADDERS = {"verlet": [4, 2, 1], "implicit": [4, 2, 1, 0.5], "overdamped": [4, 2, 1, 0.5]}
 
 
+EXE = os.path.join(ROOT, "build", "thicken")
+
+
 def thicken(args):
-    exe = os.path.join(ROOT, "build", "thicken")
-    return subprocess.run([exe, "run"] + args + ["--quiet"], capture_output=True, text=True)
+    return subprocess.run([EXE, "run"] + args + ["--quiet"], capture_output=True, text=True)
+
+
+def summary(out, lo, hi, *extra):
+    """thicken summary of one run: eta_r and its error over lo < strain <= hi (and what extra asks)."""
+    cmd = [EXE, "summary", out, "--strain-min", repr(lo), "--strain-max", repr(hi), "--json", *extra]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(" ".join(cmd) + ": " + r.stdout + r.stderr)
+    return json.loads(r.stdout)["runs"][0]
 
 
 def auto_dt(scene, sets):
@@ -57,30 +70,6 @@ def frame_time(scene, sets):
     with h5py.File(out, "r") as f:
         p = f["parameters"].attrs
         return float(p["output.trajectory_every"]) / float(p["flow.rate"])
-
-
-def le_rms(a, b, L, offset):
-    """RMS distance between two position sets (N x 3) under the Lees-Edwards minimum image."""
-    d = b - a
-    up = d[:, 2] > L[2] / 2
-    down = d[:, 2] < -L[2] / 2
-    d[up, 2] -= L[2]
-    d[up, 0] -= offset
-    d[down, 2] += L[2]
-    d[down, 0] += offset
-    for k in (0, 1):
-        d[:, k] -= L[k] * np.round(d[:, k] / L[k])
-    return float(np.sqrt(np.mean(np.sum(d * d, axis=1))))
-
-
-def blocking_error(x):
-    """Largest naive standard error over blocking levels with at least 16 blocks (Flyvbjerg-Petersen)."""
-    x = np.asarray(x, float)
-    best = 0.0
-    while len(x) >= 16:
-        best = max(best, x.std(ddof=1) / math.sqrt(len(x)))
-        x = 0.5 * (x[: len(x) // 2 * 2 : 2] + x[1 : len(x) // 2 * 2 : 2])
-    return best
 
 
 def main():
@@ -130,22 +119,18 @@ def main():
         ref_dt, ref_code, ref_file = runs[(ref_integ, ref_f)]
         if ref_code != 0:
             sys.exit(f"{case}: the reference run failed with exit {ref_code}")
-        with h5py.File(ref_file, "r") as ref:
-            ref_eta = float(np.mean(ref["timeseries/eta_r"][:]))
-            ref_pos = ref["particles/all/position/value"][0].reshape(-1, 3)
-            L = ref["particles/all/box/edges"][0]
-            off = float(ref["particles/all/box/le_offset"][0])
+        ref_eta = summary(ref_file, 0.0, window)["eta_r"]
         for (integ, f), (dt, code, out) in runs.items():
             if code != 0:
                 rows.append((integ, case, f, dt, math.nan, math.nan, math.nan, math.nan, math.nan, "exit %d" % code))
                 continue
+            # Positions at the first trajectory frame, which every run of the case reaches at one time.
+            s = summary(out, 0.0, window, "--reference", ref_file, "--frame", "0")
             with h5py.File(out, "r") as h:
-                eta = h["timeseries/eta_r"][:]
                 wall = float(h["summary"].attrs["wall_s"])
-                pos = h["particles/all/position/value"][0].reshape(-1, 3)
-                status = "reference" if (integ, f) == (ref_integ, ref_f) else "ok"
-                rows.append((integ, case, f, dt, wall, float(np.mean(eta)), abs(float(np.mean(eta)) - ref_eta),
-                             le_rms(ref_pos, pos, L, off), blocking_error(eta), status))
+            status = "reference" if (integ, f) == (ref_integ, ref_f) else "ok"
+            rows.append((integ, case, f, dt, wall, s["eta_r"], abs(s["eta_r"] - ref_eta), s["position_rms"],
+                         s["eta_r_error"], status))
     # statistical side: SE of <eta_r> against strain simulated, with noise, dt_auto, rate 5
     stat_out = "/tmp/thicken-wp-stat.h5"
     r = thicken([scene] + base + ["--set", "flow.rate=5", "--set", "thermal.kT=1", "--set",
@@ -153,12 +138,12 @@ def main():
     stat = []
     if r.returncode == 0:
         with h5py.File(stat_out, "r") as h:
-            s, eta = h["timeseries/strain"][:], h["timeseries/eta_r"][:]
-            start = s[-1] * 0.25  # the first quarter is the start-up transient
-            for frac in (0.25, 0.5, 0.75, 1.0):
-                sel = (s > start) & (s <= start + frac * (s[-1] - start))
-                if sel.sum() >= 16:
-                    stat.append((float(s[sel][-1] - start), float(np.mean(eta[sel])), blocking_error(eta[sel])))
+            end = float(h["timeseries/strain"][-1])
+        start = end * 0.25  # the first quarter is the start-up transient
+        for frac in (0.25, 0.5, 0.75, 1.0):
+            hi = start + frac * (end - start)
+            s = summary(stat_out, start, hi)
+            stat.append((hi - start, s["eta_r"], s["eta_r_error"]))
 
     with open(os.path.join(a.out, "results.md"), "w") as md:
         md.write(f"# Work-precision results ({'quick' if a.quick else 'full'})\n\n")
@@ -169,7 +154,7 @@ def main():
                  f"dt_auto/8, <eta_r> over strain [0, {window}], positions after 0.1 strain. Low-Stokes scene (N = 400, "
                  "eta0 100, rate 0.5, k0 1e6): errors against Verlet at its dt_auto (280 times below the others'), <eta_r> over "
                  "strain [0, 0.05], positions after 0.025 strain. dt_auto is each integrator's own (docs/numerics.md). "
-                 "stat. error = blocking standard error of that <eta_r>, for scale.\n\n")
+                 "stat. error = the standard error of that <eta_r> (thicken's, from tau_int), for scale.\n\n")
         md.write("| integrator | scene | dt / dt_auto | dt | wall s | <eta_r> | error <eta_r> | RMS position error (d) | stat. error | status |\n")
         md.write("|---|---|---|---|---|---|---|---|---|---|\n")
         for row in rows:

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "analysis/clusters.hpp"
 #include "analysis/contact_graph.hpp"
@@ -28,6 +29,13 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
       std::filesystem::path(o.output).filename() == "..")
     throw InputError(fmt::format("-o '{}': the prefix of PREFIX.dump and PREFIX.bonds.dump must end in a file name",
                                  io::clip(o.output)));
+  // A prefix that is itself a device or a folder (-o /dev/null) would put the dumps beside it, in /dev.
+  std::error_code ec;
+  if (std::filesystem::exists(o.output, ec) && !std::filesystem::is_regular_file(o.output, ec))
+    throw InputError(
+        fmt::format("-o {}: is not a regular file (a device or a folder); give the prefix of the dumps "
+                    "as a file name",
+                    io::clip(o.output)));
   OvitoFrameWritten out;
   out.atoms = o.output + ".dump";
   out.bonds = o.output + ".bonds.dump";
@@ -44,7 +52,11 @@ OvitoFrameWritten write_ovito_frame(const OvitoFrameOptions& o) {
   analysis::kneighbour_mask(g, o.k, member);
   const analysis::ClusterSet cs = analysis::find_clusters(g, member);
   analysis::SlabIndex slabs;
-  analysis::build_slab_index(g, o.slab_width, slabs);
+  try {
+    analysis::build_slab_index(g, o.slab_width, slabs);
+  } catch (const std::invalid_argument& e) {  // bad input (exit 2), as analyze --slab-width says it
+    throw InputError(fmt::format("--slab-width {}: {}", o.slab_width, e.what()));
+  }
   std::vector<std::uint8_t> axes;
   analysis::SlabWorkspace work;
   analysis::slab_percolation(cs, slabs, axes, work);

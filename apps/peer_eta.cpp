@@ -31,6 +31,13 @@ PeerEta peer_eta(const std::string& log, double rate, double eta0, const analysi
     p.strain.push_back(rate * s.time[i]);
     p.eta_r.push_back(s.sxz[i] / (eta0 * rate));
   }
+  // --eta0 or --rate so small that sxz / (eta0 rate) overflows: no summary holds an inf
+  for (const double e : p.eta_r)
+    if (!std::isfinite(e))
+      throw InputError(
+          fmt::format("{}: --eta0 {:g} and --rate {:g} give eta_r = sxz / (eta0 rate) = {}, not a finite "
+                      "number",
+                      log, eta0, rate, e));
   p.mean = analysis::estimate_window(p.strain, p.eta_r, window);
   if (p.mean.n == 0)
     throw InputError(fmt::format("{}: {} keeps no row of the log: its {} rows have strain {:g} to {:g}", log,

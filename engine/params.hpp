@@ -55,6 +55,9 @@ struct IntegratorParams {
   double dt = 0.0;              // 0 = "auto": safety * the type's stiffest time scale (docs/numerics.md)
   double safety = 0.035;        // fraction of that time scale used as dt when dt = auto
   double skin = 0.05;           // Verlet-list skin in d (bench/RESULTS.md, skin: as fast as any of 0.03-0.15)
+  // verlet only: the normal dashpots (squeeze, contact) in the force pass ("explicit") or solved
+  // exactly pair by pair in a sub-step of their own ("exact", docs/numerics.md)
+  std::string pair_dissipation = "explicit";
   // implicit and overdamped only
   double theta = 1.0;         // implicit: weight of the new velocity in the dissipative forces (1 = backward Euler)
   std::string solver = "cg";  // "cg" (Jacobi-preconditioned, warm-started) or "ldlt" (sparse Cholesky)
@@ -72,6 +75,13 @@ struct RunParams {
   // after strain_min + strain_window, never past strain (docs/numerics.md "Time where the error is").
   double target_error = 0.0;
   double strain_window = 2.0;
+  // The same for the percolation figures of the k-neighbour clusters at k = target_k (0 = not
+  // asked): the absolute standard errors of R_k and P_k and the relative one of S_k. Every target
+  // asked must hold at one check for the run to stop (run/stop_rule.hpp).
+  double target_R_error = 0.0;
+  double target_P_error = 0.0;
+  double target_S_error = 0.0;
+  int target_k = 4;
 };
 
 struct OutputParams {

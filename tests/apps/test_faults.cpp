@@ -171,7 +171,8 @@ TEST(CheckpointCrash, TheLastGoodCheckpointSurvivesAKillDuringAWrite) {
 
 // Another command writing a file a run is writing (issue 32): analyze, pack and export take the same
 // output lock as run, so each is refused with exit 2 naming the run, and the run's checkpoint is
-// locked too. Before, both succeeded and the run's /timeseries was unreadable while it exited 0.
+// locked too, and its temporary (a file there was renamed over the checkpoint: the other command
+// failed at its end). Before, both succeeded and the run's /timeseries was unreadable while it exited 0.
 TEST(Concurrency, EveryCommandThatWritesRefusesAFileARunIsWriting) {
   const fs::path live = tmp("live.dump"), lock = tmp("live.dump.lock"), input = tmp("frames.h5");
   for (const auto& p : {live, lock, input}) fs::remove(p);
@@ -193,7 +194,8 @@ TEST(Concurrency, EveryCommandThatWritesRefusesAFileARunIsWriting) {
   const std::string prefix = (live.parent_path() / live.stem()).string();  // PREFIX.dump is the run's output
   for (const std::string& args :
        {"analyze " + input.string() + " -o " + live.string(), "pack --N 100 -o " + live.string(),
-        "pack --N 100 -o " + live.string() + ".ckpt", "export ovito " + input.string() + " -o " + prefix}) {
+        "pack --N 100 -o " + live.string() + ".ckpt", "pack --N 100 -o " + live.string() + ".ckpt.tmp",
+        "export ovito " + input.string() + " -o " + prefix}) {
     const auto r = sh(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(held), std::string::npos) << args << "\n" << r.out;
@@ -230,4 +232,44 @@ TEST(Concurrency, AnOutputReplacedWhileTheRunWritesItIsAnError) {
   const std::string said((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(said.find(out.string() + ": the output was removed or replaced by another program"), std::string::npos)
       << said;
+}
+
+// A sweep running its points is the one writer of its folder (issue 32, verified again): while it
+// runs, `--summary`, a second sweep, `--point` of a running point and `thicken run` on a point's
+// output are each refused with exit 2 naming the holder, and the table is left as it was.
+TEST(Concurrency, ASweepIsTheOneWriterOfItsTableAndItsPoints) {
+  const fs::path dir = tmp("live-sweep");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path sweep = dir / "sweep.toml", pts = dir / "pts";
+  const std::string base = scene("live-sweep.toml", "");
+  std::ofstream(sweep) << "scene = \"" << base << "\"\noutput = \"pts\"\njobs = 1\n"
+                       << "[set]\n\"run.strain\" = 50\n[grid]\n\"flow.rate\" = [5, 6]\n";
+  const std::string cmd =
+      std::string(THICKEN_BINARY_DIR) + "/thicken sweep " + sweep.string() + " --quiet > /dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  long pid = 0;
+  ASSERT_EQ(std::fscanf(p, "%ld", &pid), 1);
+  pclose(p);
+  const fs::path running = pts / "rate-5.running", lock = pts / "rate-5.h5.lock";
+  for (int i = 0; i < 400 && !(fs::exists(running) && fs::exists(lock)); ++i) usleep(50000);
+  ASSERT_TRUE(fs::exists(running) && fs::exists(lock));
+  const auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string table = fs::exists(pts / "summary.csv") ? bytes(pts / "summary.csv") : "";
+  const std::string sweeping = "another thicken sweep (process " + std::to_string(pid) + ")";
+  for (const auto& [args, said] :
+       {std::pair{"sweep " + sweep.string() + " --summary", sweeping},
+        std::pair{"sweep " + sweep.string(), std::string("one sweep per folder at a time")},
+        std::pair{"sweep " + sweep.string() + " --point 0", std::string("point rate-5 is being run by process")},
+        std::pair{"run " + base + " --quiet -o " + (pts / "rate-5.h5").string(),
+                  std::string("is writing this output")}}) {
+    const auto r = sh(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(said), std::string::npos) << args << "\n" << r.out;
+  }
+  EXPECT_EQ(fs::exists(pts / "summary.csv") ? bytes(pts / "summary.csv") : "", table) << "the table was rewritten";
+  ::kill(static_cast<pid_t>(pid), SIGKILL);
 }

@@ -130,7 +130,28 @@ int main(int argc, char** argv) {
   thicken::app::SummaryCommandOptions so;
   auto* summary_cmd =
       app.add_subcommand("summary", "eta_r, contacts and R_k of a run, or of runs of one point combined");
-  summary_cmd->add_option("files", so.files, "outputs of thicken run or analyze")->required()->check(CLI::ExistingFile);
+  summary_cmd->add_option("files", so.files, "outputs of thicken run or analyze")->check(CLI::ExistingFile);
+  summary_cmd
+      ->add_option("--stress-log", so.stress_log,
+                   "instead of files: a LAMMPS run's log (thermo Step Time v_sxz), its eta_r by thicken run's "
+                   "estimator")
+      ->check(CLI::ExistingFile);
+  auto* so_rate = summary_cmd->add_option("--rate", so.rate, "--stress-log: the shear rate (strain = rate * time)");
+  auto* so_eta0 =
+      summary_cmd->add_option("--eta0", so.eta0, "--stress-log: eta_r = sxz / (eta0 rate)")->capture_default_str();
+  auto* so_strain_min = summary_cmd->add_option("--strain-min", so.strain_min,
+                                                "eta_r and contacts over strain above this (default: the run's "
+                                                "run.strain_min, a log's every row)");
+  auto* so_strain_max =
+      summary_cmd->add_option("--strain-max", so.strain_max, "and up to this strain (default: to the end)");
+  summary_cmd
+      ->add_option("--reference", so.reference,
+                   "a thicken output with a trajectory: each run's RMS position difference from it "
+                   "(Lees-Edwards minimum image)")
+      ->check(CLI::ExistingFile);
+  auto* so_frame =
+      summary_cmd->add_option("--frame", so.frame, "--reference: the frame of both (negative: from the end)")
+          ->capture_default_str();
   summary_cmd->add_flag("--json", so.json, "as JSON on stdout");
   std::string plot_folder;
   std::vector<std::string> plot_args;
@@ -140,7 +161,9 @@ int main(int argc, char** argv) {
   // --pdf, -o OUTDIR): kept as extras, since a positional list would take OUTDIR away from its -o.
   plot_cmd->allow_extras();
   const auto export_cmds = thicken::app::add_export_commands(app);
-  for (CLI::Option* o : {an_strain_min, an_dt, an_rate, an_eta0, point_opt}) o->check(kNotEmpty);
+  for (CLI::Option* o :
+       {an_strain_min, an_dt, an_rate, an_eta0, point_opt, so_rate, so_eta0, so_strain_min, so_strain_max, so_frame})
+    o->check(kNotEmpty);
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.
   const std::string first = argc > 1 ? argv[1] : "";
   if (!first.empty() && first[0] != '-' &&
@@ -169,7 +192,12 @@ int main(int argc, char** argv) {
     if (*pack_cmd) return thicken::app::pack_command(pk);
     if (*sweep_cmd) return thicken::app::sweep_command(sw);
     if (*fss_cmd) return thicken::app::fss_command(fo);
-    if (*summary_cmd) return thicken::app::summary_command(so);
+    if (*summary_cmd) {
+      so.rate_given = so_rate->count() > 0, so.eta0_given = so_eta0->count() > 0;
+      so.strain_min_given = so_strain_min->count() > 0, so.strain_max_given = so_strain_max->count() > 0;
+      so.frame_given = so_frame->count() > 0;
+      return thicken::app::summary_command(so);
+    }
     if (export_cmds->chosen()) return export_cmds->run();
     if (*plot_cmd) {
       for (const auto& e : plot_cmd->remaining()) plot_args.push_back(e);

@@ -26,8 +26,7 @@ namespace thicken::analysis {
 inline constexpr double kMinEffectiveSamples = 20.0;
 
 struct MeanEstimate : Estimate {
-  double tau_int = 0.5;  // samples
-  double n_eff = 0.0;    // n / (2 tau_int)
+  double tau_int = 0.5;  // samples; n_eff = n / (2 tau_int)
   bool converged = false;
 };
 

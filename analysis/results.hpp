@@ -54,8 +54,11 @@ struct Estimate {
   double mean = 0.0, error = 0.0;
   std::int64_t n = 0;      // samples used
   std::int64_t block = 0;  // block length in samples (bootstrap)
-  std::string method;      // e.g. "circular block bootstrap, 1000 resamples, block 12"
-  bool converged = true;   // false: its window did not close, too few independent samples, or a drift
+  // Independent samples behind the mean, n / (2 tau_int): a binomial error of R_k needs it (fss).
+  // 0: not known.
+  double n_eff = 0.0;
+  std::string method;     // e.g. "circular block bootstrap, 1000 resamples, block 12"
+  bool converged = true;  // false: its window did not close, too few independent samples, or a drift
 };
 
 struct KSummary {

@@ -1,5 +1,7 @@
 #include "analysis/run_summary.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -16,8 +18,11 @@ Estimate estimate(const std::vector<double>& series, const BootstrapOptions& bo)
   e.error = b.error;
   e.n = static_cast<std::int64_t>(series.size());
   e.block = b.block;
+  e.n_eff = independent_samples(b.tau, bo.reference);
   e.method = b.method();
   e.converged = b.converged() && !b.drift.drifting;
+  if (!(b.tau.variance > 0) && bo.reference.n > 1)
+    e.method += fmt::format("; no variance: n_eff {:.3g} from the contact network's tau_int", e.n_eff);
   return e;
 }
 
@@ -51,6 +56,11 @@ std::vector<KSummary> summarize_set(const std::vector<const SampleResult*>& used
 }
 
 }  // namespace
+
+double independent_samples(const AutocorrelationTime& own, const AutocorrelationTime& reference) {
+  if (own.variance > 0 || reference.n < 2) return own.n_eff();
+  return double(own.n) / (2.0 * reference.tau_int);
+}
 
 RunSummary summarize(std::span<const SampleResult> samples, const SummaryOptions& o) {
   RunSummary rs;

@@ -1,8 +1,9 @@
 #pragma once
 // Per-run figures from the per-sample results (model.md §8): R = the fraction of samples with
 // strain > strain_min at which a cluster percolates in all directions, and the means of P, P_k,
-// S, S_max and N_k, each with a block-bootstrap error over strain (bootstrap.hpp). With no sample
-// past strain_min the k lists are empty and n_samples is 0.
+// S, S_max and N_k, each with a block-bootstrap error over strain (bootstrap.hpp) and its
+// independent samples n_eff (R_k's binomial error needs them; a series without variance takes the
+// contact network's). With no sample past strain_min the k lists are empty and n_samples is 0.
 #include <span>
 
 #include "analysis/bootstrap.hpp"
@@ -23,5 +24,10 @@ struct SummaryOptions {
 
 // Samples may come in any order; they are taken in order of strain.
 RunSummary summarize(std::span<const SampleResult> samples, const SummaryOptions& o = {});
+
+// The independent samples of a cluster figure's series: n / (2 tau_int) of its own autocorrelation
+// (summed at least over the contact network's window, `reference` being the mean degree's); a series
+// without variance has no tau_int of its own, and its samples are as independent as the network's.
+double independent_samples(const AutocorrelationTime& own, const AutocorrelationTime& reference);
 
 }  // namespace thicken::analysis

@@ -94,12 +94,15 @@ void expect_k_summary_attributes(const io::h5::File& f, bool some) {
   for (const char* k : {"analysis/k2", "analysis/k4", "analysis/k6"}) {
     const auto g = f.open_group(k);
     for (const char* q : {"R", "R_slab", "R_wrap", "P", "P_k", "S", "S_max", "n_kparticles"})
-      for (const char* suffix : {"_mean", "_error", "_samples", "_block", "_method"})
+      for (const char* suffix : {"_mean", "_error", "_samples", "_block", "_n_eff", "_method"})
         EXPECT_TRUE(g.has_attr(std::string(q) + suffix)) << k << " " << q << suffix;
-    if (some)
+    if (some) {
       EXPECT_GT(g.attr_int64("R_samples"), 0) << k;
-    else
+      EXPECT_GT(g.attr_double("R_n_eff"), 0) << k;  // R_k's independent snapshots, for fss
+      EXPECT_LE(g.attr_double("R_n_eff"), double(g.attr_int64("R_samples"))) << k;
+    } else {
       EXPECT_EQ(g.attr_int64("R_samples"), 0) << k;
+    }
   }
 }
 

@@ -15,6 +15,7 @@
 #include "engine/errors.hpp"
 #include "io/h5.hpp"
 #include "io/replace_file.hpp"
+#include "io/snapshot_n_eff.hpp"
 #include "io/sweep_combined.hpp"
 
 namespace thicken::io {
@@ -74,6 +75,11 @@ Figures read_run_figures(const h5::File& f) {
       for (const char* q : {"R", "P", "S", "S_max"}) {
         figure(r, kg, std::string(q) + "_mean", fmt::format("{}_{}", q, g.substr(1)));
         figure(r, kg, std::string(q) + "_error", fmt::format("{}_{}_error", q, g.substr(1)));
+        // R_k's independent snapshots: its binomial error in thicken fss (an older output's from
+        // its series)
+        if (q == std::string("R"))
+          r.emplace_back(fmt::format("R_{}_n_eff", g.substr(1)),
+                         kg.has_attr("R_n_eff") ? kg.attr_double("R_n_eff") : snapshots_n_eff(f, "analysis/" + g));
       }
     }
   }

@@ -22,8 +22,9 @@ struct SweepRow {
 
 // The figures of one output file, a `thicken run`'s or a `thicken analyze`'s: eta_r, eta_r_total,
 // sigma_xz, mean_contacts, N1, N2 with errors, ... from /summary, R_k, P_k, S_k, S_max_k with errors
-// from /analysis/k<K>; NaN for what the file lacks (an analyze output has no N1); none at all
-// when it has no /summary.
+// and R_k_n_eff (R_k's independent snapshots) from /analysis/k<K>; NaN for what the file lacks (an
+// analyze output has no N1; an output of an older thicken has no R_n_eff, and R_k_n_eff is then
+// computed from its snapshot series, io/snapshot_n_eff.hpp); none at all when it has no /summary.
 Figures read_run_figures(const h5::File& f);
 
 // The row of a point; `status` as given. With an output file (a finished point) its figures, and an

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <random>
 
 namespace thicken::analysis {
 
@@ -14,8 +13,9 @@ struct Scaled {
   std::vector<double> x, y, dy;  // in order of x (rho increases with x at fixed L)
 };
 
-Scaled scale(const FssCurve& c, const FssParams& p, double rho_min, double rho_max) {
-  Scaled s;
+// Into s (its storage reused: Q is evaluated some 10^5 times per study).
+void scale(const FssCurve& c, const FssParams& p, double rho_min, double rho_max, Scaled& s) {
+  s.x.clear(), s.y.clear(), s.dy.clear();
   const double lx = std::pow(c.L, 1.0 / p.nu), ly = std::pow(c.L, -p.a);
   for (std::size_t i = 0; i < c.rho.size(); ++i) {
     if (c.rho[i] < rho_min || c.rho[i] > rho_max) continue;
@@ -23,12 +23,13 @@ Scaled scale(const FssCurve& c, const FssParams& p, double rho_min, double rho_m
     s.y.push_back(c.A[i] * ly);
     s.dy.push_back(c.dA[i] * ly);
   }
+  if (std::is_sorted(s.x.begin(), s.x.end())) return;
   std::vector<std::size_t> order(s.x.size());  // ascending x, whatever the input order
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
   Scaled t;
   for (const auto k : order) t.x.push_back(s.x[k]), t.y.push_back(s.y[k]), t.dy.push_back(s.dy[k]);
-  return t;
+  s = std::move(t);
 }
 
 }  // namespace
@@ -36,8 +37,9 @@ Scaled scale(const FssCurve& c, const FssParams& p, double rho_min, double rho_m
 double collapse_quality(const std::vector<FssCurve>& data, const FssParams& p, double rho_min, double rho_max,
                         std::int64_t* points) {
   if (!(p.nu > 0)) return std::numeric_limits<double>::infinity();
-  std::vector<Scaled> s;
-  for (const auto& c : data) s.push_back(scale(c, p, rho_min, rho_max));
+  thread_local std::vector<Scaled> s;
+  s.resize(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) scale(data[i], p, rho_min, rho_max, s[i]);
   double sum = 0;
   std::int64_t n = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -129,51 +131,26 @@ std::vector<double> nelder_mead(const std::function<double(const std::vector<dou
   return v[best];
 }
 
-std::vector<FssCurve> redraw(const std::vector<FssCurve>& data, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> g;
-  std::vector<FssCurve> d = data;
-  for (auto& c : d)
-    for (std::size_t i = 0; i < c.A.size(); ++i) c.A[i] += c.dA[i] * g(rng);
-  return d;
-}
-
 FssResult fit_collapse(const std::vector<FssCurve>& data, const FssParams& start, const FssParams& step,
                        const FssOptions& o) {
-  auto unpack = [&](const std::vector<double>& x, FssParams p) {
+  auto unpack = [&](const std::vector<double>& x) {
+    FssParams p = start;
     std::size_t k = 0;
     if (o.fit[0]) p.rho_c = x[k++];
     if (o.fit[1]) p.nu = x[k++];
     if (o.fit[2]) p.a = x[k++];
     return p;
   };
-  auto fit = [&](const std::vector<FssCurve>& d, bool* conv) {
-    std::vector<double> x0, s0;
-    const double st[3] = {step.rho_c, step.nu, step.a}, sv[3] = {start.rho_c, start.nu, start.a};
-    for (int i = 0; i < 3; ++i)
-      if (o.fit[i]) x0.push_back(sv[i]), s0.push_back(st[i]);
-    auto f = [&](const std::vector<double>& x) { return collapse_quality(d, unpack(x, start), o.rho_min, o.rho_max); };
-    // two restarts from the optimum: Nelder-Mead can stall on a flat or kinked Q
-    bool c = false;
-    for (int r = 0; r < 3; ++r) x0 = nelder_mead(f, x0, s0, 1e-10, 4000, &c);
-    if (conv) *conv = c;
-    return unpack(x0, start);
-  };
+  std::vector<double> x0, s0;
+  const double st[3] = {step.rho_c, step.nu, step.a}, sv[3] = {start.rho_c, start.nu, start.a};
+  for (int i = 0; i < 3; ++i)
+    if (o.fit[i]) x0.push_back(sv[i]), s0.push_back(st[i]);
+  auto f = [&](const std::vector<double>& x) { return collapse_quality(data, unpack(x), o.rho_min, o.rho_max); };
+  // two restarts from the optimum: Nelder-Mead can stall on a flat or kinked Q
   FssResult res;
-  res.p = fit(data, &res.converged);
+  for (int r = 0; r < 3; ++r) x0 = nelder_mead(f, x0, s0, 1e-10, 4000, &res.converged);
+  res.p = unpack(x0);
   res.quality = collapse_quality(data, res.p, o.rho_min, o.rho_max, &res.points);
-  if (o.bootstrap > 1) {
-    double s1[3] = {0, 0, 0}, s2[3] = {0, 0, 0};
-    for (int b = 0; b < o.bootstrap; ++b) {
-      const FssParams p = fit(redraw(data, o.seed + 1000003ull * b), nullptr);
-      const double v[3] = {p.rho_c, p.nu, p.a};
-      for (int i = 0; i < 3; ++i) s1[i] += v[i], s2[i] += v[i] * v[i];
-    }
-    const double B = o.bootstrap;
-    double e[3];
-    for (int i = 0; i < 3; ++i) e[i] = o.fit[i] ? std::sqrt(std::max(0.0, (s2[i] - s1[i] * s1[i] / B) / (B - 1))) : 0.0;
-    res.error = {e[0], e[1], e[2]};
-  }
   return res;
 }
 

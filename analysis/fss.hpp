@@ -5,8 +5,8 @@
 // the bracketing points of the *other* sizes by a weighted linear fit,
 //   Q = (1/N) sum (y - Y)^2 / (dy^2 + dY^2),
 // about 1 at a good collapse. (rho_c, nu, a) minimise Q by Nelder-Mead; parameters can be held
-// fixed (R: a = 0; then P, S, S_max at the rho_c and nu of R). Errors by a parametric bootstrap:
-// the data redrawn within their errors and refitted.
+// fixed (R: a = 0; then P, S, S_max at the rho_c and nu of R). The errors are the study's
+// (fss_study.hpp): the measurements resampled (fss_points.hpp) and refitted from their own start.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -27,12 +27,10 @@ struct FssParams {
 struct FssOptions {
   std::array<bool, 3> fit = {true, true, false};  // which of rho_c, nu, a are free
   double rho_min = -1e300, rho_max = 1e300;       // the fitting window (in rho)
-  int bootstrap = 100;                            // resamples for the errors (0: none)
-  std::uint64_t seed = 1;
 };
 
 struct FssResult {
-  FssParams p, error;       // the optimum and bootstrap standard errors (0 for fixed parameters)
+  FssParams p;              // the optimum
   double quality = 0;       // Q at the optimum
   std::int64_t points = 0;  // points that entered Q
   bool converged = false;
@@ -41,9 +39,6 @@ struct FssResult {
 // Q and the number of points that entered it; Q is +inf when fewer than 3 points overlap.
 double collapse_quality(const std::vector<FssCurve>& data, const FssParams& p, double rho_min, double rho_max,
                         std::int64_t* points = nullptr);
-
-// The data redrawn within their errors (Gaussian), the parametric bootstrap's resample.
-std::vector<FssCurve> redraw(const std::vector<FssCurve>& data, std::uint64_t seed);
 
 // Nelder-Mead from `start` with initial steps `step` over the free parameters.
 FssResult fit_collapse(const std::vector<FssCurve>& data, const FssParams& start, const FssParams& step,

@@ -4,23 +4,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "analysis/fss_study.hpp"
+#include "apps/fss_report.hpp"
 #include "engine/errors.hpp"
+#include "io/fss_series.hpp"
 #include "io/h5.hpp"
-#include "io/output_lock.hpp"
 #include "io/output_path.hpp"
-#include "io/replace_file.hpp"
 
 namespace thicken::app {
 
 namespace {
 
-using analysis::FssCurve;
+using analysis::FssRunAt;
 
 std::vector<std::string> lines(const std::string& s) {
   std::vector<std::string> out;
@@ -29,93 +27,75 @@ std::vector<std::string> lines(const std::string& s) {
   return out;
 }
 
-// One curve per system size (box edge L) of `column` against the rate, ok points only
-// (analysis::size_curves), from the sweep table's /points.
-std::vector<FssCurve> curves(const io::h5::Group& g, const std::string& summary, const std::string& rate_key,
-                             const std::string& column) {
-  for (const auto& c : {rate_key, std::string("L"), column, column + "_error"})
-    if (!g.exists(c))
-      throw InputError(
-          fmt::format("{}: /points/{}: no such column (a sweep summary of k-neighbour runs over {} and "
-                      "system sizes)",
-                      summary, c, rate_key));
-  const auto rate = g.read<double>(rate_key), L = g.read<double>("L");
-  const auto A = g.read<double>(column), dA = g.read<double>(column + "_error");
-  // A summary written by hand or damaged: every column one value per point, finite rates and sizes.
-  for (const auto& [name, v] :
-       {std::pair{std::string("L"), &L}, std::pair{column, &A}, std::pair{column + "_error", &dA}})
-    if (v->size() != rate.size())
-      throw InputError(fmt::format("{}: /points/{}: {} values, but /points/{} has {} (one per point)", summary, name,
-                                   v->size(), rate_key, rate.size()));
-  for (std::size_t i = 0; i < rate.size(); ++i)
-    if (!std::isfinite(rate[i]) || !std::isfinite(L[i]) || !(L[i] > 0))
-      throw InputError(fmt::format("{}: /points/{} or /points/L: point {} has rate {} and L {} (finite, L > 0 needed)",
-                                   summary, rate_key, i, rate[i], L[i]));
-  // R_k and P_k are fractions, S_k and S_max_k sizes, every error >= 0: a value outside by more than
-  // 5 of its errors (a damaged or hand-made table: R = 5) would be fitted without a word. A missing
-  // value (NaN: no sample) is left out.
+// /points/<name>, one value per point, finite where `finite` says so (a summary written by hand or
+// damaged is an InputError naming the column).
+std::vector<double> column(const io::h5::Group& g, const FssCommandOptions& opt, const std::string& name,
+                           std::size_t rows, const char* why) {
+  if (!g.exists(name)) throw InputError(fmt::format("{}: /points/{}: no such column ({})", opt.summary, name, why));
+  auto v = g.read<double>(name);
+  if (rows != SIZE_MAX && v.size() != rows)
+    throw InputError(fmt::format("{}: /points/{}: {} values, but /points/{} has {} (one per point)", opt.summary, name,
+                                 v.size(), opt.rate_key, rows));
+  return v;
+}
+
+// R_k and P_k are fractions, S_k and S_max_k sizes, every error >= 0: a value outside by more than
+// 5 of its errors (a damaged or hand-made table: R = 5) would be fitted without a word. A missing
+// value (NaN: no sample) is left out.
+void check_range(const FssCommandOptions& opt, const std::string& column, const std::vector<double>& A,
+                 const std::vector<double>& dA) {
   const bool fraction = column.starts_with("R_") || column.starts_with("P_");
   for (std::size_t i = 0; i < A.size(); ++i) {
     if (dA[i] < 0 || std::isinf(dA[i]))
-      throw InputError(
-          fmt::format("{}: /points/{}_error: point {} has {}, not an error (finite, >= 0)", summary, column, i, dA[i]));
+      throw InputError(fmt::format("{}: /points/{}_error: point {} has {}, not an error (finite, >= 0)", opt.summary,
+                                   column, i, dA[i]));
     const double outside = std::max(-A[i], fraction ? A[i] - 1 : 0.0);
     if (std::isfinite(A[i]) && outside > 5 * (std::isnan(dA[i]) ? 0.0 : dA[i]) + 1e-9)
-      throw InputError(fmt::format("{}: /points/{}: point {} has {} +- {}, outside {} (a damaged table?)", summary,
+      throw InputError(fmt::format("{}: /points/{}: point {} has {} +- {}, outside {} (a damaged table?)", opt.summary,
                                    column, i, A[i], dA[i], fraction ? "[0, 1] (a fraction)" : "[0, inf) (a size)"));
   }
-  std::vector<FssCurve> out = analysis::size_curves(rate, L, A, dA, lines(g.attr_string("status")));
-  if (out.size() < 2)
-    throw InputError(fmt::format("{}: /points: {} needs at least 2 system sizes with 3 finished rates each, found {}",
-                                 summary, column, out.size()));
-  return out;
 }
 
-// The result for thicken plot's collapses, next to the summary: whole or not at all.
-void write_json(const std::string& json, const FssCommandOptions& opt, const analysis::FssStudy& st) {
-  const io::OutputLock lock(json, "fss");
-  std::ofstream out(json + ".tmp");
-  out << fmt::format(
-      "{{\"k\": {}, \"rate_key\": \"{}\", \"rate_c\": {:.17g}, \"rate_c_error\": {:.17g}, "
-      "\"nu\": {:.17g}, \"nu_error\": {:.17g}, \"quality_R\": {:.17g}",
-      opt.k, opt.rate_key, st.R.p.rho_c, st.R.error.rho_c, st.R.p.nu, st.R.error.nu, st.R.quality);
-  for (const auto& a : st.ratios)
-    out << fmt::format(", \"a_{}\": {:.17g}, \"a_{}_error\": {:.17g}, \"quality_{}\": {:.17g}", a.column, a.fit.p.a,
-                       a.column, a.fit.error.a, a.column, a.fit.quality);
-  out << "}\n";
-  out.close();
-  if (const auto ec = !out ? std::make_error_code(std::errc::io_error) : io::replace_file(json + ".tmp", json)) {
-    std::error_code ignored;
-    std::filesystem::remove(json + ".tmp", ignored);
-    throw IoError(fmt::format("{}: cannot write the result: {}", json, ec.message()));
-  }
-}
-
-void print_study(const FssCommandOptions& opt, const analysis::FssStudy& st, const std::vector<FssCurve>& R,
-                 const std::string& json) {
+// The ok rows of the table as runs: R_k with its independent snapshots, P_k, S_k and S_max_k with
+// their errors, and (unless --from-table) each point's snapshot series from its output file beside
+// the table. *with_series counts the runs whose series were read.
+std::vector<FssRunAt> table_runs(const io::h5::File& f, const FssCommandOptions& opt, std::size_t* with_series) {
+  const auto g = f.open_group("points");
   const std::string k = std::to_string(opt.k);
-  std::string sizes;
-  for (const auto& c : R) sizes += fmt::format("{}{:.4g}", sizes.empty() ? "" : ", ", c.L);
-  std::printf("fss %s: k = %d, %zu sizes (L %s)\n", opt.summary.c_str(), opt.k, R.size(), sizes.c_str());
-  const analysis::FssResult& fr = st.R;
-  std::printf("  R_%d:     rate_c %.5g +- %.2g   nu %.4g +- %.2g   quality %.3g (%lld points)%s\n", opt.k, fr.p.rho_c,
-              fr.error.rho_c, fr.p.nu, fr.error.nu, fr.quality, static_cast<long long>(fr.points),
-              fr.converged ? "" : "  (Nelder-Mead did not converge)");
-  for (const auto& a : st.ratios)
-    std::printf("  %-8s %-13s %.4g +- %.2g   quality %.3g (%lld points)\n", (a.column + k).c_str(), a.name.c_str(),
-                a.sign * a.fit.p.a, a.fit.error.a, a.fit.quality, static_cast<long long>(a.fit.points));
-  std::printf("  exponents: nu %.4g +- %.2g, beta %.4g +- %.2g, gamma %.4g +- %.2g, sigma %.4g +- %.2g\n", st.nu.value,
-              st.nu.error, st.beta.value, st.beta.error, st.gamma.value, st.gamma.error, st.sigma.value,
-              st.sigma.error);
-  std::printf("  (errors: parametric bootstrap, %d refits; exponents' errors combine nu's and the ratio's)\n",
-              opt.bootstrap);
-  std::printf("  written: %s\n", json.c_str());
-  if (const auto& w = st.narrower)
-    std::printf("  window %.4g..%.4g: rate_c %.5g, nu %.4g, quality %.3g\n", st.narrower_min, st.narrower_max,
-                w->p.rho_c, w->p.nu, w->quality);
-  if (const auto& w = st.without_smallest)
-    std::printf("  without L = %.4g: rate_c %.5g, nu %.4g, quality %.3g\n", R.front().L, w->p.rho_c, w->p.nu,
-                w->quality);
+  const char* sweep = "a sweep summary of k-neighbour runs over the rate and system sizes";
+  const auto rate = column(g, opt, opt.rate_key, SIZE_MAX, sweep);
+  const auto L = column(g, opt, "L", rate.size(), sweep);
+  for (std::size_t i = 0; i < rate.size(); ++i)
+    if (!std::isfinite(rate[i]) || !std::isfinite(L[i]) || !(L[i] > 0))
+      throw InputError(fmt::format("{}: /points/{} or /points/L: point {} has rate {} and L {} (finite, L > 0 needed)",
+                                   opt.summary, opt.rate_key, i, rate[i], L[i]));
+  const auto R = column(g, opt, "R_" + k, rate.size(), sweep);
+  check_range(opt, "R_" + k, R, column(g, opt, "R_" + k + "_error", rate.size(), sweep));
+  const auto n_eff = column(g, opt, "R_" + k + "_n_eff", rate.size(),
+                            "R's independent snapshots, which a table of thicken before its binomial errors lacks: "
+                            "`thicken sweep SWEEP --summary` writes the table again from the points' files");
+  std::array<std::vector<double>, 3> mean, error;
+  const auto ratios = analysis::fss_ratios();
+  for (std::size_t q = 0; q < 3; ++q) {
+    mean[q] = column(g, opt, ratios[q].column + k, rate.size(), sweep);
+    error[q] = column(g, opt, ratios[q].column + k + "_error", rate.size(), sweep);
+    check_range(opt, ratios[q].column + k, mean[q], error[q]);
+  }
+  const auto status = lines(g.attr_string("status"));
+  const auto names = g.has_attr("name") ? lines(g.attr_string("name")) : std::vector<std::string>{};
+  const std::filesystem::path dir = std::filesystem::path(opt.summary).parent_path();
+  std::vector<FssRunAt> out;
+  *with_series = 0;
+  for (std::size_t i = 0; i < rate.size(); ++i) {
+    if (i >= status.size() || status[i] != "ok" || !std::isfinite(R[i]) || !(n_eff[i] > 0)) continue;
+    FssRunAt r{L[i], rate[i], {}};
+    r.run.mean[0] = R[i], r.run.n_eff = n_eff[i];
+    for (std::size_t q = 0; q < 3; ++q) r.run.mean[q + 1] = mean[q][i], r.run.error[q + 1] = error[q][i];
+    if (!opt.from_table && i < names.size())
+      *with_series += io::read_fss_series((dir / (names[i] + ".h5")).string(), opt.k, r.run);
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 }  // namespace
@@ -124,14 +104,21 @@ int fss_command(const FssCommandOptions& opt) {
   const io::h5::File f = io::h5::File::open(opt.summary);
   if (!f.exists("points"))
     throw InputError(fmt::format("{}: /points: not a sweep summary (thicken sweep writes one)", opt.summary));
-  const auto g = f.open_group("points");
+  std::size_t with_series = 0;
+  const auto runs = table_runs(f, opt, &with_series);
+  const auto points = analysis::group_points(runs);
   const std::string k = std::to_string(opt.k);
-  const auto R = curves(g, opt.summary, opt.rate_key, "R_" + k);
-  if (const std::string why = analysis::crossing_refusal(R); !why.empty())
+  const auto ratios = analysis::fss_ratios();
+  for (int q = 0; q < analysis::kFssColumns; ++q)
+    if (const auto c = analysis::fss_curves(points, q); c.size() < 2)
+      throw InputError(
+          fmt::format("{}: /points: {}{} needs at least 2 system sizes with 3 finished rates each, found {}",
+                      opt.summary, q == 0 ? std::string("R_") : ratios[q - 1].column, k, c.size()));
+  if (const std::string why = analysis::crossing_refusal(analysis::fss_curves(points, 0)); !why.empty())
     throw InputError(fmt::format("{}: /points/R_{}: {}", opt.summary, k, why));
-  std::vector<analysis::FssRatio> ratios = analysis::fss_ratios();
-  for (auto& a : ratios) a.data = curves(g, opt.summary, opt.rate_key, a.column + k);
-  const analysis::FssStudy st = analysis::study_fss(R, std::move(ratios), opt.bootstrap);
+  analysis::FssStudyOptions so;
+  so.replicas = opt.bootstrap;
+  const analysis::FssStudy st = analysis::study_fss(points, so);
   if (!st.refusal.empty())
     throw InputError(fmt::format("{}: /points/{}{}: {}", opt.summary, st.refused_column, k, st.refusal));
 
@@ -140,8 +127,9 @@ int fss_command(const FssCommandOptions& opt) {
       (std::filesystem::path(opt.summary).parent_path() / fmt::format("fss-k{}.json", opt.k)).string();
   io::check_output_path(json, "fss: its result");
   io::check_not_an_input(json, "fss: its result", {opt.summary});
-  write_json(json, opt, st);
-  print_study(opt, st, R, json);
+  const FssReport report{opt, st, points, runs.size(), with_series};
+  write_fss_json(json, report);
+  print_fss(report, json);
   return 0;
 }
 

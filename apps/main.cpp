@@ -124,9 +124,11 @@ int main(int argc, char** argv) {
   fss_cmd->add_option("summary", fo.summary, "a sweep's summary.h5")->required()->check(CLI::ExistingFile);
   fss_cmd->add_option("--k", fo.k, "k of the k-neighbour clusters")->capture_default_str()->check(CLI::Range(1, 12));
   fss_cmd->add_option("--rate-key", fo.rate_key, "the grid key of the control parameter")->capture_default_str();
-  fss_cmd->add_option("--bootstrap", fo.bootstrap, "refits for the errors")
+  fss_cmd->add_option("--bootstrap", fo.bootstrap, "replicas of the measurements, each refitted, for the errors")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  fss_cmd->add_flag("--from-table", fo.from_table,
+                    "resample the table's means (binomial R) even where the points' snapshot series are at hand");
   thicken::app::SummaryCommandOptions so;
   auto* summary_cmd =
       app.add_subcommand("summary", "eta_r, contacts and R_k of a run, or of runs of one point combined");

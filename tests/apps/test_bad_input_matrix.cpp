@@ -127,12 +127,18 @@ void write_summary(const fs::path& p, const std::map<std::string, std::vector<do
   f.close();
 }
 
-// rate and L of 2 sizes x 3 rates, and R_4 with its error.
-std::map<std::string, std::vector<double>> fss_columns() {
-  return {{"flow.rate", {1, 2, 3, 1, 2, 3}},
-          {"L", {8, 8, 8, 10, 10, 10}},
-          {"R_4", {0.1, 0.5, 0.9, 0.05, 0.5, 0.95}},
-          {"R_4_error", {0.05, 0.05, 0.05, 0.05, 0.05, 0.05}}};
+// rate and L of 2 sizes x 3 rates (or the first `rows`), R_4 with its error and independent snapshots,
+// P_4, S_4 and S_max_4 with their errors.
+std::map<std::string, std::vector<double>> fss_columns(std::size_t rows = 6) {
+  std::map<std::string, std::vector<double>> c = {{"flow.rate", {1, 2, 3, 1, 2, 3}},
+                                                  {"L", {8, 8, 8, 10, 10, 10}},
+                                                  {"R_4", {0.1, 0.5, 0.9, 0.05, 0.5, 0.95}},
+                                                  {"R_4_error", std::vector<double>(6, 0.05)},
+                                                  {"R_4_n_eff", std::vector<double>(6, 100)}};
+  for (const char* q : {"P_4", "S_4", "S_max_4"})
+    c[q] = {0.01, 0.1, 0.3, 0.01, 0.1, 0.3}, c[std::string(q) + "_error"] = std::vector<double>(6, 0.01);
+  for (auto& [_, v] : c) v.resize(rows);
+  return c;
 }
 
 // Raw HDF5 edits the h5 layer does not offer (on purpose): deleting links, attributes.
@@ -1226,11 +1232,16 @@ std::vector<Case> cases() {
        },
        "fss {d}/summary.h5",
        {"summary.h5", "/points/R_4", "no such column"}},
-      {"FssTooFewPoints",
+      {"FssTableWithoutIndependentSnapshots",  // a table of thicken before R_k_n_eff
        [](const fs::path& d) {
-         write_summary(d / "summary.h5",
-                       {{"flow.rate", {1, 2}}, {"L", {8, 8}}, {"R_4", {0.1, 0.9}}, {"R_4_error", {0.1, 0.1}}}, 2);
+         auto c = fss_columns();
+         c.erase("R_4_n_eff");
+         write_summary(d / "summary.h5", c, 6);
        },
+       "fss {d}/summary.h5",
+       {"summary.h5", "/points/R_4_n_eff", "no such column", "--summary"}},
+      {"FssTooFewPoints",
+       [](const fs::path& d) { write_summary(d / "summary.h5", fss_columns(2), 2); },
        "fss {d}/summary.h5",
        {"summary.h5", "/points", "at least 2 system sizes"}},
       {"FssColumnsOfUnequalLength",

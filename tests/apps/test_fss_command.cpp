@@ -78,17 +78,23 @@ void write_sweep(const fs::path& dir, bool files) {
   io::write_sweep_table(rows, (dir / "summary.csv").string(), (dir / "summary.h5").string());
 }
 
-std::string read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
+// thicken fss on dir's table with 40 replicas: its exit, text and fss-k4.json.
+struct Fss {
+  testing::Result run;
+  std::string json;
+};
+Fss run_fss(const fs::path& dir, const std::string& extra = "") {
+  Fss f{testing::sh("fss " + (dir / "summary.h5").string() + " --bootstrap 40" + extra), ""};
+  std::ifstream in(dir / "fss-k4.json");
+  f.json.assign(std::istreambuf_iterator<char>(in), {});
+  return f;
 }
 
 TEST(FssCommand, RecoversTheExponentsOfASyntheticSweepWithTheHyperscalingSum) {
   const fs::path dir = testing::scratch_path("thicken-test-fss", "sweep");
   write_sweep(dir, false);
-  const auto out = testing::sh("fss " + (dir / "summary.h5").string() + " --bootstrap 40");
+  const auto [out, json] = run_fss(dir);
   ASSERT_EQ(out.code, 0) << out.out;
-  const std::string json = read_json(dir / "fss-k4.json");
   const auto near = [&](const std::string& key, double truth) {
     const double v = testing::json_field(json, key), e = testing::json_field(json, key + "_error");
     EXPECT_GT(e, 0) << key;
@@ -115,19 +121,16 @@ TEST(FssCommand, RecoversTheExponentsOfASyntheticSweepWithTheHyperscalingSum) {
 TEST(FssCommand, ResamplesBlocksOfThePointsSeriesWhereTheirFilesAreBesideTheTable) {
   const fs::path dir = testing::scratch_path("thicken-test-fss", "with-files");
   write_sweep(dir, true);
-  const auto blocks = testing::sh("fss " + (dir / "summary.h5").string() + " --bootstrap 40");
-  ASSERT_EQ(blocks.code, 0) << blocks.out;
-  const std::string json = read_json(dir / "fss-k4.json");
-  EXPECT_EQ(testing::json_field(json, "runs_by_blocks"), 63) << blocks.out;
-  EXPECT_NEAR(testing::json_field(json, "rate_c"), kRateC, 3 * testing::json_field(json, "rate_c_error"));
-  EXPECT_NEAR(testing::json_field(json, "nu"), kNu, 3 * testing::json_field(json, "nu_error"));
-  const auto table = testing::sh("fss " + (dir / "summary.h5").string() + " --bootstrap 40 --from-table");
-  ASSERT_EQ(table.code, 0) << table.out;
-  EXPECT_EQ(testing::json_field(read_json(dir / "fss-k4.json"), "runs_by_blocks"), 0);
+  const Fss blocks = run_fss(dir), table = run_fss(dir, " --from-table");
+  ASSERT_EQ(blocks.run.code, 0) << blocks.run.out;
+  ASSERT_EQ(table.run.code, 0) << table.run.out;
+  EXPECT_EQ(testing::json_field(blocks.json, "runs_by_blocks"), 63) << blocks.run.out;
+  EXPECT_EQ(testing::json_field(table.json, "runs_by_blocks"), 0);
+  const double error = testing::json_field(blocks.json, "rate_c_error");
+  EXPECT_NEAR(testing::json_field(blocks.json, "rate_c"), kRateC, 3 * error);
+  EXPECT_NEAR(testing::json_field(blocks.json, "nu"), kNu, 3 * testing::json_field(blocks.json, "nu_error"));
   // both resample the same measurements: errors of one size (R's blocks of 1 are its binomial)
-  EXPECT_NEAR(testing::json_field(json, "rate_c_error"),
-              testing::json_field(read_json(dir / "fss-k4.json"), "rate_c_error"),
-              0.5 * testing::json_field(json, "rate_c_error"));
+  EXPECT_NEAR(error, testing::json_field(table.json, "rate_c_error"), 0.5 * error);
 }
 
 }  // namespace

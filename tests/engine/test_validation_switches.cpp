@@ -69,7 +69,9 @@ TEST(ValidationSwitches, OneBodyStressletAddsEinsteinsTerm) {
     const double eta_a = a.physics().eta_r(sa.total()[XZ]), eta_b = b.physics().eta_r(sb.total()[XZ]);
     ASSERT_NEAR(eta_b - eta_a, 2.5 * phi, 1e-9 * (1 + std::abs(eta_a))) << "step " << k;
     for (int c = 0; c < 6; ++c)
-      if (c != XZ) ASSERT_EQ(sa.total()[c], sb.total()[c]);
+      if (c != XZ) {
+        ASSERT_EQ(sa.total()[c], sb.total()[c]);
+      }
   }
   for (std::size_t i = 0; i < st.x.size(); ++i) ASSERT_EQ(a.particles().x[i], b.particles().x[i]);
 }
@@ -129,8 +131,12 @@ TEST(ValidationSwitches, UnsymmetrisedXzIsDxTimesFz) {
     EXPECT_EQ(uns.by_term[CONTACT], sym.by_term[CONTACT]);  // normal forces lie along dr
     for (int t : {FRICTION, LUBRICATION}) {
       ASSERT_GT(std::abs(sym.by_term[t]), 1e-9) << kTermNames[t];
-      if (axis == 2) EXPECT_LT(std::abs(uns.by_term[t]), 1e-3 * std::abs(sym.by_term[t])) << kTermNames[t];
-      if (axis == 0) EXPECT_NEAR(uns.by_term[t], 2 * sym.by_term[t], 1e-3 * std::abs(sym.by_term[t])) << kTermNames[t];
+      if (axis == 2) {
+        EXPECT_LT(std::abs(uns.by_term[t]), 1e-3 * std::abs(sym.by_term[t])) << kTermNames[t];
+      }
+      if (axis == 0) {
+        EXPECT_NEAR(uns.by_term[t], 2 * sym.by_term[t], 1e-3 * std::abs(sym.by_term[t])) << kTermNames[t];
+      }
     }
   }
 }

@@ -110,11 +110,18 @@ FssCount combine_counts(const std::vector<FssRun>& runs) {
   c.R = k / c.n;
   const double m = double(runs.size());
   if (runs.size() < 2) return c;
-  // seeds that disagree beyond their binomial errors: n from their spread instead
+  // Seeds that disagree beyond their binomial errors: n from their spread instead. Only when the
+  // disagreement is significant (chi^2 with m - 1 degrees of freedom above its 95th percentile): a
+  // spread of two or three seeds scatters as widely as chi^2 does, so taking it whenever it exceeds
+  // the binomial variance shrank n half of the time and made every error too large (the coverage
+  // test: nu in 83 % of its 68 % intervals).
   double mean = 0, s2 = 0;
   for (const auto& r : runs) mean += r.mean[0] / m;
   for (const auto& r : runs) s2 += (r.mean[0] - mean) * (r.mean[0] - mean) / (m - 1);
-  if (s2 > 0) c.n = std::min(c.n, c.R * (1.0 - c.R) * m / s2);
+  const double binomial = c.R * (1.0 - c.R) / (c.n / m);  // a run's variance if the seeds agree
+  const double dof = m - 1, wh = 1.0 - 2.0 / (9.0 * dof) + 1.645 * std::sqrt(2.0 / (9.0 * dof));
+  const double chi2_95 = dof * wh * wh * wh;  // Wilson-Hilferty: 3.75 for 1 dof (3.84 exact)
+  if (s2 > 0 && dof * s2 > chi2_95 * binomial) c.n = std::min(c.n, c.R * (1.0 - c.R) * m / s2);
   return c;
 }
 
@@ -177,9 +184,7 @@ std::vector<FssPoint> resample_points(const std::vector<FssPoint>& points, std::
   for (std::size_t k = 0; k < points.size(); ++k) {
     const FssPoint& p = points[k];
     FssPoint r{p.L, p.rate, {}};
-    std::uniform_int_distribution<std::size_t> pick(0, p.runs.size() - 1);
-    for (std::size_t i = 0; i < p.runs.size(); ++i) {
-      const FssRun& run = p.runs.size() > 1 ? p.runs[pick(rng)] : p.runs[0];
+    for (const FssRun& run : p.runs) {
       // R = 0 or 1 at the edge of a plateau: p drawn from what its snapshots allow (Jeffreys'
       // posterior); deeper in the plateau R is bounded by the edge (it only grows with the rate)
       const double R = run.mean[0];

@@ -11,8 +11,9 @@
 // sqrt(R (1 - R) / n) in between, and 0.7 / n rather than 0 at a saturated point, whose n
 // snapshots bound how far from 0 or 1 it may be.
 //
-// Resampling (one replica of the study's data): the runs of a point drawn with replacement (seeds),
-// then each run resampled from what is known of it:
+// Resampling (one replica of the study's data): each run of a point (each seed) resampled from what
+// is known of it (not the seeds drawn with replacement as well: on top of each run's own resampling
+// that counted the runs' spread twice, and nu's errors came out 40 % above the studies' spread):
 // - its per-snapshot series, when at hand: circular blocks of its bootstrap's block length, the
 //   same blocks for R, P, S and S_max (so that a replica keeps their correlation);
 // - else the table's means: R as Binomial(n, R) / n with n = n_eff, P, S and S_max as Gaussians of

@@ -398,7 +398,7 @@ TEST_F(SceneTest, PaperScenesAndStudySweepsShareTheChosenModel) {
   for (const char* name : {"paper-1688", "paper-13500", "paper-45563"})
     expect_chosen(load_scene((scenes / (std::string(name) + ".toml")).string()), name);
   const std::pair<const char*, std::size_t> sweeps[] = {
-      {"laptop/dst-transition.toml", 13}, {"paper/rigidity-percolation.toml", 39}, {"science/time-scales.toml", 36}};
+      {"laptop/dst-transition.toml", 13}, {"paper/rigidity-percolation.toml", 25}, {"science/time-scales.toml", 36}};
   for (const auto& [file, n] : sweeps) {
     const auto points = thicken::io::expand_sweep(thicken::io::read_sweep((scenes / file).string()));
     ASSERT_EQ(points.size(), n) << file;

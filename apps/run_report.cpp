@@ -72,12 +72,15 @@ void print_series(const run::SceneRun& r) {
   else
     std::printf("summary: %s  (averages over %zu samples with %s > %g)\n", scene.output.file.c_str(), used, ser.axis(),
                 smin);
-  if (ser.by_time()) std::printf("  %-17s %s\n", "eta_r", run::kEtaRUndefined);
-  // at rate 0 the shear stress itself, averaged over time
-  const MeanEstimate e = ser.by_time() ? run::estimate(ser, ser.sxz) : run::estimate(ser, ser.eta_r, true);
-  print_estimate(ser.by_time() ? "sigma_xz" : "eta_r", e,
-                 ser.by_time() ? "  (averaged over time)" : "  (solvent 1 not included)");
-  if (e.n > 0 && !ser.by_time()) {
+  const bool eta_r = ser.eta_r_defined();
+  if (!eta_r) std::printf("  %-17s %s\n", "eta_r", ser.by_time() ? run::kEtaRUndefined : run::kEtaRWithoutSolvent);
+  // at rate 0 (or without a solvent) the shear stress itself
+  const MeanEstimate e = eta_r ? run::estimate(ser, ser.eta_r, true) : run::estimate(ser, ser.sxz);
+  print_estimate(eta_r ? "eta_r" : "sigma_xz", e,
+                 eta_r           ? "  (solvent 1 not included)"
+                 : ser.by_time() ? "  (averaged over time)"
+                                 : "");
+  if (e.n > 0 && eta_r) {
     const double offset = run::eta_r_total_offset(r.sim().physics(), scene.system.phi);
     std::printf("  %-17s %.5g +- %.2g  (with the solvent's 1 and Einstein's 2.5 phi = %.3g: as a rheometer)\n",
                 "eta_r total", e.mean + offset, e.error, offset - 1);

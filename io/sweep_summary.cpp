@@ -26,6 +26,19 @@ void figure(Figures& r, const h5::Group& g, const std::string& attr, const std::
   r.emplace_back(column, g.has_attr(attr) ? g.attr_double(attr) : std::nan(""));
 }
 
+// An average (<name>_mean) and its error, NaN when it has no sample: its _samples is 0, its _mean
+// and _error 0 and its _method says why (eta_r at rate 0 or without a solvent is none, not 0).
+void average(Figures& r, const h5::Group& g, const std::string& name, const std::string& column) {
+  const bool none = g.has_attr(name + "_samples") && g.attr_double(name + "_samples") == 0;
+  for (const char* part : {"_mean", "_error"}) {
+    const std::string c = part == std::string("_mean") ? column : column + "_error";
+    if (none)
+      r.emplace_back(c, std::nan(""));
+    else
+      figure(r, g, name + part, c);
+  }
+}
+
 // sd / |mean| of sigma_xz over the samples past strain_min: how strongly the stress fluctuates.
 double relative_fluctuation(const h5::File& f, double strain_min) {
   const auto strain = f.read<double>("timeseries/strain");
@@ -55,10 +68,7 @@ Figures read_run_figures(const h5::File& f) {
   Figures r;
   if (!f.exists("summary")) return {};
   const auto s = f.open_group("summary");
-  for (const char* name : {"eta_r", "eta_r_total", "sigma_xz", "mean_contacts", "N1", "N2"}) {
-    figure(r, s, std::string(name) + "_mean", name);
-    figure(r, s, std::string(name) + "_error", std::string(name) + "_error");
-  }
+  for (const char* name : {"eta_r", "eta_r_total", "sigma_xz", "mean_contacts", "N1", "N2"}) average(r, s, name, name);
   figure(r, s, "eta_r_n_eff", "eta_r_n_eff");
   figure(r, s, "eta_r_converged", "eta_r_converged");
   // an analyze output has no stress series
@@ -73,8 +83,7 @@ Figures read_run_figures(const h5::File& f) {
       if (g.size() < 2 || g[0] != 'k' || !std::isdigit(static_cast<unsigned char>(g[1]))) continue;  // k<K> only
       const auto kg = an.open_group(g);
       for (const char* q : {"R", "P", "S", "S_max"}) {
-        figure(r, kg, std::string(q) + "_mean", fmt::format("{}_{}", q, g.substr(1)));
-        figure(r, kg, std::string(q) + "_error", fmt::format("{}_{}_error", q, g.substr(1)));
+        average(r, kg, q, fmt::format("{}_{}", q, g.substr(1)));
         // R_k's independent snapshots: its binomial error in thicken fss (an older output's from
         // its series)
         if (q == std::string("R"))

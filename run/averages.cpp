@@ -5,9 +5,9 @@
 namespace thicken::run {
 
 analysis::MeanEstimate estimate(const Series& ser, const std::vector<double>& v, bool is_eta_r) {
-  if (is_eta_r && ser.by_time()) {
+  if (is_eta_r && !ser.eta_r_defined()) {
     analysis::MeanEstimate e;
-    e.method = kEtaRUndefined;
+    e.method = ser.by_time() ? kEtaRUndefined : kEtaRWithoutSolvent;
     return e;
   }
   analysis::MeanEstimate e = analysis::estimate_mean(ser.late(v));

@@ -11,9 +11,11 @@
 namespace thicken::run {
 
 inline constexpr const char* kEtaRUndefined = "undefined at rate 0: eta_r = sigma_xz / (eta0 rate)";
+inline constexpr const char* kEtaRWithoutSolvent =
+    "undefined without a solvent (drag.eta0 = 0): eta_r = sigma_xz / (eta0 rate)";
 
 // The mean of v (one value per sample of ser) over the window; without a sample in it, n = 0 and
-// the method says why. eta_r has none at rate 0.
+// the method says why. eta_r has none at rate 0 or without a solvent.
 analysis::MeanEstimate estimate(const Series& ser, const std::vector<double>& v, bool is_eta_r = false);
 
 // 1 + 2.5 phi, or 1 when validation.one_body_stresslet has put 2.5 phi into eta_r already: what a

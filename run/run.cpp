@@ -5,7 +5,10 @@
 namespace thicken::run {
 
 Run::Run(Simulation& sim, const Cadence& cadence, double strain_min, std::uint64_t origin)
-    : sim_(sim), cadence_(cadence), origin_(origin), series_(!(sim.physics().rate > 0), strain_min) {}
+    : sim_(sim),
+      cadence_(cadence),
+      origin_(origin),
+      series_(!(sim.physics().rate > 0), strain_min, sim.physics().eta0 > 0) {}
 
 void Run::checkpoint_to(std::string path, std::string scene_toml, double wall_before) {
   if (!cadence_.checkpoint) return;

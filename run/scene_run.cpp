@@ -93,12 +93,14 @@ void SceneRun::write_summary() {
   out_.summary().set_attr("target_k", static_cast<std::int64_t>(scene().run.target_k));
 }
 
-bool SceneRun::checks_time_step() const { return scene().run.check_dt && !run_.failed() && !series().by_time(); }
+bool SceneRun::checks_time_step() const { return scene().run.check_dt && !run_.failed() && series().eta_r_defined(); }
 
 void SceneRun::finish() {
   const Scene& s = scene();
-  if (s.run.check_dt && !run_.failed() && series().by_time()) {
-    out_.summary().set_attr("check_dt_status", std::string("skipped: eta_r is undefined at rate 0"));
+  if (s.run.check_dt && !run_.failed() && !series().eta_r_defined()) {
+    out_.summary().set_attr("check_dt_status",
+                            std::string(series().by_time() ? "skipped: eta_r is undefined at rate 0"
+                                                           : "skipped: eta_r is undefined without a solvent"));
   } else if (checks_time_step()) {
     try {
       dt_check_ = check_time_step(sim(), s.run.check_window, std::max(1, s.output.stress_every));

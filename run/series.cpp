@@ -25,7 +25,7 @@ void Series::resume(io::SeriesRows rows) {
 }
 
 void Series::count_in_window(double s, double eta) {
-  if (!by_time_ && s > strain_min_) eta_sum_ += eta, ++eta_count_;
+  if (eta_r_defined_ && s > strain_min_) eta_sum_ += eta, ++eta_count_;
 }
 
 std::vector<double> Series::late(const std::vector<double>& v) const {

@@ -11,7 +11,8 @@ namespace thicken::run {
 
 class Series : public io::SeriesRows {
  public:
-  Series(bool by_time, double strain_min) : by_time_(by_time), strain_min_(strain_min) {}
+  Series(bool by_time, double strain_min, bool eta_r_defined = true)
+      : by_time_(by_time), eta_r_defined_(eta_r_defined && !by_time), strain_min_(strain_min) {}
 
   void add(const io::TimeSample& s);
   // The samples before a checkpoint, read back from the output the run continues (io/resume.hpp).
@@ -27,6 +28,8 @@ class Series : public io::SeriesRows {
   double running_eta_r() const;
 
   bool by_time() const { return by_time_; }  // rate 0: strain_min is a time
+  // eta_r = sigma_xz / (eta0 rate) has a value: shear (rate > 0) and a solvent (drag.eta0 > 0).
+  bool eta_r_defined() const { return eta_r_defined_; }
   double strain_min() const { return strain_min_; }
   const char* axis() const { return by_time_ ? "time" : "strain"; }
 
@@ -34,6 +37,7 @@ class Series : public io::SeriesRows {
   void count_in_window(double strain, double eta_r);
 
   bool by_time_;
+  bool eta_r_defined_;
   double strain_min_;
   double eta_sum_ = 0;
   std::int64_t eta_count_ = 0;

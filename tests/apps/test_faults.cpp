@@ -13,6 +13,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <tuple>
 
 #include "io/checkpoint.hpp"
 #include "io/h5.hpp"
@@ -272,4 +273,40 @@ TEST(Concurrency, ASweepIsTheOneWriterOfItsTableAndItsPoints) {
   }
   EXPECT_EQ(fs::exists(pts / "summary.csv") ? bytes(pts / "summary.csv") : "", table) << "the table was rewritten";
   ::kill(static_cast<pid_t>(pid), SIGKILL);
+}
+
+// Nothing silently wrong (issue 32): without a solvent (drag.eta0 = 0) eta_r = sigma_xz / (eta0
+// rate) has no value, as at rate 0; its /summary held eta_r_mean = nan, and `thicken summary` (and a
+// sweep's table) showed a rate-0 run's eta_r, and a k's R_k without an analysed snapshot, as 0 +- 0.
+TEST(NothingSilentlyWrong, AnEtaRWithoutAValueIsNoneNotANanOrAZero) {
+  for (const auto& [name, sets, why] :
+       {std::tuple{std::string("no-solvent"), std::string("--set drag.eta0=0"), std::string("without a solvent")},
+        std::tuple{std::string("no-shear"), std::string("--set flow.rate=0 --set contact.k=1e4"),
+                   std::string("undefined at rate 0")}}) {
+    const fs::path out = tmp(name + ".h5");
+    fs::remove(out);
+    const auto r =
+        sh("run " + scene(name + ".toml", "") + " " + sets +
+           " --set run.strain=0.004 --set run.strain_min=0.002 --set output.sample_every=0.001 -o " + out.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("  eta_r             undefined"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+    const auto f = thicken::io::h5::File::open(out.string());
+    const auto sum = f.open_group("summary");
+    EXPECT_EQ(sum.attr_int64("eta_r_samples"), 0);
+    EXPECT_NE(sum.attr_string("eta_r_method").find(why), std::string::npos);
+    for (const auto& a : sum.attr_names()) {
+      double v = 0;
+      try {
+        v = sum.attr_double(a);
+      } catch (const std::exception&) {
+        continue;  // a string (the methods, the status)
+      }
+      EXPECT_FALSE(std::isnan(v)) << name << ": /summary " << a;
+    }
+    const auto s = sh("summary " + out.string());
+    EXPECT_EQ(s.code, 0) << s.out;
+    EXPECT_NE(s.out.find("eta_r -"), std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("R_4 -"), std::string::npos) << s.out;  // no analysed snapshot past strain_min
+  }
 }

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -68,6 +69,22 @@ void each_row_dataset(const h5::File& f, const RunProgress& p,
        {"particles/all/position", "particles/all/velocity", "particles/all/image", "particles/all/virial",
         "particles/all/box/edges", "observables/strain", "observables/le_offset"})
     if (f.exists(element)) all(f.open_group(element), {"value", "step", "time"}, p.trajectory_rows);
+}
+
+// The rows a continued run keeps hold what a run writes: a nan or inf there (a damaged file) would
+// reach its averages. eta_r is nan in every row or in none (no shear, or no solvent: undefined).
+bool finite_rows(const h5::File& f, const RunProgress& p) {
+  RunProgress rows_of = p;
+  rows_of.trajectory_rows = 0;  // frames are checked where they are read (io/trajectory.cpp)
+  bool finite = true;
+  each_row_dataset(f, rows_of, [&](const h5::Group& g, const std::string& name, std::size_t rows) {
+    if (!finite || rows == 0) return;
+    const auto v = g.open_dataset(name).read_rows<double>(0, rows);
+    const auto nan = [](double x) { return std::isnan(x); };
+    finite = std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }) ||
+             (name == "eta_r" && std::all_of(v.begin(), v.end(), nan));
+  });
+  return finite;
 }
 
 }  // namespace
@@ -177,7 +194,7 @@ bool output_continues(const std::string& path, const RunProgress& p) {
     for (const auto& [name, want] :
          {std::pair{"analysis/strain", p.analysis_rows}, std::pair{"particles/all/position/value", p.trajectory_rows}})
       whole = whole && (want == 0 || f.exists(name));
-    return whole && (rows == 0 || strain[rows - 1] == p.last_strain);
+    return whole && (rows == 0 || strain[rows - 1] == p.last_strain) && finite_rows(f, p);
   } catch (const InputError&) {
     return false;
   }

@@ -34,8 +34,8 @@ void check_same_output_layout(const std::string& where, const Scene& saved, cons
 void check_same_results(const std::string& where, const Scene& saved, const Scene& now);
 
 // True when `path` is the output the checkpoint's progress describes: it exists, holds at least
-// the checkpoint's rows (time series, analysis and trajectory), and its row timeseries_rows - 1
-// has the recorded strain.
+// the checkpoint's rows (time series, analysis and trajectory), its row timeseries_rows - 1
+// has the recorded strain, and the rows it keeps are numbers (no nan or inf: a damaged file).
 bool output_continues(const std::string& path, const RunProgress& p);
 
 // Opens the output read-write cut back to the checkpoint's rows.

@@ -937,6 +937,24 @@ std::vector<Case> cases() {
        },
        "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5",
        {"run.h5.ckpt", "does not hold the run it belongs to"}},
+      // A nan or inf in the rows a restart keeps (a damaged output whose shape is whole) reached the
+      // averages: its /summary held eta_r_mean = nan. Such an output is not continued.
+      {"RestartIntoAnOutputWithANanInItsTimeSeries",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 fs::copy_file(good_ckpt(), p.string() + ".ckpt");
+                 h5_poke(p, "timeseries/eta_r", {1}, NAN);
+               }),
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5",
+       {"run.h5.ckpt", "does not hold the run it belongs to"}},
+      {"RestartIntoAnOutputWithAnInfiniteStress",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 fs::copy_file(good_ckpt(), p.string() + ".ckpt");
+                 h5_poke(p, "timeseries/stress", {2, 4}, INFINITY);
+               }),
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5",
+       {"run.h5.ckpt", "does not hold the run it belongs to"}},
       {"RestartIntoItsOutputChangesSampleEvery",
        [](const fs::path& d) {
          make_shared_runs();

@@ -103,12 +103,13 @@ int main(int argc, char** argv) {
                                          "submit the points left as one Slurm job array (sbatch); with --dry-run "
                                          "write the scripts only");
   point_opt->excludes(slurm_flag);
-  sweep_cmd
-      ->add_option("--merge", sw.merge,
-                   "bring the finished points of FOLDER (this sweep run elsewhere) into this sweep's folder, then "
-                   "write the table; run nothing")
-      ->excludes(point_opt)
-      ->excludes(slurm_flag);
+  auto* merge_opt =
+      sweep_cmd
+          ->add_option("--merge", sw.merge,
+                       "bring the finished points of FOLDER (this sweep run elsewhere) into this sweep's folder, then "
+                       "write the table; run nothing")
+          ->excludes(point_opt)
+          ->excludes(slurm_flag);
   sweep_cmd->add_option("--partition", sw.slurm.partition, "--slurm: the Slurm partition")->needs(slurm_flag);
   sweep_cmd->add_option("--time", sw.slurm.time, "--slurm: each task's time limit (Slurm's format, e.g. 1-00:00:00)")
       ->needs(slurm_flag);
@@ -163,8 +164,8 @@ int main(int argc, char** argv) {
   // --pdf, -o OUTDIR): kept as extras, since a positional list would take OUTDIR away from its -o.
   plot_cmd->allow_extras();
   const auto export_cmds = thicken::app::add_export_commands(app);
-  for (CLI::Option* o :
-       {an_strain_min, an_dt, an_rate, an_eta0, point_opt, so_rate, so_eta0, so_strain_min, so_strain_max, so_frame})
+  for (CLI::Option* o : {an_strain_min, an_dt, an_rate, an_eta0, point_opt, merge_opt, so_rate, so_eta0, so_strain_min,
+                         so_strain_max, so_frame})
     o->check(kNotEmpty);
   // CLI11 says only "A subcommand is required" for a misspelt one: name it.
   const std::string first = argc > 1 ? argv[1] : "";

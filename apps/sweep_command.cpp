@@ -284,6 +284,13 @@ int sweep_command(const SweepOptions& opt) {
   const io::SweepSpec spec = io::read_sweep(opt.file);
   io::check_path_text(spec.output, opt.file + ": output");
   std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
+  if (spec.refine)                                          // refused now, not once the points it decides on have run
+    for (const auto& p : points)
+      if (!io::is_run_figure(spec.refine->by, p.scene))
+        throw InputError(
+            fmt::format("{}: refine.by: '{}' is not a column of the sweep's table for point {} (such as "
+                        "eta_r, mean_contacts, or R_<k>, P_<k>, S_<k> for a k of its analysis.k)",
+                        opt.file, io::clip(spec.refine->by), p.name));
   add_refinements(spec, points);  // the [refine] rounds the folder's finished points already give
   // checkpoint_every reaches the points as --set output.checkpoint_every: counted in their steps as
   // the scene's own strains are (io/scene_resolve.cpp).
@@ -306,6 +313,7 @@ int sweep_command(const SweepOptions& opt) {
   for (const auto i : selected) check_physics(points[i], PointFiles(spec.output, points[i].name));
   // --status and --dry-run only read the folder; everything else writes into it: made here, and
   // refused now (not as a point's failure) when it cannot be written.
+  const bool had_folder = fs::exists(spec.output, ec);
   if (!opt.status && !(opt.dry_run && !opt.slurm.enabled)) {
     fs::create_directories(spec.output, ec);
     if (ec)
@@ -324,11 +332,17 @@ int sweep_command(const SweepOptions& opt) {
     table_lock.emplace(spec.output + "/summary.h5", "sweep");
     int merged = 0;
     MergeCount last;
-    for (std::size_t known = 0; known != points.size();) {  // merged points may add [refine] rounds
-      known = points.size();
-      last = merge_points(spec, points, opt.merge);
-      merged += last.merged;
-      add_refinements(spec, points);
+    try {
+      for (std::size_t known = 0; known != points.size();) {  // merged points may add [refine] rounds
+        known = points.size();
+        last = merge_points(spec, points, opt.merge);
+        merged += last.merged;
+        add_refinements(spec, points);
+      }
+    } catch (const InputError&) {  // refused before a copy: the folder made for it goes again
+      table_lock.reset();
+      if (!had_folder && merged == 0) fs::remove(spec.output, ec);  // only if empty
+      throw;
     }
     const int before = last.already - (merged - last.merged);  // the last pass counts earlier merges as done
     write_table(spec, points);

@@ -103,6 +103,29 @@ Figures read_run_figures(const h5::File& f) {
   return r;
 }
 
+bool is_run_figure(const std::string& column, const Scene& s) {
+  static const std::vector<std::string> fixed = {"eta_r_n_eff",
+                                                 "eta_r_converged",
+                                                 "sigma_xz_rel_fluctuation",
+                                                 "max_overlap",
+                                                 "strain_simulated",
+                                                 "wall_s",
+                                                 "particle_steps_per_s",
+                                                 "N",
+                                                 "L",
+                                                 "dt"};
+  if (std::find(fixed.begin(), fixed.end(), column) != fixed.end()) return true;
+  for (const char* name : {"eta_r", "eta_r_total", "sigma_xz", "mean_contacts", "N1", "N2"})
+    if (column == name || column == std::string(name) + "_error") return true;
+  if (!s.analysis.enabled) return false;
+  for (const int k : s.analysis.k) {
+    if (column == fmt::format("R_{}_n_eff", k)) return true;
+    for (const char* q : {"R", "P", "S", "S_max"})
+      if (column == fmt::format("{}_{}", q, k) || column == fmt::format("{}_{}_error", q, k)) return true;
+  }
+  return false;
+}
+
 SweepRow read_point_row(const SweepPoint& p, const std::string& output, const std::string& status) {
   SweepRow r;
   r.name = p.name;

@@ -26,6 +26,9 @@ struct SweepRow {
 // analyze output has no N1; an output of an older thicken has no R_n_eff, and R_k_n_eff is then
 // computed from its snapshot series, io/snapshot_n_eff.hpp); none at all when it has no /summary.
 Figures read_run_figures(const h5::File& f);
+// Whether read_run_figures gives the column for a run of scene s (R_4 needs 4 in analysis.k): a
+// [refine] by that is none is refused before a point runs.
+bool is_run_figure(const std::string& column, const Scene& s);
 
 // The row of a point; `status` as given. With an output file (a finished point) its figures, and an
 // InputError naming the file when it is missing or cannot be read; without one ("") none.

@@ -1198,6 +1198,39 @@ std::vector<Case> cases() {
        },
        SWEEP,
        {"sweep.toml", "system.init", "data.data\" #' not found"}},
+      // A [refine] by that no point's table has was refused only after every point had run.
+      {"SweepRefineByIsNoColumn",
+       sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [4, 5]\n[refine]\nkey = \"flow.rate\"\nby = "
+                          "\"R_99\"\nthreshold = 0.1\n"),
+       "sweep {d}/sweep.toml --quiet",
+       {"sweep.toml: refine.by: 'R_99' is not a column of the sweep's table for point rate-4"}},
+      {"SweepRefineByRWithoutAnalysis",
+       sweep(sweep_head +
+             "output = \"pts\"\n[set]\n\"analysis.enabled\" = false\n[grid]\n\"flow.rate\" = [4, 5]\n[refine]\nkey "
+             "= \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.1\n"),
+       "sweep {d}/sweep.toml --quiet",
+       {"refine.by: 'R_4' is not a column"}},
+      // --merge '' ran the whole sweep; a refused merge left the points' folder it had made.
+      {"SweepMergeEmpty",
+       sweep(sweep_head + "[grid]\n\"flow.rate\" = [5]\n"),
+       "sweep {d}/sweep.toml --merge ''",
+       {"--merge", "an empty value"}},
+      {"SweepMergeFromAFileMakesNoFolder",
+       files({{"scene.toml", scene_text()},
+              {"sweep.toml", sweep_head + "[grid]\n\"flow.rate\" = [5]\n"},
+              {"other", "x"}}),
+       "sweep {d}/sweep.toml --merge {d}/other",
+       {"--merge", "other: not a folder"}},
+      {"SweepMergeOfADamagedPointMakesNoFolder",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[grid]\n\"flow.rate\" = [5]\n");
+         fs::create_directories(d / "other");
+         write_bytes(d / "other/rate-5.done", "ok\n");
+         write_bytes(d / "other/rate-5.h5", garbage(true));
+       },
+       "sweep {d}/sweep.toml --merge {d}/other",
+       {"other/rate-5.h5: point rate-5 cannot be merged"}},
       {"SweepPointEmpty",
        sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
        "sweep {d}/sweep.toml --point ''",

@@ -20,6 +20,8 @@ namespace {
 
 using analysis::FssRunAt;
 
+constexpr double kMaxSnapshots = 1e9;  // more than any run analyses
+
 std::vector<std::string> lines(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream in(s);
@@ -74,6 +76,13 @@ std::vector<FssRunAt> table_runs(const io::h5::File& f, const FssCommandOptions&
   const auto n_eff = column(g, opt, "R_" + k + "_n_eff", rate.size(),
                             "R's independent snapshots, which a table of thicken before its binomial errors lacks: "
                             "`thicken sweep SWEEP --summary` writes the table again from the points' files");
+  // A count of snapshots: the binomial replicas draw that many (inf, or 1e18, never ended).
+  for (std::size_t i = 0; i < n_eff.size(); ++i)
+    if (n_eff[i] < 0 || n_eff[i] > kMaxSnapshots)
+      throw InputError(
+          fmt::format("{}: /points/R_{}_n_eff: point {} has {}, not a number of independent snapshots "
+                      "(0 to {:g})",
+                      opt.summary, k, i, n_eff[i], kMaxSnapshots));
   std::array<std::vector<double>, 3> mean, error;
   const auto ratios = analysis::fss_ratios();
   for (std::size_t q = 0; q < 3; ++q) {
@@ -82,12 +91,15 @@ std::vector<FssRunAt> table_runs(const io::h5::File& f, const FssCommandOptions&
     check_range(opt, ratios[q].column + k, mean[q], error[q]);
   }
   const auto status = lines(g.attr_string("status"));
+  if (status.size() != rate.size())  // a point past the last status was left out without a word
+    throw InputError(fmt::format("{}: /points: status has {} lines, but /points/{} has {} values (one per point)",
+                                 opt.summary, status.size(), opt.rate_key, rate.size()));
   const auto names = g.has_attr("name") ? lines(g.attr_string("name")) : std::vector<std::string>{};
   const std::filesystem::path dir = std::filesystem::path(opt.summary).parent_path();
   std::vector<FssRunAt> out;
   *with_series = 0;
   for (std::size_t i = 0; i < rate.size(); ++i) {
-    if (i >= status.size() || status[i] != "ok" || !std::isfinite(R[i]) || !(n_eff[i] > 0)) continue;
+    if (status[i] != "ok" || !std::isfinite(R[i]) || !(n_eff[i] > 0)) continue;
     FssRunAt r{L[i], rate[i], {}};
     r.run.mean[0] = R[i], r.run.n_eff = n_eff[i];
     for (std::size_t q = 0; q < 3; ++q) r.run.mean[q + 1] = mean[q][i], r.run.error[q + 1] = error[q][i];

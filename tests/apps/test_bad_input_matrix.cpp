@@ -1353,6 +1353,29 @@ std::vector<Case> cases() {
        },
        "fss {d}/summary.h5",
        {"summary.h5", "/points/R_4_error: point 2 has -0.05"}},
+      // A negative count of snapshots left its point out without a word; an infinite (or 1e18) one
+      // never ended (the binomial replicas draw that many); a point past the last status line was
+      // left out.
+      {"FssIndependentSnapshotsNegative",
+       [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4_n_eff"][1] = -5;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5",
+       {"/points/R_4_n_eff: point 1 has -5", "not a number of independent snapshots"}},
+      {"FssIndependentSnapshotsInfinite",
+       [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4_n_eff"][4] = INFINITY;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5",
+       {"/points/R_4_n_eff: point 4 has inf"}},
+      {"FssStatusOfFewerPoints",
+       [](const fs::path& d) { write_summary(d / "summary.h5", fss_columns(), 4); },
+       "fss {d}/summary.h5",
+       {"summary.h5: /points: status has 4 lines, but /points/flow.rate has 6 values"}},
       {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
       {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
       // ---- thicken summary

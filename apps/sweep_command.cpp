@@ -284,7 +284,8 @@ int sweep_command(const SweepOptions& opt) {
   const io::SweepSpec spec = io::read_sweep(opt.file);
   io::check_path_text(spec.output, opt.file + ": output");
   std::vector<SweepPoint> points = io::expand_sweep(spec);  // every scene validated first
-  if (spec.refine)                                          // refused now, not once the points it decides on have run
+  // A [refine] by that no point's table has: refused now, not once the points it decides on have run.
+  if (spec.refine)
     for (const auto& p : points)
       if (!io::is_run_figure(spec.refine->by, p.scene))
         throw InputError(

@@ -80,9 +80,8 @@ bool finite_rows(const h5::File& f, const RunProgress& p) {
   each_row_dataset(f, rows_of, [&](const h5::Group& g, const std::string& name, std::size_t rows) {
     if (!finite || rows == 0) return;
     const auto v = g.open_dataset(name).read_rows<double>(0, rows);
-    const auto nan = [](double x) { return std::isnan(x); };
     finite = std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }) ||
-             (name == "eta_r" && std::all_of(v.begin(), v.end(), nan));
+             (name == "eta_r" && std::all_of(v.begin(), v.end(), [](double x) { return std::isnan(x); }));
   });
   return finite;
 }

@@ -937,6 +937,24 @@ std::vector<Case> cases() {
        },
        "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5",
        {"run.h5.ckpt", "does not hold the run it belongs to"}},
+      // A nan or inf in the rows a restart keeps (a damaged output whose shape is whole) reached the
+      // averages: its /summary held eta_r_mean = nan. Such an output is not continued.
+      {"RestartIntoAnOutputWithANanInItsTimeSeries",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 fs::copy_file(good_ckpt(), p.string() + ".ckpt");
+                 h5_poke(p, "timeseries/eta_r", {1}, NAN);
+               }),
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5",
+       {"run.h5.ckpt", "does not hold the run it belongs to"}},
+      {"RestartIntoAnOutputWithAnInfiniteStress",
+       copy_of(good_h5(), "run.h5",
+               [](const fs::path& p) {
+                 fs::copy_file(good_ckpt(), p.string() + ".ckpt");
+                 h5_poke(p, "timeseries/stress", {2, 4}, INFINITY);
+               }),
+       "run {s}/scene.toml --restart {d}/run.h5.ckpt -o {d}/run.h5",
+       {"run.h5.ckpt", "does not hold the run it belongs to"}},
       {"RestartIntoItsOutputChangesSampleEvery",
        [](const fs::path& d) {
          make_shared_runs();
@@ -1180,6 +1198,39 @@ std::vector<Case> cases() {
        },
        SWEEP,
        {"sweep.toml", "system.init", "data.data\" #' not found"}},
+      // A [refine] by that no point's table has was refused only after every point had run.
+      {"SweepRefineByIsNoColumn",
+       sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [4, 5]\n[refine]\nkey = \"flow.rate\"\nby = "
+                          "\"R_99\"\nthreshold = 0.1\n"),
+       "sweep {d}/sweep.toml --quiet",
+       {"sweep.toml: refine.by: 'R_99' is not a column of the sweep's table for point rate-4"}},
+      {"SweepRefineByRWithoutAnalysis",
+       sweep(sweep_head +
+             "output = \"pts\"\n[set]\n\"analysis.enabled\" = false\n[grid]\n\"flow.rate\" = [4, 5]\n[refine]\nkey "
+             "= \"flow.rate\"\nby = \"R_4\"\nthreshold = 0.1\n"),
+       "sweep {d}/sweep.toml --quiet",
+       {"refine.by: 'R_4' is not a column"}},
+      // --merge '' ran the whole sweep; a refused merge left the points' folder it had made.
+      {"SweepMergeEmpty",
+       sweep(sweep_head + "[grid]\n\"flow.rate\" = [5]\n"),
+       "sweep {d}/sweep.toml --merge ''",
+       {"--merge", "an empty value"}},
+      {"SweepMergeFromAFileMakesNoFolder",
+       files({{"scene.toml", scene_text()},
+              {"sweep.toml", sweep_head + "[grid]\n\"flow.rate\" = [5]\n"},
+              {"other", "x"}}),
+       "sweep {d}/sweep.toml --merge {d}/other",
+       {"--merge", "other: not a folder"}},
+      {"SweepMergeOfADamagedPointMakesNoFolder",
+       [](const fs::path& d) {
+         write_bytes(d / "scene.toml", scene_text());
+         write_bytes(d / "sweep.toml", "scene = \"scene.toml\"\n[grid]\n\"flow.rate\" = [5]\n");
+         fs::create_directories(d / "other");
+         write_bytes(d / "other/rate-5.done", "ok\n");
+         write_bytes(d / "other/rate-5.h5", garbage(true));
+       },
+       "sweep {d}/sweep.toml --merge {d}/other",
+       {"other/rate-5.h5: point rate-5 cannot be merged"}},
       {"SweepPointEmpty",
        sweep(sweep_head + "output = \"pts\"\n[grid]\n\"flow.rate\" = [1]\n"),
        "sweep {d}/sweep.toml --point ''",
@@ -1302,6 +1353,29 @@ std::vector<Case> cases() {
        },
        "fss {d}/summary.h5",
        {"summary.h5", "/points/R_4_error: point 2 has -0.05"}},
+      // A negative count of snapshots left its point out without a word; an infinite (or 1e18) one
+      // never ended (the binomial replicas draw that many); a point past the last status line was
+      // left out.
+      {"FssIndependentSnapshotsNegative",
+       [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4_n_eff"][1] = -5;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5",
+       {"/points/R_4_n_eff: point 1 has -5", "not a number of independent snapshots"}},
+      {"FssIndependentSnapshotsInfinite",
+       [](const fs::path& d) {
+         auto c = fss_columns();
+         c["R_4_n_eff"][4] = INFINITY;
+         write_summary(d / "summary.h5", c, 6);
+       },
+       "fss {d}/summary.h5",
+       {"/points/R_4_n_eff: point 4 has inf"}},
+      {"FssStatusOfFewerPoints",
+       [](const fs::path& d) { write_summary(d / "summary.h5", fss_columns(), 4); },
+       "fss {d}/summary.h5",
+       {"summary.h5: /points: status has 4 lines, but /points/flow.rate has 6 values"}},
       {"FssKOutOfRange", shared_runs(), "fss {s}/good.h5 --k 13", {"--k", "13"}},
       {"FssBootstrapNegative", shared_runs(), "fss {s}/good.h5 --bootstrap -1", {"--bootstrap", "-1"}},
       // ---- thicken summary

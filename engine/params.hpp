@@ -54,7 +54,13 @@ struct IntegratorParams {
   std::string type = "verlet";  // "verlet" (BAOAB), "implicit" (drag + lubrication implicit) or "overdamped"
   double dt = 0.0;              // 0 = "auto": safety * the type's stiffest time scale (docs/numerics.md)
   double safety = 0.035;        // fraction of that time scale used as dt when dt = auto
-  double skin = 0.05;           // Verlet-list skin in d (bench/RESULTS.md, skin: as fast as any of 0.03-0.15)
+  // > 0 (with dt = auto): dt_auto x 4, 2 or 1, the largest whose measured bias is below this fraction
+  // of the statistical error the run's averages will have (run/dt_from_error.hpp, docs/numerics.md)
+  double dt_error = 0.0;
+  double dt_settle = 0.5;  // strain sheared at the largest candidate before the shadow, away from the packing
+  double dt_window = 0.2;  // strain of the paired shadow runs that measure the bias
+  double dt_chosen = 0.0;  // not a key: the step dt_error chose, set before the engine is built
+  double skin = 0.05;      // Verlet-list skin in d (bench/RESULTS.md, skin: as fast as any of 0.03-0.15)
   // verlet only: the normal dashpots (squeeze, contact) in the force pass ("explicit") or solved
   // exactly pair by pair in a sub-step of their own ("exact", docs/numerics.md)
   std::string pair_dissipation = "explicit";

@@ -110,7 +110,8 @@ Physics make_physics(const Scene& s) {
           fmt::format("{}: {}: emulated with integrator.pair_dissipation = \"explicit\" only", s.source, key));
   p.skin = s.integrator.skin;
   p.cutoff = p.lubrication ? 2 * a + p.lub_max_gap * a : 2 * a;
-  p.dt = s.integrator.dt > 0 ? s.integrator.dt : auto_time_step(p, s.integrator.safety);
+  const auto& in_dt = s.integrator;
+  p.dt = in_dt.dt > 0 ? in_dt.dt : in_dt.dt_chosen > 0 ? in_dt.dt_chosen : auto_time_step(p, in_dt.safety);
   if (!(p.dt > 0) || !std::isfinite(p.dt))
     throw InputError(fmt::format("{}: integrator.dt: no stiff term sets a time scale; give integrator.dt", s.source));
   return p;
@@ -119,6 +120,23 @@ Physics make_physics(const Scene& s) {
 namespace {
 constexpr double kNearContacts = 10.0;  // model.md §5: sum of C over 6-10 near-contacts
 constexpr double kContacts = 6.0;       // touching neighbours of one sphere, each with its dashpot
+
+// Explicit stability of the dissipation the force pass integrates, whatever the safety: a particle
+// can sit at contact with several neighbours at once, and needs dt < 2 mu / sum C; half of that bound
+// is kept as margin. In the pass: ~10 squeeze dashpots and ~6 contact dashpots on the pair's mass
+// m/2; with exact pair dissipation those are exact (D) and the shear modes stay, ~10 of them at their
+// contact value c_shear log(1/delta) on a sticking pair's mass m/7. Infinite without either.
+double dissipation_cap(const Physics& p) {
+  const double none = std::numeric_limits<double>::infinity();
+  if (p.scheme == Scheme::verlet && p.exact_pair_dissipation) {
+    const double mu_t = 1.0 / (2 / p.mass + 2 * p.radius * p.radius / p.inertia), L0 = std::log(1.0 / p.lub_delta);
+    return p.lubrication && p.c_shear > 0 && L0 > 0 ? 0.5 * 2 * mu_t / (kNearContacts * p.c_shear * L0) : none;
+  }
+  const double mu_m = p.mass / 2;
+  double c = p.c_dash > 0 ? kContacts * p.c_dash : 0.0;
+  if (p.lubrication && p.scheme == Scheme::verlet) c += kNearContacts * p.c_squeeze / p.lub_delta;
+  return c > 0 ? 0.5 * 2 * mu_m / c : none;
+}
 }  // namespace
 
 double auto_time_step(const Physics& p, double safety) {
@@ -138,22 +156,18 @@ double auto_time_step(const Physics& p, double safety) {
   if (p.friction) t = std::min(t, M_PI * std::sqrt(1.0 / (2 / p.mass + 2 * p.radius * p.radius / p.inertia) / p.kt));
   // Drag is integrated exactly (OU step), so it sets no bound; without contacts use the drag time.
   if (!std::isfinite(t) && p.zeta > 0) t = p.mass / p.zeta;
-  double dt = safety * t;
-  if (p.scheme == Scheme::verlet && p.exact_pair_dissipation) {
-    // The normal dashpots are exact (D); the shear modes stay explicit: ~10 of them on a sticking
-    // pair's mass, at their contact value c_shear log(1/delta), with the same margin of a half.
-    const double mu_t = 1.0 / (2 / p.mass + 2 * p.radius * p.radius / p.inertia), L0 = std::log(1.0 / p.lub_delta);
-    if (p.lubrication && p.c_shear > 0 && L0 > 0) dt = std::min(dt, 0.5 * 2 * mu_t / (kNearContacts * p.c_shear * L0));
-    return dt;
-  }
-  // Explicit stability of the squeeze dashpots, whatever the safety: a particle can sit at contact
-  // with several neighbours at once (~10 dashpots in parallel), and needs dt < 2 mu_m / sum C; half
-  // of that bound is kept as margin.
-  if (p.lubrication && p.scheme == Scheme::verlet)
-    dt = std::min(dt, 0.5 * 2 * mu_m / (kNearContacts * p.c_squeeze / p.lub_delta + kContacts * p.c_dash));
-  else if (p.c_dash > 0)
-    dt = std::min(dt, 0.5 * 2 * mu_m / (kContacts * p.c_dash));
-  return dt;
+  return std::min(safety * t, dissipation_cap(p));
+}
+
+double stable_time_step(const Physics& p) {
+  // Each contact's stiffness, mass-weighted, is at most k/mu_m + k_t/mu_t on its two spheres; summed
+  // over the contacts of a sphere that touches kContacts others this bounds the network's fastest
+  // mode (Gershgorin), and leapfrog is stable for omega dt < 2.
+  double w2 = 0;
+  if (p.contact && p.kn > 0) w2 += p.kn / (p.mass / 2);
+  if (p.friction) w2 += p.kt * (2 / p.mass + 2 * p.radius * p.radius / p.inertia);
+  const double springs = w2 > 0 ? 2 / std::sqrt(kContacts * w2) : std::numeric_limits<double>::infinity();
+  return std::min(springs, dissipation_cap(p));
 }
 
 Physics pass_physics(const Physics& p) {

@@ -93,4 +93,10 @@ Physics pass_physics(const Physics& p);
 // 2 a^2/zeta_r). docs/numerics.md.
 double auto_time_step(const Physics& p, double safety);
 
+// The largest Verlet step that is stable, whatever its accuracy: the contact springs' (omega dt < 2
+// for the fastest mode of a sphere touching 6 others, omega^2 <= 6 (k/mu_m + k_t/mu_t)) and
+// auto_time_step's cap on the explicit dissipation (the dashpots, or with exact pair dissipation the
+// shear modes). The ladder of integrator.dt_error stays below it.
+double stable_time_step(const Physics& p);
+
 }  // namespace thicken

@@ -209,6 +209,19 @@ void check_run(const Scene& s, const Checker& c) {
   c.require(in.dt >= 0, "integrator.dt", fmt::format("must be > 0 or \"auto\", got {}", in.dt));
   c.require(in.safety > 0 && in.safety <= 1, "integrator.safety", fmt::format("must be in (0, 1], got {}", in.safety));
   c.require(in.skin >= 0, "integrator.skin", fmt::format("must be >= 0, got {}", in.skin));
+  c.require(in.dt_error >= 0 && in.dt_error <= 1, "integrator.dt_error",
+            fmt::format("must be in [0, 1] (a fraction of the statistical error; 0 = off), got {}", in.dt_error));
+  c.require(in.dt_settle >= 0, "integrator.dt_settle", fmt::format("must be >= 0, got {}", in.dt_settle));
+  c.require(in.dt_window > 0, "integrator.dt_window", fmt::format("must be > 0, got {}", in.dt_window));
+  if (in.dt_error > 0) {
+    // The ladder is built on the automatic step, measured with a Verlet step, from eta_r.
+    c.require(in.dt == 0, "integrator.dt_error",
+              fmt::format("needs integrator.dt = \"auto\" (the candidates are multiples of it), got dt = {}", in.dt));
+    c.require(in.type == "verlet", "integrator.dt_error",
+              fmt::format("is measured for integrator.type = \"verlet\" only, got \"{}\"", in.type));
+    c.require(s.flow.rate > 0, "integrator.dt_error",
+              "needs flow.rate > 0 (the bias is measured on eta_r, undefined without shear)");
+  }
   c.require(in.theta >= 0.5 && in.theta <= 1, "integrator.theta",
             fmt::format("must be in [0.5, 1] (unconditionally stable damping), got {}", in.theta));
   c.one_of(in.solver, {"cg", "ldlt"}, "integrator.solver");
@@ -276,12 +289,15 @@ void check_step_counts(const Scene& s, const Checker& c) {
     return;  // refused when the run makes its physics, with that reason
   }
   const double per_step = ph.strain_per_step();
-  const std::pair<const char*, double> spans[] = {{"run.strain", s.run.strain},
-                                                  {"output.sample_every", s.output.sample_every},
-                                                  {"output.checkpoint_every", s.output.checkpoint_every},
-                                                  {"output.trajectory_every", s.output.trajectory_every},
-                                                  {"analysis.sample_every", s.analysis.sample_every},
-                                                  {"run.check_window", s.run.check_dt ? s.run.check_window : 0.0}};
+  const std::pair<const char*, double> spans[] = {
+      {"run.strain", s.run.strain},
+      {"output.sample_every", s.output.sample_every},
+      {"output.checkpoint_every", s.output.checkpoint_every},
+      {"output.trajectory_every", s.output.trajectory_every},
+      {"analysis.sample_every", s.analysis.sample_every},
+      {"run.check_window", s.run.check_dt ? s.run.check_window : 0.0},
+      {"integrator.dt_settle", s.integrator.dt_error > 0 ? s.integrator.dt_settle : 0.0},
+      {"integrator.dt_window", s.integrator.dt_error > 0 ? s.integrator.dt_window : 0.0}};
   if (ph.steps_of(s.run.strain) < 1)
     c.fail("run.strain",
            fmt::format("{:g} is less than one step of dt {:.4g}{} (strain {:.3g} a step): nothing would run",

@@ -168,6 +168,7 @@ void write_checkpoint(const std::string& path, const SimulationState& st, const 
       g.set_attr("trajectory_rows", progress->trajectory_rows);
       g.set_attr("last_strain", progress->last_strain);
       g.set_attr("wall_s", progress->wall_s);
+      if (progress->dt_choice) write_dt_choice(root.group("dt_choice"), *progress->dt_choice);
     }
     f.close();
   } catch (const IoError&) {  // a full disk: the previous checkpoint stays, the torn temporary goes
@@ -222,6 +223,7 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
     progress->wall_s = g.attr_double("wall_s");
     progress->present = true;
     check_progress(path, *progress, st.step);
+    if (root.exists("dt_choice")) progress->dt_choice = read_dt_choice(root.open_group("dt_choice"));
   }
   return st;
 }
@@ -300,6 +302,16 @@ void check_checkpoint_run(const std::string& path, const SimulationState& st, co
     if (const double s = std::sqrt(l.hx[k] * l.hx[k] + l.hy[k] * l.hy[k] + l.hz[k] * l.hz[k]); !(s <= L))
       corrupt(path, "/pairs/hx, hy, hz",
               fmt::format("pair {} has a tangential spring stretched {:.3g}, more than the box edge {:.4g}", k, s, L));
+}
+
+void adopt_dt_choice(const std::string& path, const RunProgress& p, Scene& run) {
+  if (!(run.integrator.dt_error > 0)) return;
+  if (!p.dt_choice)
+    throw InputError(
+        fmt::format("{}: /checkpoint/dt_choice: missing, but the run has integrator.dt_error = {}: not "
+                    "a checkpoint of this run",
+                    path, run.integrator.dt_error));
+  run.integrator.dt_chosen = p.dt_choice->dt;
 }
 
 }  // namespace thicken::io

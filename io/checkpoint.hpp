@@ -2,9 +2,11 @@
 // Checkpoints (conventions.md): the whole SimulationState in its own HDF5 file, written to a
 // temporary name and renamed, so a checkpoint on disk is always complete. A restart from it
 // continues the run bit for bit (same particle order, pair list, springs, clock and noise counter).
+#include <optional>
 #include <string>
 
 #include "engine/simulation.hpp"
+#include "io/dt_choice.hpp"
 
 namespace thicken::io {
 
@@ -17,8 +19,9 @@ struct RunProgress {
   std::int64_t acc_count = 0;
   double interval_overlap = 0;
   std::int64_t timeseries_rows = 0, analysis_rows = 0, trajectory_rows = 0;
-  double last_strain = 0;  // /timeseries/strain of the last row (identifies the output)
-  double wall_s = 0;       // the engine's wall time so far, over every part of the run
+  double last_strain = 0;             // /timeseries/strain of the last row (identifies the output)
+  double wall_s = 0;                  // the engine's wall time so far, over every part of the run
+  std::optional<DtChoice> dt_choice;  // integrator.dt_error's choice: a restart goes on at that step
 };
 
 void write_checkpoint(const std::string& path, const SimulationState& st, const std::string& scene_toml,
@@ -35,5 +38,10 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
 // it to the bit, a pair list and displacements within the skin. read_checkpoint checks what needs no scene: finite
 // values, steps >= 0, consistent arrays.
 void check_checkpoint_run(const std::string& path, const SimulationState& st, const Scene& run);
+
+// A run with integrator.dt_error takes the step its checkpoint recorded, not a new measurement: sets
+// run.integrator.dt_chosen from p, so that the scene's physics is the checkpoint's. InputError when
+// the scene asks for the choice and the checkpoint holds none.
+void adopt_dt_choice(const std::string& path, const RunProgress& p, Scene& run);
 
 }  // namespace thicken::io

@@ -34,6 +34,9 @@ int run_command(const RunOptions& opt) {
   run::check_run_files(scene, opt.scene, opt.restart, opt.output.empty() ? "output.file" : "-o");
   for (const auto& w : io::scene_warnings(scene)) std::fprintf(stderr, "thicken: warning: %s\n", w.c_str());
   use_threads(opt.threads);
+  if (scene.integrator.dt_error > 0 && opt.restart.empty() && !opt.quiet)
+    std::fprintf(stderr, "thicken: integrator.dt_error: measuring the step in %g strain of paired shadow runs\n",
+                 scene.integrator.dt_window);
   run::RunStart start = run::start_run(scene, opt.restart);
   if (start.restarted() && !start.resumes_output)  // said, since the averages then leave out what came before
     std::fprintf(stderr,

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "io/dt_choice.hpp"
 #include "run/averages.hpp"
 
 namespace thicken::app {
@@ -90,6 +91,16 @@ void print_series(const run::SceneRun& r) {
     std::printf("  %-17s -\n", "contacts/particle");
 }
 
+// integrator.dt_error: the step taken and each rung's evidence (/dt_choice).
+void print_dt_choice(const io::DtChoice& c) {
+  std::printf("  %-17s %s: dt %.4g (dt_auto %.4g, shadow %.3g s)\n", "dt from error", c.status.c_str(), c.dt, c.dt_auto,
+              c.wall_s);
+  for (const io::DtCandidate& d : c.candidates)
+    std::printf("  %-17s x %g: eta_r %+.3g +- %.2g (tolerance %.3g), contacts %+.3g +- %.2g (tolerance %.3g): %s\n", "",
+                d.factor, d.eta_r_bias, d.eta_r_bias_error, c.eta_r_tolerance, d.contacts_bias, d.contacts_bias_error,
+                c.contacts_tolerance, d.verdict.c_str());
+}
+
 }  // namespace
 
 int report_run(const run::SceneRun& r) {
@@ -118,6 +129,7 @@ int report_run(const run::SceneRun& r) {
     std::printf("  %-17s eta_r %.5g +- %.2g at dt, %.5g +- %.2g at dt/2 over %g strain: difference %.3g +- %.2g\n",
                 "dt check", dtc->eta_dt, dtc->err_dt, dtc->eta_half, dtc->err_half, dtc->window, dtc->difference(),
                 std::hypot(dtc->err_dt, dtc->err_half));
+  if (const auto& c = r.dt_choice()) print_dt_choice(*c);
   if (const SolverStats sv = sim.solver_stats(); sv.solves > 0) {
     if (ph.direct_solver)
       std::printf("  %-17s %lld sparse LDLT solves\n", "solver", static_cast<long long>(sv.solves));

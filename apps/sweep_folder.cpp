@@ -73,8 +73,9 @@ void check_physics(const SweepPoint& p, const PointFiles& f) {
     io::RunProgress progress;
     std::string saved;
     const SimulationState st = io::read_checkpoint(f.ckpt, &saved, &progress);
-    const Scene its_run = io::load_saved_scene(f.ckpt, saved);
+    Scene its_run = io::load_saved_scene(f.ckpt, saved);
     io::check_same_physics(f.ckpt, its_run, p.scene);
+    io::adopt_dt_choice(f.ckpt, progress, its_run);
     io::check_checkpoint_run(f.ckpt, st, its_run);
     if (io::output_continues(f.h5, progress)) io::check_same_output_layout(f.ckpt, its_run, p.scene);
   }

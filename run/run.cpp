@@ -7,11 +7,13 @@ namespace thicken::run {
 Run::Run(Simulation& sim, const Cadence& cadence, double strain_min, std::uint64_t origin)
     : sim_(sim), cadence_(cadence), origin_(origin), series_(!(sim.physics().rate > 0), strain_min) {}
 
-void Run::checkpoint_to(std::string path, std::string scene_toml, double wall_before) {
+void Run::checkpoint_to(std::string path, std::string scene_toml, double wall_before,
+                        std::optional<io::DtChoice> dt_choice) {
   if (!cadence_.checkpoint) return;
   checkpoint_path_ = std::move(path);
   scene_toml_ = std::move(scene_toml);
   wall_before_ = wall_before;
+  dt_choice_ = std::move(dt_choice);
 }
 
 void Run::advance() {
@@ -80,6 +82,7 @@ void Run::checkpoint() {
   p.timeseries_rows = static_cast<std::int64_t>(series_.size());
   p.last_strain = series_.last_strain();
   p.wall_s = wall_before_ + elapsed();
+  p.dt_choice = dt_choice_;
   io::write_checkpoint(checkpoint_path_, sim_.save_state(), scene_toml_, &p);
 }
 

@@ -9,10 +9,12 @@
 //   analysis::estimate_mean(r.series().late(r.series().eta_r));
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/simulation.hpp"
+#include "io/dt_choice.hpp"
 #include "run/cadence.hpp"
 #include "run/observer.hpp"
 #include "run/series.hpp"
@@ -33,8 +35,9 @@ class Run {
   void observe(Observer& o) { observers_.push_back(&o); }
   void stop_when(StopRule rule) { rules_.push_back(std::move(rule)); }
   // A checkpoint every cadence.checkpoint steps, at the end and on a stop rule; wall_before: the
-  // wall time of the parts of the run before this one.
-  void checkpoint_to(std::string path, std::string scene_toml, double wall_before);
+  // wall time of the parts of the run before this one; dt_choice: integrator.dt_error's, kept in each.
+  void checkpoint_to(std::string path, std::string scene_toml, double wall_before,
+                     std::optional<io::DtChoice> dt_choice = std::nullopt);
   // A restart: the sample in progress at its checkpoint, and (into its own output) the samples before.
   void continue_sample(const io::RunProgress& p) { sample_.restore(p); }
   void continue_series(io::SeriesRows rows) { series_.resume(std::move(rows)); }
@@ -69,6 +72,7 @@ class Run {
   std::vector<StopRule> rules_;
   std::string checkpoint_path_, scene_toml_;  // path empty: no checkpoints
   double wall_before_ = 0;
+  std::optional<io::DtChoice> dt_choice_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double loop_seconds_ = -1;  // set when the loop ends
   Ending ending_ = Ending::strain;

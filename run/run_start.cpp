@@ -6,6 +6,7 @@
 
 #include "engine/errors.hpp"
 #include "io/resume.hpp"
+#include "run/dt_from_error.hpp"
 #include "run/initial_state.hpp"
 
 namespace thicken::run {
@@ -28,20 +29,30 @@ InitialState state_positions(const SimulationState& st, const Scene& s) {
 
 }  // namespace
 
-RunStart start_run(const Scene& scene, const std::string& restart) {
+RunStart start_run(const Scene& given, const std::string& restart) {
+  Scene scene = given;
   std::optional<SimulationState> saved;
   std::optional<Scene> its_run;  // the scene the checkpoint was written with
   io::RunProgress at_checkpoint;
+  std::optional<io::DtChoice> dt_choice;
   if (!restart.empty()) {
     std::string saved_toml;
     saved = io::read_checkpoint(restart, &saved_toml, &at_checkpoint);
     its_run = io::load_saved_scene(restart, saved_toml);
     io::check_same_physics(restart, *its_run, scene);
+    io::adopt_dt_choice(restart, at_checkpoint, *its_run);
     io::check_checkpoint_run(restart, *saved, *its_run);
+    io::adopt_dt_choice(restart, at_checkpoint, scene);
+    if (scene.integrator.dt_error > 0) dt_choice = at_checkpoint.dt_choice;
   }
   const bool resume = saved && io::output_continues(scene.output.file, at_checkpoint);
   if (resume) io::check_same_output_layout(restart, *its_run, scene);
-  Simulation sim(scene, saved ? state_positions(*saved, scene) : make_initial_state(scene));
+  const InitialState init = saved ? state_positions(*saved, scene) : make_initial_state(scene);
+  if (!saved && scene.integrator.dt_error > 0) {
+    dt_choice = choose_time_step(scene, init);
+    scene.integrator.dt_chosen = dt_choice->dt;
+  }
+  Simulation sim(scene, init);
   if (saved) sim.restore_state(*saved);
   const Cadence cadence = make_cadence(scene, sim.physics());
   // A checkpoint at the end of the run restarted into a new output would have nothing to average:
@@ -52,7 +63,7 @@ RunStart start_run(const Scene& scene, const std::string& restart) {
                     "hold the run it belongs to (missing, another run's, or cut short by a crash), so "
                     "there is nothing to compute the averages from: run again without --restart",
                     restart, sim.steps(), scene.output.file));
-  return RunStart{scene, restart, at_checkpoint, resume, std::move(sim), cadence};
+  return RunStart{scene, restart, at_checkpoint, resume, std::move(sim), cadence, std::move(dt_choice)};
 }
 
 }  // namespace thicken::run

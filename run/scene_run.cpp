@@ -53,6 +53,9 @@ SceneRun::SceneRun(RunStart start, SnapshotFill fill)
   if (cad.trajectory)
     trajectory_.emplace(out_.file(), sim().particles().size(), cad.trajectory, fill,
                         start_.resumes_output ? start_.at_checkpoint.trajectory_rows : 0);
+  // An output continued from its checkpoint holds it already.
+  if (start_.dt_choice && !start_.resumes_output)
+    io::write_dt_choice(out_.file().group("dt_choice"), *start_.dt_choice);
 }
 
 void SceneRun::advance(std::initializer_list<Observer*> watchers) {
@@ -69,7 +72,7 @@ void SceneRun::advance(std::initializer_list<Observer*> watchers) {
   if (restarted() && at.present) run_.continue_sample(at);
   if (start_.resumes_output) run_.continue_series(io::read_series(out_.file()));
   run_.checkpoint_to(checkpoint_of(scene().output.file), io::scene_to_toml(scene()),
-                     start_.resumes_output ? at.wall_s : 0.0);
+                     start_.resumes_output ? at.wall_s : 0.0, start_.dt_choice);
   run_.advance();
 }
 

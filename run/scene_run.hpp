@@ -55,7 +55,8 @@ class SceneRun {
   std::string status() const;
   double wall_s() const { return cost_.wall_s; }  // set by write_summary
   double particle_steps_per_s() const { return cost_.particle_steps_per_s; }
-  const std::optional<DtCheck>& dt_check() const { return dt_check_; }  // set by finish
+  const std::optional<DtCheck>& dt_check() const { return dt_check_; }               // set by finish
+  const std::optional<io::DtChoice>& dt_choice() const { return start_.dt_choice; }  // integrator.dt_error's
   const std::optional<analysis::RunSummary>& clusters() const { return clusters_; }
   std::optional<analysis::HandoffStats> analysis_stats() const;
 

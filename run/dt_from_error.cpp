@@ -18,6 +18,7 @@ namespace thicken::run {
 namespace {
 
 constexpr double kLadder[] = {4, 2};  // largest first; dt_auto (x 1) needs no measurement
+constexpr double kLeastGain = 1.25;   // a rung the bound brings below this saves too little to measure
 // |bias| + t errors within the tolerance: 97.5 % one-sided that the bias is no larger, with Student's t
 // for the 9 degrees of freedom of 10 segments.
 constexpr double kErrors = 2.262;
@@ -93,10 +94,11 @@ io::DtChoice choose_time_step(const Scene& scene, const InitialState& start) {
   std::vector<double> ladder;
   for (const double f : kLadder)
     if (const double dt = std::min(f * c.dt_auto, c.dt_stable);
-        dt > c.dt_auto && (ladder.empty() || dt < ladder.back()))
+        dt >= kLeastGain * c.dt_auto && (ladder.empty() || dt < ladder.back()))
       ladder.push_back(dt);
   if (ladder.empty()) {
-    c.status = fmt::format("dt_auto: it is at the stability bound {:.4g}, nothing to measure", c.dt_stable);
+    c.status = fmt::format("dt_auto: the stability bound {:.4g} is less than {} dt_auto, nothing to measure",
+                           c.dt_stable, kLeastGain);
     return c;
   }
   const Shadow sh = run_shadow(scene, start, c.dt_auto, ladder, c.window, scene.integrator.dt_settle);

@@ -33,7 +33,7 @@ Scene small_scene(const std::vector<std::string>& sets) {
 
 io::DtChoice choose(const Scene& s) { return run::choose_time_step(s, run::make_initial_state(s)); }
 
-TEST(DtFromError, TheStabilityBoundIsTheSpringsOrTheDashpots) {
+TEST(DtFromError, TheStabilityBoundIsTheSpringsOrTheDissipationCap) {
   // Without lubrication: omega^2 = 6 (k/mu_m + k_t/mu_t) with mu_m = m/2, mu_t = m/7 and k_t = k, so
   // 2/omega = 2/sqrt(54 k), 6.55 dt_auto at the default safety.
   const Physics dry = make_physics(small_scene({"lubrication.enabled=false", "contact.k0=1e5", "flow.rate=5"}));
@@ -42,6 +42,10 @@ TEST(DtFromError, TheStabilityBoundIsTheSpringsOrTheDashpots) {
   // With lubrication at delta 1e-3: the dashpot cap, half of 2 mu_m / (10 C0), C0 = 2356.19.
   const Physics wet = make_physics(small_scene({"contact.k0=1e5", "flow.rate=5"}));
   EXPECT_NEAR(stable_time_step(wet), 0.5 / (10 * 6 * M_PI * 0.5 / 4 / 1e-3), 1e-15);
+  // Exact pair dissipation lifts the dashpot cap: its shear modes' cap (1.3e-3) is far above the springs'.
+  const Physics exact =
+      make_physics(small_scene({"contact.k0=1e5", "flow.rate=5", "integrator.pair_dissipation=\"exact\""}));
+  EXPECT_DOUBLE_EQ(stable_time_step(exact), 2 / std::sqrt(54 * 5e5));
 }
 
 TEST(DtFromError, DtAutoAtTheBoundMeasuresNothing) {
@@ -52,7 +56,7 @@ TEST(DtFromError, DtAutoAtTheBoundMeasuresNothing) {
   EXPECT_EQ(c.dt_auto, c.dt_stable);
   EXPECT_TRUE(c.candidates.empty());
   EXPECT_EQ(c.particle_steps, 0);
-  EXPECT_NE(c.status.find("at the stability bound"), std::string::npos) << c.status;
+  EXPECT_NE(c.status.find("less than 1.25 dt_auto"), std::string::npos) << c.status;
 }
 
 TEST(DtFromError, NoRungIsAboveTheStabilityBound) {

@@ -127,12 +127,18 @@ void write_summary(const fs::path& p, const std::map<std::string, std::vector<do
   f.close();
 }
 
-// rate and L of 2 sizes x 3 rates, and R_4 with its error.
-std::map<std::string, std::vector<double>> fss_columns() {
-  return {{"flow.rate", {1, 2, 3, 1, 2, 3}},
-          {"L", {8, 8, 8, 10, 10, 10}},
-          {"R_4", {0.1, 0.5, 0.9, 0.05, 0.5, 0.95}},
-          {"R_4_error", {0.05, 0.05, 0.05, 0.05, 0.05, 0.05}}};
+// rate and L of 2 sizes x 3 rates (or the first `rows`), R_4 with its error and independent snapshots,
+// P_4, S_4 and S_max_4 with their errors.
+std::map<std::string, std::vector<double>> fss_columns(std::size_t rows = 6) {
+  std::map<std::string, std::vector<double>> c = {{"flow.rate", {1, 2, 3, 1, 2, 3}},
+                                                  {"L", {8, 8, 8, 10, 10, 10}},
+                                                  {"R_4", {0.1, 0.5, 0.9, 0.05, 0.5, 0.95}},
+                                                  {"R_4_error", std::vector<double>(6, 0.05)},
+                                                  {"R_4_n_eff", std::vector<double>(6, 100)}};
+  for (const char* q : {"P_4", "S_4", "S_max_4"})
+    c[q] = {0.01, 0.1, 0.3, 0.01, 0.1, 0.3}, c[std::string(q) + "_error"] = std::vector<double>(6, 0.01);
+  for (auto& [_, v] : c) v.resize(rows);
+  return c;
 }
 
 // Raw HDF5 edits the h5 layer does not offer (on purpose): deleting links, attributes.
@@ -1250,11 +1256,16 @@ std::vector<Case> cases() {
        },
        "fss {d}/summary.h5",
        {"summary.h5", "/points/R_4", "no such column"}},
-      {"FssTooFewPoints",
+      {"FssTableWithoutIndependentSnapshots",  // a table of thicken before R_k_n_eff
        [](const fs::path& d) {
-         write_summary(d / "summary.h5",
-                       {{"flow.rate", {1, 2}}, {"L", {8, 8}}, {"R_4", {0.1, 0.9}}, {"R_4_error", {0.1, 0.1}}}, 2);
+         auto c = fss_columns();
+         c.erase("R_4_n_eff");
+         write_summary(d / "summary.h5", c, 6);
        },
+       "fss {d}/summary.h5",
+       {"summary.h5", "/points/R_4_n_eff", "no such column", "--summary"}},
+      {"FssTooFewPoints",
+       [](const fs::path& d) { write_summary(d / "summary.h5", fss_columns(2), 2); },
        "fss {d}/summary.h5",
        {"summary.h5", "/points", "at least 2 system sizes"}},
       {"FssColumnsOfUnequalLength",
@@ -1341,6 +1352,72 @@ std::vector<Case> cases() {
        copy_of(good_h5(), "copy.h5"),
        "summary {s}/good.h5 {d}/copy.h5",
        {"copy.h5", "the same run twice"}},
+      // ---- thicken summary of a LAMMPS log, over a window, against a reference
+      {"SummaryNoInput", nothing(), "summary", {"summary", "no input"}},
+      {"SummaryStressLogMissing",
+       nothing(),
+       "summary --stress-log {d}/log.lammps --rate 2",
+       {"--stress-log", "log.lammps"}},
+      {"SummaryStressLogWithoutRate",
+       file("log.lammps", log_text()),
+       "summary --stress-log {d}/log.lammps",
+       {"--stress-log", "needs --rate"}},
+      {"SummaryStressLogRateZero",
+       file("log.lammps", log_text()),
+       "summary --stress-log {d}/log.lammps --rate 0",
+       {"--rate", "finite shear rate > 0, got 0"}},
+      {"SummaryStressLogRateNan",
+       file("log.lammps", log_text()),
+       "summary --stress-log {d}/log.lammps --rate nan",
+       {"--rate", "nan"}},
+      {"SummaryStressLogUnfinished",
+       file("log.lammps", log_text("Step Time v_sxz", "")),
+       "summary --stress-log {d}/log.lammps --rate 2",
+       {"log.lammps", "did not finish"}},
+      {"SummaryStressLogKeepsNoRow",
+       file("log.lammps", log_text()),
+       "summary --stress-log {d}/log.lammps --rate 2 --strain-min 5",
+       {"log.lammps", "--strain-min 5 keeps no row", "strain 0 to 0.4"}},
+      {"SummaryStressLogWindowKeepsNoRow",
+       file("log.lammps", log_text()),
+       "summary --stress-log {d}/log.lammps --rate 2 --strain-min 0.25 --strain-max 0.3",
+       {"log.lammps", "--strain-min 0.25 --strain-max 0.3 keeps no row"}},
+      {"SummaryStressLogWithOutputs",
+       [](const fs::path& d) {
+         make_shared_runs();
+         write_bytes(d / "log.lammps", log_text());
+       },
+       "summary {s}/good.h5 --stress-log {d}/log.lammps --rate 2",
+       {"--stress-log", "a log alone"}},
+      {"SummaryRateWithoutStressLog",
+       shared_runs(),
+       "summary {s}/good.h5 --rate 2",
+       {"--rate", "only with --stress-log"}},
+      {"SummaryStrainMinInf", shared_runs(), "summary {s}/good.h5 --strain-min inf", {"--strain-min", "finite"}},
+      {"SummaryStrainMaxNotAboveMin",
+       shared_runs(),
+       "summary {s}/good.h5 --strain-min 0.02 --strain-max 0.01",
+       {"--strain-max 0.01", "above --strain-min 0.02"}},
+      {"SummaryWindowKeepsNoSample",
+       shared_runs(),
+       "summary {s}/good.h5 --strain-min 5",
+       {"good.h5", "keeps no sample", "have strain"}},
+      {"SummaryReferenceWithoutTrajectory",
+       shared_runs(),
+       "summary {s}/good.h5 --reference {s}/notraj.h5",
+       {"notraj.h5", "no trajectory"}},
+      {"SummaryReferenceFrameOutOfRange",
+       shared_runs(),
+       "summary {s}/good.h5 --reference {s}/good.h5 --frame 5",
+       {"--frame 5", "the trajectory has"}},
+      {"SummaryFrameWithoutReference",
+       shared_runs(),
+       "summary {s}/good.h5 --frame 0",
+       {"--frame", "only with --reference"}},
+      {"SummaryReferenceOfALog",
+       file("log.lammps", log_text()),
+       "summary --stress-log {d}/log.lammps --rate 2 --reference {d}/log.lammps",
+       {"--reference", "not a LAMMPS log"}},
       // ---- thicken export
       {"ExportOvitoPrefixEmpty", shared_runs(), "export ovito {s}/good.h5 -o ''", {"-o ''", "must end in a file name"}},
       {"ExportOvitoPrefixIsAFolder",

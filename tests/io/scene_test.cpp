@@ -190,6 +190,10 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
     // The percolation targets need the analysis this scene turns off: RoundTripPercolationTargets.
     if (fa[i].first.rfind("run.target_", 0) == 0 && fa[i].first != "run.target_error" && fa[i].first != "run.target_k")
       continue;
+    // integrator.dt_error needs dt = auto and verlet, which this scene changes: RoundTripDtError.
+    if (fa[i].first == "integrator.dt_error" || fa[i].first == "integrator.dt_settle" ||
+        fa[i].first == "integrator.dt_window")
+      continue;
     EXPECT_NE(fa[i].second, fd[i].second) << fa[i].first << " not changed by the test";
   }
   EXPECT_EQ(b.output.file, "with \"quotes\" and spaces.h5");
@@ -205,6 +209,19 @@ TEST_F(SceneTest, RoundTripPercolationTargets) {
   EXPECT_EQ(b.run.target_P_error, 0.02);
   EXPECT_EQ(b.run.target_S_error, 0.1);
   EXPECT_EQ(b.run.target_k, 3);
+}
+
+TEST_F(SceneTest, RoundTripDtError) {
+  const Scene a = load_scene("", {"integrator.dt_error=0.3", "integrator.dt_settle=0.7", "integrator.dt_window=0.1"});
+  const Scene defaults;
+  EXPECT_NE(a.integrator.dt_error, defaults.integrator.dt_error);
+  EXPECT_NE(a.integrator.dt_settle, defaults.integrator.dt_settle);
+  EXPECT_NE(a.integrator.dt_window, defaults.integrator.dt_window);
+  const Scene b = load_scene(write("dt_error.toml", thicken::io::scene_to_toml(a)));
+  EXPECT_EQ(flat_text(a), flat_text(b));
+  EXPECT_EQ(b.integrator.dt_error, 0.3);
+  EXPECT_EQ(b.integrator.dt_settle, 0.7);
+  EXPECT_EQ(b.integrator.dt_window, 0.1);
 }
 
 TEST_F(SceneTest, EveryKeyIsInTheFlatList) {

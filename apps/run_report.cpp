@@ -72,17 +72,24 @@ void print_series(const run::SceneRun& r) {
   else
     std::printf("summary: %s  (averages over %zu samples with %s > %g)\n", scene.output.file.c_str(), used, ser.axis(),
                 smin);
-  if (ser.by_time()) std::printf("  %-17s %s\n", "eta_r", run::kEtaRUndefined);
+  const bool no_rate = !ser.eta_r_defined();
+  if (no_rate) std::printf("  %-17s %s\n", "eta_r", run::kEtaRUndefined);
   // at rate 0 the shear stress itself, averaged over time
-  const MeanEstimate e = ser.by_time() ? run::estimate(ser, ser.sxz) : run::estimate(ser, ser.eta_r, true);
-  print_estimate(ser.by_time() ? "sigma_xz" : "eta_r", e,
-                 ser.by_time() ? "  (averaged over time)" : "  (solvent 1 not included)");
-  if (e.n > 0 && !ser.by_time()) {
+  const MeanEstimate e = no_rate ? run::estimate(ser, ser.sxz) : run::estimate(ser, ser.eta_r, true);
+  print_estimate(no_rate ? "sigma_xz" : "eta_r", e, no_rate ? "  (averaged over time)" : "  (solvent 1 not included)");
+  if (e.n > 0 && !no_rate) {
     const double offset = run::eta_r_total_offset(r.sim().physics(), scene.system.phi);
     std::printf("  %-17s %.5g +- %.2g  (with the solvent's 1 and Einstein's 2.5 phi = %.3g: as a rheometer)\n",
                 "eta_r total", e.mean + offset, e.error, offset - 1);
   }
   if (e.n > 0) std::printf("  %-17s %s\n", "error method", e.method.c_str());
+  if (const Physics& ph = r.sim().physics(); ph.stress_controlled()) {
+    const run::ControlledFlow c = run::controlled_flow(ser, ph);
+    print_estimate("rate", c.rate, "  (the response to flow.stress)");
+    print_estimate("sigma_xz", run::estimate(ser, ser.sxz), fmt::format("  (imposed {:g})", ph.stress_target).c_str());
+    if (c.rate.n > 0)
+      std::printf("  %-17s %.5g +- %.2g  (flow.stress / (eta0 <rate>))\n", "eta_r from rate", c.eta_r, c.eta_r_error);
+  }
   std::printf("  %-17s %.4g d\n", "max overlap", ser.max_overlap());
   if (const MeanEstimate c = run::estimate(ser, ser.contacts); c.n > 0)
     std::printf("  %-17s %.4g\n", "contacts/particle", c.mean);

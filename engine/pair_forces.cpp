@@ -15,6 +15,7 @@
 #include "engine/lubrication_law.hpp"
 #include "engine/pair_compact.hpp"
 #include "engine/pair_noise.hpp"
+#include "engine/repulsion_law.hpp"
 #include "engine/row_expand.hpp"
 #include "engine/vec3.hpp"
 
@@ -24,7 +25,7 @@ namespace {
 constexpr int kLanes = 8;  // partial virial sums per chunk: one AVX-512 register of doubles
 }  // namespace
 
-template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
+template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress, bool Rep>
 void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint64_t step, double spring_dt,
                       PassPrologue* prologue) {
   constexpr bool Noise = Lub && LubNoise;
@@ -40,6 +41,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   const ContactLaw contact_law(ph);
   const FrictionLaw friction_law(ph);
   const PairNoiseLaw noise_law(ph);
+  const RepulsionLaw rep_law(ph);
   const ExactPairRule exact_rule(ph);  // the squeeze of pairs the exact sub-step takes is not ours
 
   const double* __restrict x = p.x.data();
@@ -87,9 +89,10 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
   }
 
   // firstprivate: locals of the outlined region, so the vectoriser sees loop-invariant pointers.
-#pragma omp parallel num_threads(nthreads) if (parallel) firstprivate(                                               \
-    x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, pair_row, noise_key, noise_flip, giver_lo, \
-    after_lo, after_slot, box, a, jump, lub_law, contact_law, friction_law, noise_law, exact_rule, n, ph, pair_virial)
+#pragma omp parallel num_threads(nthreads) if (parallel)                                                       \
+    firstprivate(x, y, z, vx, vy, vz, wx, wy, wz, tag, row, col, hxs, hys, hzs, given, pair_row, noise_key,    \
+                 noise_flip, giver_lo, after_lo, after_slot, box, a, jump, lub_law, contact_law, friction_law, \
+                 noise_law, rep_law, exact_rule, n, ph, pair_virial)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Scratch& sc = scratch_[t];
@@ -179,6 +182,7 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
           b.nx[m] = nx, b.ny[m] = ny, b.nz[m] = nz, b.overlap[m] = overlap;
           if constexpr (Friction) b.utx[m] = utx, b.uty[m] = uty, b.utz[m] = utz;
           if constexpr (Contact) b.vn[m] = vn;
+          if constexpr (Rep) b.reach[m] = rep_law.reach(overlap);
           double fx = 0, fy = 0, fz = 0, tix = 0, tiy = 0, tiz = 0, tjx = 0, tjy = 0, tjz = 0;
           if constexpr (Lub) {  // lubrication (§1.1) and its noise (§1.5)
             const Vec3 n{nx, ny, nz};
@@ -268,6 +272,19 @@ void PairForces::pass(Particles& p, const Box& box_in, PairList& list, std::uint
               held[k] = b.touch[k];
             }
           }
+        }
+      }
+
+      // The repulsion (§1.6) on the pairs inside its range, picked out like the contacts (the
+      // exponential stays out of the vector loop): a central force, no torque.
+      if constexpr (Rep) {
+        const std::int32_t nr = indices_of_positive(b.reach, np, b.cm);
+        for (std::int32_t t = 0; t < nr; ++t) {
+          const std::int32_t m = b.cm[t];
+          const double f = rep_law.along_n(b.overlap[m]);
+          const double fx = f * b.nx[m], fy = f * b.ny[m], fz = f * b.nz[m];
+          if constexpr (Stress) add_virial(part.virial.term[REPULSION], b.dx[m], b.dy[m], b.dz[m], fx, fy, fz);
+          b.fx[m] = fx + b.fx[m], b.fy[m] = fy + b.fy[m], b.fz[m] = fz + b.fz[m];
         }
       }
 
@@ -481,22 +498,24 @@ PairForceResult PairForces::compute(Particles& p, const Box& box, PairList& list
                                     bool want_stress, bool noise, PassPrologue* prologue) {
   passed_ = true;
   const bool c = phys_.contact, f = phys_.friction, l = phys_.lubrication, ln = phys_.lubrication_noise && noise;
-  // Five flags -> 32 instantiations, selected by a switch on the bit pattern.
-  const int code = (c ? 16 : 0) | (f ? 8 : 0) | (l ? 4 : 0) | (ln ? 2 : 0) | (want_stress ? 1 : 0);
+  const bool rep = phys_.repulsion;
+  // Six flags -> 64 instantiations, selected by a switch on the bit pattern.
+  const int code = (rep ? 32 : 0) | (c ? 16 : 0) | (f ? 8 : 0) | (l ? 4 : 0) | (ln ? 2 : 0) | (want_stress ? 1 : 0);
   switch (code) {
-#define THICKEN_CASE(k)                                                                                              \
-  case k:                                                                                                            \
-    pass<bool((k)&16), bool((k)&8), bool((k)&4), bool((k)&2), bool((k)&1)>(p, box, list, step, spring_dt, prologue); \
+#define THICKEN_CASE(k)                                                                                        \
+  case k:                                                                                                      \
+    pass<bool((k)&16), bool((k)&8), bool((k)&4), bool((k)&2), bool((k)&1), bool((k)&32)>(p, box, list, step,   \
+                                                                                         spring_dt, prologue); \
     break;
-    // One case per combination, six to a line.
-    // clang-format off
-    THICKEN_CASE(0) THICKEN_CASE(1) THICKEN_CASE(2) THICKEN_CASE(3) THICKEN_CASE(4) THICKEN_CASE(5)
-    THICKEN_CASE(6) THICKEN_CASE(7) THICKEN_CASE(8) THICKEN_CASE(9) THICKEN_CASE(10) THICKEN_CASE(11)
-    THICKEN_CASE(12) THICKEN_CASE(13) THICKEN_CASE(14) THICKEN_CASE(15) THICKEN_CASE(16) THICKEN_CASE(17)
-    THICKEN_CASE(18) THICKEN_CASE(19) THICKEN_CASE(20) THICKEN_CASE(21) THICKEN_CASE(22) THICKEN_CASE(23)
-    THICKEN_CASE(24) THICKEN_CASE(25) THICKEN_CASE(26) THICKEN_CASE(27) THICKEN_CASE(28) THICKEN_CASE(29)
-    THICKEN_CASE(30) THICKEN_CASE(31)
+// clang-format off
+#define THICKEN_CASES8(k)                                                                                    \
+  THICKEN_CASE(k) THICKEN_CASE(k + 1) THICKEN_CASE(k + 2) THICKEN_CASE(k + 3) THICKEN_CASE(k + 4)            \
+  THICKEN_CASE(k + 5) THICKEN_CASE(k + 6) THICKEN_CASE(k + 7)
+    // One case per combination, eight to a line.
+    THICKEN_CASES8(0) THICKEN_CASES8(8) THICKEN_CASES8(16) THICKEN_CASES8(24)
+    THICKEN_CASES8(32) THICKEN_CASES8(40) THICKEN_CASES8(48) THICKEN_CASES8(56)
     // clang-format on
+#undef THICKEN_CASES8
 #undef THICKEN_CASE
   }
   PairForceResult out;

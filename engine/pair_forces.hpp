@@ -1,5 +1,5 @@
 #pragma once
-// One pass over the pair list computing every enabled pair term (model.md §1.1-§1.3, §1.5), then a
+// One pass over the pair list computing every enabled pair term (model.md §1.1-§1.3, §1.5, §1.6), then a
 // fixed-order gather per particle: deterministic for any thread count, no atomics.
 #include <cstdint>
 #include <vector>
@@ -77,13 +77,14 @@ class PairForces {
   // Per-thread buffers of the pass over one chunk, indexed by the chunk's listed pair m
   // (every pair in cutoff plus skin: those beyond the cutoff get zero coefficients).
   struct Scratch {
-    static constexpr int kDoubles = 43;
+    static constexpr int kDoubles = 44;
     struct View {
       std::int32_t* cm;                                          // pair m of contact t
       std::uint8_t* touch;                                       // pair m is in contact (its spring survives)
       double *dx, *dy, *dz;                                      // minimum image (stored only for the virials)
       double *xi, *yi, *zi;                                      // position of pair m's first particle
       double *nx, *ny, *nz, *overlap, *utx, *uty, *utz, *vn;     // vn: normal relative velocity (dashpot)
+      double* reach;                                             // > 0 inside the repulsion's range
       double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;  // force on i, torques on i and j
       double *lfx, *lfy, *lfz, *bx, *by, *bz;                    // lubrication and noise forces (stress)
       double *vix, *viy, *viz, *wix, *wiy, *wiz;                 // velocity and spin of pair m's first particle
@@ -114,7 +115,7 @@ class PairForces {
       double** slots[] = {&v.dx,  &v.dy,  &v.dz,  &v.xi,  &v.yi,  &v.zi,  &v.nx,  &v.ny,  &v.nz,  &v.overlap, &v.utx,
                           &v.uty, &v.utz, &v.fx,  &v.fy,  &v.fz,  &v.tix, &v.tiy, &v.tiz, &v.tjx, &v.tjy,     &v.tjz,
                           &v.lfx, &v.lfy, &v.lfz, &v.bx,  &v.by,  &v.bz,  &v.sgn, &v.g0,  &v.g1,  &v.g2,      &v.g3,
-                          &v.g4,  &v.g5,  &v.g6,  &v.vix, &v.viy, &v.viz, &v.wix, &v.wiy, &v.wiz, &v.vn};
+                          &v.g4,  &v.g5,  &v.g6,  &v.vix, &v.viy, &v.viz, &v.wix, &v.wiy, &v.wiz, &v.vn,      &v.reach};
       static_assert(sizeof(slots) / sizeof(slots[0]) == kDoubles);
       double* base = d.data();
       for (double** s : slots) *s = base, base += cap;
@@ -127,7 +128,7 @@ class PairForces {
   void prepare_gather(std::int64_t n, std::int32_t after_count, int nthreads);
   void gather_own(Particles& p, const PairList& list, int t);
 
-  template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress>
+  template <bool Contact, bool Friction, bool Lub, bool LubNoise, bool Stress, bool Rep>
   void pass(Particles& p, const Box& box, PairList& list, std::uint64_t step, double spring_dt, PassPrologue* prologue);
 
   Physics phys_;

@@ -17,6 +17,10 @@ struct SystemParams {
 
 struct FlowParams {
   double rate = 5.0;  // shear rate; u = rate * z * x_hat
+  // Stress control (docs/numerics.md, "Stress-controlled shear"): sigma_xz imposed, the rate its
+  // response, relaxed towards it on stress_tau; 0 = rate control.
+  double stress = 0.0;
+  double stress_tau = 1.0;
 };
 
 struct ContactParams {
@@ -37,6 +41,13 @@ struct LubricationParams {
   bool log_terms = true;     // shear, coupling and pump modes (log(1/xi))
   std::string pump = "jo";   // "jo" (c_p = a^3 L / 10), "lammps" (a^3 L / 40) or "none"
   bool squeeze_log = false;  // LAMMPS' extra (9/40) log(1/xi) in the squeeze mode
+};
+
+// The electrostatic double-layer repulsion of Mari et al. 2014 (model.md §1.6): force exp(-h/length)
+// at gap h >= 0, force inside contact. force = 0 switches it off (nothing is computed).
+struct RepulsionParams {
+  double force = 0.0;     // F_R, the normal force at contact (kT/d); 0 = off
+  double length = 0.025;  // lambda, the screening length in d (LF-DEM's 0.05 a)
 };
 
 struct DragParams {
@@ -121,6 +132,7 @@ struct Scene {
   FlowParams flow;
   ContactParams contact;
   LubricationParams lubrication;
+  RepulsionParams repulsion;
   DragParams drag;
   ThermalParams thermal;
   IntegratorParams integrator;

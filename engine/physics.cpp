@@ -29,6 +29,16 @@ Physics make_physics(const Scene& s) {
   p.direct_solver = in.solver == "ldlt";
   const double a = p.radius;
   p.rate = s.flow.rate;
+  if (s.flow.stress > 0) {
+    // Stress control starts from the rate a Maron-Pierce viscosity (1 - phi/0.64)^-2 gives the
+    // imposed stress: within a factor of a few of the flow curve, which the controller then finds.
+    if (!(s.drag.eta0 > 0))
+      throw InputError(fmt::format("{}: flow.stress: stress control needs a solvent (drag.eta0 > 0)", s.source));
+    const double gap = std::max(1.0 - s.system.phi / 0.64, 0.05);
+    p.stress_target = s.flow.stress;
+    p.stress_tau = s.flow.stress_tau;
+    p.rate = s.flow.stress * gap * gap / s.drag.eta0;
+  }
 
   p.contact = s.contact.enabled;
   p.kn = s.contact.k > 0 ? s.contact.k : s.contact.k0 * s.flow.rate;
@@ -86,6 +96,13 @@ Physics make_physics(const Scene& s) {
   const double pump = s.lubrication.pump == "jo" ? 0.1 : s.lubrication.pump == "lammps" ? 1.0 / 40 : 0.0;
   p.c_pump = p.log_terms ? 6 * M_PI * p.eta0 * a * a * a * pump : 0.0;
 
+  p.repulsion = s.repulsion.force > 0;
+  if (p.repulsion) {
+    p.rep_force = s.repulsion.force;
+    p.rep_length = s.repulsion.length;
+    p.rep_gap = kRepulsionReach * p.rep_length;
+  }
+
   p.kT = s.thermal.kT;
   p.thermal = p.kT > 0;
   p.lubrication_noise = p.thermal && p.lubrication && s.thermal.lubrication_noise;
@@ -110,6 +127,16 @@ Physics make_physics(const Scene& s) {
           fmt::format("{}: {}: emulated with integrator.pair_dissipation = \"explicit\" only", s.source, key));
   p.skin = s.integrator.skin;
   p.cutoff = p.lubrication ? 2 * a + p.lub_max_gap * a : 2 * a;
+  // The repulsion lives inside the lubrication's range, which sets the pair list; without
+  // lubrication its own range does (io/scene_resolve.cpp refuses a longer one with its location).
+  if (p.repulsion) {
+    if (p.lubrication && 2 * a + p.rep_gap > p.cutoff)
+      throw InputError(
+          fmt::format("{}: repulsion.length: its range {} lengths = {} d exceeds the lubrication range "
+                      "max_gap a = {} d, which sets the pair list",
+                      s.source, kRepulsionReach, p.rep_gap, p.lub_max_gap * a));
+    p.cutoff = std::max(p.cutoff, 2 * a + p.rep_gap);
+  }
   p.dt = s.integrator.dt > 0 ? s.integrator.dt : auto_time_step(p, s.integrator.safety);
   if (!(p.dt > 0) || !std::isfinite(p.dt))
     throw InputError(fmt::format("{}: integrator.dt: no stiff term sets a time scale; give integrator.dt", s.source));
@@ -130,12 +157,16 @@ double auto_time_step(const Physics& p, double safety) {
     const double a = p.radius;
     if (p.contact && p.kn > 0) t = std::min(t, 1.0 / (2 / p.zeta * p.kn));
     if (p.friction) t = std::min(t, 1.0 / ((2 / p.zeta + 2 * a * a / p.zeta_r) * p.kt));
+    if (p.repulsion) t = std::min(t, 1.0 / (2 / p.zeta * p.rep_force / p.rep_length));
     return safety * M_PI * t;
   }
   if (p.contact && p.kn > 0) t = std::min(t, M_PI * std::sqrt(mu_m / p.kn));
   // The sticking tangential mode moves both spheres and spins them: its effective mass is
   // 1 / (2/m + 2 a^2 / I) = m/7, so its period is 0.53 of the normal one.
   if (p.friction) t = std::min(t, M_PI * std::sqrt(1.0 / (2 / p.mass + 2 * p.radius * p.radius / p.inertia) / p.kt));
+  // The repulsion's stiffness at contact, F_R / lambda, as a spring: soft next to the contacts
+  // unless they are off.
+  if (p.repulsion) t = std::min(t, M_PI * std::sqrt(mu_m * p.rep_length / p.rep_force));
   // Drag is integrated exactly (OU step), so it sets no bound; without contacts use the drag time.
   if (!std::isfinite(t) && p.zeta > 0) t = p.mass / p.zeta;
   double dt = safety * t;

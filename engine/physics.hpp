@@ -11,13 +11,18 @@ namespace thicken {
 
 inline constexpr const char* kEtaRDefinition = "sigma_xz / (eta0 rate); the solvent's 1 is not included";
 
+// The repulsion acts out to this many screening lengths, LF-DEM's default (exp(-7) = 9e-4 of F_R
+// is left out there): far enough that the cut is below the noise, short enough to fit the pair list.
+inline constexpr double kRepulsionReach = 7.0;
+
 enum class Scheme { verlet, implicit, overdamped };
 
 struct Physics {
   // particle
   double mass = 1.0, radius = 0.5, inertia = 0.1;  // I = (2/5) m a^2
-  // flow
+  // flow; under stress control (stress_target > 0) rate is the controller's current rate
   double rate = 0.0;
+  double stress_target = 0.0, stress_tau = 0.0;
   // contact (§1.2, §1.3)
   bool contact = true, friction = true;
   double kn = 0.0, kt = 0.0, mu = 0.0;
@@ -28,6 +33,9 @@ struct Physics {
   double c_squeeze = 0.0;  // 6 pi eta0 a/4   (times X = 1/(xi + delta))
   double c_shear = 0.0;    // 6 pi eta0 a/6   (times L = log(1/(xi + delta)))
   double c_pump = 0.0;     // 6 pi eta0 c_p/L (JO: a^3/10, LAMMPS: a^3/40)
+  // repulsion (§1.6): rep_force exp(-max(h, 0) / rep_length) for h < rep_gap (kRepulsionReach lengths)
+  bool repulsion = false;
+  double rep_force = 0.0, rep_length = 1.0, rep_gap = 0.0;
   // drag (§1.4)
   double eta0 = 1.0, zeta = 0.0, zeta_r = 0.0;
   bool rotation_towards_flow = true;
@@ -57,8 +65,10 @@ struct Physics {
   double lub_gap_shift() const { return gap_clamp ? 0.0 : lub_delta; }
   // The factor of overlap n_z x in the pair modes' du: the rate with LAMMPS' contact-point flow, else 0.
   double contact_point_flow_rate() const { return contact_point_flow ? rate : 0.0; }
-  // Strain per step; without shear, strain-valued scene keys are read as times.
-  double strain_per_step() const { return rate > 0 ? rate * dt : dt; }
+  bool stress_controlled() const { return stress_target > 0; }
+  // Strain per step; without shear, and under stress control (the rate changes), strain-valued
+  // scene keys are read as times.
+  double strain_per_step() const { return rate > 0 && !stress_controlled() ? rate * dt : dt; }
   // The most steps a strain may span: the step counter is 64 bits and the clock step * dt a double,
   // which counts whole steps exactly up to 2^53.
   static constexpr double kMaxSteps = 9007199254740992.0;

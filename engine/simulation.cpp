@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include <omp.h>
 
@@ -225,10 +226,29 @@ void Simulation::set_time_step(double dt) {
   step0_ = step_;
 }
 
+void Simulation::set_rate(double rate) {
+  if (rate == phys_.rate) return;
+  if (phys_.scheme != Scheme::verlet || pair_dissipation_)
+    throw std::logic_error(
+        "set_rate: stress control steps with integrator.type = \"verlet\", explicit pair dissipation");
+  // strain = strain0 + rate time goes on continuously from now: the offset integrates the rate.
+  strain0_ += (phys_.rate - rate) * time_;
+  phys_.rate = rate;
+  if (phys_.rotation_towards_flow) phys_.drag_spin_y = 0.5 * rate;
+  box_.rate = rate;
+  box_.set_strain(strain());
+  // The drag's flow, the image velocity jump and the pair modes' flow all read the rate from their
+  // copy of the physics; none holds state between steps (noise is keyed by step and tag).
+  forces_ = PairForces(pass_physics(phys_), scene_.system.seed);
+  if (boundary_noise_) boundary_noise_.emplace(phys_, scene_.system.seed);
+  integrator_ = VerletIntegrator(phys_, scene_.system.seed);
+}
+
 void Simulation::add_pair_stress(const PairForceResult& r, StressByTerm& s) const {
   const double inv_v = 1.0 / box_.volume();
-  for (int t = 0; t < KINETIC; ++t)
-    for (int c = 0; c < 6; ++c) s.term[t][c] += r.virial.term[t][c] * inv_v;
+  for (int t = 0; t < NTERMS; ++t)
+    if (is_pair_term(t))
+      for (int c = 0; c < 6; ++c) s.term[t][c] += r.virial.term[t][c] * inv_v;
   // LAMMPS' FLD one-body stresslet RS0 E per sphere, RS0 = (20/3) pi eta0 a^3 (validation only):
   // 2.5 phi in eta_r, Einstein's term, tallied with lubrication as pair_lubricate.cpp does.
   if (phys_.one_body_stresslet && phys_.lubrication) {

@@ -79,6 +79,11 @@ class Simulation {
   // closing half kick is applied with the old dt first, so the velocities stay consistent.
   void set_time_step(double dt);
 
+  // Stress control: the imposed rate from the next step on (verlet, explicit pair dissipation). The
+  // strain, and with it the Lees-Edwards offset, goes on from where it stands: it integrates the
+  // rate, piecewise constant between calls.
+  void set_rate(double rate);
+
   // A constant force on one particle (by tag), added to its pair forces every step; for driven
   // cross-checks such as two spheres pushed together (model.md §10 item 3).
   // Takes effect at once: the forces already computed for the next step include it.

@@ -11,8 +11,13 @@ inline constexpr const char* kComponentNames = "xx yy zz xy xz yz";
 using Stress = std::array<double, 6>;
 
 // Terms reported separately, all the way to the output (conventions.md /timeseries/stress_<term>).
-enum Term { CONTACT = 0, FRICTION, LUBRICATION, BROWNIAN, KINETIC, NTERMS };
-inline constexpr const char* kTermNames[NTERMS] = {"contact", "friction", "lubrication", "brownian", "kinetic"};
+// REPULSION (a pair term) comes after KINETIC so that the first five keep their places in the
+// checkpoints written before it (io/checkpoint.cpp).
+enum Term { CONTACT = 0, FRICTION, LUBRICATION, BROWNIAN, KINETIC, REPULSION, NTERMS };
+inline constexpr const char* kTermNames[NTERMS] = {"contact",  "friction", "lubrication",
+                                                   "brownian", "kinetic",  "repulsion"};
+// Whether a term is a pair virial (every term but the kinetic one).
+inline constexpr bool is_pair_term(int t) { return t != KINETIC; }
 
 struct StressByTerm {
   std::array<Stress, NTERMS> term{};

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <span>
@@ -158,9 +159,15 @@ void write_checkpoint(const std::string& path, const SimulationState& st, const 
     each_array(st, [&](const std::string& name, const auto& v) { put(root, name, v); });
     if (progress) {
       auto g = root.group("run");
+      // The terms before REPULSION in acc, as before it existed; the repulsion's part apart, only
+      // when it holds anything (a run without it writes the same file as before).
       std::vector<double> acc;
-      for (const auto& t : progress->acc.term) acc.insert(acc.end(), t.begin(), t.end());
+      for (int t = 0; t < REPULSION; ++t)
+        acc.insert(acc.end(), progress->acc.term[t].begin(), progress->acc.term[t].end());
       g.set_attr("acc", acc);
+      const Stress& rep = progress->acc.term[REPULSION];
+      if (std::any_of(rep.begin(), rep.end(), [](double v) { return v != 0.0; }))
+        g.set_attr("acc_repulsion", std::vector<double>(rep.begin(), rep.end()));
       g.set_attr("acc_count", progress->acc_count);
       g.set_attr("interval_overlap", progress->interval_overlap);
       g.set_attr("timeseries_rows", progress->timeseries_rows);
@@ -209,10 +216,17 @@ SimulationState read_checkpoint(const std::string& path, std::string* scene_toml
   if (progress && root.exists("run")) {
     const auto g = root.open_group("run");
     const auto acc = g.attr_doubles("acc");
-    if (acc.size() != std::size_t(6 * NTERMS))
-      throw InputError(fmt::format("{}: /checkpoint/run: acc has {} values, not {}", path, acc.size(), 6 * NTERMS));
-    for (int t = 0; t < NTERMS; ++t)
+    if (acc.size() != std::size_t(6 * REPULSION))
+      throw InputError(fmt::format("{}: /checkpoint/run: acc has {} values, not {}", path, acc.size(), 6 * REPULSION));
+    for (int t = 0; t < REPULSION; ++t)
       for (int c = 0; c < 6; ++c) progress->acc.term[t][c] = acc[6 * t + c];
+    progress->acc.term[REPULSION] = {};
+    if (g.has_attr("acc_repulsion")) {
+      const auto rep = g.attr_doubles("acc_repulsion");
+      if (rep.size() != 6)
+        throw InputError(fmt::format("{}: /checkpoint/run: acc_repulsion has {} values, not 6", path, rep.size()));
+      for (int c = 0; c < 6; ++c) progress->acc.term[REPULSION][c] = rep[c];
+    }
     progress->acc_count = g.attr_int64("acc_count");
     progress->interval_overlap = g.attr_double("interval_overlap");
     progress->timeseries_rows = g.attr_int64("timeseries_rows");

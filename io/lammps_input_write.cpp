@@ -34,6 +34,17 @@ std::vector<LammpsDifference> lammps_differences(const Scene& s, const Physics& 
         "{}: integrator.type: \"{}\" has no LAMMPS equivalent (stock LAMMPS integrates these styles with "
         "nve/sphere, an explicit inertial step); export with --set integrator.type=\"verlet\" and a dt it can take",
         s.source, s.integrator.type));
+  // Neither has a stock LAMMPS style beside the peer's: refused rather than left out.
+  if (ph.stress_controlled())
+    throw InputError(
+        fmt::format("{}: flow.stress: the peer's fix deform imposes a rate; export a rate-controlled "
+                    "scene (flow.rate) instead",
+                    s.source));
+  if (ph.repulsion)
+    throw InputError(
+        fmt::format("{}: repulsion.force: the peer's pair styles have no double-layer repulsion; "
+                    "export with --set repulsion.force=0",
+                    s.source));
   std::vector<LammpsDifference> d;
   const bool drag = ph.eta0 > 0, shear = ph.rate > 0;
   const double a = ph.radius;

@@ -44,6 +44,7 @@ h5::File reopen_output(const std::string& path, const RunProgress& p);
 // The time series the run loop averages, as it had them: from /timeseries.
 struct SeriesRows {
   std::vector<double> strain, time, eta_r, sxz, n1, n2, overlap, contacts;
+  std::vector<double> rate;  // stress control only (never resumed: such runs have no checkpoints)
 };
 SeriesRows read_series(const h5::File& f);
 

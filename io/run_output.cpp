@@ -42,6 +42,11 @@ RunOutput::RunOutput(h5::File file, const Scene& scene, const std::array<bool, N
   eta_r_.set_attr("definition", kEtaRDefinition);
   max_overlap_ = ts.dataset<double>("max_overlap");
   mean_contacts_ = ts.dataset<double>("mean_contacts");
+  has_rate_ = scene.flow.stress > 0;
+  if (has_rate_) {
+    rate_ = ts.dataset<double>("rate");
+    rate_.set_attr("definition", "the shear rate over the sample, the response to flow.stress (docs/numerics.md)");
+  }
   file_.flush();
 }
 
@@ -56,6 +61,7 @@ void RunOutput::append(const TimeSample& s) {
   eta_r_.append(s.eta_r);
   max_overlap_.append(s.max_overlap);
   mean_contacts_.append(s.mean_contacts);
+  if (has_rate_) rate_.append(s.rate);
 }
 
 void RunOutput::flush(double min_interval) {

@@ -19,6 +19,7 @@ struct TimeSample {
   double eta_r = 0;
   double max_overlap = 0;    // largest overlap over the interval (in d)
   double mean_contacts = 0;  // contacts per particle at the sample
+  double rate = 0;           // the shear rate over the interval (stress control: the response)
 };
 
 class RunOutput {
@@ -40,6 +41,8 @@ class RunOutput {
   h5::File file_;
   std::array<bool, NTERMS> terms_;
   h5::Dataset strain_, time_, dt_, stress_, eta_r_, max_overlap_, mean_contacts_;
+  bool has_rate_ = false;  // stress control: the rate, the response, is a series of its own
+  h5::Dataset rate_;
   std::array<h5::Dataset, NTERMS> term_;
   std::chrono::steady_clock::time_point last_flush_;
 };

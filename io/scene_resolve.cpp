@@ -164,12 +164,41 @@ void check_system(const Scene& s, const Checker& c) {
                           from_init ? fmt::format(" (the atom count of '{}')", sys.init) : "", gb(need), gb(avail)));
   }
   // The minimum image must see each pair once: the box spans at least two interaction ranges.
-  const double reach = s.lubrication.enabled ? 1.0 + s.lubrication.max_gap / 2.0 : 1.0;
+  double reach = s.lubrication.enabled ? 1.0 + s.lubrication.max_gap / 2.0 : 1.0;
+  if (s.repulsion.force > 0) reach = std::max(reach, 1.0 + kRepulsionReach * s.repulsion.length);
   const double range = reach + s.integrator.skin;
   c.require(sys.L >= 2.0 * range, size_key,
             fmt::format("box edge L = {:.6g} (N = {}, phi = {:.6g}) is smaller than twice the interaction "
                         "range 2*({} + skin {}) = {}",
                         sys.L, sys.N, sys.phi, reach, s.integrator.skin, 2.0 * range));
+}
+
+// Stress control (flow.stress > 0): the rate is the response, so a given rate contradicts it; the
+// resolved scene stores rate = 0 (and reads back the same). What the controller cannot carry yet
+// is refused by name.
+void resolve_flow(Scene& s, const Checker& c) {
+  const auto& f = s.flow;
+  c.require(f.stress >= 0, "flow.stress", fmt::format("must be >= 0 (0 = rate control), got {}", f.stress));
+  c.require(f.stress_tau > 0, "flow.stress_tau", fmt::format("must be > 0, got {}", f.stress_tau));
+  if (!(f.stress > 0)) return;
+  if (c.given("flow.rate") && f.rate != 0)
+    c.fail("flow.stress", fmt::format("give flow.rate or flow.stress, not both: under stress control the rate is "
+                                      "the response (flow.rate = {} is given too)",
+                                      f.rate));
+  s.flow.rate = 0.0;
+  c.require(s.drag.eta0 > 0, "drag.eta0", "must be > 0 under stress control (flow.stress): eta_r needs a solvent");
+  if (s.contact.enabled)
+    c.require(s.contact.k > 0, "contact.k",
+              "must be > 0 under stress control (flow.stress): k = k0 * rate would follow the response rate");
+  c.require(s.integrator.type == "verlet" && s.integrator.pair_dissipation == "explicit", "integrator.type",
+            "stress control (flow.stress) steps with integrator.type = \"verlet\" and pair_dissipation = "
+            "\"explicit\" only");
+  c.require(s.output.checkpoint_every == 0, "output.checkpoint_every",
+            "must be 0 under stress control (flow.stress): checkpoints do not hold the controller's rate yet");
+  c.require(!s.run.check_dt, "run.check_dt",
+            "is not available under stress control (flow.stress): it reruns at a fixed rate");
+  c.require(!s.validation.lammps_rotation, "validation.lammps_rotation",
+            "is not available under stress control (flow.stress): the peer's spin shift is fixed at the start rate");
 }
 
 void check_physics(const Scene& s, const Checker& c) {
@@ -196,6 +225,18 @@ void check_physics(const Scene& s, const Checker& c) {
     c.require(lu.max_gap < 1, "lubrication.max_gap",
               fmt::format("must be < 1 with log_terms = true (log(1/xi) changes sign at 1), got {}", lu.max_gap));
   c.one_of(lu.pump, {"jo", "lammps", "none"}, "lubrication.pump");
+
+  const auto& re = s.repulsion;
+  c.require(re.force >= 0, "repulsion.force", fmt::format("must be >= 0 (0 = no repulsion), got {}", re.force));
+  c.require(re.length > 0, "repulsion.length", fmt::format("must be > 0, got {}", re.length));
+  // The repulsion acts out to kRepulsionReach lengths; with lubrication that must fit the
+  // lubrication's range, which sets the pair list (without it, the repulsion sets the list itself).
+  if (re.force > 0 && s.lubrication.enabled && s.drag.eta0 > 0)
+    c.require(kRepulsionReach * re.length <= s.lubrication.max_gap / 2, "repulsion.length",
+              fmt::format("its range {} lengths = {:.6g} d exceeds the lubrication range max_gap a = {:.6g} d, which "
+                          "sets the pair list: shorten it to at most {:.6g} or raise lubrication.max_gap",
+                          kRepulsionReach, kRepulsionReach * re.length, s.lubrication.max_gap / 2,
+                          s.lubrication.max_gap / 2 / kRepulsionReach));
 
   c.require(s.drag.eta0 >= 0, "drag.eta0", fmt::format("must be >= 0, got {}", s.drag.eta0));
   c.one_of(s.drag.rotation, {"flow", "zero"}, "drag.rotation");
@@ -299,6 +340,7 @@ void resolve_scene(Scene& s, const Origins& given, const std::string& scene_path
   const Checker c(given, scene_path);
   resolve_init(s, given, scene_path, c);
   resolve_size(s, c, s.system.init != "pack");
+  resolve_flow(s, c);
   check_physics(s, c);
   check_run(s, c);
   check_system(s, c);       // the box check needs the validated lubrication and skin values

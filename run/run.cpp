@@ -1,11 +1,15 @@
 #include "run/run.hpp"
 
 #include "engine/errors.hpp"
+#include "run/stress_control.hpp"
 
 namespace thicken::run {
 
 Run::Run(Simulation& sim, const Cadence& cadence, double strain_min, std::uint64_t origin)
-    : sim_(sim), cadence_(cadence), origin_(origin), series_(!(sim.physics().rate > 0), strain_min) {}
+    : sim_(sim),
+      cadence_(cadence),
+      origin_(origin),
+      series_(!(sim.physics().rate > 0) || sim.physics().stress_controlled(), strain_min, sim.physics().rate > 0) {}
 
 void Run::checkpoint_to(std::string path, std::string scene_toml, double wall_before) {
   if (!cadence_.checkpoint) return;
@@ -62,6 +66,10 @@ bool Run::sample() {
   const io::TimeSample s = sample_.close(sim_);
   for (Observer* o : observers_) o->sampled(*this, s);
   series_.add(s);
+  const Physics& ph = sim_.physics();
+  if (ph.stress_controlled())
+    sim_.set_rate(
+        next_rate(ph.rate, s.stress.total()[XZ], ph.stress_target, double(cadence_.sample) * ph.dt, ph.stress_tau));
   for (const StopRule& r : rules_)
     if (r.reached(series_)) {
       ending_ = Ending::stop_rule;

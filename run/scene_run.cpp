@@ -28,7 +28,8 @@ analysis::AnalysisOptions analysis_options(const Scene& s) {
 // Everything is validated: only now is the output file created (or overwritten, or reopened).
 io::RunOutput open_output(const RunStart& s) {
   const Physics& ph = s.sim.physics();
-  const std::array<bool, NTERMS> terms = {ph.contact, ph.friction, ph.lubrication, ph.lubrication_noise, true};
+  const std::array<bool, NTERMS> terms = {ph.contact,           ph.friction, ph.lubrication,
+                                          ph.lubrication_noise, true,        ph.repulsion};
   const std::string& path = s.scene.output.file;
   if (s.resumes_output)
     return io::RunOutput(io::reopen_output(path, s.at_checkpoint), s.scene, terms, omp_get_max_threads());

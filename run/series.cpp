@@ -15,17 +15,18 @@ void Series::add(const io::TimeSample& s) {
   n2.push_back(total[ZZ] - total[YY]);
   overlap.push_back(s.max_overlap);
   contacts.push_back(s.mean_contacts);
-  count_in_window(s.strain, s.eta_r);
+  rate.push_back(s.rate);
+  count_in_window(by_time_ ? s.time : s.strain, s.eta_r);
 }
 
 void Series::resume(io::SeriesRows rows) {
   static_cast<io::SeriesRows&>(*this) = std::move(rows);
   eta_sum_ = 0, eta_count_ = 0;
-  for (std::size_t i = 0; i < strain.size(); ++i) count_in_window(strain[i], eta_r[i]);
+  for (std::size_t i = 0; i < strain.size(); ++i) count_in_window(by_time_ ? time[i] : strain[i], eta_r[i]);
 }
 
 void Series::count_in_window(double s, double eta) {
-  if (!by_time_ && s > strain_min_) eta_sum_ += eta, ++eta_count_;
+  if (eta_r_defined_ && s > strain_min_) eta_sum_ += eta, ++eta_count_;
 }
 
 std::vector<double> Series::late(const std::vector<double>& v) const {

@@ -11,7 +11,9 @@ namespace thicken::run {
 
 class Series : public io::SeriesRows {
  public:
-  Series(bool by_time, double strain_min) : by_time_(by_time), strain_min_(strain_min) {}
+  // by_time: strain_min is a time (no shear, or stress control); eta_r_defined: there is a rate.
+  Series(bool by_time, double strain_min, bool eta_r_defined)
+      : by_time_(by_time), eta_r_defined_(eta_r_defined), strain_min_(strain_min) {}
 
   void add(const io::TimeSample& s);
   // The samples before a checkpoint, read back from the output the run continues (io/resume.hpp).
@@ -26,14 +28,15 @@ class Series : public io::SeriesRows {
   // and without shear.
   double running_eta_r() const;
 
-  bool by_time() const { return by_time_; }  // rate 0: strain_min is a time
+  bool by_time() const { return by_time_; }  // rate 0 or stress control: strain_min is a time
+  bool eta_r_defined() const { return eta_r_defined_; }
   double strain_min() const { return strain_min_; }
   const char* axis() const { return by_time_ ? "time" : "strain"; }
 
  private:
   void count_in_window(double strain, double eta_r);
 
-  bool by_time_;
+  bool by_time_, eta_r_defined_;
   double strain_min_;
   double eta_sum_ = 0;
   std::int64_t eta_count_ = 0;

@@ -15,6 +15,7 @@ io::TimeSample StressSample::close(const Simulation& sim) {
   s.strain = sim.strain();
   s.time = sim.time();
   s.dt = ph.dt;
+  s.rate = ph.rate;
   s.stress = acc_;
   s.stress.scale(1.0 / count_);
   s.eta_r = ph.eta_r(s.stress.total()[XZ]);

@@ -32,6 +32,14 @@ void write_series_summary(io::RunOutput& out, const Series& ser, const Simulatio
   put("N1", ser.n1);
   put("N2", ser.n2);
   put("mean_contacts", ser.contacts);
+  if (ph.stress_controlled()) {  // the rate is the response: its mean, and the viscosity it gives
+    const ControlledFlow c = controlled_flow(ser, ph);
+    io::write_summary_estimate(sum, "rate", c.rate);
+    sum.set_attr("stress_target", ph.stress_target);
+    sum.set_attr("eta_r_from_rate_mean", c.eta_r);
+    sum.set_attr("eta_r_from_rate_error", c.eta_r_error);
+    sum.set_attr("eta_r_from_rate_definition", "flow.stress / (eta0 <rate>), error from the rate's");
+  }
   sum.set_attr("max_overlap", ser.max_overlap());
   sum.set_attr("strain_min", ser.strain_min());
   sum.set_attr("averages_over", fmt::format("samples with {} > strain_min", ser.axis()));

@@ -59,8 +59,13 @@ TEST(TimeScaleSymmetry, RateEta0K0TimesLambdaAndKTTimesLambdaSquaredIsTheSameRun
   }
   for (int t = 0; t < NTERMS; ++t)
     for (int c = 0; c < 6; ++c) ASSERT_EQ(lambda * lambda * a.stress.term[t][c], b.stress.term[t][c]) << kTermNames[t];
-  // The run is not trivial: every term carries stress.
-  for (int t = 0; t < NTERMS; ++t) EXPECT_NE(a.stress.term[t][XZ], 0.0) << kTermNames[t];
+  // The run is not trivial: every term carries stress (but the repulsion, off here: its force is
+  // not one the time scale carries).
+  for (int t = 0; t < NTERMS; ++t) {
+    if (t != REPULSION) {
+      EXPECT_NE(a.stress.term[t][XZ], 0.0) << kTermNames[t];
+    }
+  }
 }
 
 TEST(TimeScaleSymmetry, AtAFixedKTOnlyTheNoiseBreaksIt) {

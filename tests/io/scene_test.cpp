@@ -124,6 +124,7 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
                                   "system.phi=0.5",
                                   "system.seed=99",
                                   "flow.rate=0.5",
+                                  "flow.stress_tau=2.5",
                                   "contact.enabled=false",
                                   "contact.k0=3e5",
                                   "contact.k=12.5",
@@ -136,6 +137,8 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
                                   "lubrication.log_terms=false",
                                   "lubrication.pump=lammps",
                                   "lubrication.squeeze_log=true",
+                                  "repulsion.force=3",
+                                  "repulsion.length=0.02",
                                   "drag.eta0=2",
                                   "drag.rotation=zero",
                                   "thermal.kT=0.1",
@@ -190,11 +193,25 @@ TEST_F(SceneTest, RoundTripEveryKeyChanged) {
     // The percolation targets need the analysis this scene turns off: RoundTripPercolationTargets.
     if (fa[i].first.rfind("run.target_", 0) == 0 && fa[i].first != "run.target_error" && fa[i].first != "run.target_k")
       continue;
+    // Stress control refuses the rate, the implicit integrator and check_dt this scene sets:
+    // RoundTripStressControl.
+    if (fa[i].first == "flow.stress") continue;
     EXPECT_NE(fa[i].second, fd[i].second) << fa[i].first << " not changed by the test";
   }
   EXPECT_EQ(b.output.file, "with \"quotes\" and spaces.h5");
   EXPECT_EQ(b.system.L, 9.5);
   EXPECT_EQ(b.system.N, std::llround(0.5 * 9.5 * 9.5 * 9.5 * 6 / std::numbers::pi));
+}
+
+TEST_F(SceneTest, RoundTripStressControl) {
+  // The rate is the response: the resolved scene stores rate = 0, and reads back the same (a
+  // rate of 0 beside the stress is not a second control).
+  const Scene a = load_scene("", {"flow.stress=12.5", "flow.stress_tau=0.5", "contact.k=1e4"});
+  EXPECT_EQ(a.flow.rate, 0.0);
+  EXPECT_EQ(a.flow.stress, 12.5);
+  const Scene b = load_scene(write("stress.toml", thicken::io::scene_to_toml(a)));
+  EXPECT_EQ(flat_text(a), flat_text(b));
+  EXPECT_THROW(load_scene("", {"flow.stress=12.5", "flow.rate=2", "contact.k=1e4"}), InputError);
 }
 
 TEST_F(SceneTest, RoundTripPercolationTargets) {
@@ -373,7 +390,7 @@ TEST_F(SceneTest, DocsMentionEveryKey) {
 }
 
 TEST_F(SceneTest, ShippedScenesLoad) {
-  for (const char* name : {"quick", "paper-1688", "paper-13500", "paper-45563", "peer-1688"}) {
+  for (const char* name : {"quick", "stress-controlled", "paper-1688", "paper-13500", "paper-45563", "peer-1688"}) {
     const fs::path p = fs::path(THICKEN_SOURCE_DIR) / "scenes" / (std::string(name) + ".toml");
     EXPECT_NO_THROW(load_scene(p.string())) << p;
   }

@@ -87,6 +87,13 @@ void print_series(const run::SceneRun& r) {
                 "eta_r total", e.mean + offset, e.error, offset - 1);
   }
   if (e.n > 0) std::printf("  %-17s %s\n", "error method", e.method.c_str());
+  if (const Physics& ph = r.sim().physics(); ph.stress_controlled()) {
+    const run::ControlledFlow c = run::controlled_flow(ser, ph);
+    print_estimate("rate", c.rate, "  (the response to flow.stress)");
+    print_estimate("sigma_xz", run::estimate(ser, ser.sxz), fmt::format("  (imposed {:g})", ph.stress_target).c_str());
+    if (c.rate.n > 0)
+      std::printf("  %-17s %.5g +- %.2g  (flow.stress / (eta0 <rate>))\n", "eta_r from rate", c.eta_r, c.eta_r_error);
+  }
   std::printf("  %-17s %.4g d\n", "max overlap", ser.max_overlap());
   if (const MeanEstimate c = run::estimate(ser, ser.contacts); c.n > 0)
     std::printf("  %-17s %.4g\n", "contacts/particle", c.mean);

@@ -17,6 +17,16 @@ analysis::MeanEstimate estimate(const Series& ser, const std::vector<double>& v,
   return e;
 }
 
+ControlledFlow controlled_flow(const Series& ser, const Physics& ph) {
+  ControlledFlow c;
+  c.rate = estimate(ser, ser.rate);
+  if (c.rate.n > 0 && c.rate.mean > 0) {
+    c.eta_r = ph.stress_target / (ph.eta0 * c.rate.mean);
+    c.eta_r_error = c.eta_r * c.rate.error / c.rate.mean;
+  }
+  return c;
+}
+
 double eta_r_total_offset(const Physics& ph, double phi) { return 1.0 + (ph.one_body_stresslet ? 0.0 : 2.5 * phi); }
 
 }  // namespace thicken::run

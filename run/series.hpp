@@ -11,8 +11,10 @@ namespace thicken::run {
 
 class Series : public io::SeriesRows {
  public:
-  Series(bool by_time, double strain_min, bool eta_r_defined = true)
-      : by_time_(by_time), eta_r_defined_(eta_r_defined && !by_time), strain_min_(strain_min) {}
+  // by_time: strain_min is a time (no shear, or stress control); eta_r_defined: eta_r =
+  // sigma_xz / (eta0 rate) has a value (a rate, the imposed or the response, and a solvent).
+  Series(bool by_time, double strain_min, bool eta_r_defined)
+      : by_time_(by_time), eta_r_defined_(eta_r_defined), strain_min_(strain_min) {}
 
   void add(const io::TimeSample& s);
   // The samples before a checkpoint, read back from the output the run continues (io/resume.hpp).
@@ -27,8 +29,7 @@ class Series : public io::SeriesRows {
   // and without shear.
   double running_eta_r() const;
 
-  bool by_time() const { return by_time_; }  // rate 0: strain_min is a time
-  // eta_r = sigma_xz / (eta0 rate) has a value: shear (rate > 0) and a solvent (drag.eta0 > 0).
+  bool by_time() const { return by_time_; }  // rate 0 or stress control: strain_min is a time
   bool eta_r_defined() const { return eta_r_defined_; }
   double strain_min() const { return strain_min_; }
   const char* axis() const { return by_time_ ? "time" : "strain"; }
@@ -36,8 +37,7 @@ class Series : public io::SeriesRows {
  private:
   void count_in_window(double strain, double eta_r);
 
-  bool by_time_;
-  bool eta_r_defined_;
+  bool by_time_, eta_r_defined_;
   double strain_min_;
   double eta_sum_ = 0;
   std::int64_t eta_count_ = 0;

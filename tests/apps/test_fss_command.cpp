@@ -93,7 +93,9 @@ Fss run_fss(const fs::path& dir, const std::string& extra = "") {
 TEST(FssCommand, RecoversTheExponentsOfASyntheticSweepWithTheHyperscalingSum) {
   const fs::path dir = testing::scratch_path("thicken-test-fss", "sweep");
   write_sweep(dir, false);
-  const auto [out, json] = run_fss(dir);
+  const Fss f = run_fss(dir);  // not a structured binding: clang 14 cannot capture one in a lambda
+  const auto& out = f.run;
+  const std::string& json = f.json;
   ASSERT_EQ(out.code, 0) << out.out;
   const auto near = [&](const std::string& key, double truth) {
     const double v = testing::json_field(json, key), e = testing::json_field(json, key + "_error");

@@ -5,7 +5,7 @@
 # pair list that a checkpoint's overlaps are searched with), so that a fuzz build does not compile
 # the engine and the analyses.
 set(READERS scene scene_keys scene_resolve scene_warnings scene_write lammps_data lammps_dump_read line_reader
-            checkpoint deepest_overlap trajectory h5 output_path replace_file toml_nesting message_text coincident)
+            checkpoint dt_choice deepest_overlap trajectory h5 output_path replace_file toml_nesting message_text coincident)
 list(TRANSFORM READERS PREPEND ${CMAKE_SOURCE_DIR}/io/)
 list(TRANSFORM READERS APPEND .cpp)
 add_library(thicken_fuzz_readers STATIC ${READERS} ${CMAKE_SOURCE_DIR}/engine/huge_page_vector.cpp
